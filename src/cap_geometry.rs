@@ -1,0 +1,708 @@
+//! Cap geometry: the visible spherical cap, its projection onto the tangent
+//! plane, and its projected solid angle (MATH.md §1, §3, §8, §9).
+//!
+//! A [`Cap`] is built once per shading point and light. It keeps the sines and
+//! cosines of the aperture α and of the elevation β (never re-derived from the
+//! angles), the angles α ± β computed without cancellation, the ellipse, the
+//! tangency points and the projected solid angle F. Every sampler reads from
+//! it.
+
+use crate::frame::{Frame, Vec3};
+use crate::special::{integrate_12, segment_area, x_minus_sin};
+use crate::Scalar;
+
+/// Which part of the cap is above the horizon (MATH.md §1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Visibility {
+    /// β ≤ −α: nothing is visible; the projected area is 0.
+    Hidden,
+    /// −α < β < 0: the centre is below the horizon; the projection is a lune.
+    Lune,
+    /// 0 ≤ β < α: the centre is above the horizon; ellipse ∪ lune.
+    EllipseAndLune,
+    /// β ≥ α: the whole cap is visible; the projection is an ellipse.
+    Full,
+}
+
+/// Why a cap could not be built. Every constructor returns one of these for
+/// out-of-domain input instead of panicking (MATH.md §9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CapError {
+    /// An input was NaN or infinite.
+    NotFinite,
+    /// The aperture is not in (0, π/2] (for sines and cosines: sin α ≤ 0 or
+    /// cos α < 0; for a sphere: radius ≤ 0).
+    ApertureOutOfRange,
+    /// The elevation is not in [−π/2, π/2] (cos β < 0).
+    ElevationOutOfRange,
+    /// A sine/cosine pair or a vector that must be non-zero was zero.
+    Degenerate,
+    /// The shading point is inside (or on) the sphere light: there is no cap
+    /// (§8).
+    InsideLight,
+}
+
+/// The ellipse onto which the cap's boundary circle projects (MATH.md §3):
+/// centre (`centre_x`, 0), semi-axis `semi_x` along X and `semi_y` along Y.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ellipse<T> {
+    /// x_e = cos α cos β.
+    pub centre_x: T,
+    /// a_x = sin α |sin β|.
+    pub semi_x: T,
+    /// a_y = sin α.
+    pub semi_y: T,
+}
+
+/// How the half-lune area was evaluated (MATH.md §9: thin lunes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LuneMethod {
+    /// No lune, or the segment difference of §3 is well conditioned (the
+    /// subtracted ellipse segment is at most half the circle segment).
+    Closed,
+    /// Lune only, α near π/2: the regrouped difference
+    /// F = (1 − |sin β|)·seg(u) + cos²α |sin β|·seg(u) − (seg(u) − seg(x_l)),
+    /// whose terms are each computed without cancellation.
+    Regrouped,
+    /// Lune only and thin: 12-point Gauss–Legendre integration of the
+    /// cancellation-free chord length of §4 in the variable y = sin α sin φ.
+    Quadrature,
+}
+
+/// Sines and cosines of the cap's angles, kept as the caller computed them
+/// (§8), plus the cancellation-free differences the thin cases need.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Trig<T> {
+    sin_a: T,
+    cos_a: T,
+    /// 1 − cos α, from a half-angle or a product (never 1 − cos α).
+    vers_a: T,
+    sin_b: T,
+    cos_b: T,
+    /// α + β and its sine.
+    sum: T,
+    sin_sum: T,
+    /// α − β and its sine.
+    diff: T,
+    sin_diff: T,
+    alpha: T,
+}
+
+/// A spherical cap of directions seen from a shading point, in the local
+/// frame of MATH.md §1, with its projected geometry precomputed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cap<T> {
+    trig: Trig<T>,
+    visibility: Visibility,
+    /// 1 − x_e = (1 − cos α) + cos α (1 − cos β).
+    one_minus_xe: T,
+    ellipse: Ellipse<T>,
+    /// (x_l, y_l), zero unless partially visible.
+    tangency: (T, T),
+    /// acos u, u = cot α tan|β| (§3): the φ-extent of the lune in the
+    /// parallel map and the ellipse-polar angle of the tangency point.
+    phi_u: T,
+    /// Angle of the tangency point seen from the ellipse centre (§5).
+    phi_l: T,
+    /// Half-ellipse area E (β ≥ 0 only).
+    half_ellipse: T,
+    /// Half-lune area L.
+    half_lune: T,
+    /// F.
+    area: T,
+    lune_method: LuneMethod,
+}
+
+/// Scales (s, c) to unit length unless it already is within rounding
+/// (a few ulps), so that exact input is kept bit for bit: rescaling two pairs
+/// by different factors would spoil sin α + sin β for thin lunes. `None` for
+/// a zero pair.
+fn normalize_pair<T: Scalar>(s: T, c: T) -> Option<(T, T)> {
+    let n = s.hypot(c);
+    if !(n > T::ZERO) {
+        return None;
+    }
+    if (n - T::ONE).abs() <= T::from_f64(4.0) * T::EPSILON {
+        Some((s, c))
+    } else {
+        Some((s / n, c / n))
+    }
+}
+
+/// The chord of the projected region at one height (MATH.md §4), in the
+/// variable φ with y = sin α sin φ.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Chord<T> {
+    /// Height y = sin α sin φ.
+    pub y: T,
+    /// ρ = sqrt(1 − y²) = hypot(cos φ, cos α sin φ).
+    pub rho: T,
+    /// Lower elevation of the visible arc on the circle y = const:
+    /// max(β − γ, 0); x_max = ρ cos(psi_lo).
+    pub psi_lo: T,
+    /// Upper elevation β + γ; x_min = ρ cos(psi_hi).
+    pub psi_hi: T,
+    /// cos φ.
+    pub cos_phi: T,
+}
+
+impl<T: Scalar> Chord<T> {
+    /// Chord length w = x_max − x_min = 2ρ sin((ψ_hi+ψ_lo)/2) sin((ψ_hi−ψ_lo)/2),
+    /// a product, so it keeps full relative precision when the chord is thin.
+    #[inline]
+    pub fn width(&self) -> T {
+        let a = ((self.psi_hi + self.psi_lo) * T::HALF).sin();
+        let b = ((self.psi_hi - self.psi_lo) * T::HALF).sin();
+        (T::TWO * self.rho * a * b).max(T::ZERO)
+    }
+}
+
+impl<T: Scalar> Cap<T> {
+    /// The cap of aperture `alpha` and elevation `beta` (radians, MATH.md §1).
+    ///
+    /// Domain: 0 < α ≤ π/2 and −π/2 ≤ β ≤ π/2, with π/2 rounded to the
+    /// precision ([`Scalar::FRAC_PI_2`]); the cosines are clamped at 0, so the
+    /// rounded constant is accepted. α + β and α − β are formed from the
+    /// angles (exact in floating point for the thin lunes, where
+    /// β ∈ [−α, −α/2]), and 1 − cos α = 2 sin²(α/2).
+    ///
+    /// # Errors
+    /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
+    /// [`CapError::ElevationOutOfRange`].
+    pub fn from_angles(alpha: T, beta: T) -> Result<Self, CapError> {
+        if !alpha.is_finite() || !beta.is_finite() {
+            return Err(CapError::NotFinite);
+        }
+        if !(alpha > T::ZERO && alpha <= T::FRAC_PI_2) {
+            return Err(CapError::ApertureOutOfRange);
+        }
+        if !(beta.abs() <= T::FRAC_PI_2) {
+            return Err(CapError::ElevationOutOfRange);
+        }
+        let (sin_a, cos_a) = alpha.sin_cos();
+        let (sin_b, cos_b) = beta.sin_cos();
+        let h = (alpha * T::HALF).sin();
+        let sum = alpha + beta;
+        let diff = alpha - beta;
+        let visibility = if sum <= T::ZERO {
+            Visibility::Hidden
+        } else if beta < T::ZERO {
+            Visibility::Lune
+        } else if diff > T::ZERO {
+            Visibility::EllipseAndLune
+        } else {
+            Visibility::Full
+        };
+        let trig = Trig {
+            sin_a,
+            cos_a: cos_a.max(T::ZERO),
+            vers_a: T::TWO * h * h,
+            sin_b,
+            cos_b: cos_b.max(T::ZERO),
+            sum,
+            sin_sum: sum.sin(),
+            diff,
+            sin_diff: diff.sin(),
+            alpha,
+        };
+        Ok(Self::from_trig(trig, visibility))
+    }
+
+    /// The cap given by sin α, cos α, sin β, cos β (MATH.md §8: callers that
+    /// have these from vectors keep their precision).
+    ///
+    /// Each pair is normalised by its `hypot` (a no-op for exact input). The
+    /// sums are formed without cancellation:
+    /// sin(α ± β) = sin α cos β ± cos α sin β when both terms have one sign,
+    /// else (sin α − sin β)(sin α + sin β) / sin(α ∓ β);
+    /// 1 − cos α = sin²α / (1 + cos α).
+    ///
+    /// # Errors
+    /// [`CapError::NotFinite`]; [`CapError::Degenerate`] for a zero pair;
+    /// [`CapError::ApertureOutOfRange`] when sin α ≤ 0 or cos α < 0;
+    /// [`CapError::ElevationOutOfRange`] when cos β < 0.
+    pub fn from_sin_cos(sin_a: T, cos_a: T, sin_b: T, cos_b: T) -> Result<Self, CapError> {
+        if !(sin_a.is_finite() && cos_a.is_finite() && sin_b.is_finite() && cos_b.is_finite()) {
+            return Err(CapError::NotFinite);
+        }
+        let (sin_a, cos_a) = normalize_pair(sin_a, cos_a).ok_or(CapError::Degenerate)?;
+        let (sin_b, cos_b) = normalize_pair(sin_b, cos_b).ok_or(CapError::Degenerate)?;
+        if !(sin_a > T::ZERO) || cos_a.is_sign_negative() && cos_a != T::ZERO {
+            return Err(CapError::ApertureOutOfRange);
+        }
+        if cos_b.is_sign_negative() && cos_b != T::ZERO {
+            return Err(CapError::ElevationOutOfRange);
+        }
+        // sin α cos β and cos α |sin β| are both ≥ 0.
+        let p = sin_a * cos_b;
+        let q = cos_a * sin_b.abs();
+        let diff_of_squares = (sin_a - sin_b.abs()) * (sin_a + sin_b.abs());
+        // The larger of sin(α+|β|) and sin(α−|β|) is p + q; the smaller is
+        // (sin²α − sin²β)/(p + q).
+        let big = p + q;
+        let small = if big > T::ZERO {
+            diff_of_squares / big
+        } else {
+            T::ZERO
+        };
+        let (sin_sum, sin_diff) = if sin_b < T::ZERO {
+            (small, big)
+        } else {
+            (big, small)
+        };
+        let cc = cos_a * cos_b;
+        let ss = sin_a * sin_b;
+        let visibility = if !(sin_sum > T::ZERO) {
+            Visibility::Hidden
+        } else if sin_b < T::ZERO {
+            Visibility::Lune
+        } else if sin_diff > T::ZERO {
+            Visibility::EllipseAndLune
+        } else {
+            Visibility::Full
+        };
+        let trig = Trig {
+            sin_a,
+            cos_a,
+            vers_a: sin_a * sin_a / (T::ONE + cos_a),
+            sin_b,
+            cos_b,
+            sum: sin_sum.atan2(cc - ss),
+            sin_sum,
+            diff: sin_diff.atan2(cc + ss),
+            sin_diff,
+            alpha: sin_a.atan2(cos_a),
+        };
+        Ok(Self::from_trig(trig, visibility))
+    }
+
+    /// The cap of a sphere light of centre `centre` and radius `radius` seen
+    /// from the shading point `point` with unit normal `normal` (world space),
+    /// and the local frame of MATH.md §1 (§8).
+    ///
+    /// With v = centre − point, d = |v|, h = n·v, v_t = v − h n:
+    /// sin α = r/d, cos α = sqrt((d − r)(d + r))/d, sin β = h/d,
+    /// cos β = |v_t|/d, and sin(α ± β) from the exact identity
+    /// sin(α+β) sin(α−β) = (r − h)(r + h)/d², so that a sphere that barely
+    /// rises above the horizon (r + h small) keeps its precision. X = v_t/|v_t|,
+    /// or any tangent when the centre is at the zenith.
+    ///
+    /// # Errors
+    /// [`CapError::NotFinite`]; [`CapError::Degenerate`] for a zero normal;
+    /// [`CapError::ApertureOutOfRange`] for radius ≤ 0;
+    /// [`CapError::InsideLight`] when d ≤ r.
+    pub fn from_sphere(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+    ) -> Result<(Self, Frame<T>), CapError> {
+        if !(point.is_finite() && normal.is_finite() && centre.is_finite() && radius.is_finite()) {
+            return Err(CapError::NotFinite);
+        }
+        if !(radius > T::ZERO) {
+            return Err(CapError::ApertureOutOfRange);
+        }
+        let n = normal.normalized().ok_or(CapError::Degenerate)?;
+        let v = centre - point;
+        let d = v.length();
+        if !d.is_finite() {
+            return Err(CapError::NotFinite);
+        }
+        if d <= radius {
+            return Err(CapError::InsideLight);
+        }
+        let h = v.dot(n);
+        let vt = v - n * h;
+        let lt = vt.length();
+        let frame = match vt.normalized() {
+            Some(x) if lt > d * T::EPSILON => Frame::from_normal_and_tangent(n, x),
+            _ => Frame::from_normal(n),
+        };
+        let r = radius;
+        let cd = ((d - r) * (d + r)).sqrt_pos();
+        let sin_a = r / d;
+        let cos_a = cd / d;
+        let sin_b = (h / d).clamp_to(-T::ONE, T::ONE);
+        let cos_b = (lt / d).min(T::ONE);
+        // sin α cos β and cos α |sin β|, times d².
+        let p = r * lt;
+        let q = cd * h.abs();
+        let big = (p + q) / (d * d);
+        let small = if p + q > T::ZERO {
+            (r - h.abs()) * (r + h.abs()) / (p + q)
+        } else {
+            T::ZERO
+        };
+        let (sin_sum, sin_diff) = if h < T::ZERO {
+            (small, big)
+        } else {
+            (big, small)
+        };
+        let visibility = if !(sin_sum > T::ZERO) {
+            Visibility::Hidden
+        } else if h < T::ZERO {
+            Visibility::Lune
+        } else if sin_diff > T::ZERO {
+            Visibility::EllipseAndLune
+        } else {
+            Visibility::Full
+        };
+        let cc = cos_a * cos_b;
+        let ss = sin_a * sin_b;
+        let trig = Trig {
+            sin_a,
+            cos_a,
+            // 1 − cd/d = r² / (d (d + cd)).
+            vers_a: r * r / (d * (d + cd)),
+            sin_b,
+            cos_b,
+            sum: sin_sum.atan2(cc - ss),
+            sin_sum,
+            diff: sin_diff.atan2(cc + ss),
+            sin_diff,
+            alpha: sin_a.atan2(cos_a),
+        };
+        Ok((Self::from_trig(trig, visibility), frame))
+    }
+
+    /// The cap of a distant (sun-like) light of world direction `direction`
+    /// (towards the light) and angular radius `angular_radius` seen from a
+    /// surface of unit normal `normal`, and the local frame (§8).
+    ///
+    /// sin β = n·ℓ, cos β = |ℓ − (n·ℓ) n|; α enters through its sine and
+    /// cosine (and the half-angle for 1 − cos α); sin(α ± β) from the product
+    /// identity as in [`Cap::from_sin_cos`].
+    ///
+    /// # Errors
+    /// [`CapError::NotFinite`]; [`CapError::Degenerate`] for a zero vector;
+    /// [`CapError::ApertureOutOfRange`] for a radius outside (0, π/2].
+    pub fn from_distant(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+    ) -> Result<(Self, Frame<T>), CapError> {
+        if !(normal.is_finite() && direction.is_finite() && angular_radius.is_finite()) {
+            return Err(CapError::NotFinite);
+        }
+        if !(angular_radius > T::ZERO && angular_radius <= T::FRAC_PI_2) {
+            return Err(CapError::ApertureOutOfRange);
+        }
+        let n = normal.normalized().ok_or(CapError::Degenerate)?;
+        let l = direction.normalized().ok_or(CapError::Degenerate)?;
+        let h = l.dot(n).clamp_to(-T::ONE, T::ONE);
+        let lt = l - n * h;
+        let cos_b = lt.length().min(T::ONE);
+        let frame = match lt.normalized() {
+            Some(x) if cos_b > T::EPSILON => Frame::from_normal_and_tangent(n, x),
+            _ => Frame::from_normal(n),
+        };
+        let (sin_a, cos_a) = angular_radius.sin_cos();
+        let half = (angular_radius * T::HALF).sin();
+        let mut cap = Self::from_sin_cos(sin_a, cos_a.max(T::ZERO), h, cos_b)?;
+        // Keep the half-angle form of 1 − cos α and the given angle.
+        cap.trig.vers_a = T::TWO * half * half;
+        cap.trig.alpha = angular_radius;
+        let cap = Self::from_trig(cap.trig, cap.visibility);
+        Ok((cap, frame))
+    }
+
+    /// Derives the projected geometry (§3) from the trigonometric inputs.
+    fn from_trig(trig: Trig<T>, visibility: Visibility) -> Self {
+        let Trig {
+            sin_a,
+            cos_a,
+            vers_a,
+            sin_b,
+            cos_b,
+            ..
+        } = trig;
+        let sb = sin_b.abs();
+        let vers_b = sin_b * sin_b / (T::ONE + cos_b);
+        let ellipse = Ellipse {
+            centre_x: cos_a * cos_b,
+            semi_x: sin_a * sb,
+            semi_y: sin_a,
+        };
+        let axay = ellipse.semi_x * ellipse.semi_y;
+        let mut cap = Self {
+            trig,
+            visibility,
+            one_minus_xe: vers_a + cos_a * vers_b,
+            ellipse,
+            tangency: (T::ZERO, T::ZERO),
+            phi_u: T::ZERO,
+            phi_l: T::ZERO,
+            half_ellipse: T::ZERO,
+            half_lune: T::ZERO,
+            area: T::ZERO,
+            lune_method: LuneMethod::Closed,
+        };
+        match visibility {
+            Visibility::Hidden => {}
+            Visibility::Full => {
+                cap.half_ellipse = T::HALF * T::PI * axay;
+                cap.area = T::PI * sin_a * sin_a * sb;
+            }
+            Visibility::EllipseAndLune | Visibility::Lune => {
+                // P = sqrt(sin(α+β) sin(α−β)) = cos β · y_l (no cancellation).
+                let p = (trig.sin_sum.max(T::ZERO) * trig.sin_diff.max(T::ZERO)).sqrt();
+                let cb = cos_b.max(T::MIN_POSITIVE);
+                cap.tangency = ((cos_a / cb).min(T::ONE), (p / cb).min(T::ONE));
+                let phi_x = p.atan2(cos_a);
+                let phi_u = p.atan2(cos_a * sb);
+                cap.phi_u = phi_u;
+                // tan φ_l = y_l / (x_l − x_e) = P / (cos α sin²β).
+                cap.phi_l = p.atan2(cos_a * sin_b * sin_b);
+                let seg_x = segment_area(phi_x);
+                let seg_u = segment_area(phi_u);
+                if visibility == Visibility::EllipseAndLune {
+                    cap.half_ellipse = T::HALF * T::PI * axay;
+                    cap.half_lune = (T::HALF * (seg_x - axay * seg_u)).max(T::ZERO);
+                    cap.area = axay * (T::PI - seg_u) + seg_x;
+                } else {
+                    let (f, method) = cap.lune_area(p, phi_x, phi_u, seg_x, seg_u);
+                    cap.lune_method = method;
+                    cap.area = f.max(T::ZERO);
+                    cap.half_lune = cap.area * T::HALF;
+                }
+            }
+        }
+        cap
+    }
+
+    /// Projected area of a lune-only cap, F = seg(x_l) − a_x a_y seg(u)
+    /// (§3), by the best-conditioned of three evaluations (§9).
+    fn lune_area(&self, p: T, phi_x: T, phi_u: T, seg_x: T, seg_u: T) -> (T, LuneMethod) {
+        let Trig {
+            sin_a,
+            cos_a,
+            sin_b,
+            cos_b,
+            ..
+        } = self.trig;
+        let sb = sin_b.abs();
+        let subtracted = self.ellipse.semi_x * self.ellipse.semi_y * seg_u;
+        if subtracted <= T::HALF * seg_x {
+            return (seg_x - subtracted, LuneMethod::Closed);
+        }
+        // Regrouped: 1 − sin²α |sin β| = (1 − |sin β|) + cos²α |sin β|, and
+        // seg(u) − seg(x_l) = Δ − cos(φ_u + φ_x) sin Δ with Δ = φ_u − φ_x,
+        // = (Δ − sin Δ) + 2 sin²((φ_u+φ_x)/2) sin Δ, where
+        // tan Δ = P cos α (1 − |sin β|) / (cos²α |sin β| + P²).
+        let one_minus_sb = cos_b * cos_b / (T::ONE + sb);
+        let t1 = one_minus_sb * seg_u;
+        let t2 = cos_a * cos_a * sb * seg_u;
+        let delta = (p * cos_a * one_minus_sb).atan2(cos_a * cos_a * sb + p * p);
+        let half_sum = ((phi_u + phi_x) * T::HALF).sin();
+        let d = x_minus_sin(delta) + T::TWO * half_sum * half_sum * delta.sin();
+        let kept = t1 + t2;
+        // Condition number (kept + d)/(kept − d) ≤ 4 ⇔ d ≤ 0.6 kept.
+        if d <= T::from_f64(0.6) * kept {
+            return (kept - d, LuneMethod::Regrouped);
+        }
+        let half = integrate_12(T::ZERO, phi_u, |phi| self.parallel_density(phi));
+        let _ = sin_a;
+        (T::TWO * half, LuneMethod::Quadrature)
+    }
+
+    /// The chord of the projected region at y = sin α sin φ (MATH.md §4).
+    ///
+    /// ρ = hypot(cos φ, cos α sin φ); the half-angle γ of the cap's arc on the
+    /// circle y = const enters only through α − γ, from
+    /// tan(α − γ) = 2 sin α cos α sin²(φ/2) / (cos²α + sin²α cos φ) with
+    /// 2 sin²(φ/2) = sin²φ / (1 + cos φ): exact differences, no cancellation.
+    /// Then β + γ = (α + β) − (α − γ) and β − γ = (α − γ) − (α − β).
+    #[inline]
+    pub(crate) fn chord(&self, phi: T) -> Chord<T> {
+        let Trig {
+            sin_a, cos_a, sum, diff, ..
+        } = self.trig;
+        let (sp, cp) = phi.sin_cos();
+        let rho = cp.hypot(cos_a * sp);
+        let two_sin2_half = sp * sp / (T::ONE + cp);
+        let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);
+        Chord {
+            y: sin_a * sp,
+            rho,
+            psi_lo: (a_minus_g - diff).max(T::ZERO),
+            psi_hi: sum - a_minus_g,
+            cos_phi: cp,
+        }
+    }
+
+    /// dA/dφ of the parallel map's partial area: w(y(φ)) · sin α cos φ (§4).
+    #[inline]
+    pub(crate) fn parallel_density(&self, phi: T) -> T {
+        let c = self.chord(phi);
+        c.width() * self.trig.sin_a * c.cos_phi
+    }
+
+    /// Which part of the cap is visible (§1).
+    #[inline]
+    pub fn visibility(&self) -> Visibility {
+        self.visibility
+    }
+
+    /// The ellipse onto which the cap's boundary projects (§3).
+    #[inline]
+    pub fn ellipse(&self) -> Ellipse<T> {
+        self.ellipse
+    }
+
+    /// The tangency point (x_l, y_l) with the unit circle, y_l ≥ 0, when the
+    /// cap is partially visible (§3): x_l = cos α / cos β,
+    /// y_l = sqrt(sin(α − β) sin(α + β)) / cos β. The other is (x_l, −y_l).
+    #[inline]
+    pub fn tangency(&self) -> Option<(T, T)> {
+        match self.visibility {
+            Visibility::Lune | Visibility::EllipseAndLune => Some(self.tangency),
+            _ => None,
+        }
+    }
+
+    /// Projected solid angle F of the visible part of the cap (§2, §3): the
+    /// area of its projection onto the tangent plane. 0 for a hidden cap.
+    #[inline]
+    pub fn projected_solid_angle(&self) -> T {
+        self.area
+    }
+
+    /// Solid angle of the whole cap, Ω = 2π(1 − cos α) with
+    /// 1 − cos α = 2 sin²(α/2) (§7).
+    #[inline]
+    pub fn solid_angle(&self) -> T {
+        T::TAU * self.trig.vers_a
+    }
+
+    /// How the lune area was evaluated (for the lab's stability charts).
+    #[inline]
+    pub fn lune_method(&self) -> LuneMethod {
+        self.lune_method
+    }
+
+    /// sin α and cos α.
+    #[inline]
+    pub fn sin_cos_alpha(&self) -> (T, T) {
+        (self.trig.sin_a, self.trig.cos_a)
+    }
+
+    /// sin β and cos β.
+    #[inline]
+    pub fn sin_cos_beta(&self) -> (T, T) {
+        (self.trig.sin_b, self.trig.cos_b)
+    }
+
+    /// 1 − cos α, without cancellation.
+    #[inline]
+    pub fn one_minus_cos_alpha(&self) -> T {
+        self.trig.vers_a
+    }
+
+    /// The aperture α in radians.
+    #[inline]
+    pub fn alpha(&self) -> T {
+        self.trig.alpha
+    }
+
+    /// The cap centre c = (cos β, 0, sin β) in the local frame (§1).
+    #[inline]
+    pub fn centre(&self) -> Vec3<T> {
+        Vec3::new(self.trig.cos_b, T::ZERO, self.trig.sin_b)
+    }
+
+    /// `true` when the unit direction ω (local frame) lies in the cap:
+    /// 1 − ω·c = |ω − c|²/2 ≤ 1 − cos α (the §3 membership test, in the
+    /// form without cancellation), accepting a slack of a few ulps of the
+    /// cap's radius so that every direction a sampler returns is accepted.
+    /// Visibility (z ≥ 0) is not tested here.
+    #[inline]
+    pub fn contains(&self, omega: Vec3<T>) -> bool {
+        let d = omega - self.centre();
+        let d2 = d.dot(d);
+        let two_v = T::TWO * self.trig.vers_a;
+        let slack = T::from_f64(16.0) * T::EPSILON * (two_v.sqrt() + two_v + T::EPSILON);
+        d2 <= two_v + slack
+    }
+
+    /// `true` when the unit direction ω is in the visible part of the cap:
+    /// finite, z ≥ 0, [`Cap::contains`], and the cap not hidden.
+    #[inline]
+    pub fn contains_visible(&self, omega: Vec3<T>) -> bool {
+        self.visibility != Visibility::Hidden
+            && omega.is_finite()
+            && omega.z >= T::ZERO
+            && self.contains(omega)
+    }
+
+    /// Density of the projected maps at ω with respect to solid angle:
+    /// cos θ / F inside the visible cap, 0 elsewhere (§2).
+    #[inline]
+    pub(crate) fn projected_map_pdf(&self, omega: Vec3<T>) -> T {
+        if self.contains_visible(omega) {
+            omega.z / self.area
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// Density of the projected maps with respect to projected solid angle:
+    /// 1/F inside the visible cap, 0 elsewhere (§2).
+    #[inline]
+    pub(crate) fn projected_map_projected_pdf(&self, omega: Vec3<T>) -> T {
+        if self.contains_visible(omega) {
+            T::ONE / self.area
+        } else {
+            T::ZERO
+        }
+    }
+
+    // ---- crate-internal accessors used by the maps ----
+
+    #[inline]
+    pub(crate) fn one_minus_xe(&self) -> T {
+        self.one_minus_xe
+    }
+    #[inline]
+    pub(crate) fn phi_u(&self) -> T {
+        self.phi_u
+    }
+    #[inline]
+    pub(crate) fn phi_l(&self) -> T {
+        self.phi_l
+    }
+    #[inline]
+    pub(crate) fn half_lune(&self) -> T {
+        self.half_lune
+    }
+    #[inline]
+    pub(crate) fn sin_diff(&self) -> T {
+        self.trig.sin_diff
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reference_values_of_math_md_section_11() {
+        let table: [(f64, f64, f64); 10] = [
+            (0.3, 0.5, 0.1315362332927183),
+            (0.3, 0.1, 0.03416994457643523),
+            (0.3, -0.1, 0.006779431295273926),
+            (1.0, 0.0, 0.5453512865871592),
+            (0.8, 0.0001, 0.3002940366184392),
+            (1.2, -0.9, 0.04496349440279322),
+            (1.5, 1.5, 3.118042550510819),
+            (0.02, -0.015, 1.834243473662661e-7),
+            (0.00465, 0.002, 1.532654197851445e-7),
+            (0.00465, -0.0046, 9.081670327119438e-13),
+        ];
+        for (a, b, f) in table {
+            let cap = Cap::from_angles(a, b).unwrap();
+            let rel = (cap.projected_solid_angle() / f - 1.0).abs();
+            assert!(rel < 1e-13, "α={a} β={b}: {rel}");
+        }
+    }
+}

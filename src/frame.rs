@@ -1,0 +1,174 @@
+//! Vectors and the shading frame (MATH.md §1, §8).
+//!
+//! The samplers work in the local frame of a shading point: **Z** is the
+//! surface normal, **X** the direction towards the light's centre projected
+//! onto the tangent plane, **Y** = Z × X. A [`Frame`] maps local directions to
+//! world space and back.
+
+use crate::Scalar;
+use core::ops::{Add, Mul, Neg, Sub};
+
+/// A 3-vector (a direction or a point).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vec3<T> {
+    /// First component.
+    pub x: T,
+    /// Second component.
+    pub y: T,
+    /// Third component.
+    pub z: T,
+}
+
+impl<T: Scalar> Vec3<T> {
+    /// Builds a vector from its components.
+    #[inline]
+    pub const fn new(x: T, y: T, z: T) -> Self {
+        Self { x, y, z }
+    }
+
+    /// Dot product.
+    #[inline]
+    pub fn dot(self, o: Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Cross product `self × o`.
+    #[inline]
+    pub fn cross(self, o: Self) -> Self {
+        Self::new(
+            self.y * o.z - self.z * o.y,
+            self.z * o.x - self.x * o.z,
+            self.x * o.y - self.y * o.x,
+        )
+    }
+
+    /// Euclidean length, without overflow for large components.
+    #[inline]
+    pub fn length(self) -> T {
+        self.x.hypot(self.y).hypot(self.z)
+    }
+
+    /// `true` when every component is finite.
+    #[inline]
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+
+    /// The vector scaled to unit length, or `None` when its length is zero or
+    /// not finite.
+    #[inline]
+    pub fn normalized(self) -> Option<Self> {
+        let l = self.length();
+        if l > T::ZERO && l.is_finite() {
+            Some(self * (T::ONE / l))
+        } else {
+            None
+        }
+    }
+}
+
+impl<T: Scalar> Add for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl<T: Scalar> Sub for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl<T: Scalar> Mul<T> for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: T) -> Self {
+        Self::new(self.x * k, self.y * k, self.z * k)
+    }
+}
+
+impl<T: Scalar> Neg for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new(-self.x, -self.y, -self.z)
+    }
+}
+
+/// An orthonormal frame: the local axes X, Y, Z expressed in world space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame<T> {
+    /// Local X (towards the light's centre, in the tangent plane).
+    pub x: Vec3<T>,
+    /// Local Y = Z × X.
+    pub y: Vec3<T>,
+    /// Local Z, the surface normal.
+    pub z: Vec3<T>,
+}
+
+impl<T: Scalar> Frame<T> {
+    /// The frame whose Z is the unit normal `n` and whose X is the unit
+    /// tangent `x` (caller guarantees orthonormality); Y = Z × X.
+    #[inline]
+    pub fn from_normal_and_tangent(n: Vec3<T>, x: Vec3<T>) -> Self {
+        Self {
+            x,
+            y: n.cross(x),
+            z: n,
+        }
+    }
+
+    /// A frame with Z = `n` (unit) and an arbitrary tangent X, chosen without
+    /// branches on the direction except the sign of n.z (the construction of
+    /// Duff et al. 2017, "Building an orthonormal basis, revisited"): used
+    /// when the light's centre is at the zenith and X is free (§1).
+    pub fn from_normal(n: Vec3<T>) -> Self {
+        let sign = T::ONE.copysign(n.z);
+        let a = -T::ONE / (sign + n.z);
+        let b = n.x * n.y * a;
+        let x = Vec3::new(T::ONE + sign * n.x * n.x * a, sign * b, -sign * n.x);
+        let y = Vec3::new(b, sign + n.y * n.y * a, -n.y);
+        Self { x, y, z: n }
+    }
+
+    /// Local direction → world: `v.x X + v.y Y + v.z Z` (§8).
+    #[inline]
+    pub fn to_world(&self, v: Vec3<T>) -> Vec3<T> {
+        self.x * v.x + self.y * v.y + self.z * v.z
+    }
+
+    /// World direction → local coordinates.
+    #[inline]
+    pub fn to_local(&self, v: Vec3<T>) -> Vec3<T> {
+        Vec3::new(v.dot(self.x), v.dot(self.y), v.dot(self.z))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn from_normal_is_orthonormal() {
+        for n in [
+            Vec3::new(0.0f64, 0.0, 1.0),
+            Vec3::new(0.0, 0.0, -1.0),
+            Vec3::new(0.3, -0.4, 0.5).normalized().unwrap(),
+            Vec3::new(1.0, 0.0, 0.0),
+        ] {
+            let f = Frame::from_normal(n);
+            for (a, b) in [(f.x, f.y), (f.y, f.z), (f.x, f.z)] {
+                assert!(a.dot(b).abs() < 1e-15);
+            }
+            for v in [f.x, f.y, f.z] {
+                assert!((v.length() - 1.0).abs() < 1e-15);
+            }
+            // Right-handed: X × Y = Z.
+            assert!((f.x.cross(f.y) - f.z).length() < 1e-15);
+        }
+    }
+}

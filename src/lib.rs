@@ -1,0 +1,68 @@
+//! # projcap
+//!
+//! Sampling spherical and distant lights in proportion to projected solid
+//! angle: the method of Ureña & Georgiev, *Stratified Sampling of Projected
+//! Spherical Caps* (EGSR 2018), made exact and robust in single precision.
+//!
+//! A shading point sees a spherical light as a cap of directions (aperture α,
+//! elevation β of its centre, MATH.md §1). Projected onto the tangent plane
+//! the visible part is an ellipse, an ellipse plus a lune, or a lune, of area
+//! F, the projected solid angle. The [`ParallelMap`] and the [`RadialMap`] map
+//! the unit square onto that region preserving area, so that
+//!
+//! L ≈ (F / N) Σᵢ Lᵢ(ωᵢ) f(ωᵢ)
+//!
+//! has no cosine, no sample below the horizon, and keeps stratification (§2).
+//! [`ConeSampler`] is the usual uniform solid-angle baseline (§7).
+//!
+//! ```
+//! use projcap::{Cap, ParallelMap, Sampler, Vec3};
+//!
+//! // A sphere light of radius 1 at (3, 0, 0.5) seen from the origin of a
+//! // floor with normal +Z: the cap is partly below the horizon.
+//! let (cap, frame) = Cap::from_sphere(
+//!     Vec3::new(0.0f32, 0.0, 0.0),
+//!     Vec3::new(0.0, 0.0, 1.0),
+//!     Vec3::new(3.0, 0.0, 0.5),
+//!     1.0,
+//! )
+//! .unwrap();
+//! let map = ParallelMap::new(cap);
+//! let f = cap.projected_solid_angle();
+//! // One sample of a diffuse, unoccluded light of radiance 1: exact.
+//! let sample = map.sample([0.3, 0.8]).unwrap();
+//! let world = sample.world_direction(&frame);
+//! assert!(world.z >= 0.0);
+//! let irradiance = f * 1.0;
+//! assert!(irradiance > 0.0);
+//! ```
+//!
+//! Everything is `no_std`, allocation-free and generic over [`Scalar`]
+//! (`f32`, `f64`). No input panics, loops without bound or returns NaN: bad
+//! input gives a [`CapError`], sample coordinates are clamped to [0, 1].
+//! Section numbers (§) refer to the project's MATH.md specification.
+
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![deny(clippy::panic, clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
+#![cfg_attr(test, allow(clippy::unwrap_used, clippy::indexing_slicing))]
+
+pub mod cap_geometry;
+pub mod cone_sampling;
+pub mod frame;
+pub mod parallel_map;
+pub mod radial_map;
+pub mod root_finding;
+pub mod sampler;
+pub mod scalar;
+pub mod special;
+
+pub use cap_geometry::{Cap, CapError, Ellipse, LuneMethod, Visibility};
+pub use cone_sampling::ConeSampler;
+pub use frame::{Frame, Vec3};
+pub use parallel_map::ParallelMap;
+pub use radial_map::RadialMap;
+pub use root_finding::{solve_monotone, Root};
+pub use sampler::{Sample, Sampler};
+pub use scalar::Scalar;

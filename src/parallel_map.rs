@@ -1,0 +1,181 @@
+//! The parallel map (MATH.md §4): t-isocurves are the horizontal lines
+//! y = const, s moves along each line with constant density.
+//!
+//! Heights are parametrised as y = sin α sin φ, φ ∈ [0, φ_max] (φ_max = π/2,
+//! or φ_u = acos u for a lune only): in φ the half-ellipse slice is
+//! ½ a_x a_y (φ + sin φ cos φ), the square-root end behaviour of the chord at
+//! y = sin α disappears, and the chord's α − γ has a cancellation-free
+//! expression (see [`Cap`]'s chord). The partial area A(φ) is inverted by the
+//! safeguarded Newton iteration of §6.
+
+use crate::cap_geometry::{Cap, LuneMethod, Visibility};
+use crate::frame::Vec3;
+use crate::root_finding::solve_monotone;
+use crate::sampler::{Sample, Sampler};
+use crate::special::{integrate_12, x_minus_sin};
+use crate::Scalar;
+
+/// Area-preserving map of the unit square onto the projected cap with
+/// horizontal t-isocurves (MATH.md §4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParallelMap<T> {
+    cap: Cap<T>,
+    phi_max: T,
+}
+
+impl<T: Scalar> ParallelMap<T> {
+    /// Set-up for one cap (no work beyond the cap's own).
+    pub fn new(cap: Cap<T>) -> Self {
+        let phi_max = match cap.visibility() {
+            Visibility::Lune => cap.phi_u(),
+            Visibility::Hidden => T::ZERO,
+            _ => T::FRAC_PI_2,
+        };
+        Self { cap, phi_max }
+    }
+
+    /// The cap this map samples.
+    #[inline]
+    pub fn cap(&self) -> &Cap<T> {
+        &self.cap
+    }
+
+    /// Density with respect to projected solid angle: 1/F inside the visible
+    /// cap, 0 elsewhere (§2).
+    pub fn projected_pdf(&self, direction: Vec3<T>) -> T {
+        self.cap.projected_map_projected_pdf(direction)
+    }
+
+    /// A_C(y) = ∫₀^y (sqrt(1 − y'²) − x_e) dy' = y (1 − x_e) + (I(y) − y),
+    /// with I(y) − y = ½[(ω − sin ω) − y · y²/(1 + ρ)], ω = asin y (§4, §9:
+    /// both brackets are cancellation-free for tiny caps, x_e ≈ 1).
+    #[inline]
+    fn circle_slice(&self, y: T, rho: T) -> T {
+        let omega = y.atan2(rho);
+        let i_minus_y = T::HALF * (x_minus_sin(omega) - y * y * y / (T::ONE + rho));
+        y * self.cap.one_minus_xe() + i_minus_y
+    }
+
+    /// Half-ellipse slice ½ a_x a_y (φ + sin φ cos φ) = A_E(y) (§4).
+    #[inline]
+    fn ellipse_slice(&self, phi: T, sp: T, cp: T) -> T {
+        let e = self.cap.ellipse();
+        T::HALF * e.semi_x * e.semi_y * (phi + sp * cp)
+    }
+
+    /// Partial area A(y(φ)) of the upper half of the region below height
+    /// y = sin α sin φ (the table of MATH.md §4). Thin lunes integrate the
+    /// chord length instead of subtracting (§9).
+    pub fn partial_area(&self, phi: T) -> T {
+        let (sp, cp) = phi.sin_cos();
+        let y = self.cap.sin_cos_alpha().0 * sp;
+        let rho = cp.hypot(self.cap.sin_cos_alpha().1 * sp);
+        match self.cap.visibility() {
+            Visibility::Hidden => T::ZERO,
+            Visibility::Full => T::TWO * self.ellipse_slice(phi, sp, cp),
+            Visibility::EllipseAndLune => {
+                if phi <= self.cap.phi_u() {
+                    self.circle_slice(y, rho) + self.ellipse_slice(phi, sp, cp)
+                } else {
+                    T::TWO * self.ellipse_slice(phi, sp, cp) + self.cap.half_lune()
+                }
+            }
+            Visibility::Lune => match self.cap.lune_method() {
+                LuneMethod::Closed => {
+                    (self.circle_slice(y, rho) - self.ellipse_slice(phi, sp, cp)).max(T::ZERO)
+                }
+                _ => integrate_12(T::ZERO, phi, |p| self.cap.parallel_density(p)),
+            },
+        }
+    }
+
+    /// The height parameter φ at which the partial area is `target`, and the
+    /// iterations used.
+    fn solve_phi(&self, target: T, fraction: T) -> (T, u32, bool) {
+        let root = solve_monotone(
+            |phi| (self.partial_area(phi), self.cap.parallel_density(phi)),
+            target,
+            T::ZERO,
+            self.phi_max,
+            fraction * self.phi_max,
+        );
+        (root.x, root.iterations, root.converged)
+    }
+}
+
+/// sin²(x/2).
+#[inline]
+fn sin2_half<T: Scalar>(x: T) -> T {
+    let s = (x * T::HALF).sin();
+    s * s
+}
+
+impl<T: Scalar> Sampler<T> for ParallelMap<T> {
+    /// t' = 2t − 1; y = sign(t') A⁻¹(|t'| F/2); x = (1 − s) x_min + s x_max;
+    /// z = sqrt((ρ − x)(ρ + x)) with
+    /// ρ − x = 2ρ[(1 − s) sin²(ψ_hi/2) + s sin²(ψ_lo/2)], so that z keeps
+    /// full relative precision near the horizon (§4).
+    fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
+        if self.cap.visibility() == Visibility::Hidden {
+            return None;
+        }
+        let s = u[0].clamp01();
+        let t = u[1].clamp01();
+        let tp = T::TWO * t - T::ONE;
+        let g = tp.abs();
+        let target = g * (self.cap.projected_solid_angle() * T::HALF);
+        let (phi, iterations, converged) = self.solve_phi(target, g);
+        let c = self.cap.chord(phi);
+        let y = c.y.copysign(tp);
+        let x = c.rho * ((T::ONE - s) * c.psi_hi.cos() + s * c.psi_lo.cos());
+        let rho_minus_x =
+            T::TWO * c.rho * ((T::ONE - s) * sin2_half(c.psi_hi) + s * sin2_half(c.psi_lo));
+        let z = (rho_minus_x * (c.rho + x)).sqrt_pos();
+        Some(Sample {
+            direction: Vec3::new(x, y, z),
+            iterations,
+            converged,
+        })
+    }
+
+    /// cos θ / F inside the visible cap, 0 elsewhere (§2).
+    fn pdf(&self, direction: Vec3<T>) -> T {
+        self.cap.projected_map_pdf(direction)
+    }
+
+    /// t = ½ + sign(y) A(|y|)/F; s = (x − x_min)/(x_max − x_min), formed as
+    /// ((ρ − x_min) − (ρ − x))/w with ρ − x = z²/(ρ + x) (§4).
+    fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
+        if self.cap.visibility() == Visibility::Hidden || !direction.is_finite() {
+            return None;
+        }
+        let (sa, _) = self.cap.sin_cos_alpha();
+        let ay = direction.y.abs().min(sa);
+        let phi = ay
+            .atan2(((sa - ay) * (sa + ay)).sqrt_pos())
+            .clamp_to(T::ZERO, self.phi_max);
+        let f = self.cap.projected_solid_angle();
+        let a = self.partial_area(phi) / f;
+        let t = if direction.y.is_sign_negative() {
+            T::HALF - a
+        } else {
+            T::HALF + a
+        };
+        let c = self.cap.chord(phi);
+        let x = direction.x;
+        let z = direction.z.max(T::ZERO);
+        let rho_minus_x = if x > T::ZERO {
+            z * z / (c.rho + x)
+        } else {
+            c.rho - x
+        };
+        let rho_minus_xmin = T::TWO * c.rho * sin2_half(c.psi_hi);
+        let w = c.width();
+        let s = if w > T::ZERO {
+            (rho_minus_xmin - rho_minus_x) / w
+        } else {
+            T::HALF
+        };
+        Some([s.clamp01(), t.clamp01()])
+    }
+}

@@ -1,0 +1,357 @@
+//! The radial map (MATH.md §5): t-isocurves are rays from the ellipse centre
+//! (x_e, 0); s moves along each ray with linear density, r² = (1 − s) r_min²
+//! + s r_max².
+//!
+//! Closed form wherever §5 says it is: the whole map for a fully visible cap
+//! (the scaled polar map of the unit disk) and the ellipse part of an
+//! ellipse + lune. Inside the ellipse a point is written in ellipse-polar
+//! coordinates (χ, r'): x = x_e + a_x r' cos χ, y = a_y r' sin χ, where χ is
+//! related to the ray angle θ by tan χ = |sin β| tan θ and A_rE(θ) = ½ a_x a_y χ.
+//! Only the circle sector A_rC and the lune sector A_rC − A_rE are inverted
+//! numerically (§6).
+
+use crate::cap_geometry::{Cap, LuneMethod, Visibility};
+use crate::frame::Vec3;
+use crate::root_finding::solve_monotone;
+use crate::sampler::{Sample, Sampler};
+use crate::special::{integrate_12, x_minus_sin};
+use crate::Scalar;
+
+/// Area-preserving map of the unit square onto the projected cap with radial
+/// t-isocurves through the ellipse centre (MATH.md §5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RadialMap<T> {
+    cap: Cap<T>,
+    /// 1 − x_e² = sin²α + cos²α sin²β.
+    one_minus_xe2: T,
+    /// Ellipse + lune: area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l).
+    k: T,
+    /// The lune's θ-extent φ_l (partial caps).
+    theta_max: T,
+}
+
+/// A ray from the ellipse centre: sin θ, cos θ and the distances to the unit
+/// circle and to the ellipse along it.
+#[derive(Clone, Copy, Debug)]
+struct Ray<T> {
+    sin: T,
+    cos: T,
+    /// r_C(θ) = (1 − x_e²) / (sqrt(1 − x_e² sin²θ) + x_e cos θ) (§5, the form
+    /// without cancellation for cos θ ≥ 0).
+    r_c: T,
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// Set-up for one cap: 1 − x_e² and, for an ellipse + lune, the area K of
+    /// the lune sector.
+    pub fn new(cap: Cap<T>) -> Self {
+        let (sa, ca) = cap.sin_cos_alpha();
+        let (sb, _) = cap.sin_cos_beta();
+        let mut map = Self {
+            cap,
+            one_minus_xe2: sa * sa + ca * ca * sb * sb,
+            k: T::ZERO,
+            theta_max: cap.phi_l(),
+        };
+        if cap.visibility() == Visibility::EllipseAndLune {
+            map.k = map.circle_sector(map.ray(cap.phi_l()));
+        }
+        map
+    }
+
+    /// The cap this map samples.
+    #[inline]
+    pub fn cap(&self) -> &Cap<T> {
+        &self.cap
+    }
+
+    /// Density with respect to projected solid angle: 1/F inside the visible
+    /// cap, 0 elsewhere (§2).
+    pub fn projected_pdf(&self, direction: Vec3<T>) -> T {
+        self.cap.projected_map_projected_pdf(direction)
+    }
+
+    #[inline]
+    fn ray(&self, theta: T) -> Ray<T> {
+        let (s, c) = theta.sin_cos();
+        let xe = self.cap.ellipse().centre_x;
+        let root = c.hypot(s * self.one_minus_xe2.sqrt());
+        Ray {
+            sin: s,
+            cos: c,
+            r_c: self.one_minus_xe2 / (root + xe * c),
+        }
+    }
+
+    /// A_rC(θ) = ½(ψ − x_e sin ψ) = ½[(ψ − sin ψ) + (1 − x_e) sin ψ], ψ the
+    /// polar angle of the ray's hit point on the unit circle (the sector of
+    /// the disk minus the triangle with the origin; equal to the form of §5,
+    /// and free of cancellation for x_e ≈ 1).
+    #[inline]
+    fn circle_sector(&self, ray: Ray<T>) -> T {
+        let xe = self.cap.ellipse().centre_x;
+        let sin_psi = ray.r_c * ray.sin;
+        let psi = sin_psi.atan2(xe + ray.r_c * ray.cos);
+        T::HALF * (x_minus_sin(psi) + self.cap.one_minus_xe() * sin_psi)
+    }
+
+    /// χ(θ) = atan2(|sin β| sin θ, cos θ), so A_rE(θ) = ½ a_x a_y χ (§5).
+    #[inline]
+    fn chi(&self, ray: Ray<T>) -> T {
+        (self.cap.sin_cos_beta().0.abs() * ray.sin).atan2(ray.cos)
+    }
+
+    /// r_E(θ) = a_x / sqrt(cos²θ + sin²β sin²θ).
+    #[inline]
+    fn r_e(&self, ray: Ray<T>) -> T {
+        let sb = self.cap.sin_cos_beta().0;
+        self.cap.ellipse().semi_x / ray.cos.hypot(sb * ray.sin)
+    }
+
+    /// Lune only: r_C − r_E = z_E² / (r_C + r_E + 2 x_e cos θ), where z_E is
+    /// the height of the cap boundary point on the ray,
+    /// z_E = sin α cos β (cos χ − cos φ_u)
+    ///     = 2 sin α cos β sin((φ_u + χ)/2) sin((φ_u − χ)/2)
+    /// (from |p(r_C)|² − |p(r_E)|² = z_E²; no cancellation for thin lunes).
+    #[inline]
+    fn lune_gap(&self, ray: Ray<T>, r_e: T) -> T {
+        let (sa, _) = self.cap.sin_cos_alpha();
+        let (_, cb) = self.cap.sin_cos_beta();
+        let chi = self.chi(ray).min(self.cap.phi_u());
+        let pu = self.cap.phi_u();
+        let z_e = T::TWO * sa * cb * ((pu + chi) * T::HALF).sin() * ((pu - chi) * T::HALF).sin();
+        let xe = self.cap.ellipse().centre_x;
+        z_e * z_e / (ray.r_c + r_e + T::TWO * xe * ray.cos)
+    }
+
+    /// ½(r_C² − r_E²) = ½ (r_C − r_E)(r_C + r_E): dA_r/dθ in the lune.
+    #[inline]
+    fn lune_density(&self, theta: T) -> T {
+        let ray = self.ray(theta);
+        let r_e = self.r_e(ray);
+        T::HALF * self.lune_gap(ray, r_e) * (ray.r_c + r_e)
+    }
+
+    /// Lune only: A_r(θ) = A_rC(θ) − A_rE(θ), or for thin lunes the integral
+    /// of ½(r_C² − r_E²) (§9).
+    fn lune_sector(&self, theta: T) -> T {
+        match self.cap.lune_method() {
+            LuneMethod::Closed => {
+                let ray = self.ray(theta);
+                let e = self.cap.ellipse();
+                (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * self.chi(ray))
+                    .max(T::ZERO)
+            }
+            _ => integrate_12(T::ZERO, theta, |th| self.lune_density(th)),
+        }
+    }
+
+    /// Partial area A_r(θ) of the upper half of the region between the ray
+    /// at angle 0 and the ray at θ (the table of MATH.md §5).
+    pub fn partial_area(&self, theta: T) -> T {
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        match self.cap.visibility() {
+            Visibility::Hidden => T::ZERO,
+            Visibility::Full => T::HALF * axay * self.chi(self.ray(theta)),
+            Visibility::EllipseAndLune => {
+                if theta <= self.theta_max {
+                    self.circle_sector(self.ray(theta))
+                } else {
+                    let chi = self.chi(self.ray(theta));
+                    self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO)
+                }
+            }
+            Visibility::Lune => self.lune_sector(theta.min(self.theta_max)),
+        }
+    }
+
+    /// A point inside the ellipse at ellipse-polar (χ, r' = sqrt(s)) for a cap
+    /// with β ≥ 0, with z² = z_d² + sin²α (1 − s) where z_d = cos α sin β −
+    /// sin α cos β r' cos χ is the height of the point of the boundary disk
+    /// (the plane of the cap's boundary circle) above it; z_d is formed from
+    /// non-negative terms: for a full cap z_d = sin(β − α) + sin α cos β
+    /// (1 − r' cos χ), else for cos χ > 0 z_d = sin α cos β [(cos φ_u − cos χ)
+    /// + cos χ (1 − r')].
+    fn ellipse_point(&self, sin_chi: T, cos_chi: T, one_minus_cos_chi: T, s: T, sign: T) -> Vec3<T> {
+        let e = self.cap.ellipse();
+        let (sa, ca) = self.cap.sin_cos_alpha();
+        let (sb, cb) = self.cap.sin_cos_beta();
+        let rp = s.sqrt();
+        let one_minus_rp = (T::ONE - s) / (T::ONE + rp);
+        let zd = if self.cap.visibility() == Visibility::Full {
+            let one_minus_rc = one_minus_rp + rp * one_minus_cos_chi;
+            (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_minus_rc
+        } else if cos_chi <= T::ZERO {
+            ca * sb - sa * cb * rp * cos_chi
+        } else {
+            let pu = self.cap.phi_u();
+            let chi = sin_chi.atan2(cos_chi);
+            let gap = T::TWO * ((chi + pu) * T::HALF).sin() * ((chi - pu) * T::HALF).sin();
+            sa * cb * (gap.max(T::ZERO) + cos_chi * one_minus_rp)
+        };
+        let z = (zd * zd + sa * sa * (T::ONE - s)).sqrt_pos();
+        Vec3::new(
+            e.centre_x + e.semi_x * rp * cos_chi,
+            (e.semi_y * rp * sin_chi).copysign(sign),
+            z,
+        )
+    }
+
+    /// A point on the ray at distance r = sqrt(r_min² + s (r_max² − r_min²))
+    /// from the ellipse centre, where r_max = r_C, given r_C − r (computed by
+    /// the caller without cancellation): z² = (r_C − r)(r_C + r + 2 x_e cos θ),
+    /// from |p(r_C)| = 1.
+    fn ray_point(&self, ray: Ray<T>, r: T, rc_minus_r: T, sign: T) -> Vec3<T> {
+        let xe = self.cap.ellipse().centre_x;
+        let z = (rc_minus_r.max(T::ZERO) * (ray.r_c + r + T::TWO * xe * ray.cos)).sqrt_pos();
+        Vec3::new(xe + r * ray.cos, (r * ray.sin).copysign(sign), z)
+    }
+
+    fn solve_theta<G: FnMut(T) -> (T, T)>(&self, g: G, target: T, fraction: T) -> (T, u32, bool) {
+        let root = solve_monotone(g, target, T::ZERO, self.theta_max, fraction * self.theta_max);
+        (root.x, root.iterations, root.converged)
+    }
+}
+
+impl<T: Scalar> Sampler<T> for RadialMap<T> {
+    /// t' = 2t − 1; θ = sign(t') A_r⁻¹(|t'| F/2); r² = (1 − s) r_min² + s r_max²
+    /// (§5). Full cap: θ' = π t', r' = sqrt(s), closed form.
+    fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
+        let s = u[0].clamp01();
+        let t = u[1].clamp01();
+        let tp = T::TWO * t - T::ONE;
+        let g = tp.abs();
+        let half_f = self.cap.projected_solid_angle() * T::HALF;
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        let done = |direction, iterations, converged| {
+            Some(Sample {
+                direction,
+                iterations,
+                converged,
+            })
+        };
+        match self.cap.visibility() {
+            Visibility::Hidden => None,
+            Visibility::Full => {
+                // χ = π g, with sin χ taken from the complement near π.
+                let one_minus_g = T::TWO * t.min(T::ONE - t);
+                let (sin_chi, cos_chi, omc) = if g <= T::HALF {
+                    let (sc, cc) = (T::PI * g).sin_cos();
+                    (sc, cc, sc * sc / (T::ONE + cc))
+                } else {
+                    let (sc, cc) = (T::PI * one_minus_g).sin_cos();
+                    (sc, -cc, T::ONE + cc)
+                };
+                done(self.ellipse_point(sin_chi, cos_chi, omc, s, tp), 0, true)
+            }
+            Visibility::EllipseAndLune => {
+                let target = g * half_f;
+                if target <= self.k || !(axay > T::ZERO) {
+                    let frac = if self.k > T::ZERO { target / self.k } else { T::ZERO };
+                    let (theta, it, ok) = self.solve_theta(
+                        |th| {
+                            let ray = self.ray(th);
+                            (self.circle_sector(ray), T::HALF * ray.r_c * ray.r_c)
+                        },
+                        target,
+                        frac.min(T::ONE),
+                    );
+                    let ray = self.ray(theta);
+                    let rs = s.sqrt();
+                    let r = rs * ray.r_c;
+                    let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
+                    done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
+                } else {
+                    let pu = self.cap.phi_u();
+                    let chi = (pu + T::TWO * (target - self.k) / axay).clamp_to(pu, T::PI);
+                    let (sc, cc) = chi.sin_cos();
+                    let omc = if cc >= T::ZERO {
+                        sc * sc / (T::ONE + cc)
+                    } else {
+                        T::ONE - cc
+                    };
+                    done(self.ellipse_point(sc, cc, omc, s, tp), 0, true)
+                }
+            }
+            Visibility::Lune => {
+                let target = g * half_f;
+                let (theta, it, ok) = self.solve_theta(
+                    |th| (self.lune_sector(th), self.lune_density(th)),
+                    target,
+                    g,
+                );
+                let ray = self.ray(theta);
+                let r_e = self.r_e(ray);
+                let span = self.lune_gap(ray, r_e) * (ray.r_c + r_e); // r_C² − r_E²
+                let r = (r_e * r_e + s * span).sqrt_pos();
+                let rc_minus_r = (T::ONE - s) * span / (ray.r_c + r);
+                done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
+            }
+        }
+    }
+
+    /// cos θ / F inside the visible cap, 0 elsewhere (§2).
+    fn pdf(&self, direction: Vec3<T>) -> T {
+        self.cap.projected_map_pdf(direction)
+    }
+
+    /// θ = atan2(y, x − x_e), t = ½ + sign(y) A_r(|θ|)/F,
+    /// s = (r² − r_min²)/(r_max² − r_min²) (§5); inside the ellipse s = r'²
+    /// and χ directly; in the lune 1 − s from the direction's z.
+    fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
+        if self.cap.visibility() == Visibility::Hidden || !direction.is_finite() {
+            return None;
+        }
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        let dx = direction.x - e.centre_x;
+        let ay = direction.y.abs();
+        let theta = ay.atan2(dx);
+        let f = self.cap.projected_solid_angle();
+        let ellipse_polar = || {
+            let u = dx / e.semi_x;
+            let v = ay / e.semi_y;
+            (v.atan2(u), u * u + v * v)
+        };
+        let (area, s) = match self.cap.visibility() {
+            Visibility::Full => {
+                let (chi, s) = ellipse_polar();
+                (T::HALF * axay * chi, s)
+            }
+            Visibility::EllipseAndLune if theta > self.theta_max && axay > T::ZERO => {
+                let (chi, s) = ellipse_polar();
+                (self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO), s)
+            }
+            Visibility::EllipseAndLune => {
+                let ray = self.ray(theta);
+                let r2 = dx * dx + ay * ay;
+                (self.circle_sector(ray), r2 / (ray.r_c * ray.r_c))
+            }
+            _ => {
+                let theta = theta.min(self.theta_max);
+                let ray = self.ray(theta);
+                let r_e = self.r_e(ray);
+                let span = self.lune_gap(ray, r_e) * (ray.r_c + r_e);
+                let r = dx.hypot(ay);
+                let z = direction.z.max(T::ZERO);
+                let xe = e.centre_x;
+                let denom = (ray.r_c + r + T::TWO * xe * ray.cos) * span;
+                let s = if denom > T::ZERO {
+                    T::ONE - (ray.r_c + r) * z * z / denom
+                } else {
+                    T::HALF
+                };
+                (self.lune_sector(theta), s)
+            }
+        };
+        let a = area / f;
+        let t = if direction.y.is_sign_negative() {
+            T::HALF - a
+        } else {
+            T::HALF + a
+        };
+        Some([s.clamp01(), t.clamp01()])
+    }
+}

@@ -1,0 +1,133 @@
+//! Inverting a monotone partial area (MATH.md §6).
+//!
+//! *Method.* Safeguarded Newton iteration on G(x) = g for a non-decreasing G
+//! with known derivative G' ≥ 0 on a bracket [lo, hi] with G(lo) ≤ g ≤ G(hi):
+//! each evaluation narrows the bracket by the sign of G(x) − g; the Newton
+//! step is taken when it is finite and stays strictly inside the bracket,
+//! otherwise the bracket is bisected. This converges quadratically from a good
+//! first guess, and at worst like bisection near the ends where G' → 0.
+//!
+//! *Stopping rule.* Stop when G(x) = g exactly, when the accepted step is at
+//! most a few ulps of x (4 ε |x|, or 4 ε of the bracket when x is 0), or when
+//! the bracket has shrunk to that size.
+//!
+//! *Bound.* At most [`Scalar::MAX_ROOT_ITERATIONS`] evaluations of G, fixed
+//! at compile time (48 for f32, 96 for f64: more than bisection alone needs
+//! to reach the tolerance from any bracket of the crate).
+//!
+//! *Fallback.* When the budget is spent, the current iterate (always inside
+//! the bracket) is returned and [`Root::converged`] is `false`. The result is a
+//! pure function of the input: same input, same output, on every platform
+//! (with the default libm backend).
+//!
+//! *Special cases.* A NaN target, a NaN guess or NaN values of G never leave
+//! the bracket: comparisons with NaN fall through to bisection, and a NaN
+//! guess is replaced by the bracket's midpoint.
+
+use crate::Scalar;
+
+/// The result of a root search.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Root<T> {
+    /// The solution, always in the initial bracket.
+    pub x: T,
+    /// Evaluations of G used (≤ [`Scalar::MAX_ROOT_ITERATIONS`]).
+    pub iterations: u32,
+    /// `false` when the iteration budget ran out before the tolerance was met
+    /// (the deterministic fallback of §6 was taken).
+    pub converged: bool,
+}
+
+/// Solves G(x) = `target` for x in [`lo`, `hi`], where `g(x)` returns
+/// (G(x), G'(x)) for a non-decreasing G, starting from `guess`.
+///
+/// See the module documentation for the method, the stopping rule and the
+/// bounds.
+pub fn solve_monotone<T: Scalar, G: FnMut(T) -> (T, T)>(
+    mut g: G,
+    target: T,
+    lo: T,
+    hi: T,
+    guess: T,
+) -> Root<T> {
+    let mut lo = lo;
+    let mut hi = hi.max(lo);
+    let tol = T::from_f64(4.0) * T::EPSILON;
+    let floor = tol * (hi - lo) + T::MIN_POSITIVE;
+    let mut x = if guess >= lo && guess <= hi {
+        guess
+    } else {
+        (lo + hi) * T::HALF
+    };
+    let mut iterations = 0;
+    while iterations < T::MAX_ROOT_ITERATIONS {
+        iterations += 1;
+        let (value, slope) = g(x);
+        let r = value - target;
+        if r == T::ZERO {
+            return Root {
+                x,
+                iterations,
+                converged: true,
+            };
+        }
+        if r < T::ZERO {
+            lo = x;
+        } else if r > T::ZERO {
+            hi = x;
+        }
+        let newton = x - r / slope;
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            lo + (hi - lo) * T::HALF
+        };
+        let step = (next - x).abs();
+        x = next;
+        let scale = tol * x.abs() + floor;
+        if step <= scale || hi - lo <= scale {
+            return Root {
+                x,
+                iterations,
+                converged: true,
+            };
+        }
+    }
+    Root {
+        x: x.clamp_to(lo, hi),
+        iterations,
+        converged: false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_cube_root_and_respects_bracket() {
+        let r = solve_monotone(|x: f64| (x * x * x, 3.0 * x * x), 2.0, 0.0, 2.0, 1.0);
+        assert!(r.converged);
+        assert!((r.x - 2f64.cbrt()).abs() < 1e-15);
+        // Target above the range: ends at the bracket's top.
+        let r = solve_monotone(|x: f32| (x, 1.0), 5.0, 0.0, 1.0, 0.5);
+        assert!(r.x <= 1.0 && r.x >= 0.99);
+    }
+
+    #[test]
+    fn nan_everywhere_stays_in_bracket_and_is_bounded() {
+        let r = solve_monotone(|_x: f32| (f32::NAN, f32::NAN), 0.5, 0.0, 1.0, f32::NAN);
+        assert!(r.x >= 0.0 && r.x <= 1.0);
+        assert!(r.iterations <= f32::MAX_ROOT_ITERATIONS);
+    }
+
+    #[test]
+    fn flat_derivative_at_the_end_falls_back_to_bisection() {
+        // G(x) = 1 − (1 − x)³ has G'(1) = 0.
+        let g = |x: f64| (1.0 - (1.0 - x).powi(3), 3.0 * (1.0 - x).powi(2));
+        let r = solve_monotone(g, 1.0 - 1e-12, 0.0, 1.0, 0.5);
+        assert!(r.converged);
+        assert!((r.x - (1.0 - 1e-4)).abs() < 1e-9);
+        assert!(r.iterations <= f64::MAX_ROOT_ITERATIONS);
+    }
+}

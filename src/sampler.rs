@@ -1,0 +1,48 @@
+//! The shape shared by the three samplers: per-cap set-up once, then
+//! `sample`, `pdf` and `invert` (MATH.md §2).
+
+use crate::frame::{Frame, Vec3};
+use crate::Scalar;
+
+/// One sampled direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<T> {
+    /// Unit direction in the local frame of MATH.md §1 (Z = normal).
+    pub direction: Vec3<T>,
+    /// Root-finder iterations this sample used (0 for closed forms).
+    pub iterations: u32,
+    /// `false` when the root finder's budget ran out and its deterministic
+    /// fallback was returned (MATH.md §6).
+    pub converged: bool,
+}
+
+impl<T: Scalar> Sample<T> {
+    /// The direction in world space, with the frame returned by the cap's
+    /// constructor (MATH.md §8).
+    #[inline]
+    pub fn world_direction(&self, frame: &Frame<T>) -> Vec3<T> {
+        frame.to_world(self.direction)
+    }
+}
+
+/// A map from the unit square onto the directions of a cap.
+///
+/// Sample coordinates outside [0, 1] are clamped to it and NaN is read as 0
+/// ([`Scalar::clamp01`]): every sample is inside the region whatever the
+/// input.
+pub trait Sampler<T: Scalar> {
+    /// The direction for the point (s, t) of the unit square, or `None` when
+    /// there is nothing to sample (a hidden cap for the projected maps: the
+    /// documented no-op).
+    fn sample(&self, u: [T; 2]) -> Option<Sample<T>>;
+
+    /// Density of `direction` (a unit vector, local frame) with respect to
+    /// solid angle; 0 outside the sampled domain.
+    fn pdf(&self, direction: Vec3<T>) -> T;
+
+    /// The point (s, t) ∈ [0, 1]² that `sample` maps to `direction`, or `None`
+    /// for a non-finite direction or an empty domain. Directions outside the
+    /// domain give the (s, t) of a nearby boundary point (test membership with
+    /// `pdf`).
+    fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]>;
+}

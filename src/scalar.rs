@@ -1,0 +1,353 @@
+//! The scalar trait: the one place where precision is chosen.
+//!
+//! Every type of the crate is generic over [`Scalar`], implemented for `f32`
+//! and `f64`. The trait carries the constants and the elementary functions the
+//! maps of MATH.md §3–§7 need; nothing in the crate computes in a precision
+//! other than the one chosen by the caller (constants are rounded once from
+//! their `f64` literals, with [`Scalar::from_f64`]).
+//!
+//! By default the elementary functions come from the `libm` crate, so that the
+//! same input gives the same output on every platform and in `no_std`. With
+//! the `std` feature they are routed to the standard library (which may use
+//! the platform's libm: faster on some targets, not bit-reproducible across
+//! platforms).
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A floating-point precision usable by every sampler: `f32` or `f64`.
+///
+/// The functions follow IEEE/libm semantics (NaN in, NaN out); the samplers
+/// themselves never let a NaN escape (MATH.md §9).
+pub trait Scalar:
+    Copy
+    + Debug
+    + Display
+    + Default
+    + PartialEq
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + Send
+    + Sync
+    + 'static
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// 2.
+    const TWO: Self;
+    /// 1/2.
+    const HALF: Self;
+    /// π, rounded to this precision.
+    const PI: Self;
+    /// π/2, rounded to this precision (the largest accepted aperture, §1).
+    const FRAC_PI_2: Self;
+    /// 2π, rounded to this precision.
+    const TAU: Self;
+    /// Machine epsilon (the gap between 1 and the next number).
+    const EPSILON: Self;
+    /// Smallest positive normal number.
+    const MIN_POSITIVE: Self;
+    /// Largest finite number.
+    const MAX: Self;
+    /// The compile-time bound on root-finder iterations at this precision
+    /// (MATH.md §6): enough for bisection alone to shrink a bracket to a few
+    /// ulps, so the fallback is only ever taken on inputs that defeat both
+    /// Newton and bisection.
+    const MAX_ROOT_ITERATIONS: u32;
+    /// Name of the precision, `"f32"` or `"f64"`.
+    const NAME: &'static str;
+
+    /// Rounds an `f64` to this precision (used for constants only).
+    fn from_f64(v: f64) -> Self;
+    /// Widens (or keeps) this value as an `f64`, exactly.
+    fn to_f64(self) -> f64;
+    /// Square root; NaN for negative input.
+    fn sqrt(self) -> Self;
+    /// Sine.
+    fn sin(self) -> Self;
+    /// Cosine.
+    fn cos(self) -> Self;
+    /// Sine and cosine together.
+    fn sin_cos(self) -> (Self, Self);
+    /// Four-quadrant arctangent of `self / x`, in [−π, π].
+    fn atan2(self, x: Self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// `sqrt(self² + y²)` without undue overflow or underflow.
+    fn hypot(self, y: Self) -> Self;
+    /// Magnitude of `self` with the sign of `sign`.
+    fn copysign(self, sign: Self) -> Self;
+    /// `true` unless NaN or ±∞.
+    fn is_finite(self) -> bool;
+    /// `true` for NaN.
+    fn is_nan(self) -> bool;
+    /// `true` when the sign bit is set (−0 included).
+    fn is_sign_negative(self) -> bool;
+
+    /// The smaller of two numbers; if one is NaN, the other.
+    #[inline]
+    fn min(self, other: Self) -> Self {
+        if other < self || self.is_nan() {
+            other
+        } else {
+            self
+        }
+    }
+
+    /// The larger of two numbers; if one is NaN, the other.
+    #[inline]
+    fn max(self, other: Self) -> Self {
+        if other > self || self.is_nan() {
+            other
+        } else {
+            self
+        }
+    }
+
+    /// Clamps to [0, 1]; NaN becomes 0 (the documented clamp of sample
+    /// coordinates, MATH.md §9).
+    #[inline]
+    fn clamp01(self) -> Self {
+        if self > Self::ZERO {
+            if self < Self::ONE {
+                self
+            } else {
+                Self::ONE
+            }
+        } else {
+            Self::ZERO
+        }
+    }
+
+    /// Clamps to [lo, hi]; NaN becomes `lo`.
+    #[inline]
+    fn clamp_to(self, lo: Self, hi: Self) -> Self {
+        if self > lo {
+            if self < hi {
+                self
+            } else {
+                hi
+            }
+        } else {
+            lo
+        }
+    }
+
+    /// `sqrt(max(self, 0))`: the square root of a quantity that is
+    /// non-negative in exact arithmetic.
+    #[inline]
+    fn sqrt_pos(self) -> Self {
+        self.max(Self::ZERO).sqrt()
+    }
+
+    /// `self * self`.
+    #[inline]
+    fn sq(self) -> Self {
+        self * self
+    }
+}
+
+macro_rules! impl_scalar {
+    ($t:ty, $name:literal, $iters:expr,
+     $sqrt:path, $sin:path, $cos:path, $sincos:path, $atan2:path, $fabs:path,
+     $hypot:path, $copysign:path) => {
+        impl Scalar for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const TWO: Self = 2.0;
+            const HALF: Self = 0.5;
+            const PI: Self = core::f64::consts::PI as $t;
+            const FRAC_PI_2: Self = core::f64::consts::FRAC_PI_2 as $t;
+            const TAU: Self = core::f64::consts::TAU as $t;
+            const EPSILON: Self = <$t>::EPSILON;
+            const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
+            const MAX: Self = <$t>::MAX;
+            const MAX_ROOT_ITERATIONS: u32 = $iters;
+            const NAME: &'static str = $name;
+
+            #[inline]
+            fn from_f64(v: f64) -> Self {
+                v as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+            #[inline]
+            fn sin(self) -> Self {
+                $sin(self)
+            }
+            #[inline]
+            fn cos(self) -> Self {
+                $cos(self)
+            }
+            #[inline]
+            fn sin_cos(self) -> (Self, Self) {
+                $sincos(self)
+            }
+            #[inline]
+            fn atan2(self, x: Self) -> Self {
+                $atan2(self, x)
+            }
+            #[inline]
+            fn abs(self) -> Self {
+                $fabs(self)
+            }
+            #[inline]
+            fn hypot(self, y: Self) -> Self {
+                $hypot(self, y)
+            }
+            #[inline]
+            fn copysign(self, sign: Self) -> Self {
+                $copysign(self, sign)
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            #[inline]
+            fn is_nan(self) -> bool {
+                <$t>::is_nan(self)
+            }
+            #[inline]
+            fn is_sign_negative(self) -> bool {
+                <$t>::is_sign_negative(self)
+            }
+        }
+    };
+}
+
+#[cfg(not(feature = "std"))]
+mod backend {
+    pub use libm::{atan2, atan2f, copysign, copysignf, cos, cosf, fabs, fabsf, hypot, hypotf};
+    pub use libm::{sin, sincos, sincosf, sinf, sqrt, sqrtf};
+}
+
+#[cfg(feature = "std")]
+mod backend {
+    extern crate std;
+    #[inline]
+    pub fn sqrtf(x: f32) -> f32 {
+        x.sqrt()
+    }
+    #[inline]
+    pub fn sinf(x: f32) -> f32 {
+        x.sin()
+    }
+    #[inline]
+    pub fn cosf(x: f32) -> f32 {
+        x.cos()
+    }
+    #[inline]
+    pub fn sincosf(x: f32) -> (f32, f32) {
+        x.sin_cos()
+    }
+    #[inline]
+    pub fn atan2f(y: f32, x: f32) -> f32 {
+        y.atan2(x)
+    }
+    #[inline]
+    pub fn fabsf(x: f32) -> f32 {
+        x.abs()
+    }
+    #[inline]
+    pub fn hypotf(x: f32, y: f32) -> f32 {
+        x.hypot(y)
+    }
+    #[inline]
+    pub fn copysignf(x: f32, y: f32) -> f32 {
+        x.copysign(y)
+    }
+    #[inline]
+    pub fn sqrt(x: f64) -> f64 {
+        x.sqrt()
+    }
+    #[inline]
+    pub fn sin(x: f64) -> f64 {
+        x.sin()
+    }
+    #[inline]
+    pub fn cos(x: f64) -> f64 {
+        x.cos()
+    }
+    #[inline]
+    pub fn sincos(x: f64) -> (f64, f64) {
+        x.sin_cos()
+    }
+    #[inline]
+    pub fn atan2(y: f64, x: f64) -> f64 {
+        y.atan2(x)
+    }
+    #[inline]
+    pub fn fabs(x: f64) -> f64 {
+        x.abs()
+    }
+    #[inline]
+    pub fn hypot(x: f64, y: f64) -> f64 {
+        x.hypot(y)
+    }
+    #[inline]
+    pub fn copysign(x: f64, y: f64) -> f64 {
+        x.copysign(y)
+    }
+}
+
+impl_scalar!(
+    f32,
+    "f32",
+    48,
+    backend::sqrtf,
+    backend::sinf,
+    backend::cosf,
+    backend::sincosf,
+    backend::atan2f,
+    backend::fabsf,
+    backend::hypotf,
+    backend::copysignf
+);
+impl_scalar!(
+    f64,
+    "f64",
+    96,
+    backend::sqrt,
+    backend::sin,
+    backend::cos,
+    backend::sincos,
+    backend::atan2,
+    backend::fabs,
+    backend::hypot,
+    backend::copysign
+);
+
+#[cfg(test)]
+mod tests {
+    use super::Scalar;
+
+    #[test]
+    fn clamp01_maps_nan_and_out_of_range() {
+        assert_eq!(f32::NAN.clamp01(), 0.0);
+        assert_eq!((-1.0f64).clamp01(), 0.0);
+        assert_eq!(2.0f64.clamp01(), 1.0);
+        assert_eq!(f64::INFINITY.clamp01(), 1.0);
+        assert_eq!(0.25f32.clamp01(), 0.25);
+    }
+
+    #[test]
+    fn min_max_ignore_nan() {
+        assert_eq!(Scalar::max(f64::NAN, 1.0), 1.0);
+        assert_eq!(Scalar::min(1.0f32, f32::NAN), 1.0);
+    }
+}

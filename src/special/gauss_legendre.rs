@@ -1,0 +1,66 @@
+//! Fixed-node Gauss–Legendre quadrature.
+//!
+//! *Method.* The 12-point Gauss–Legendre rule on [a, b]: exact for
+//! polynomials of degree ≤ 23; for an integrand analytic in the Bernstein
+//! ellipse of parameter ϱ around [a, b] the error decays like ϱ⁻²⁴. It is
+//! used only on integrands made analytic by a change of variable (the thin
+//! lunes of MATH.md §9), with a fixed cost of 12 evaluations and no loop
+//! whose length depends on the data.
+//!
+//! *Error bound.* For the integrands of this crate, measured against
+//! high-precision integration: see the tests of the cap geometry.
+//!
+//! *Special cases.* a = b gives 0; a NaN bound or a NaN integrand value gives
+//! NaN (callers pass finite brackets).
+
+use crate::Scalar;
+
+/// Positive nodes of the 12-point rule on [−1, 1]; the rule is symmetric.
+const NODES: [f64; 6] = [
+    0.125_233_408_511_468_9,
+    0.367_831_498_998_180_2,
+    0.587_317_954_286_617_5,
+    0.769_902_674_194_304_7,
+    0.904_117_256_370_474_8,
+    0.981_560_634_246_719_2,
+];
+
+/// Weights of the nodes above (each used twice).
+const WEIGHTS: [f64; 6] = [
+    0.249_147_045_813_402_7,
+    0.233_492_536_538_354_6,
+    0.203_167_426_723_065_73,
+    0.160_078_328_543_346_42,
+    0.106_939_325_995_319_07,
+    0.047_175_336_386_511_41,
+];
+
+/// ∫ₐᵇ f(x) dx by the 12-point Gauss–Legendre rule.
+#[inline]
+pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
+    let half = (b - a) * T::HALF;
+    let mid = a + half;
+    let mut sum = T::ZERO;
+    for i in 0..6 {
+        let dx = half * T::from_f64(NODES[i]);
+        sum += T::from_f64(WEIGHTS[i]) * (f(mid - dx) + f(mid + dx));
+    }
+    sum * half
+}
+
+#[cfg(test)]
+mod tests {
+    use super::integrate_12;
+
+    #[test]
+    fn exact_for_degree_23_and_weights_sum_to_two() {
+        let v = integrate_12(-1.0f64, 1.0, |_| 1.0);
+        assert!((v - 2.0).abs() < 1e-15);
+        // ∫₀¹ x²³ dx = 1/24.
+        let v = integrate_12(0.0f64, 1.0, |x| x.powi(23));
+        assert!((v - 1.0 / 24.0).abs() < 1e-15);
+        // ∫₀^π sin = 2.
+        let v = integrate_12(0.0f64, core::f64::consts::PI, |x| x.sin());
+        assert!((v - 2.0).abs() < 1e-13);
+    }
+}

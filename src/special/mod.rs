@@ -1,0 +1,10 @@
+//! Hazard-prone elementary functions, one a file, each documented in the
+//! manner of libm: *Method*, *Error bound*, *Special cases* (MATH.md §9).
+
+mod gauss_legendre;
+mod segment_area;
+mod x_minus_sin;
+
+pub use gauss_legendre::integrate_12;
+pub use segment_area::segment_area;
+pub use x_minus_sin::x_minus_sin;

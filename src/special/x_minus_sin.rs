@@ -1,0 +1,75 @@
+//! `x − sin x` without cancellation.
+//!
+//! *Method.* For |x| < 1 the Taylor series
+//! x − sin x = x³/3! − x⁵/5! + x⁷/7! − …, summed by Horner's rule in x² up to
+//! the x¹⁹ term: the first omitted term is below 2⁻⁵⁷ of the sum at |x| = 1.
+//! For |x| ≥ 1 the direct difference loses at most a factor
+//! 1/(1 − sin 1) ≈ 6.3 of relative precision, so it is used as it is.
+//!
+//! *Error bound.* A few ulps of the result for every finite x (the series is
+//! alternating with decreasing terms; the direct branch inherits `sin`'s
+//! 1-ulp error amplified by at most 6.3).
+//!
+//! *Special cases.* x = ±0 gives ±0; NaN gives NaN; ±∞ gives NaN (callers
+//! only pass angles in [0, 2π]).
+
+use crate::Scalar;
+
+/// 1/(2k+1)! for k = 1..=9, the coefficients of the series of `x − sin x`.
+const INV_ODD_FACTORIALS: [f64; 9] = [
+    1.0 / 6.0,
+    1.0 / 120.0,
+    1.0 / 5040.0,
+    1.0 / 362_880.0,
+    1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    1.0 / 1_307_674_368_000.0,
+    1.0 / 355_687_428_096_000.0,
+    1.0 / 121_645_100_408_832_000.0,
+];
+
+/// `x − sin x`, accurate to a few ulps also for small x (see the module
+/// documentation for the method and bounds).
+#[inline]
+pub fn x_minus_sin<T: Scalar>(x: T) -> T {
+    if x.abs() < T::ONE {
+        let x2 = x * x;
+        // Horner from the highest term: c1 − x²(c2 − x²(c3 − …)).
+        let mut acc = T::from_f64(INV_ODD_FACTORIALS[8]);
+        let mut k = 8;
+        while k > 0 {
+            k -= 1;
+            acc = T::from_f64(INV_ODD_FACTORIALS[k]) - x2 * acc;
+        }
+        x * x2 * acc
+    } else {
+        x - x.sin()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::x_minus_sin;
+
+    #[test]
+    fn matches_direct_difference_where_that_is_accurate() {
+        for &x in &[1.0f64, 1.5, 2.0, 3.0, 6.0] {
+            assert_eq!(x_minus_sin(x), x - x.sin());
+        }
+        // Just below the switch, the series agrees with the direct form to the
+        // precision the direct form has there.
+        let x = 0.999_999_f64;
+        assert!((x_minus_sin(x) - (x - x.sin())).abs() < 1e-15);
+    }
+
+    #[test]
+    fn small_arguments_follow_the_leading_term() {
+        let x = 1e-5f64;
+        let r = x_minus_sin(x) / (x * x * x / 6.0);
+        assert!((r - 1.0).abs() < 1e-9);
+        let x = 1e-3f32;
+        let r = x_minus_sin(x) / (x * x * x / 6.0);
+        assert!((r - 1.0).abs() < 1e-6);
+        assert_eq!(x_minus_sin(0.0f32), 0.0);
+    }
+}
