@@ -57,8 +57,9 @@ pub struct Ellipse<T> {
 /// How the half-lune area was evaluated (MATH.md §9: thin lunes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum LuneMethod {
-    /// No lune, or the segment difference of §3 is well conditioned (the
-    /// subtracted ellipse segment is at most half the circle segment).
+    /// No lune, or the segment difference of §3 is well conditioned
+    /// (condition number ≤ 4 in f32, ≤ 64 in f64): the maps then use the
+    /// closed-form partial areas of §4 and §5 too.
     Closed,
     /// Lune only, α near π/2: the regrouped difference
     /// F = (1 − |sin β|)·seg(u) + cos²α |sin β|·seg(u) − (seg(u) − seg(x_l)),
@@ -66,6 +67,8 @@ pub enum LuneMethod {
     Regrouped,
     /// Lune only and thin: 12-point Gauss–Legendre integration of the
     /// cancellation-free chord length of §4 in the variable y = sin α sin φ.
+    /// With [`LuneMethod::Regrouped`], this is also how the maps evaluate
+    /// their partial areas.
     Quadrature,
 }
 
@@ -162,9 +165,12 @@ impl<T: Scalar> Cap<T> {
     ///
     /// Domain: 0 < α ≤ π/2 and −π/2 ≤ β ≤ π/2, with π/2 rounded to the
     /// precision ([`Scalar::FRAC_PI_2`]); the cosines are clamped at 0, so the
-    /// rounded constant is accepted. α + β and α − β are formed from the
-    /// angles (exact in floating point for the thin lunes, where
-    /// β ∈ [−α, −α/2]), and 1 − cos α = 2 sin²(α/2).
+    /// rounded constant is accepted. The angle that subtracts (α + β for
+    /// β < 0, α − β for β ≥ 0) is formed from the angles: exact in floating
+    /// point where it is small (Sterbenz: thin lunes, β ∈ [−α, −α/2], and
+    /// near-full caps). The one that adds takes its sine from
+    /// sin α cos β + cos α |sin β|, so that α − β ≈ π loses nothing.
+    /// 1 − cos α = 2 sin²(α/2).
     ///
     /// # Errors
     /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
@@ -184,6 +190,17 @@ impl<T: Scalar> Cap<T> {
         let h = (alpha * T::HALF).sin();
         let sum = alpha + beta;
         let diff = alpha - beta;
+        // Where α ± β adds two angles of one sign it may be rounded (and near
+        // π its sine would lose everything): take the sum of the two positive
+        // products instead. Where it subtracts, it is exact for the cases that
+        // matter (Sterbenz) and the sine of the angle is used.
+        let p = sin_a * cos_b.max(T::ZERO);
+        let q = cos_a.max(T::ZERO) * sin_b.abs();
+        let (sin_sum, sin_diff) = if beta < T::ZERO {
+            (sum.sin(), p + q)
+        } else {
+            (p + q, diff.sin())
+        };
         let visibility = if sum <= T::ZERO {
             Visibility::Hidden
         } else if beta < T::ZERO {
@@ -200,9 +217,9 @@ impl<T: Scalar> Cap<T> {
             sin_b,
             cos_b: cos_b.max(T::ZERO),
             sum,
-            sin_sum: sum.sin(),
+            sin_sum,
             diff,
-            sin_diff: diff.sin(),
+            sin_diff,
             alpha,
         };
         Ok(Self::from_trig(trig, visibility))
@@ -483,7 +500,16 @@ impl<T: Scalar> Cap<T> {
         } = self.trig;
         let sb = sin_b.abs();
         let subtracted = self.ellipse.semi_x * self.ellipse.semi_y * seg_u;
-        if subtracted <= T::HALF * seg_x {
+        // Condition number of the difference, (S + T)/(S − T) ≤ C, i.e.
+        // T ≤ S (C − 1)/(C + 1), with C = 4 in f32 and 64 in f64 (measured:
+        // larger C lets the closed partial areas of the maps exceed 1e-6 and
+        // 1e-13 of F).
+        let c = if T::EPSILON > T::from_f64(1e-10) {
+            T::from_f64(4.0)
+        } else {
+            T::from_f64(64.0)
+        };
+        if subtracted * (c + T::ONE) <= seg_x * (c - T::ONE) {
             return (seg_x - subtracted, LuneMethod::Closed);
         }
         // Regrouped: 1 − sin²α |sin β| = (1 − |sin β|) + cos²α |sin β|, and
@@ -501,9 +527,17 @@ impl<T: Scalar> Cap<T> {
         if d <= T::from_f64(0.6) * kept {
             return (kept - d, LuneMethod::Regrouped);
         }
-        let half = integrate_12(T::ZERO, phi_u, |phi| self.parallel_density(phi));
         let _ = sin_a;
-        (T::TWO * half, LuneMethod::Quadrature)
+        (T::TWO * self.lune_area_below(phi_u), LuneMethod::Quadrature)
+    }
+
+    /// Area of the upper half of a lune-only region below y = sin α sin φ,
+    /// ∫₀^φ w(y(φ')) sin α cos φ' dφ', by 12-point Gauss–Legendre (the thin
+    /// lunes of §9: the integrand is the cancellation-free chord length and is
+    /// analytic in φ, so no difference of large areas is ever formed).
+    #[inline]
+    pub(crate) fn lune_area_below(&self, phi: T) -> T {
+        integrate_12(T::ZERO, phi, |p| self.parallel_density(p))
     }
 
     /// The chord of the projected region at y = sin α sin φ (MATH.md §4).

@@ -12,7 +12,7 @@ use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::solve_monotone;
 use crate::sampler::{Sample, Sampler};
-use crate::special::{integrate_12, x_minus_sin};
+use crate::special::x_minus_sin;
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
@@ -84,7 +84,7 @@ impl<T: Scalar> ParallelMap<T> {
                 LuneMethod::Closed => {
                     (self.circle_slice(y, rho) - self.ellipse_slice(phi, sp, cp)).max(T::ZERO)
                 }
-                _ => integrate_12(T::ZERO, phi, |p| self.cap.parallel_density(p)),
+                _ => self.cap.lune_area_below(phi),
             },
         }
     }

@@ -14,7 +14,7 @@ use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::solve_monotone;
 use crate::sampler::{Sample, Sampler};
-use crate::special::{integrate_12, x_minus_sin};
+use crate::special::{integrate_4, x_minus_sin};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
@@ -28,6 +28,11 @@ pub struct RadialMap<T> {
     k: T,
     /// The lune's θ-extent φ_l (partial caps).
     theta_max: T,
+    /// π/2 − φ_l, computed as its own arctangent (not as a difference).
+    theta_max_complement: T,
+    /// Area of the lune part up to θ = π/4 (when φ_l > π/4): where the
+    /// root search switches from θ to π/2 − θ.
+    area_quarter: T,
 }
 
 /// A ray from the ellipse centre: sin θ, cos θ and the distances to the unit
@@ -52,9 +57,19 @@ impl<T: Scalar> RadialMap<T> {
             one_minus_xe2: sa * sa + ca * ca * sb * sb,
             k: T::ZERO,
             theta_max: cap.phi_l(),
+            theta_max_complement: T::FRAC_PI_2 - cap.phi_l(),
+            area_quarter: T::ZERO,
         };
-        if cap.visibility() == Visibility::EllipseAndLune {
-            map.k = map.circle_sector(map.ray(cap.phi_l()));
+        if let Some((_, y_l)) = cap.tangency() {
+            // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
+            // atan2(cos α sin²β, P).
+            let p = y_l * cap.sin_cos_beta().1;
+            map.theta_max_complement = (ca * sb * sb).atan2(p);
+            map.k = map.lune_part_area(map.ray(cap.phi_l()));
+            let quarter = T::FRAC_PI_2 * T::HALF;
+            if map.theta_max > quarter {
+                map.area_quarter = map.lune_part_area(map.ray(quarter));
+            }
         }
         map
     }
@@ -74,6 +89,12 @@ impl<T: Scalar> RadialMap<T> {
     #[inline]
     fn ray(&self, theta: T) -> Ray<T> {
         let (s, c) = theta.sin_cos();
+        self.ray_sc(s, c)
+    }
+
+    /// The ray of direction (cos θ, sin θ) given by its sine and cosine.
+    #[inline]
+    fn ray_sc(&self, s: T, c: T) -> Ray<T> {
         let xe = self.cap.ellipse().centre_x;
         let root = c.hypot(s * self.one_minus_xe2.sqrt());
         Ray {
@@ -124,26 +145,121 @@ impl<T: Scalar> RadialMap<T> {
         z_e * z_e / (ray.r_c + r_e + T::TWO * xe * ray.cos)
     }
 
-    /// ½(r_C² − r_E²) = ½ (r_C − r_E)(r_C + r_E): dA_r/dθ in the lune.
+    /// dA_r/dθ in the lune part: ½ r_C² (ellipse + lune), or
+    /// ½(r_C² − r_E²) = ½ (r_C − r_E)(r_C + r_E) (lune only).
     #[inline]
-    fn lune_density(&self, theta: T) -> T {
-        let ray = self.ray(theta);
+    fn lune_part_density(&self, ray: Ray<T>) -> T {
+        if self.cap.visibility() == Visibility::EllipseAndLune {
+            return T::HALF * ray.r_c * ray.r_c;
+        }
         let r_e = self.r_e(ray);
         T::HALF * self.lune_gap(ray, r_e) * (ray.r_c + r_e)
     }
 
-    /// Lune only: A_r(θ) = A_rC(θ) − A_rE(θ), or for thin lunes the integral
-    /// of ½(r_C² − r_E²) (§9).
-    fn lune_sector(&self, theta: T) -> T {
-        match self.cap.lune_method() {
-            LuneMethod::Closed => {
-                let ray = self.ray(theta);
-                let e = self.cap.ellipse();
-                (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * self.chi(ray))
-                    .max(T::ZERO)
-            }
-            _ => integrate_12(T::ZERO, theta, |th| self.lune_density(th)),
+    /// A_r along the lune part (θ ≤ φ_l): A_rC (ellipse + lune) or the lune
+    /// sector (lune only).
+    #[inline]
+    fn lune_part_area(&self, ray: Ray<T>) -> T {
+        if self.cap.visibility() == Visibility::EllipseAndLune {
+            self.circle_sector(ray)
+        } else {
+            self.lune_sector(ray)
         }
+    }
+
+    /// The ray θ ∈ [0, φ_l] at which the lune-part area is `target` (§6).
+    ///
+    /// The unknown is θ up to π/4 and η = π/2 − θ beyond, so that both the
+    /// sine and the cosine of the ray keep full relative precision: for a
+    /// tiny cap whose ellipse is nearly a segment (|β| ≪ α) nearly all the
+    /// area lies within a few 10⁻⁶ rad of θ = π/2, finer than the spacing of
+    /// f32 numbers near π/2.
+    fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
+        let quarter = T::FRAC_PI_2 * T::HALF;
+        let total = self.k_or_half();
+        if self.theta_max <= quarter || target <= self.area_quarter {
+            let hi = self.theta_max.min(quarter);
+            let top = if self.theta_max <= quarter { total } else { self.area_quarter };
+            let guess = if top > T::ZERO { (target / top).min(T::ONE) * hi } else { T::ZERO };
+            let root = solve_monotone(
+                |th| {
+                    let ray = self.ray(th);
+                    (self.lune_part_area(ray), self.lune_part_density(ray))
+                },
+                target,
+                T::ZERO,
+                hi,
+                guess,
+            );
+            (self.ray(root.x), root.iterations, root.converged)
+        } else {
+            let lo = self.theta_max_complement;
+            let span = total - self.area_quarter;
+            let frac = if span > T::ZERO { ((total - target) / span).clamp01() } else { T::ZERO };
+            let ray_eta = |eta: T| {
+                let (s, c) = eta.sin_cos();
+                self.ray_sc(c, s)
+            };
+            let root = solve_monotone(
+                |eta| {
+                    let ray = ray_eta(eta);
+                    (-self.lune_part_area(ray), self.lune_part_density(ray))
+                },
+                -target,
+                lo,
+                quarter,
+                lo + frac * (quarter - lo),
+            );
+            (ray_eta(root.x), root.iterations, root.converged)
+        }
+    }
+
+    /// Area of the whole lune part: K (ellipse + lune) or F/2 (lune only).
+    #[inline]
+    fn k_or_half(&self) -> T {
+        if self.cap.visibility() == Visibility::EllipseAndLune {
+            self.k
+        } else {
+            self.cap.projected_solid_angle() * T::HALF
+        }
+    }
+
+    /// Lune only: A_r(θ) = A_rC(θ) − A_rE(θ) where that difference is well
+    /// conditioned. For thin lunes (§9) the sector is cut into pieces that
+    /// are computed without forming the difference: the ray meets the ellipse
+    /// at height y_E = r_E sin θ and the circle at y_C = r_C sin θ; every lune
+    /// point below y_E lies before the ray and every point above y_C after it,
+    /// so
+    ///
+    /// A_r(θ) = A_par(y_E) + ∫_{y_E}^{y_C} (x_max(y) − x_ray(y)) dy,
+    ///
+    /// with A_par the parallel map's partial area (integrated chord, see
+    /// [`Cap`]) and, writing h = y_C − y_E = (r_C − r_E) sin θ,
+    /// x_max(y) − x_ray(y) = (y_C − y)[(y_C + y)/(ρ(y) + ρ_C) + cot θ]:
+    /// the integral is ½ (r_C − r_E)² sin θ cos θ plus
+    /// h² ∫₀¹ v (2 y_C − h v)/(ρ(y_C − h v) + ρ_C) dv (4-point Gauss–Legendre;
+    /// the integrand is a low-degree smooth function on a short interval).
+    fn lune_sector(&self, ray: Ray<T>) -> T {
+        if self.cap.lune_method() == LuneMethod::Closed {
+            let e = self.cap.ellipse();
+            return (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * self.chi(ray))
+                .max(T::ZERO);
+        }
+        let (sa, _) = self.cap.sin_cos_alpha();
+        let r_e = self.r_e(ray);
+        let gap = self.lune_gap(ray, r_e);
+        let y_e = (r_e * ray.sin).min(sa);
+        let h = gap * ray.sin;
+        let y_c = y_e + h;
+        let rho_c = ((T::ONE - y_c) * (T::ONE + y_c)).sqrt_pos();
+        let phi_e = y_e.atan2(((sa - y_e) * (sa + y_e)).sqrt_pos());
+        let base = self.cap.lune_area_below(phi_e);
+        let wedge = integrate_4(T::ZERO, T::ONE, |v| {
+            let y = y_c - h * v;
+            let rho = ((T::ONE - y) * (T::ONE + y)).sqrt_pos();
+            v * (T::TWO * y_c - h * v) / (rho + rho_c)
+        });
+        base + h * h * wedge + T::HALF * gap * gap * ray.sin * ray.cos
     }
 
     /// Partial area A_r(θ) of the upper half of the region between the ray
@@ -162,7 +278,7 @@ impl<T: Scalar> RadialMap<T> {
                     self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO)
                 }
             }
-            Visibility::Lune => self.lune_sector(theta.min(self.theta_max)),
+            Visibility::Lune => self.lune_sector(self.ray(theta.min(self.theta_max))),
         }
     }
 
@@ -208,10 +324,6 @@ impl<T: Scalar> RadialMap<T> {
         Vec3::new(xe + r * ray.cos, (r * ray.sin).copysign(sign), z)
     }
 
-    fn solve_theta<G: FnMut(T) -> (T, T)>(&self, g: G, target: T, fraction: T) -> (T, u32, bool) {
-        let root = solve_monotone(g, target, T::ZERO, self.theta_max, fraction * self.theta_max);
-        (root.x, root.iterations, root.converged)
-    }
 }
 
 impl<T: Scalar> Sampler<T> for RadialMap<T> {
@@ -249,16 +361,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             Visibility::EllipseAndLune => {
                 let target = g * half_f;
                 if target <= self.k || !(axay > T::ZERO) {
-                    let frac = if self.k > T::ZERO { target / self.k } else { T::ZERO };
-                    let (theta, it, ok) = self.solve_theta(
-                        |th| {
-                            let ray = self.ray(th);
-                            (self.circle_sector(ray), T::HALF * ray.r_c * ray.r_c)
-                        },
-                        target,
-                        frac.min(T::ONE),
-                    );
-                    let ray = self.ray(theta);
+                    let (ray, it, ok) = self.solve_lune_part(target);
                     let rs = s.sqrt();
                     let r = rs * ray.r_c;
                     let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
@@ -277,12 +380,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             }
             Visibility::Lune => {
                 let target = g * half_f;
-                let (theta, it, ok) = self.solve_theta(
-                    |th| (self.lune_sector(th), self.lune_density(th)),
-                    target,
-                    g,
-                );
-                let ray = self.ray(theta);
+                let (ray, it, ok) = self.solve_lune_part(target);
                 let r_e = self.r_e(ray);
                 let span = self.lune_gap(ray, r_e) * (ray.r_c + r_e); // r_C² − r_E²
                 let r = (r_e * r_e + s * span).sqrt_pos();
@@ -306,9 +404,25 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         }
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
-        let dx = direction.x - e.centre_x;
         let ay = direction.y.abs();
+        // x − x_e = (1 − x_e) − (1 − x) with 1 − x = (y² + z²)/(1 + x): the
+        // direction's accurate small components carry it when x ≈ 1.
+        let dx = if direction.x > T::HALF {
+            let z = direction.z;
+            self.cap.one_minus_xe() - (ay * ay + z * z) / (T::ONE + direction.x)
+        } else {
+            direction.x - e.centre_x
+        };
         let theta = ay.atan2(dx);
+        let r = dx.hypot(ay);
+        // The ray through the direction, from its sine and cosine (not from θ),
+        // clamped to the lune part's last ray.
+        let ray = if theta > self.theta_max || !(r > T::ZERO) {
+            let (s, c) = self.theta_max_complement.sin_cos();
+            self.ray_sc(c, s)
+        } else {
+            self.ray_sc(ay / r, dx / r)
+        };
         let f = self.cap.projected_solid_angle();
         let ellipse_polar = || {
             let u = dx / e.semi_x;
@@ -325,16 +439,12 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 (self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO), s)
             }
             Visibility::EllipseAndLune => {
-                let ray = self.ray(theta);
-                let r2 = dx * dx + ay * ay;
-                (self.circle_sector(ray), r2 / (ray.r_c * ray.r_c))
+                let q = r / ray.r_c;
+                (self.circle_sector(ray), q * q)
             }
             _ => {
-                let theta = theta.min(self.theta_max);
-                let ray = self.ray(theta);
                 let r_e = self.r_e(ray);
                 let span = self.lune_gap(ray, r_e) * (ray.r_c + r_e);
-                let r = dx.hypot(ay);
                 let z = direction.z.max(T::ZERO);
                 let xe = e.centre_x;
                 let denom = (ray.r_c + r + T::TWO * xe * ray.cos) * span;
@@ -343,7 +453,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 } else {
                     T::HALF
                 };
-                (self.lune_sector(theta), s)
+                (self.lune_sector(ray), s)
             }
         };
         let a = area / f;

@@ -1,4 +1,4 @@
-//! Fixed-node Gauss–Legendre quadrature.
+//! Fixed-node Gauss–Legendre quadrature (12 and 4 points).
 //!
 //! *Method.* The 12-point Gauss–Legendre rule on [a, b]: exact for
 //! polynomials of degree ≤ 23; for an integrand analytic in the Bernstein
@@ -48,6 +48,25 @@ pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
     sum * half
 }
 
+/// Nodes of the 4-point rule on [−1, 1] (positive half).
+const NODES_4: [f64; 2] = [0.339_981_043_584_856_3, 0.861_136_311_594_052_6];
+/// Weights of the 4-point rule.
+const WEIGHTS_4: [f64; 2] = [0.652_145_154_862_546_1, 0.347_854_845_137_453_8];
+
+/// ∫ₐᵇ f(x) dx by the 4-point Gauss–Legendre rule (exact for degree ≤ 7),
+/// for short intervals over which f is smooth.
+#[inline]
+pub fn integrate_4<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
+    let half = (b - a) * T::HALF;
+    let mid = a + half;
+    let mut sum = T::ZERO;
+    for i in 0..2 {
+        let dx = half * T::from_f64(NODES_4[i]);
+        sum += T::from_f64(WEIGHTS_4[i]) * (f(mid - dx) + f(mid + dx));
+    }
+    sum * half
+}
+
 #[cfg(test)]
 mod tests {
     use super::integrate_12;
@@ -62,5 +81,7 @@ mod tests {
         // ∫₀^π sin = 2.
         let v = integrate_12(0.0f64, core::f64::consts::PI, |x| x.sin());
         assert!((v - 2.0).abs() < 1e-13);
+        let v = super::integrate_4(0.0f64, 1.0, |x| x.powi(7));
+        assert!((v - 1.0 / 8.0).abs() < 1e-15);
     }
 }

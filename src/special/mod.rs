@@ -5,6 +5,6 @@ mod gauss_legendre;
 mod segment_area;
 mod x_minus_sin;
 
-pub use gauss_legendre::integrate_12;
+pub use gauss_legendre::{integrate_12, integrate_4};
 pub use segment_area::segment_area;
 pub use x_minus_sin::x_minus_sin;
