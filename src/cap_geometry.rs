@@ -550,7 +550,11 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn chord(&self, phi: T) -> Chord<T> {
         let Trig {
-            sin_a, cos_a, sum, diff, ..
+            sin_a,
+            cos_a,
+            sum,
+            diff,
+            ..
         } = self.trig;
         let (sp, cp) = phi.sin_cos();
         let rho = cp.hypot(cos_a * sp);

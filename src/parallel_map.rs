@@ -8,7 +8,7 @@
 //! expression (see [`Cap`]'s chord). The partial area A(φ) is inverted by the
 //! safeguarded Newton iteration of §6.
 
-use crate::cap_geometry::{Cap, LuneMethod, Visibility};
+use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::solve_monotone;
 use crate::sampler::{Sample, Sampler};
@@ -89,6 +89,25 @@ impl<T: Scalar> ParallelMap<T> {
         }
     }
 
+    /// Ends of the chord, x_min = ρ cos(β + γ) = x_e − sin α sin β cos φ and
+    /// x_max = ρ cos(β − γ) = x_e + sin α sin β cos φ where β ≥ γ, else ρ (§4,
+    /// ellipse/circle form): products of the kept sines and cosines, so that
+    /// x keeps its relative precision where it is small (caps near the
+    /// zenith).
+    #[inline]
+    fn chord_ends(&self, c: &Chord<T>) -> (T, T) {
+        let (sa, ca) = self.cap.sin_cos_alpha();
+        let (sb, cb) = self.cap.sin_cos_beta();
+        let xe = ca * cb;
+        let half_width = sa * sb * c.cos_phi;
+        let x_max = if c.psi_lo > T::ZERO {
+            xe + half_width
+        } else {
+            c.rho
+        };
+        (xe - half_width, x_max)
+    }
+
     /// The height parameter φ at which the partial area is `target`, and the
     /// iterations used.
     fn solve_phi(&self, target: T, fraction: T) -> (T, u32, bool) {
@@ -127,7 +146,8 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let (phi, iterations, converged) = self.solve_phi(target, g);
         let c = self.cap.chord(phi);
         let y = c.y.copysign(tp);
-        let x = c.rho * ((T::ONE - s) * c.psi_hi.cos() + s * c.psi_lo.cos());
+        let (x_min, x_max) = self.chord_ends(&c);
+        let x = (T::ONE - s) * x_min + s * x_max;
         let rho_minus_x =
             T::TWO * c.rho * ((T::ONE - s) * sin2_half(c.psi_hi) + s * sin2_half(c.psi_lo));
         let z = (rho_minus_x * (c.rho + x)).sqrt_pos();
@@ -164,15 +184,16 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let c = self.cap.chord(phi);
         let x = direction.x;
         let z = direction.z.max(T::ZERO);
-        let rho_minus_x = if x > T::ZERO {
-            z * z / (c.rho + x)
-        } else {
-            c.rho - x
-        };
-        let rho_minus_xmin = T::TWO * c.rho * sin2_half(c.psi_hi);
         let w = c.width();
+        // x − x_min: directly where x is not near ρ, else as
+        // (ρ − x_min) − (ρ − x) with ρ − x = z²/(ρ + x) from the accurate z.
+        let x_minus_xmin = if x > c.rho * T::HALF {
+            T::TWO * c.rho * sin2_half(c.psi_hi) - z * z / (c.rho + x)
+        } else {
+            x - self.chord_ends(&c).0
+        };
         let s = if w > T::ZERO {
-            (rho_minus_xmin - rho_minus_x) / w
+            x_minus_xmin / w
         } else {
             T::HALF
         };

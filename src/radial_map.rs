@@ -179,8 +179,16 @@ impl<T: Scalar> RadialMap<T> {
         let total = self.k_or_half();
         if self.theta_max <= quarter || target <= self.area_quarter {
             let hi = self.theta_max.min(quarter);
-            let top = if self.theta_max <= quarter { total } else { self.area_quarter };
-            let guess = if top > T::ZERO { (target / top).min(T::ONE) * hi } else { T::ZERO };
+            let top = if self.theta_max <= quarter {
+                total
+            } else {
+                self.area_quarter
+            };
+            let guess = if top > T::ZERO {
+                (target / top).min(T::ONE) * hi
+            } else {
+                T::ZERO
+            };
             let root = solve_monotone(
                 |th| {
                     let ray = self.ray(th);
@@ -195,7 +203,11 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             let lo = self.theta_max_complement;
             let span = total - self.area_quarter;
-            let frac = if span > T::ZERO { ((total - target) / span).clamp01() } else { T::ZERO };
+            let frac = if span > T::ZERO {
+                ((total - target) / span).clamp01()
+            } else {
+                T::ZERO
+            };
             let ray_eta = |eta: T| {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
@@ -289,7 +301,14 @@ impl<T: Scalar> RadialMap<T> {
     /// non-negative terms: for a full cap z_d = sin(β − α) + sin α cos β
     /// (1 − r' cos χ), else for cos χ > 0 z_d = sin α cos β [(cos φ_u − cos χ)
     /// + cos χ (1 − r')].
-    fn ellipse_point(&self, sin_chi: T, cos_chi: T, one_minus_cos_chi: T, s: T, sign: T) -> Vec3<T> {
+    fn ellipse_point(
+        &self,
+        sin_chi: T,
+        cos_chi: T,
+        one_minus_cos_chi: T,
+        s: T,
+        sign: T,
+    ) -> Vec3<T> {
         let e = self.cap.ellipse();
         let (sa, ca) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
@@ -323,7 +342,6 @@ impl<T: Scalar> RadialMap<T> {
         let z = (rc_minus_r.max(T::ZERO) * (ray.r_c + r + T::TWO * xe * ray.cos)).sqrt_pos();
         Vec3::new(xe + r * ray.cos, (r * ray.sin).copysign(sign), z)
     }
-
 }
 
 impl<T: Scalar> Sampler<T> for RadialMap<T> {
@@ -436,7 +454,10 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             }
             Visibility::EllipseAndLune if theta > self.theta_max && axay > T::ZERO => {
                 let (chi, s) = ellipse_polar();
-                (self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO), s)
+                (
+                    self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO),
+                    s,
+                )
             }
             Visibility::EllipseAndLune => {
                 let q = r / ray.r_c;

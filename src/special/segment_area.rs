@@ -36,6 +36,9 @@ mod tests {
             let direct = c.acos() - c * (1.0 - c * c).sqrt();
             assert!((segment_area(phi) - direct).abs() < 1e-15);
         }
-        assert!((segment_area(core::f64::consts::FRAC_PI_2) - core::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        assert!(
+            (segment_area(core::f64::consts::FRAC_PI_2) - core::f64::consts::FRAC_PI_2).abs()
+                < 1e-15
+        );
     }
 }

@@ -109,6 +109,12 @@ pub fn in_cap(alpha: f64, beta: f64, d: [f64; 3], tol: f64) -> bool {
 /// y-grid refined towards the ends. Independent of the crate (and of the
 /// closed forms); accurate to ~1e-9 relative on ordinary caps.
 pub fn area_by_membership(alpha: f64, beta: f64) -> f64 {
+    area_left_of(alpha, beta, f64::INFINITY)
+}
+
+/// Area of {region ∩ x ≤ c} by the same membership integration as
+/// [`area_by_membership`] (for χ² bins of exactly known area).
+pub fn area_left_of(alpha: f64, beta: f64, c: f64) -> f64 {
     let (ca, sb, cb) = (alpha.cos().max(0.0), beta.sin(), beta.cos());
     let inside = |x: f64, y: f64| {
         let r2 = x * x + y * y;
@@ -116,7 +122,11 @@ pub fn area_by_membership(alpha: f64, beta: f64) -> f64 {
     };
     let chord = |y: f64| -> f64 {
         let rho = (1.0 - y * y).max(0.0).sqrt();
-        let x_in = if sb >= 0.0 { rho * cb } else { rho * (1.0 - 1e-15) };
+        let x_in = if sb >= 0.0 {
+            rho * cb * (1.0 - 1e-12)
+        } else {
+            rho * (1.0 - 1e-15)
+        };
         if !inside(x_in, y) {
             return 0.0;
         }
@@ -131,10 +141,10 @@ pub fn area_by_membership(alpha: f64, beta: f64) -> f64 {
             }
             a
         };
-        edge(x_in, rho) - edge(x_in, -rho)
+        let (lo, hi) = (edge(x_in, -rho), edge(x_in, rho));
+        (hi.min(c) - lo).max(0.0)
     };
     let ymax = alpha.sin();
-    // Substitution y = ymax sin(phi) removes the square-root end behaviour.
     let n_panels = 400;
     let nodes = [
         (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
@@ -154,4 +164,21 @@ pub fn area_by_membership(alpha: f64, beta: f64) -> f64 {
         }
     }
     2.0 * sum
+}
+
+/// A small deterministic generator (SplitMix64) for reproducible tests.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
 }
