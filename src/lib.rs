@@ -52,6 +52,9 @@
     clippy::indexing_slicing
 )]
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::indexing_slicing))]
+// `!(x > 0)` is how this crate sends NaN down the error or clamp path: the
+// negated comparison is true for NaN, which `x <= 0` is not.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod cap_geometry;
 pub mod cone_sampling;
@@ -71,3 +74,8 @@ pub use radial_map::RadialMap;
 pub use root_finding::{solve_monotone, Root};
 pub use sampler::{Sample, Sampler};
 pub use scalar::Scalar;
+
+/// The README's code blocks, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -41,9 +41,9 @@ pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
     let half = (b - a) * T::HALF;
     let mid = a + half;
     let mut sum = T::ZERO;
-    for i in 0..6 {
-        let dx = half * T::from_f64(NODES[i]);
-        sum += T::from_f64(WEIGHTS[i]) * (f(mid - dx) + f(mid + dx));
+    for (&x, &w) in NODES.iter().zip(WEIGHTS.iter()) {
+        let dx = half * T::from_f64(x);
+        sum += T::from_f64(w) * (f(mid - dx) + f(mid + dx));
     }
     sum * half
 }
@@ -60,9 +60,9 @@ pub fn integrate_4<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
     let half = (b - a) * T::HALF;
     let mid = a + half;
     let mut sum = T::ZERO;
-    for i in 0..2 {
-        let dx = half * T::from_f64(NODES_4[i]);
-        sum += T::from_f64(WEIGHTS_4[i]) * (f(mid - dx) + f(mid + dx));
+    for (&x, &w) in NODES_4.iter().zip(WEIGHTS_4.iter()) {
+        let dx = half * T::from_f64(x);
+        sum += T::from_f64(w) * (f(mid - dx) + f(mid + dx));
     }
     sum * half
 }

@@ -35,11 +35,9 @@ pub fn x_minus_sin<T: Scalar>(x: T) -> T {
     if x.abs() < T::ONE {
         let x2 = x * x;
         // Horner from the highest term: c1 − x²(c2 − x²(c3 − …)).
-        let mut acc = T::from_f64(INV_ODD_FACTORIALS[8]);
-        let mut k = 8;
-        while k > 0 {
-            k -= 1;
-            acc = T::from_f64(INV_ODD_FACTORIALS[k]) - x2 * acc;
+        let mut acc = T::ZERO;
+        for &c in INV_ODD_FACTORIALS.iter().rev() {
+            acc = T::from_f64(c) - x2 * acc;
         }
         x * x2 * acc
     } else {

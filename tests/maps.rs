@@ -1,0 +1,637 @@
+//! Properties of the three samplers: region membership, unit length, round
+//! trips, area preservation (Jacobian, equal-area cells, χ²), the pdf, and
+//! continuity. Truth comes from the §3 membership test, finite differences
+//! and numerical integration in f64, never from the code under test.
+
+mod common;
+
+use approx::assert_relative_eq;
+use common::{in_cap, to_f64, Rng};
+use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
+use proptest::prelude::*;
+
+const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
+
+type BoxedSampler = Box<dyn Sampler<f64>>;
+
+/// α log-uniform in [1e-4, π/2]; β uniform, or near ±α and 0 (the case
+/// boundaries) half of the time.
+fn cap_strategy() -> impl Strategy<Value = (f64, f64)> {
+    let alpha = (-9.2f64..0.4516).prop_map(|l| l.exp().min(HALF_PI));
+    (alpha, -1.2f64..1.2, -HALF_PI..HALF_PI, 0u8..4).prop_map(|(a, f, b, pick)| {
+        let beta = match pick {
+            0 | 1 => b,
+            2 => (a * f).clamp(-HALF_PI, HALF_PI),
+            _ => (-a * (1.0 - (f.abs() * 0.8).powi(6))).clamp(-HALF_PI, HALF_PI),
+        };
+        (a, beta)
+    })
+}
+
+/// s or t in [0, 1], with the ends and out-of-range or NaN values often.
+fn unit_strategy() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        6 => 0.0f64..=1.0,
+        1 => Just(0.0),
+        1 => Just(1.0),
+        1 => Just(0.5),
+        1 => prop_oneof![Just(-0.5), Just(1.5), Just(f64::NAN), Just(f64::INFINITY), Just(1e-300)],
+    ]
+}
+
+fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 3] {
+    [
+        ("parallel", Box::new(ParallelMap::new(cap))),
+        ("radial", Box::new(RadialMap::new(cap))),
+        ("cone", Box::new(ConeSampler::new(&cap))),
+    ]
+}
+
+fn check_sample<T: Scalar>(alpha: f64, beta: f64, s: f64, t: f64) -> Result<(), TestCaseError> {
+    let Ok(cap) = Cap::<T>::from_angles(T::from_f64(alpha), T::from_f64(beta)) else {
+        return Ok(());
+    };
+    // The inputs as the precision holds them.
+    let (a, b) = (T::from_f64(alpha).to_f64(), T::from_f64(beta).to_f64());
+    let eps = T::EPSILON.to_f64();
+    for (name, m) in maps(cap) {
+        let sample = m.sample([T::from_f64(s), T::from_f64(t)]);
+        if cap.visibility() == Visibility::Hidden && name != "cone" {
+            prop_assert!(sample.is_none());
+            continue;
+        }
+        let sample = sample.unwrap();
+        let d = to_f64(sample.direction);
+        prop_assert!(d.iter().all(|v| v.is_finite()), "{name}: {d:?}");
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        prop_assert!((len - 1.0).abs() <= 8.0 * eps, "{name}: length {len}");
+        prop_assert!(sample.iterations <= T::MAX_ROOT_ITERATIONS);
+        // Tolerance: a few ulps of the unit vector's components, as an angle.
+        let tol = 8.0 * eps;
+        let angle = common::angle_to_centre((a, b), d);
+        prop_assert!(
+            angle <= a + tol,
+            "{name}: outside the cap by {} (α={a}, β={b})",
+            angle - a
+        );
+        if name != "cone" {
+            prop_assert!(d[2] >= 0.0, "{name}: below the horizon");
+            prop_assert!(in_cap(a, b, d, tol));
+            // The solid-angle pdf is cos θ / F: zero only on the horizon.
+            prop_assert!(
+                m.pdf(sample.direction) > T::ZERO || d[2] == 0.0,
+                "{name}: pdf 0 at its own sample"
+            );
+            let inv = m.invert(sample.direction).unwrap();
+            prop_assert!(inv.iter().all(|v| (0.0..=1.0).contains(&v.to_f64())));
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn f64_samples_are_unit_finite_inside_the_cap((a, b) in cap_strategy(), s in unit_strategy(), t in unit_strategy()) {
+        check_sample::<f64>(a, b, s, t)?;
+    }
+
+    #[test]
+    fn f32_samples_are_unit_finite_inside_the_cap((a, b) in cap_strategy(), s in unit_strategy(), t in unit_strategy()) {
+        check_sample::<f32>(a, b, s, t)?;
+    }
+}
+
+/// Worst |Δs|, |Δt| of invert ∘ sample over random caps and points.
+/// For f32 the errors are scaled by sin α (see the test).
+fn round_trip_error<T: Scalar>(seed: u64, n: usize) -> (f64, f64, String) {
+    let mut rng = Rng(seed);
+    let mut worst = (0.0f64, 0.0f64, String::new());
+    for _ in 0..n {
+        let a = (-9.2 + 9.65 * rng.uniform()).exp().min(HALF_PI);
+        let b = -a + (HALF_PI + a) * rng.uniform();
+        let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)) else {
+            continue;
+        };
+        if cap.visibility() == Visibility::Hidden {
+            continue;
+        }
+        let s = 0.001 + 0.998 * rng.uniform();
+        let t = 0.001 + 0.998 * rng.uniform();
+        for (name, m) in maps(cap) {
+            let u = [T::from_f64(s), T::from_f64(t)];
+            let d = m.sample(u).unwrap().direction;
+            let [si, ti] = m.invert(d).unwrap();
+            let scale = if T::NAME == "f32" { a.sin() } else { 1.0 };
+            let ds = (si.to_f64() - u[0].to_f64()).abs();
+            let mut dt = (ti.to_f64() - u[1].to_f64()).abs();
+            if name == "cone" {
+                dt = dt.min(1.0 - dt); // t is an angle
+            }
+            let (ds, dt) = (ds * scale, dt * scale);
+            if ds.max(dt) > worst.0.max(worst.1) {
+                worst.2 = format!("{name} α={a} β={b} s={s} t={t}");
+            }
+            worst.0 = worst.0.max(ds);
+            worst.1 = worst.1.max(dt);
+        }
+    }
+    worst
+}
+
+#[test]
+fn invert_after_sample_is_the_identity() {
+    let (ds, dt, at) = round_trip_error::<f64>(1, 4000);
+    println!("f64 round trip: |Δs| {ds:.2e} |Δt| {dt:.2e} worst at {at}");
+    assert!(ds < 1e-8 && dt < 1e-8, "{ds:e} {dt:e} at {at}");
+    // In f32 a unit vector resolves a point of a cap of radius α only to
+    // about ε/α (ε = 2⁻²³): the round trip is judged against that limit.
+    let (ds, dt, at) = round_trip_error::<f32>(2, 4000);
+    println!("f32 round trip: |Δs|·α {ds:.2e} |Δt|·α {dt:.2e} worst at {at} (scaled by sin α)");
+    assert!(
+        ds < 64.0 * f32::EPSILON as f64 && dt < 64.0 * f32::EPSILON as f64,
+        "{ds:e} {dt:e} at {at}"
+    );
+}
+
+#[test]
+fn sample_after_invert_is_the_identity_on_the_region() {
+    let mut rng = Rng(7);
+    let mut worst = 0.0f64;
+    for _ in 0..3000 {
+        let a = (-6.0 + 6.45 * rng.uniform()).exp().min(HALF_PI);
+        let b = -a + (HALF_PI + a) * rng.uniform();
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        if cap.visibility() == Visibility::Hidden {
+            continue;
+        }
+        // A direction of the visible cap, drawn independently of the maps.
+        let cone = ConeSampler::new(&cap);
+        let d = cone
+            .sample([rng.uniform(), rng.uniform()])
+            .unwrap()
+            .direction;
+        if d.z <= 0.0 {
+            continue;
+        }
+        for m in [
+            &ParallelMap::new(cap) as &dyn Sampler<f64>,
+            &RadialMap::new(cap),
+        ] {
+            let u = m.invert(d).unwrap();
+            let back = m.sample(u).unwrap().direction;
+            let err = (back - d).length() / a;
+            worst = worst.max(err);
+        }
+    }
+    println!("sample∘invert: worst distance / α = {worst:.2e}");
+    assert!(worst < 1e-6);
+}
+
+/// (x, y) of a sample.
+fn xy(m: &dyn Sampler<f64>, s: f64, t: f64) -> [f64; 2] {
+    let d = m.sample([s, t]).unwrap().direction;
+    [d.x, d.y]
+}
+
+#[test]
+fn jacobian_of_both_maps_equals_the_projected_area() {
+    let mut rng = Rng(11);
+    let h = 1e-5;
+    let mut worst = 0.0f64;
+    for _ in 0..400 {
+        let a = 0.02 + 1.5 * rng.uniform();
+        let b = -0.8 * a + (HALF_PI + 0.8 * a) * rng.uniform();
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        let f = cap.projected_solid_angle();
+        let s = 0.05 + 0.9 * rng.uniform();
+        let t = 0.05 + 0.9 * rng.uniform();
+        for m in [
+            &ParallelMap::new(cap) as &dyn Sampler<f64>,
+            &RadialMap::new(cap),
+        ] {
+            let (sp, sm) = (xy(m, s + h, t), xy(m, s - h, t));
+            let (tp, tm) = (xy(m, s, t + h), xy(m, s, t - h));
+            let ds = [(sp[0] - sm[0]) / (2.0 * h), (sp[1] - sm[1]) / (2.0 * h)];
+            let dt = [(tp[0] - tm[0]) / (2.0 * h), (tp[1] - tm[1]) / (2.0 * h)];
+            let j = (ds[0] * dt[1] - ds[1] * dt[0]).abs();
+            worst = worst.max((j / f - 1.0).abs());
+        }
+    }
+    println!("Jacobian: worst |J/F − 1| = {worst:.2e}");
+    assert!(worst < 1e-4);
+}
+
+/// Area of the image of the cell [s0, s1] × [t0, t1], by the shoelace
+/// formula on its boundary traced with `k` points per edge.
+/// The parameter along each edge is eased twice towards both ends, where
+/// the maps have unbounded derivatives (w → 0 like a square root, §4).
+fn cell_area(m: &dyn Sampler<f64>, s0: f64, s1: f64, t0: f64, t1: f64, k: usize) -> f64 {
+    let ease = |u: f64| u * u * (3.0 - 2.0 * u);
+    let mut pts = Vec::with_capacity(4 * k);
+    for i in 0..k {
+        let u = ease(ease(i as f64 / k as f64));
+        pts.push(xy(m, s0 + (s1 - s0) * u, t0));
+    }
+    for i in 0..k {
+        let u = ease(ease(i as f64 / k as f64));
+        pts.push(xy(m, s1, t0 + (t1 - t0) * u));
+    }
+    for i in 0..k {
+        let u = ease(ease(i as f64 / k as f64));
+        pts.push(xy(m, s1 - (s1 - s0) * u, t1));
+    }
+    for i in 0..k {
+        let u = ease(ease(i as f64 / k as f64));
+        pts.push(xy(m, s0, t1 - (t1 - t0) * u));
+    }
+    let mut a = 0.0;
+    for i in 0..pts.len() {
+        let p = pts[i];
+        let q = pts[(i + 1) % pts.len()];
+        a += p[0] * q[1] - q[0] * p[1];
+    }
+    0.5 * a.abs()
+}
+
+#[test]
+fn cells_of_a_grid_map_to_equal_areas() {
+    let n = 6;
+    for (a, b) in [
+        (0.4, 0.9),
+        (0.4, 0.15),
+        (1.0, 0.0),
+        (0.4, -0.2),
+        (1.3, -0.5),
+    ] {
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        let target = cap.projected_solid_angle() / (n * n) as f64;
+        for m in [
+            &ParallelMap::new(cap) as &dyn Sampler<f64>,
+            &RadialMap::new(cap),
+        ] {
+            for i in 0..n {
+                for j in 0..n {
+                    let (s0, s1) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
+                    let (t0, t1) = (j as f64 / n as f64, (j + 1) as f64 / n as f64);
+                    let area = cell_area(m, s0, s1, t0, t1, 2000);
+                    assert_relative_eq!(area, target, max_relative = 2e-4);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn chi_square_of_samples_in_strips_of_known_area() {
+    // Bins: vertical strips x ∈ [x_k, x_{k+1}] of the region, whose areas
+    // come from integrating the membership test; samples from a fixed-seed
+    // generator, so the test is deterministic.
+    let bins = 10;
+    let n = 100_000;
+    for (a, b) in [
+        (0.4, 0.9),
+        (0.4, 0.15),
+        (0.4, -0.2),
+        (1.2, -0.9),
+        (0.05, -0.04),
+    ] {
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        let f = common::area_by_membership(a, b);
+        // x-range of the region: from the membership test along y = 0 and
+        // the ellipse (a conservative range; empty bins are merged below).
+        let e = cap.ellipse();
+        let x_lo = (e.centre_x - e.semi_x).max(-1.0);
+        let edges: Vec<f64> = (0..=bins)
+            .map(|k| x_lo + (1.0 - x_lo) * k as f64 / bins as f64)
+            .collect();
+        let cum: Vec<f64> = edges
+            .iter()
+            .map(|&c| common::area_left_of(a, b, c))
+            .collect();
+        let probs: Vec<f64> = (0..bins).map(|k| (cum[k + 1] - cum[k]) / f).collect();
+        for (name, m) in [
+            ("parallel", &ParallelMap::new(cap) as &dyn Sampler<f64>),
+            ("radial", &RadialMap::new(cap)),
+        ] {
+            let mut rng = Rng(42);
+            let mut counts = vec![0usize; bins];
+            for _ in 0..n {
+                let d = m.sample([rng.uniform(), rng.uniform()]).unwrap().direction;
+                let k = edges
+                    .partition_point(|&c| c <= d.x)
+                    .saturating_sub(1)
+                    .min(bins - 1);
+                counts[k] += 1;
+            }
+            let mut chi2 = 0.0;
+            let mut dof = 0;
+            for k in 0..bins {
+                let expected = probs[k] * n as f64;
+                if expected < 5.0 {
+                    assert!(
+                        counts[k] < 20,
+                        "{name}: {} samples in a bin of area ~0",
+                        counts[k]
+                    );
+                    continue;
+                }
+                chi2 += (counts[k] as f64 - expected).powi(2) / expected;
+                dof += 1;
+            }
+            // p ≈ 1e-5 for ≤ 9 degrees of freedom.
+            println!("α={a} β={b} {name}: χ² = {chi2:.1} with {} dof", dof - 1);
+            assert!(chi2 < 40.0, "{name} α={a} β={b}: χ² = {chi2}");
+        }
+    }
+}
+
+#[test]
+fn pdf_integrates_to_one_over_the_visible_cap() {
+    // ∫ pdf dσ = Ω · mean of pdf over uniform cone samples (a stratified grid):
+    // the cone covers the whole cap, visible or not.
+    for (a, b) in [
+        (0.4, 0.9),
+        (0.4, 0.15),
+        (1.0, 0.0),
+        (0.4, -0.2),
+        (1.2, -0.9),
+    ] {
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        let cone = ConeSampler::new(&cap);
+        let k = 400;
+        for m in [
+            &ParallelMap::new(cap) as &dyn Sampler<f64>,
+            &RadialMap::new(cap),
+        ] {
+            let mut sum = 0.0;
+            for i in 0..k {
+                for j in 0..k {
+                    let u = [(i as f64 + 0.5) / k as f64, (j as f64 + 0.5) / k as f64];
+                    sum += m.pdf(cone.sample(u).unwrap().direction);
+                }
+            }
+            let integral = cone.solid_angle() * sum / (k * k) as f64;
+            assert_relative_eq!(integral, 1.0, max_relative = 2e-3);
+        }
+    }
+}
+
+#[test]
+fn pdf_matches_the_density_of_the_map() {
+    // The solid-angle density of ω(s, t) is 1 / |∂ω/∂s × ∂ω/∂t|.
+    let mut rng = Rng(5);
+    let h = 1e-6;
+    let mut worst = 0.0f64;
+    for _ in 0..300 {
+        let a = 0.02 + 1.5 * rng.uniform();
+        let b = -0.8 * a + (HALF_PI + 0.8 * a) * rng.uniform();
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        let (s, t) = (0.05 + 0.9 * rng.uniform(), 0.05 + 0.9 * rng.uniform());
+        for m in maps(cap).iter().map(|(_, m)| m) {
+            let w = |s: f64, t: f64| m.sample([s, t]).unwrap().direction;
+            let ds = (w(s + h, t) - w(s - h, t)) * (0.5 / h);
+            let dt = (w(s, t + h) - w(s, t - h)) * (0.5 / h);
+            let density = 1.0 / ds.cross(dt).length();
+            let pdf = m.pdf(w(s, t));
+            worst = worst.max((pdf / density - 1.0).abs());
+        }
+    }
+    println!("pdf vs map density: worst relative difference {worst:.2e}");
+    assert!(worst < 1e-4);
+}
+
+#[test]
+fn maps_are_continuous_across_the_case_boundaries() {
+    for a in [0.01f64, 0.3, 1.2] {
+        for b0 in [a, 0.0] {
+            let below = Cap::<f64>::from_angles(a, b0 - 1e-9 * a).unwrap();
+            let above = Cap::<f64>::from_angles(a, b0 + 1e-9 * a).unwrap();
+            assert_ne!(below.visibility(), above.visibility());
+            assert_relative_eq!(
+                below.projected_solid_angle(),
+                above.projected_solid_angle(),
+                max_relative = 1e-6
+            );
+            for (s, t) in [(0.1, 0.2), (0.5, 0.5), (0.9, 0.7), (0.3, 0.99), (0.7, 0.03)] {
+                let pairs: [(BoxedSampler, BoxedSampler); 2] = [
+                    (
+                        Box::new(ParallelMap::new(below)),
+                        Box::new(ParallelMap::new(above)),
+                    ),
+                    (
+                        Box::new(RadialMap::new(below)),
+                        Box::new(RadialMap::new(above)),
+                    ),
+                ];
+                for (m0, m1) in pairs {
+                    let d0 = m0.sample([s, t]).unwrap().direction;
+                    let d1 = m1.sample([s, t]).unwrap().direction;
+                    assert!(
+                        (d0 - d1).length() < 1e-5 * a,
+                        "α={a} β₀={b0} (s,t)=({s},{t}): {d0:?} vs {d1:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Largest step between consecutive samples along the lines s = c and
+/// t = c, with `n` steps.
+fn largest_step(m: &dyn Sampler<f64>, c: f64, n: usize) -> f64 {
+    let mut worst = 0.0f64;
+    let mut prev = (
+        m.sample([0.0, c]).unwrap().direction,
+        m.sample([c, 0.0]).unwrap().direction,
+    );
+    for i in 1..=n {
+        let u = i as f64 / n as f64;
+        let next = (
+            m.sample([u, c]).unwrap().direction,
+            m.sample([c, u]).unwrap().direction,
+        );
+        worst = worst
+            .max((next.0 - prev.0).length())
+            .max((next.1 - prev.1).length());
+        prev = next;
+    }
+    worst
+}
+
+#[test]
+fn maps_are_continuous_in_s_and_t() {
+    // A jump keeps the largest step between consecutive samples fixed as the
+    // lines are refined; a continuous map's shrinks (at worst like h^(1/3),
+    // at the ends where the chord closes like a square root, and only once
+    // h is well below 1e-3: hence the 128-fold refinement).
+    for (a, b) in [
+        (0.3, 0.5),
+        (0.3, 0.1),
+        (0.3, -0.1),
+        (1.0, 0.0),
+        (0.00465, -0.004),
+    ] {
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        for (name, m) in maps(cap) {
+            for c in [0.37, 0.83] {
+                let coarse = largest_step(m.as_ref(), c, 500);
+                let fine = largest_step(m.as_ref(), c, 64_000);
+                assert!(
+                    fine <= 0.5 * coarse,
+                    "{name} α={a} β={b} c={c}: {coarse:e} → {fine:e}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn world_constructors_agree_with_angles() {
+    let mut rng = Rng(3);
+    for _ in 0..200 {
+        let a = 0.01 + 1.4 * rng.uniform();
+        let b = -a + (HALF_PI + a) * rng.uniform() * 0.999;
+        let az = 6.0 * rng.uniform();
+        // A shading point with a tilted normal: build an orthonormal frame.
+        let n = Vec3::new(0.3 * rng.uniform(), -0.2, 1.0)
+            .normalized()
+            .unwrap();
+        let f0 = projcap::Frame::from_normal(n);
+        let (tx, ty) = (
+            f0.x * az.cos() + f0.y * az.sin(),
+            f0.y * az.cos() - f0.x * az.sin(),
+        );
+        let p = Vec3::new(1.0, 2.0, -0.5);
+        let d = 3.0;
+        let dir_local = (tx * b.cos() + n * b.sin()).normalized().unwrap();
+        let centre = p + dir_local * d;
+        let (cap_s, frame) = Cap::<f64>::from_sphere(p, n, centre, d * a.sin()).unwrap();
+        let cap_a = Cap::<f64>::from_angles(a, b).unwrap();
+        assert_eq!(cap_s.visibility(), cap_a.visibility());
+        assert_relative_eq!(
+            cap_s.projected_solid_angle(),
+            cap_a.projected_solid_angle(),
+            max_relative = 1e-9,
+            epsilon = 1e-300
+        );
+        let (cap_d, frame_d) = Cap::<f64>::from_distant(n, dir_local, a).unwrap();
+        assert_relative_eq!(
+            cap_d.projected_solid_angle(),
+            cap_a.projected_solid_angle(),
+            max_relative = 1e-9,
+            epsilon = 1e-300
+        );
+        // The frame: X towards the centre, Z the normal.
+        assert!((frame.z - n).length() < 1e-12 && (frame.x - tx).length() < 1e-9);
+        assert!((frame_d.x - tx).length() < 1e-9);
+        let _ = ty;
+        if cap_s.visibility() == Visibility::Hidden {
+            continue;
+        }
+        // A local sample, taken to world space, points into the sphere.
+        let m = ParallelMap::new(cap_s);
+        let smp = m.sample([rng.uniform(), rng.uniform()]).unwrap();
+        let w = smp.world_direction(&frame);
+        let to_c = (centre - p).normalized().unwrap();
+        let angle = 2.0 * ((w - to_c).length() / 2.0).asin();
+        assert!(angle <= a + 1e-9, "{angle} > {a}");
+        assert!(w.dot(n) >= -1e-12);
+    }
+    // Inside the light, and bad vectors.
+    let z = Vec3::new(0.0, 0.0, 1.0);
+    assert_eq!(
+        Cap::<f64>::from_sphere(Vec3::default(), z, Vec3::new(0.5, 0.0, 0.0), 1.0).unwrap_err(),
+        projcap::CapError::InsideLight
+    );
+    assert_eq!(
+        Cap::<f64>::from_sphere(
+            Vec3::default(),
+            Vec3::default(),
+            Vec3::new(5.0, 0.0, 0.0),
+            1.0
+        )
+        .unwrap_err(),
+        projcap::CapError::Degenerate
+    );
+    assert_eq!(
+        Cap::<f32>::from_distant(Vec3::new(0.0, 0.0, 1.0), Vec3::new(f32::NAN, 0.0, 1.0), 0.1)
+            .unwrap_err(),
+        projcap::CapError::NotFinite
+    );
+    // A light at the zenith: any tangent X.
+    let (cap, frame) =
+        Cap::<f64>::from_sphere(Vec3::default(), z, Vec3::new(0.0, 0.0, 4.0), 1.0).unwrap();
+    assert_eq!(cap.visibility(), Visibility::Full);
+    assert!(frame.x.dot(z).abs() < 1e-15);
+}
+
+#[test]
+fn one_projected_sample_gives_the_exact_answer_for_a_diffuse_unoccluded_light() {
+    // Outgoing radiance of a diffuse receiver (albedo ρ) lit by a light of
+    // constant radiance Le: Lo = (ρ/π) Le F, F from integrating the
+    // membership test (independent of the crate).
+    let (rho, le) = (0.7, 3.0);
+    for (a, b) in [
+        (0.3, 0.5),
+        (0.3, 0.1),
+        (0.3, -0.1),
+        (1.2, -0.9),
+        (0.00465, -0.002),
+    ] {
+        let exact = rho / core::f64::consts::PI * le * common::area_by_membership(a, b);
+        let cap = Cap::<f64>::from_angles(a, b).unwrap();
+        let f = cap.projected_solid_angle();
+        let mut rng = Rng(9);
+        let mut cone_min = f64::INFINITY;
+        let mut cone_max = 0.0f64;
+        let cone = ConeSampler::new(&cap);
+        for _ in 0..64 {
+            let u = [rng.uniform(), rng.uniform()];
+            for m in [
+                &ParallelMap::new(cap) as &dyn Sampler<f64>,
+                &RadialMap::new(cap),
+            ] {
+                let d = m.sample(u).unwrap().direction;
+                // Le is seen only inside the cap; the estimator has no cosine.
+                let li = if in_cap(a, b, to_f64(d), 1e-12) {
+                    le
+                } else {
+                    0.0
+                };
+                let estimate = f * li * rho / core::f64::consts::PI;
+                assert_relative_eq!(estimate, exact, max_relative = 1e-6);
+            }
+            let d = cone.sample(u).unwrap().direction;
+            let estimate = cone.weight(d) * le * rho / core::f64::consts::PI;
+            cone_min = cone_min.min(estimate);
+            cone_max = cone_max.max(estimate);
+        }
+        // The cone baseline is noisy: its single-sample estimates spread.
+        assert!(
+            cone_max - cone_min > 0.1 * exact,
+            "cone spread {cone_min}..{cone_max} vs {exact}"
+        );
+    }
+}
+
+#[test]
+fn hidden_caps_and_bad_sample_coordinates() {
+    let hidden = Cap::<f32>::from_angles(0.3, -0.4).unwrap();
+    assert!(ParallelMap::new(hidden).sample([0.5, 0.5]).is_none());
+    assert!(RadialMap::new(hidden).sample([0.5, 0.5]).is_none());
+    assert!(ParallelMap::new(hidden)
+        .invert(Vec3::new(1.0, 0.0, 0.0))
+        .is_none());
+    assert!(ConeSampler::new(&hidden).sample([0.5, 0.5]).is_some());
+    let cap = Cap::<f32>::from_angles(0.3, 0.1).unwrap();
+    for (_, m) in maps(cap) {
+        // NaN reads as 0, out-of-range values clamp.
+        assert_eq!(m.sample([f32::NAN, 0.3]), m.sample([0.0, 0.3]));
+        assert_eq!(m.sample([0.2, 7.0]), m.sample([0.2, 1.0]));
+        assert_eq!(m.sample([-3.0, f32::NEG_INFINITY]), m.sample([0.0, 0.0]));
+        assert!(m.invert(Vec3::new(f32::NAN, 0.0, 1.0)).is_none());
+        assert_eq!(m.pdf(Vec3::new(0.0, 0.0, -1.0)), 0.0);
+    }
+}
