@@ -12,7 +12,7 @@ use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::solve_monotone;
 use crate::sampler::{Sample, Sampler};
-use crate::special::x_minus_sin;
+use crate::special::{x_minus_sin, x_plus_sin_inverse};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
@@ -21,6 +21,8 @@ use crate::Scalar;
 pub struct ParallelMap<T> {
     cap: Cap<T>,
     phi_max: T,
+    /// Ellipse + lune: A(φ_u), where the lune part of the partial area ends.
+    area_at_phi_u: T,
 }
 
 impl<T: Scalar> ParallelMap<T> {
@@ -31,7 +33,15 @@ impl<T: Scalar> ParallelMap<T> {
             Visibility::Hidden => T::ZERO,
             _ => T::FRAC_PI_2,
         };
-        Self { cap, phi_max }
+        let mut map = Self {
+            cap,
+            phi_max,
+            area_at_phi_u: T::ZERO,
+        };
+        if cap.visibility() == Visibility::EllipseAndLune {
+            map.area_at_phi_u = map.partial_area(cap.phi_u());
+        }
+        map
     }
 
     /// The cap this map samples.
@@ -56,35 +66,51 @@ impl<T: Scalar> ParallelMap<T> {
         y * self.cap.one_minus_xe() + i_minus_y
     }
 
-    /// Half-ellipse slice ½ a_x a_y (φ + sin φ cos φ) = A_E(y) (§4).
-    #[inline]
-    fn ellipse_slice(&self, phi: T, sp: T, cp: T) -> T {
-        let e = self.cap.ellipse();
-        T::HALF * e.semi_x * e.semi_y * (phi + sp * cp)
-    }
-
     /// Partial area A(y(φ)) of the upper half of the region below height
     /// y = sin α sin φ (the table of MATH.md §4). Thin lunes integrate the
     /// chord length instead of subtracting (§9).
     pub fn partial_area(&self, phi: T) -> T {
+        self.area_and_density(phi).0
+    }
+
+    /// A(φ) and dA/dφ, with the half-ellipse slice
+    /// A_E = ½ a_x a_y (φ + sin φ cos φ) (§4). The derivative comes from the same closed forms,
+    /// d(2E)/dφ = 2 a_x a_y cos²φ and dA_C/dφ = (ρ − x_e) sin α cos φ with
+    /// ρ − x_e = (1 − x_e) − y²/(1 + ρ), so that no chord needs evaluating;
+    /// thin lunes use the chord length w sin α cos φ of their integrand.
+    fn area_and_density(&self, phi: T) -> (T, T) {
         let (sp, cp) = phi.sin_cos();
-        let y = self.cap.sin_cos_alpha().0 * sp;
-        let rho = cp.hypot(self.cap.sin_cos_alpha().1 * sp);
+        let (sa, ca) = self.cap.sin_cos_alpha();
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        let two_e = axay * (phi + sp * cp);
+        let d_two_e = T::TWO * axay * cp * cp;
+        let circle = || {
+            let y = sa * sp;
+            let rho = cp.hypot(ca * sp);
+            let d = (self.cap.one_minus_xe() - y * y / (T::ONE + rho)) * sa * cp;
+            (self.circle_slice(y, rho), d)
+        };
         match self.cap.visibility() {
-            Visibility::Hidden => T::ZERO,
-            Visibility::Full => T::TWO * self.ellipse_slice(phi, sp, cp),
+            Visibility::Hidden => (T::ZERO, T::ZERO),
+            Visibility::Full => (two_e, d_two_e),
             Visibility::EllipseAndLune => {
                 if phi <= self.cap.phi_u() {
-                    self.circle_slice(y, rho) + self.ellipse_slice(phi, sp, cp)
+                    let (c, dc) = circle();
+                    (c + T::HALF * two_e, dc + T::HALF * d_two_e)
                 } else {
-                    T::TWO * self.ellipse_slice(phi, sp, cp) + self.cap.half_lune()
+                    (two_e + self.cap.half_lune(), d_two_e)
                 }
             }
             Visibility::Lune => match self.cap.lune_method() {
                 LuneMethod::Closed => {
-                    (self.circle_slice(y, rho) - self.ellipse_slice(phi, sp, cp)).max(T::ZERO)
+                    let (c, dc) = circle();
+                    ((c - T::HALF * two_e).max(T::ZERO), dc - T::HALF * d_two_e)
                 }
-                _ => self.cap.lune_area_below(phi),
+                _ => (
+                    self.cap.lune_area_below(phi),
+                    self.cap.parallel_density(phi),
+                ),
             },
         }
     }
@@ -109,15 +135,41 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// The height parameter φ at which the partial area is `target`, and the
-    /// iterations used.
-    fn solve_phi(&self, target: T, fraction: T) -> (T, u32, bool) {
-        let root = solve_monotone(
-            |phi| (self.partial_area(phi), self.cap.parallel_density(phi)),
-            target,
-            T::ZERO,
-            self.phi_max,
-            fraction * self.phi_max,
-        );
+    /// iterations used (§6). First guesses: on an ellipse piece the exact
+    /// equation x + sin x = c (x = 2φ) and its fitted inverse
+    /// ([`x_plus_sin_inverse`], error ≤ 3.5e-6); on a lune, whose area closes
+    /// like (φ_u − φ)³, the guess φ_u (1 − (1 − g)^(1/3)), exact at both ends.
+    fn solve_phi(&self, target: T) -> (T, u32, bool) {
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        let half_f = self.cap.projected_solid_angle() * T::HALF;
+        let g = if half_f > T::ZERO {
+            (target / half_f).clamp01()
+        } else {
+            T::ZERO
+        };
+        let pu = self.cap.phi_u();
+        let (lo, hi, guess) = match self.cap.visibility() {
+            Visibility::Full => (
+                T::ZERO,
+                T::FRAC_PI_2,
+                x_plus_sin_inverse(T::PI * g) * T::HALF,
+            ),
+            Visibility::EllipseAndLune if target >= self.area_at_phi_u && axay > T::ZERO => {
+                let c = T::TWO * (target - self.cap.half_lune()) / axay;
+                (pu, T::FRAC_PI_2, x_plus_sin_inverse(c) * T::HALF)
+            }
+            Visibility::EllipseAndLune => {
+                let frac = if self.area_at_phi_u > T::ZERO {
+                    (target / self.area_at_phi_u).clamp01()
+                } else {
+                    T::ZERO
+                };
+                (T::ZERO, pu, frac * pu)
+            }
+            _ => (T::ZERO, pu, pu * (T::ONE - (T::ONE - g).cbrt())),
+        };
+        let root = solve_monotone(|phi| self.area_and_density(phi), target, lo, hi, guess);
         (root.x, root.iterations, root.converged)
     }
 }
@@ -143,7 +195,7 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
         let target = g * (self.cap.projected_solid_angle() * T::HALF);
-        let (phi, iterations, converged) = self.solve_phi(target, g);
+        let (phi, iterations, converged) = self.solve_phi(target);
         let c = self.cap.chord(phi);
         let y = c.y.copysign(tp);
         let (x_min, x_max) = self.chord_ends(&c);

@@ -184,10 +184,17 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 self.area_quarter
             };
-            let guess = if top > T::ZERO {
-                (target / top).min(T::ONE) * hi
+            let frac = if top > T::ZERO {
+                (target / top).clamp01()
             } else {
                 T::ZERO
+            };
+            // A lune's area closes like (φ_l − θ)³ at its end: invert that.
+            let lune_end = self.theta_max <= quarter && self.cap.visibility() == Visibility::Lune;
+            let guess = if lune_end {
+                hi * (T::ONE - (T::ONE - frac).cbrt())
+            } else {
+                frac * hi
             };
             let root = solve_monotone(
                 |th| {
@@ -203,11 +210,14 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             let lo = self.theta_max_complement;
             let span = total - self.area_quarter;
-            let frac = if span > T::ZERO {
+            let mut frac = if span > T::ZERO {
                 ((total - target) / span).clamp01()
             } else {
                 T::ZERO
             };
+            if self.cap.visibility() == Visibility::Lune {
+                frac = frac.cbrt();
+            }
             let ray_eta = |eta: T| {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)

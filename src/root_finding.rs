@@ -8,8 +8,12 @@
 //! first guess, and at worst like bisection near the ends where G' → 0.
 //!
 //! *Stopping rule.* Stop when G(x) = g exactly, when the accepted step is at
-//! most a few ulps of x (4 ε |x|, or 4 ε of the bracket when x is 0), or when
-//! the bracket has shrunk to that size.
+//! most a few ulps of x (4 ε |x|), when
+//! the bracket has shrunk to that size, or when two successive Newton steps
+//! δₙ₋₁, δₙ shrink superlinearly (|δₙ| ≤ |δₙ₋₁|/64, with δₙ₋₁ short
+//! against the distance to the bracket's ends) and predict an error |δₙ|³/|δₙ₋₁|² of the
+//! new iterate below that tolerance (quadratic convergence makes the last
+//! confirming evaluation unnecessary).
 //!
 //! *Bound.* At most [`Scalar::MAX_ROOT_ITERATIONS`] evaluations of G, fixed
 //! at compile time (48 for f32, 96 for f64: more than bisection alone needs
@@ -52,14 +56,16 @@ pub fn solve_monotone<T: Scalar, G: FnMut(T) -> (T, T)>(
 ) -> Root<T> {
     let mut lo = lo;
     let mut hi = hi.max(lo);
+    let (lo0, hi0) = (lo, hi);
     let tol = T::from_f64(4.0) * T::EPSILON;
-    let floor = tol * (hi - lo) + T::MIN_POSITIVE;
     let mut x = if guess >= lo && guess <= hi {
         guess
     } else {
         (lo + hi) * T::HALF
     };
     let mut iterations = 0;
+    // Length of the previous Newton step (0: the previous step bisected).
+    let mut last_newton = T::ZERO;
     while iterations < T::MAX_ROOT_ITERATIONS {
         iterations += 1;
         let (value, slope) = g(x);
@@ -77,20 +83,43 @@ pub fn solve_monotone<T: Scalar, G: FnMut(T) -> (T, T)>(
             hi = x;
         }
         let newton = x - r / slope;
-        let next = if newton > lo && newton < hi {
+        let is_newton = newton > lo && newton < hi;
+        let next = if is_newton {
             newton
         } else {
             lo + (hi - lo) * T::HALF
         };
         let step = (next - x).abs();
         x = next;
-        let scale = tol * x.abs() + floor;
+        let scale = tol * x.abs() + T::MIN_POSITIVE;
         if step <= scale || hi - lo <= scale {
             return Root {
                 x,
                 iterations,
                 converged: true,
             };
+        }
+        // Two Newton steps in a row that shrink superlinearly
+        // (|δₙ| ≤ |δₙ₋₁|/64: far below the 2/3 ratio of Newton on a cubic
+        // end), the first of them short against the distance to the ends of
+        // the bracket (where the area functions are singular, §6), predict
+        // the error of the new iterate as |δₙ|³/|δₙ₋₁|²: when that is below
+        // the tolerance, accept it without another evaluation.
+        if is_newton {
+            if last_newton > T::ZERO
+                && step * T::from_f64(64.0) <= last_newton
+                && last_newton * T::from_f64(16.0) <= (x - lo0).min(hi0 - x)
+                && step * step * step <= scale * last_newton * last_newton
+            {
+                return Root {
+                    x,
+                    iterations,
+                    converged: true,
+                };
+            }
+            last_newton = step;
+        } else {
+            last_newton = T::ZERO;
         }
     }
     Root {

@@ -72,6 +72,8 @@ pub trait Scalar:
     fn to_f64(self) -> f64;
     /// Square root; NaN for negative input.
     fn sqrt(self) -> Self;
+    /// Cube root (of any sign).
+    fn cbrt(self) -> Self;
     /// Sine.
     fn sin(self) -> Self;
     /// Cosine.
@@ -158,7 +160,7 @@ pub trait Scalar:
 
 macro_rules! impl_scalar {
     ($t:ty, $name:literal, $iters:expr,
-     $sqrt:path, $sin:path, $cos:path, $sincos:path, $atan2:path, $fabs:path,
+     $sqrt:path, $cbrt:path, $sin:path, $cos:path, $sincos:path, $atan2:path, $fabs:path,
      $hypot:path, $copysign:path) => {
         impl Scalar for $t {
             const ZERO: Self = 0.0;
@@ -185,6 +187,10 @@ macro_rules! impl_scalar {
             #[inline]
             fn sqrt(self) -> Self {
                 $sqrt(self)
+            }
+            #[inline]
+            fn cbrt(self) -> Self {
+                $cbrt(self)
             }
             #[inline]
             fn sin(self) -> Self {
@@ -233,7 +239,7 @@ macro_rules! impl_scalar {
 #[cfg(not(feature = "std"))]
 mod backend {
     pub use libm::{atan2, atan2f, copysign, copysignf, cos, cosf, fabs, fabsf, hypot, hypotf};
-    pub use libm::{sin, sincos, sincosf, sinf, sqrt, sqrtf};
+    pub use libm::{cbrt, cbrtf, sin, sincos, sincosf, sinf, sqrt, sqrtf};
 }
 
 #[cfg(feature = "std")]
@@ -242,6 +248,14 @@ mod backend {
     #[inline]
     pub fn sqrtf(x: f32) -> f32 {
         x.sqrt()
+    }
+    #[inline]
+    pub fn cbrtf(x: f32) -> f32 {
+        x.cbrt()
+    }
+    #[inline]
+    pub fn cbrt(x: f64) -> f64 {
+        x.cbrt()
     }
     #[inline]
     pub fn sinf(x: f32) -> f32 {
@@ -310,6 +324,7 @@ impl_scalar!(
     "f32",
     48,
     backend::sqrtf,
+    backend::cbrtf,
     backend::sinf,
     backend::cosf,
     backend::sincosf,
@@ -323,6 +338,7 @@ impl_scalar!(
     "f64",
     96,
     backend::sqrt,
+    backend::cbrt,
     backend::sin,
     backend::cos,
     backend::sincos,

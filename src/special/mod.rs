@@ -4,7 +4,9 @@
 mod gauss_legendre;
 mod segment_area;
 mod x_minus_sin;
+mod x_plus_sin_inverse;
 
 pub use gauss_legendre::{integrate_12, integrate_4};
 pub use segment_area::segment_area;
 pub use x_minus_sin::x_minus_sin;
+pub use x_plus_sin_inverse::x_plus_sin_inverse;
