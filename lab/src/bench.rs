@@ -1,0 +1,242 @@
+//! `bench`: ns per sample and per set-up of each sampler × precision × cap
+//! distribution, all measured in one run (the speed half of the report).
+//!
+//! Per-sample cost amortises the per-cap set-up over 16 samples per cap:
+//! ns_per_sample = (set-up + 16 samples) / 16. Each figure is the minimum
+//! over several rounds of a loop over a fixed set of caps and sample points.
+
+use crate::query::MapKind;
+use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
+use serde_json::{json, Value};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// Samples per cap in the amortised figure.
+pub const SAMPLES_PER_CAP: usize = 16;
+
+/// A cap distribution of the benchmark.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Caps {
+    /// α uniform in [0.01, 0.5], β uniform in [−α, π/2].
+    Mixed,
+    /// α uniform in [0.01, 0.5], β uniform in (−α, α): partially visible.
+    Partial,
+}
+
+impl Caps {
+    pub fn name(self) -> &'static str {
+        match self {
+            Caps::Mixed => "mixed",
+            Caps::Partial => "partial",
+        }
+    }
+}
+
+/// One measurement.
+#[derive(Clone, Debug)]
+pub struct Record {
+    pub sampler: MapKind,
+    pub precision: &'static str,
+    pub caps: Caps,
+    pub ns_per_sample: f64,
+    pub ns_setup: f64,
+    pub ratio_to_cone: f64,
+}
+
+impl Record {
+    pub fn to_json(&self) -> Value {
+        json!({
+            "sampler": sampler_name(self.sampler),
+            "precision": self.precision,
+            "caps": self.caps.name(),
+            "ns_per_sample": self.ns_per_sample,
+            "ns_setup": self.ns_setup,
+            "ratio_to_cone": self.ratio_to_cone,
+        })
+    }
+}
+
+pub fn sampler_name(k: MapKind) -> &'static str {
+    match k {
+        MapKind::Parallel => "parallel",
+        MapKind::Radial => "radial",
+        MapKind::Cone => "cone",
+    }
+}
+
+/// A small deterministic generator (SplitMix64).
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// (α, β) pairs of a distribution.
+pub fn caps(dist: Caps, n: usize, seed: u64) -> Vec<(f64, f64)> {
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|_| {
+            let a = 0.01 + 0.49 * rng.uniform();
+            let b = match dist {
+                Caps::Mixed => -a + (core::f64::consts::FRAC_PI_2 + a) * rng.uniform(),
+                Caps::Partial => -a + 2.0 * a * rng.uniform(),
+            };
+            (a, b)
+        })
+        .collect()
+}
+
+fn build<T: Scalar>(kind: MapKind, a: T, b: T) -> Option<Box<dyn Sampler<T>>> {
+    // Boxing is outside the timed loops' inner work: see `time_kind`.
+    let cap = Cap::from_angles(a, b).ok()?;
+    Some(crate::query::sampler_for(kind, cap))
+}
+
+/// Times set-up + 16 samples per cap, and set-up alone, for one sampler.
+/// Monomorphic loops (no boxing) so that the measured work is the sampler's.
+fn time_kind<T: Scalar>(
+    kind: MapKind,
+    caps: &[(T, T)],
+    points: &[[T; 2]],
+    rounds: usize,
+) -> (f64, f64) {
+    let mut best_total = f64::INFINITY;
+    let mut best_setup = f64::INFINITY;
+    for _ in 0..rounds {
+        let start = Instant::now();
+        let mut acc = T::ZERO;
+        for (i, &(a, b)) in caps.iter().enumerate() {
+            let pts = &points[(i * SAMPLES_PER_CAP) % points.len()..][..SAMPLES_PER_CAP];
+            acc += match kind {
+                MapKind::Cone => run_samples(&ConeSampler::from_angles(a, b).expect("valid"), pts),
+                MapKind::Parallel => run_samples(
+                    &ParallelMap::new(Cap::from_angles(a, b).expect("valid")),
+                    pts,
+                ),
+                MapKind::Radial => {
+                    run_samples(&RadialMap::new(Cap::from_angles(a, b).expect("valid")), pts)
+                }
+            };
+        }
+        black_box(acc);
+        best_total = best_total.min(start.elapsed().as_secs_f64());
+
+        let start = Instant::now();
+        for &(a, b) in caps {
+            match kind {
+                MapKind::Cone => {
+                    black_box(ConeSampler::from_angles(black_box(a), black_box(b)).expect("valid"));
+                }
+                MapKind::Parallel => {
+                    black_box(ParallelMap::new(
+                        Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
+                    ));
+                }
+                MapKind::Radial => {
+                    black_box(RadialMap::new(
+                        Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
+                    ));
+                }
+            }
+        }
+        best_setup = best_setup.min(start.elapsed().as_secs_f64());
+    }
+    let n = caps.len() as f64;
+    (
+        best_total * 1e9 / (n * SAMPLES_PER_CAP as f64),
+        best_setup * 1e9 / n,
+    )
+}
+
+#[inline]
+fn run_samples<T: Scalar, S: Sampler<T>>(s: &S, pts: &[[T; 2]]) -> T {
+    let mut acc = T::ZERO;
+    for &u in pts {
+        if let Some(smp) = s.sample(black_box(u)) {
+            acc += smp.direction.z;
+        }
+    }
+    acc
+}
+
+/// All measurements of the benchmark, in one run.
+pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
+    let (n, rounds) = if quick { (2048, 3) } else { (16384, 7) };
+    let mut rng = Rng(99);
+    let points64: Vec<[f64; 2]> = (0..4096).map(|_| [rng.uniform(), rng.uniform()]).collect();
+    let mut out = Vec::new();
+    for caps_kind in [Caps::Mixed, Caps::Partial] {
+        let c = caps(caps_kind, n, 7);
+        for precision in ["f32", "f64"] {
+            let mut recs = Vec::new();
+            for kind in [MapKind::Cone, MapKind::Parallel, MapKind::Radial] {
+                let (per_sample, setup) = if precision == "f32" {
+                    let c32: Vec<(f32, f32)> =
+                        c.iter().map(|&(a, b)| (a as f32, b as f32)).collect();
+                    let p32: Vec<[f32; 2]> = points64
+                        .iter()
+                        .map(|p| [p[0] as f32, p[1] as f32])
+                        .collect();
+                    time_kind(kind, &c32, &p32, rounds)
+                } else {
+                    time_kind(kind, &c, &points64, rounds)
+                };
+                progress();
+                recs.push((kind, per_sample, setup));
+            }
+            let cone = recs[0].1;
+            for (kind, per_sample, setup) in recs {
+                out.push(Record {
+                    sampler: kind,
+                    precision,
+                    caps: caps_kind,
+                    ns_per_sample: per_sample,
+                    ns_setup: setup,
+                    ratio_to_cone: per_sample / cone,
+                });
+            }
+        }
+    }
+    let _ = build::<f64>;
+    out
+}
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let quick = args.iter().any(|a| a == "--quick");
+    let json_out = args.iter().any(|a| a == "--json");
+    let recs = measure(quick, || {});
+    if json_out {
+        let v: Vec<Value> = recs.iter().map(Record::to_json).collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+        );
+    } else {
+        println!(
+            "{:<9} {:<4} {:<8} {:>12} {:>10} {:>8}",
+            "sampler", "prec", "caps", "ns/sample", "ns setup", "× cone"
+        );
+        for r in &recs {
+            println!(
+                "{:<9} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2}",
+                sampler_name(r.sampler),
+                r.precision,
+                r.caps.name(),
+                r.ns_per_sample,
+                r.ns_setup,
+                r.ratio_to_cone
+            );
+        }
+    }
+    Ok(())
+}
