@@ -96,12 +96,6 @@ pub fn caps(dist: Caps, n: usize, seed: u64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn build<T: Scalar>(kind: MapKind, a: T, b: T) -> Option<Box<dyn Sampler<T>>> {
-    // Boxing is outside the timed loops' inner work: see `time_kind`.
-    let cap = Cap::from_angles(a, b).ok()?;
-    Some(crate::query::sampler_for(kind, cap))
-}
-
 /// Times set-up + 16 samples per cap, and set-up alone, for one sampler.
 /// Monomorphic loops (no boxing) so that the measured work is the sampler's.
 fn time_kind<T: Scalar>(
@@ -207,7 +201,6 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
             }
         }
     }
-    let _ = build::<f64>;
     out
 }
 
