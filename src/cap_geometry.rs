@@ -14,7 +14,9 @@ use crate::Scalar;
 /// Which part of the cap is above the horizon (MATH.md §1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Visibility {
-    /// β ≤ −α: nothing is visible; the projected area is 0.
+    /// β ≤ −α: nothing is visible; the projected area is 0. Also any cap
+    /// whose projected area underflows below the smallest normal number of
+    /// the precision (there is nothing to sample, and 1/F would overflow).
     Hidden,
     /// −α < β < 0: the centre is below the horizon; the projection is a lune.
     Lune,
@@ -434,14 +436,12 @@ impl<T: Scalar> Cap<T> {
             cos_b,
             ..
         } = trig;
-        let sb = sin_b.abs();
         let vers_b = sin_b * sin_b / (T::ONE + cos_b);
         let ellipse = Ellipse {
             centre_x: cos_a * cos_b,
-            semi_x: sin_a * sb,
+            semi_x: sin_a * sin_b.abs(),
             semi_y: sin_a,
         };
-        let axay = ellipse.semi_x * ellipse.semi_y;
         let mut cap = Self {
             trig,
             visibility,
@@ -455,6 +455,33 @@ impl<T: Scalar> Cap<T> {
             area: T::ZERO,
             lune_method: LuneMethod::Closed,
         };
+        cap.compute_area();
+        // A visible cap whose F underflows below the smallest normal number
+        // (α of ~1e-19 in f32, ~1e-154 in f64, less at grazing elevations)
+        // has nothing to sample, and 1/F would overflow: it is reported as
+        // hidden (the documented clamp of MATH.md §9's tiny caps).
+        if !(cap.area >= T::MIN_POSITIVE) {
+            cap.visibility = Visibility::Hidden;
+            cap.area = T::ZERO;
+            cap.half_lune = T::ZERO;
+            cap.half_ellipse = T::ZERO;
+        }
+        cap
+    }
+
+    /// F and the case-specific quantities of §3 (tangency, φ_u, φ_l, E, L).
+    fn compute_area(&mut self) {
+        let Trig {
+            sin_a,
+            cos_a,
+            sin_b,
+            cos_b,
+            ..
+        } = self.trig;
+        let sb = sin_b.abs();
+        let axay = self.ellipse.semi_x * self.ellipse.semi_y;
+        let visibility = self.visibility;
+        let cap = self;
         match visibility {
             Visibility::Hidden => {}
             Visibility::Full => {
@@ -463,7 +490,7 @@ impl<T: Scalar> Cap<T> {
             }
             Visibility::EllipseAndLune | Visibility::Lune => {
                 // P = sqrt(sin(α+β) sin(α−β)) = cos β · y_l (no cancellation).
-                let p = (trig.sin_sum.max(T::ZERO) * trig.sin_diff.max(T::ZERO)).sqrt();
+                let p = (cap.trig.sin_sum.max(T::ZERO) * cap.trig.sin_diff.max(T::ZERO)).sqrt();
                 let cb = cos_b.max(T::MIN_POSITIVE);
                 cap.tangency = ((cos_a / cb).min(T::ONE), (p / cb).min(T::ONE));
                 let phi_x = p.atan2(cos_a);
@@ -485,7 +512,6 @@ impl<T: Scalar> Cap<T> {
                 }
             }
         }
-        cap
     }
 
     /// Projected area of a lune-only cap, F = seg(x_l) − a_x a_y seg(u)

@@ -117,9 +117,12 @@ impl<T: Scalar> Sampler<T> for ConeSampler<T> {
         })
     }
 
-    /// 1/Ω inside the cap (above or below the horizon), 0 elsewhere.
+    /// 1/Ω inside the cap (above or below the horizon), 0 elsewhere. A cap
+    /// whose Ω underflows below the smallest normal number (α ≲ 1e-19 in
+    /// f32) has no finite density: its pdf is reported as 0 (documented
+    /// clamp; its samples are the centre direction).
     fn pdf(&self, direction: Vec3<T>) -> T {
-        if self.inside(direction) {
+        if self.solid_angle >= T::MIN_POSITIVE && self.inside(direction) {
             T::ONE / self.solid_angle
         } else {
             T::ZERO

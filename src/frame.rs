@@ -60,7 +60,9 @@ impl<T: Scalar> Vec3<T> {
     pub fn normalized(self) -> Option<Self> {
         let l = self.length();
         if l > T::ZERO && l.is_finite() {
-            Some(self * (T::ONE / l))
+            // Divide rather than multiply by 1/l, which overflows for a
+            // subnormal length.
+            Some(Self::new(self.x / l, self.y / l, self.z / l))
         } else {
             None
         }

@@ -181,10 +181,18 @@ fn sin2_half<T: Scalar>(x: T) -> T {
     s * s
 }
 
+/// cos²(x/2).
+#[inline]
+fn cos2_half<T: Scalar>(x: T) -> T {
+    let c = (x * T::HALF).cos();
+    c * c
+}
+
 impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// t' = 2t − 1; y = sign(t') A⁻¹(|t'| F/2); x = (1 − s) x_min + s x_max;
     /// z = sqrt((ρ − x)(ρ + x)) with
-    /// ρ − x = 2ρ[(1 − s) sin²(ψ_hi/2) + s sin²(ψ_lo/2)], so that z keeps
+    /// ρ − x = 2ρ[(1 − s) sin²(ψ_hi/2) + s sin²(ψ_lo/2)] and
+    /// ρ + x = 2ρ[(1 − s) cos²(ψ_hi/2) + s cos²(ψ_lo/2)], so that z keeps
     /// full relative precision near the horizon (§4).
     fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
         if self.cap.visibility() == Visibility::Hidden {
@@ -200,9 +208,14 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let y = c.y.copysign(tp);
         let (x_min, x_max) = self.chord_ends(&c);
         let x = (T::ONE - s) * x_min + s * x_max;
+        // ρ ∓ x as blends of the ends' 2ρ sin²(ψ/2) and 2ρ cos²(ψ/2): both
+        // factors of z² = (ρ − x)(ρ + x) keep their relative precision, near
+        // the horizon on either side of the cap.
         let rho_minus_x =
             T::TWO * c.rho * ((T::ONE - s) * sin2_half(c.psi_hi) + s * sin2_half(c.psi_lo));
-        let z = (rho_minus_x * (c.rho + x)).sqrt_pos();
+        let rho_plus_x =
+            T::TWO * c.rho * ((T::ONE - s) * cos2_half(c.psi_hi) + s * cos2_half(c.psi_lo));
+        let z = (rho_minus_x * rho_plus_x).sqrt_pos();
         Some(Sample {
             direction: Vec3::new(x, y, z),
             iterations,

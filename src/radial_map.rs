@@ -122,11 +122,17 @@ impl<T: Scalar> RadialMap<T> {
         (self.cap.sin_cos_beta().0.abs() * ray.sin).atan2(ray.cos)
     }
 
-    /// r_E(θ) = a_x / sqrt(cos²θ + sin²β sin²θ).
+    /// r_E(θ) = a_x / sqrt(cos²θ + sin²β sin²θ), written
+    /// sin α / hypot(cos θ / |sin β|, sin θ) so that a tiny |sin β| (whose
+    /// a_x = sin α |sin β| may underflow) still gives r_E(π/2) = sin α.
     #[inline]
     fn r_e(&self, ray: Ray<T>) -> T {
-        let sb = self.cap.sin_cos_beta().0;
-        self.cap.ellipse().semi_x / ray.cos.hypot(sb * ray.sin)
+        let sb = self.cap.sin_cos_beta().0.abs();
+        if sb > T::ZERO {
+            self.cap.sin_cos_alpha().0 / (ray.cos / sb).hypot(ray.sin)
+        } else {
+            T::ZERO
+        }
     }
 
     /// Lune only: r_C − r_E = z_E² / (r_C + r_E + 2 x_e cos θ), where z_E is

@@ -1,0 +1,44 @@
+//! Fuzz target: caps from (α, β) and from sines and cosines, f32 and f64.
+//! Invalid input must give exactly the documented error; valid input a cap
+//! with finite, in-range geometry.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use projcap::Cap;
+use projcap_fuzz::{angles, check_cap, expected_angle_error, number, Bytes, Precision};
+
+fn run<T: Precision>(b: &mut Bytes) {
+    let (a, be) = angles::<T>(b);
+    match Cap::<T>::from_angles(a, be) {
+        Ok(cap) => {
+            assert_eq!(expected_angle_error(a, be), None);
+            check_cap(&cap);
+        }
+        Err(e) => assert_eq!(Some(e), expected_angle_error(a, be), "α={a:?} β={be:?}"),
+    }
+    // Sines and cosines: raw, or those of the angles.
+    let raw = b.byte() % 2 == 0;
+    let (sa, ca, sb, cb) = if raw {
+        let near = [T::ZERO, T::ONE, -T::ONE];
+        (
+            number::<T>(b, &near),
+            number::<T>(b, &near),
+            number::<T>(b, &near),
+            number::<T>(b, &near),
+        )
+    } else {
+        let (s, c) = a.sin_cos();
+        let (t, d) = be.sin_cos();
+        (s, c, t, d)
+    };
+    if let Ok(cap) = Cap::<T>::from_sin_cos(sa, ca, sb, cb) {
+        assert!(sa.is_finite() && ca.is_finite() && sb.is_finite() && cb.is_finite());
+        check_cap(&cap);
+    }
+}
+
+fuzz_target!(|data: &[u8]| {
+    let mut b = Bytes::new(data);
+    run::<f32>(&mut b);
+    run::<f64>(&mut b);
+});

@@ -1,0 +1,277 @@
+//! Shared input decoding and contract checks for the fuzz targets.
+//!
+//! Inputs are decoded so that the special values are reached often: each
+//! number is chosen by a selector byte among ±0, subnormals, ±∞, NaN, 1,
+//! π/2 and its neighbours, values within a few ulps of the case boundaries
+//! (β = ±α, β = 0), of the ends of [0, 1] for s and t, or raw bits.
+
+use projcap::{
+    Cap, CapError, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility,
+};
+
+/// A reader of fuzz bytes.
+pub struct Bytes<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Bytes<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        Self { data, pos: 0 }
+    }
+    pub fn byte(&mut self) -> u8 {
+        let b = self.data.get(self.pos).copied().unwrap_or(0);
+        self.pos += 1;
+        b
+    }
+    pub fn u64(&mut self) -> u64 {
+        let mut v = 0u64;
+        for _ in 0..8 {
+            v = (v << 8) | self.byte() as u64;
+        }
+        v
+    }
+    /// Uniform-ish in [0, 1] from 8 bytes.
+    pub fn unit(&mut self) -> f64 {
+        (self.u64() >> 11) as f64 / ((1u64 << 53) - 1) as f64
+    }
+}
+
+/// A precision the fuzz targets run in.
+pub trait Precision: Scalar {
+    /// Reinterprets raw bits.
+    fn from_bits64(bits: u64) -> Self;
+    /// The next representable number towards +∞ (`k` steps, k may be < 0).
+    fn ulps(self, k: i32) -> Self;
+    fn subnormal() -> Self;
+    fn infinity() -> Self;
+    fn nan() -> Self;
+}
+
+impl Precision for f32 {
+    fn from_bits64(bits: u64) -> Self {
+        f32::from_bits(bits as u32)
+    }
+    fn ulps(self, k: i32) -> Self {
+        if !self.is_finite() {
+            return self;
+        }
+        let mut v = self;
+        for _ in 0..k.unsigned_abs() {
+            v = if k > 0 { v.next_up() } else { v.next_down() };
+        }
+        v
+    }
+    fn subnormal() -> Self {
+        f32::from_bits(3)
+    }
+    fn infinity() -> Self {
+        f32::INFINITY
+    }
+    fn nan() -> Self {
+        f32::NAN
+    }
+}
+
+impl Precision for f64 {
+    fn from_bits64(bits: u64) -> Self {
+        f64::from_bits(bits)
+    }
+    fn ulps(self, k: i32) -> Self {
+        if !self.is_finite() {
+            return self;
+        }
+        let mut v = self;
+        for _ in 0..k.unsigned_abs() {
+            v = if k > 0 { v.next_up() } else { v.next_down() };
+        }
+        v
+    }
+    fn subnormal() -> Self {
+        f64::from_bits(3)
+    }
+    fn infinity() -> Self {
+        f64::INFINITY
+    }
+    fn nan() -> Self {
+        f64::NAN
+    }
+}
+
+/// A number that hits the special values often; `near` are values whose
+/// neighbourhood matters (case boundaries, ends of ranges).
+pub fn number<T: Precision>(b: &mut Bytes, near: &[T]) -> T {
+    let sel = b.byte();
+    let k = (b.byte() % 9) as i32 - 4;
+    match sel % 16 {
+        0 => T::ZERO,
+        1 => -T::ZERO,
+        2 => T::subnormal(),
+        3 => -T::subnormal(),
+        4 => T::infinity(),
+        5 => -T::infinity(),
+        6 => T::nan(),
+        7 => T::FRAC_PI_2.ulps(k),
+        8 | 9 | 10 if !near.is_empty() => near[(b.byte() as usize) % near.len()].ulps(k),
+        11 => T::from_bits64(b.u64()),
+        _ => T::from_f64(b.unit()),
+    }
+}
+
+/// An aperture and elevation, often near the case boundaries.
+pub fn angles<T: Precision>(b: &mut Bytes) -> (T, T) {
+    let mut alpha = number::<T>(
+        b,
+        &[
+            T::from_f64(1e-4),
+            T::from_f64(0.00465),
+            T::ONE,
+            T::FRAC_PI_2,
+        ],
+    );
+    if b.byte() % 2 == 0 && alpha.is_finite() {
+        alpha =
+            T::from_f64(b.unit() * core::f64::consts::FRAC_PI_2).max(alpha.abs().min(T::FRAC_PI_2));
+    }
+    let beta = number::<T>(
+        b,
+        &[
+            alpha,
+            -alpha,
+            T::ZERO,
+            T::from_f64(0.5) * alpha,
+            -T::from_f64(0.5) * alpha,
+        ],
+    );
+    let beta = if b.byte() % 3 == 0 && beta.is_finite() && alpha.is_finite() {
+        // A thin lune: β = −(α − δ) with δ = α·2^(−k).
+        let d = alpha * T::from_f64(2f64.powi(-((b.byte() % 40) as i32)));
+        -(alpha - d)
+    } else {
+        beta
+    };
+    (alpha, beta)
+}
+
+/// The documented error of `Cap::from_angles`, computed independently.
+pub fn expected_angle_error<T: Scalar>(alpha: T, beta: T) -> Option<CapError> {
+    if !alpha.is_finite() || !beta.is_finite() {
+        Some(CapError::NotFinite)
+    } else if !(alpha > T::ZERO && alpha <= T::FRAC_PI_2) {
+        Some(CapError::ApertureOutOfRange)
+    } else if !(beta.abs() <= T::FRAC_PI_2) {
+        Some(CapError::ElevationOutOfRange)
+    } else {
+        None
+    }
+}
+
+/// Checks the geometry a cap exposes.
+pub fn check_cap<T: Scalar>(cap: &Cap<T>) {
+    let f = cap.projected_solid_angle();
+    assert!(f.is_finite() && f >= T::ZERO, "F = {f:?}");
+    assert!(
+        f.to_f64() <= core::f64::consts::PI * (1.0 + 1e-6),
+        "F = {f:?} above π"
+    );
+    let omega = cap.solid_angle();
+    // Ω = 2π(1 − cos α) may underflow to 0 for subnormal α; never NaN or < 0.
+    assert!(omega.is_finite() && omega >= T::ZERO, "Ω = {omega:?}");
+    let e = cap.ellipse();
+    assert!(e.centre_x.is_finite() && e.semi_x.is_finite() && e.semi_y.is_finite());
+    if let Some((x, y)) = cap.tangency() {
+        assert!(x.is_finite() && y.is_finite() && x >= T::ZERO && y >= T::ZERO);
+    }
+    assert_eq!(
+        cap.visibility() == Visibility::Hidden,
+        f == T::ZERO || cap.visibility() == Visibility::Hidden
+    );
+}
+
+/// The §3 membership test in f64: x cos β + z sin β ≥ cos α − tol, z ≥ 0.
+///
+/// Tolerance 16 ε of the precision: every component of a returned unit
+/// direction is within a few ulps (≤ 4 ε) of the exact point in the cap,
+/// which moves the dot product with the unit cap centre by at most
+/// 3 · 4 ε; 16 ε adds a margin for the rounding of sin β and cos β.
+pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
+    let (_, ca) = cap.sin_cos_alpha();
+    let (sb, cb) = cap.sin_cos_beta();
+    let (x, y, z) = (d.x.to_f64(), d.y.to_f64(), d.z.to_f64());
+    let eps = T::EPSILON.to_f64();
+    assert!(
+        x.is_finite() && y.is_finite() && z.is_finite(),
+        "direction {d:?}"
+    );
+    let len = (x * x + y * y + z * z).sqrt();
+    assert!((len - 1.0).abs() <= 8.0 * eps, "length {len} of {d:?}");
+    let dot = x * cb.to_f64() + z * sb.to_f64();
+    assert!(
+        dot >= ca.to_f64() - 16.0 * eps,
+        "outside the cap: {dot} < {ca:?} for {d:?}"
+    );
+    if projected {
+        assert!(z >= 0.0, "below the horizon: {d:?}");
+    }
+}
+
+/// Sample one map at (s, t) and check the whole contract.
+pub fn check_map<T: Scalar>(cap: Cap<T>, which: u8, u: [T; 2]) {
+    let (name, sampler): (&str, Box<dyn Sampler<T>>) = match which % 3 {
+        0 => ("parallel", Box::new(ParallelMap::new(cap))),
+        1 => ("radial", Box::new(RadialMap::new(cap))),
+        _ => ("cone", Box::new(ConeSampler::new(&cap))),
+    };
+    let projected = name != "cone";
+    let Some(s) = sampler.sample(u) else {
+        assert!(
+            projected && cap.visibility() == Visibility::Hidden,
+            "{name}: None for a visible cap"
+        );
+        return;
+    };
+    assert!(!(projected && cap.visibility() == Visibility::Hidden));
+    assert!(
+        s.iterations <= T::MAX_ROOT_ITERATIONS,
+        "{name}: {} iterations",
+        s.iterations
+    );
+    check_in_cap(&cap, s.direction, projected);
+    let pdf = sampler.pdf(s.direction);
+    assert!(pdf.is_finite() && pdf >= T::ZERO, "{name}: pdf {pdf:?}");
+    let inv = sampler
+        .invert(s.direction)
+        .expect("finite direction of a visible cap");
+    for v in inv {
+        assert!(v >= T::ZERO && v <= T::ONE, "{name}: invert gave {inv:?}");
+    }
+}
+
+/// Invert an arbitrary direction: no panic, (s, t) in [0, 1]² or `None` for
+/// non-finite input or a hidden cap.
+pub fn check_invert<T: Scalar>(cap: Cap<T>, which: u8, d: Vec3<T>) {
+    let sampler: Box<dyn Sampler<T>> = match which % 3 {
+        0 => Box::new(ParallelMap::new(cap)),
+        1 => Box::new(RadialMap::new(cap)),
+        _ => Box::new(ConeSampler::new(&cap)),
+    };
+    let pdf = sampler.pdf(d);
+    assert!(pdf.is_finite() && pdf >= T::ZERO, "pdf {pdf:?} at {d:?}");
+    match sampler.invert(d) {
+        Some(st) => {
+            assert!(d.is_finite());
+            for v in st {
+                assert!(v >= T::ZERO && v <= T::ONE, "invert gave {st:?} for {d:?}");
+            }
+        }
+        None => {
+            assert!(!d.is_finite() || (which % 3 != 2 && cap.visibility() == Visibility::Hidden))
+        }
+    }
+}
+
+/// Sample coordinates, often at or just outside the ends of [0, 1].
+pub fn unit_pair<T: Precision>(b: &mut Bytes) -> [T; 2] {
+    let near = [T::ZERO, T::ONE, T::HALF];
+    [number::<T>(b, &near), number::<T>(b, &near)]
+}

@@ -1,0 +1,120 @@
+//! Inputs found by the fuzz targets (`fuzz/`), kept as regression tests.
+//! Each was a failure before its fix; the comment says what failed.
+
+use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
+
+fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 3] {
+    [
+        Box::new(ParallelMap::new(cap)),
+        Box::new(RadialMap::new(cap)),
+        Box::new(ConeSampler::new(&cap)),
+    ]
+}
+
+fn check<T: Scalar>(alpha: T, beta: T) {
+    let cap = Cap::from_angles(alpha, beta).unwrap();
+    let f = cap.projected_solid_angle();
+    assert!(f.is_finite() && f >= T::ZERO);
+    for m in all_samplers(cap) {
+        for u in [[T::ZERO, T::ZERO], [T::HALF, T::HALF], [T::ONE, T::ONE]] {
+            if let Some(s) = m.sample(u) {
+                let pdf = m.pdf(s.direction);
+                assert!(
+                    pdf.is_finite() && pdf >= T::ZERO,
+                    "pdf {pdf:?} for α={alpha:?} β={beta:?}"
+                );
+                assert!(s.direction.is_finite());
+            }
+        }
+        let pdf = m.pdf(Vec3::new(T::ONE, T::ZERO, T::ZERO));
+        assert!(pdf.is_finite());
+    }
+}
+
+#[test]
+fn subnormal_aperture_gives_no_nan_pdf() {
+    // fuzz parallel_map / radial_map: α = a subnormal, β = 0 had F = 0 and a
+    // NaN pdf (0/0); such caps are now reported as hidden.
+    check(f32::from_bits(3), 0.0);
+    check(f64::from_bits(3), 0.0);
+    check(1e-30f32, 1e-31);
+    check(1e-200f64, -1e-201);
+    let cap = Cap::<f32>::from_angles(f32::from_bits(3), 0.0).unwrap();
+    assert_eq!(cap.visibility(), Visibility::Hidden);
+    assert!(ParallelMap::new(cap).sample([0.5, 0.5]).is_none());
+}
+
+#[test]
+fn smallest_caps_with_a_normal_area_still_sample() {
+    // The threshold is the smallest normal F: just above it, samples exist.
+    let cap = Cap::<f32>::from_angles(1e-15, 0.5).unwrap();
+    assert_ne!(cap.visibility(), Visibility::Hidden);
+    let s = ParallelMap::new(cap).sample([0.3, 0.3]).unwrap();
+    assert!(s.direction.is_finite());
+}
+
+/// The §3 membership test in f64 with a tolerance of 16 ε (as the fuzz
+/// targets): dot with the centre ≥ cos α − 16 ε, unit length, z ≥ 0.
+fn assert_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>) {
+    let (_, ca) = cap.sin_cos_alpha();
+    let (sb, cb) = cap.sin_cos_beta();
+    let eps = T::EPSILON.to_f64();
+    let (x, y, z) = (d.x.to_f64(), d.y.to_f64(), d.z.to_f64());
+    assert!(
+        ((x * x + y * y + z * z).sqrt() - 1.0).abs() <= 8.0 * eps,
+        "length of {d:?}"
+    );
+    assert!(
+        x * cb.to_f64() + z * sb.to_f64() >= ca.to_f64() - 16.0 * eps,
+        "outside: {d:?}"
+    );
+    assert!(z >= 0.0);
+}
+
+#[test]
+fn subnormal_normal_component_normalises() {
+    // fuzz cap_from_world: a normal (0, −4e-45, 0) was scaled by 1/|n| = ∞.
+    let n = Vec3::new(0.0f32, -4e-45, 0.0);
+    let (cap, frame) = Cap::from_sphere(
+        Vec3::new(1.5707966, 0.0, 0.0),
+        n,
+        Vec3::new(-4e-45, -4e-45, -4e-45),
+        0.9999998,
+    )
+    .unwrap();
+    assert!(frame.x.is_finite() && frame.y.is_finite() && frame.z.is_finite());
+    assert_eq!(frame.z, Vec3::new(0.0, -1.0, 0.0));
+    assert!(cap.projected_solid_angle().is_finite());
+}
+
+#[test]
+fn radial_lune_with_subnormal_elevation_keeps_unit_length() {
+    // fuzz radial_map: β = −4e-45 made a_x underflow to 0, so r_E(π/2) was 0
+    // instead of sin α and the sample (x_e, 0, 0) was not a unit vector.
+    let cap = Cap::<f32>::from_angles(0.004649998, -4e-45).unwrap();
+    let m = RadialMap::new(cap);
+    for u in [[0.0, 0.0], [0.5, 0.0], [1.0, 1.0], [0.3, 0.7]] {
+        assert_in_cap(&cap, m.sample(u).unwrap().direction);
+    }
+}
+
+#[test]
+fn parallel_map_near_the_horizon_on_the_far_side() {
+    // fuzz parallel_map: α = 1.5707843, β = π/2 (a full cap reaching down to
+    // 1.2e-5 above the horizon): ρ + x cancelled and z came out 0.
+    let cap = Cap::<f32>::from_angles(1.5707843, f32::FRAC_PI_2).unwrap();
+    let m = ParallelMap::new(cap);
+    for u in [[0.0, 0.968_627_45], [0.0, 0.5], [1.0, 0.03], [0.0, 0.999]] {
+        assert_in_cap(&cap, m.sample(u).unwrap().direction);
+    }
+}
+
+#[test]
+fn cone_of_an_underflowing_solid_angle_has_a_finite_pdf() {
+    // fuzz cone_sampling: Ω = 2π(1 − cos α) underflowed to 0 and 1/Ω = ∞.
+    let cap = Cap::<f32>::from_angles(1e-30, 0.3).unwrap();
+    let cone = ConeSampler::new(&cap);
+    let s = cone.sample([0.5, 0.5]).unwrap();
+    assert!(s.direction.is_finite());
+    assert_eq!(cone.pdf(s.direction), 0.0);
+}
