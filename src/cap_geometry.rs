@@ -30,7 +30,8 @@ pub enum Visibility {
 /// out-of-domain input instead of panicking (MATH.md §9).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CapError {
-    /// An input was NaN or infinite.
+    /// An input was NaN or infinite (or, for a sphere light, the distance
+    /// to its centre overflows).
     NotFinite,
     /// The aperture is not in (0, π/2] (for sines and cosines: sin α ≤ 0 or
     /// cos α < 0; for a sphere: radius ≤ 0).
@@ -116,6 +117,25 @@ pub struct Cap<T> {
     /// F.
     area: T,
     lune_method: LuneMethod,
+}
+
+/// The frame with Z = `n` and X along the tangential part `vt` of the
+/// direction to the light (§8). `vt` is re-orthogonalised against n (one
+/// Gram–Schmidt step: the subtraction that formed it leaves rounding noise
+/// along n when the light is near the zenith); when it is too short to carry
+/// a direction (`usable` false, or zero after the step), any tangent is taken.
+fn tangent_frame<T: Scalar>(n: Vec3<T>, vt: Vec3<T>, usable: bool) -> Frame<T> {
+    // Normalise first (robustly, also for subnormal lengths), then remove
+    // the component along n. vt is tangential by construction: if what is
+    // left is short (vt mostly rounding noise along n), take any tangent.
+    let x = vt.normalized().map(|x| x - n * x.dot(n));
+    match x {
+        Some(x) if usable && x.length() >= T::HALF => match x.normalized() {
+            Some(x) => Frame::from_normal_and_tangent(n, x),
+            None => Frame::from_normal(n),
+        },
+        _ => Frame::from_normal(n),
+    }
 }
 
 /// Scales (s, c) to unit length unless it already is within rounding
@@ -300,10 +320,11 @@ impl<T: Scalar> Cap<T> {
     /// and the local frame of MATH.md §1 (§8).
     ///
     /// With v = centre − point, d = |v|, h = n·v, v_t = v − h n:
-    /// sin α = r/d, cos α = sqrt((d − r)(d + r))/d, sin β = h/d,
+    /// sin α = r/d, cos α = sqrt((1 − sin α)(1 + sin α)), sin β = h/d,
     /// cos β = |v_t|/d, and sin(α ± β) from the exact identity
-    /// sin(α+β) sin(α−β) = (r − h)(r + h)/d², so that a sphere that barely
-    /// rises above the horizon (r + h small) keeps its precision. X = v_t/|v_t|,
+    /// sin(α+β) sin(α−β) = (r − h)(r + h)/d², with r + h (or r − h) formed
+    /// from the unscaled lengths, so that a sphere that barely rises above
+    /// the horizon keeps its precision. X = v_t/|v_t|,
     /// or any tangent when the centre is at the zenith.
     ///
     /// # Errors
@@ -334,22 +355,19 @@ impl<T: Scalar> Cap<T> {
         let h = v.dot(n);
         let vt = v - n * h;
         let lt = vt.length();
-        let frame = match vt.normalized() {
-            Some(x) if lt > d * T::EPSILON => Frame::from_normal_and_tangent(n, x),
-            _ => Frame::from_normal(n),
-        };
+        let frame = tangent_frame(n, vt, lt > T::from_f64(16.0) * d * T::EPSILON);
         let r = radius;
-        let cd = ((d - r) * (d + r)).sqrt_pos();
+        // Everything in units of d, so that no product overflows.
         let sin_a = r / d;
-        let cos_a = cd / d;
+        let cos_a = ((T::ONE - sin_a) * (T::ONE + sin_a)).sqrt_pos();
         let sin_b = (h / d).clamp_to(-T::ONE, T::ONE);
         let cos_b = (lt / d).min(T::ONE);
-        // sin α cos β and cos α |sin β|, times d².
-        let p = r * lt;
-        let q = cd * h.abs();
-        let big = (p + q) / (d * d);
-        let small = if p + q > T::ZERO {
-            (r - h.abs()) * (r + h.abs()) / (p + q)
+        // sin α cos β and cos α |sin β| are both ≥ 0; the smaller of
+        // sin(α ± β) is (sin²α − sin²β)/(their sum), with
+        // sin α − |sin β| = (r − |h|)/d formed from the unscaled lengths.
+        let big = sin_a * cos_b + cos_a * sin_b.abs();
+        let small = if big > T::ZERO {
+            ((r - h.abs()) / d) * (sin_a + sin_b.abs()) / big
         } else {
             T::ZERO
         };
@@ -372,8 +390,8 @@ impl<T: Scalar> Cap<T> {
         let trig = Trig {
             sin_a,
             cos_a,
-            // 1 − cd/d = r² / (d (d + cd)).
-            vers_a: r * r / (d * (d + cd)),
+            // 1 − cos α = sin²α / (1 + cos α).
+            vers_a: sin_a * sin_a / (T::ONE + cos_a),
             sin_b,
             cos_b,
             sum: sin_sum.atan2(cc - ss),
@@ -412,10 +430,7 @@ impl<T: Scalar> Cap<T> {
         let h = l.dot(n).clamp_to(-T::ONE, T::ONE);
         let lt = l - n * h;
         let cos_b = lt.length().min(T::ONE);
-        let frame = match lt.normalized() {
-            Some(x) if cos_b > T::EPSILON => Frame::from_normal_and_tangent(n, x),
-            _ => Frame::from_normal(n),
-        };
+        let frame = tangent_frame(n, lt, cos_b > T::from_f64(16.0) * T::EPSILON);
         let (sin_a, cos_a) = angular_radius.sin_cos();
         let half = (angular_radius * T::HALF).sin();
         let mut cap = Self::from_sin_cos(sin_a, cos_a.max(T::ZERO), h, cos_b)?;

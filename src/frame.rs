@@ -54,18 +54,19 @@ impl<T: Scalar> Vec3<T> {
         self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
     }
 
-    /// The vector scaled to unit length, or `None` when its length is zero or
-    /// not finite.
+    /// The vector scaled to unit length, or `None` when it is zero or has a
+    /// non-finite component. Accurate for subnormal and huge components.
     #[inline]
     pub fn normalized(self) -> Option<Self> {
-        let l = self.length();
-        if l > T::ZERO && l.is_finite() {
-            // Divide rather than multiply by 1/l, which overflows for a
-            // subnormal length.
-            Some(Self::new(self.x / l, self.y / l, self.z / l))
-        } else {
-            None
+        // Scale by the largest component first: subnormal components keep
+        // too few bits for their length, and 1/|v| may overflow.
+        let m = self.x.abs().max(self.y.abs()).max(self.z.abs());
+        if !(m > T::ZERO && m.is_finite()) {
+            return None;
         }
+        let v = Self::new(self.x / m, self.y / m, self.z / m);
+        let l = v.length();
+        Some(Self::new(v.x / l, v.y / l, v.z / l))
     }
 }
 

@@ -118,3 +118,37 @@ fn cone_of_an_underflowing_solid_angle_has_a_finite_pdf() {
     assert!(s.direction.is_finite());
     assert_eq!(cone.pdf(s.direction), 0.0);
 }
+
+#[test]
+fn normals_with_subnormal_components_normalise_to_unit_length() {
+    // fuzz cap_from_world: (3e-45, 3e-45, 3e-45) normalised to ~0.6 per
+    // component: subnormals keep too few bits for their length.
+    for v in [
+        Vec3::new(3e-45f32, 3e-45, 3e-45),
+        Vec3::new(f32::MAX, f32::MAX, 1.0),
+        Vec3::new(1e-40, 0.0, -2e-40),
+    ] {
+        let n = v.normalized().unwrap();
+        assert!((n.length() - 1.0).abs() < 1e-6, "{v:?} → {n:?}");
+    }
+    assert!(Vec3::new(0.0f64, 0.0, 0.0).normalized().is_none());
+    assert!(Vec3::new(f64::INFINITY, 0.0, 0.0).normalized().is_none());
+}
+
+#[test]
+fn frames_stay_orthonormal_at_subnormal_scales() {
+    // fuzz cap_from_world: a light whose tangential offset was subnormal gave
+    // an X axis not orthogonal to the normal.
+    let n = Vec3::new(1.0f32, 1.0, 1.0);
+    for (p, c) in [
+        (Vec3::new(0.0f32, 0.0, 0.0), Vec3::new(1e-44, 1e-44, 0.0)),
+        (Vec3::new(0.0, 0.0, 0.0), Vec3::new(2.0, 2.0, 2.0 - 1e-6)),
+    ] {
+        if let Ok((_, f)) = Cap::from_sphere(p, n, c, 1e-46) {
+            assert!(
+                f.x.dot(f.z).abs() < 1e-5 && (f.x.length() - 1.0).abs() < 1e-5,
+                "{f:?}"
+            );
+        }
+    }
+}

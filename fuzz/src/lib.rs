@@ -170,8 +170,11 @@ pub fn expected_angle_error<T: Scalar>(alpha: T, beta: T) -> Option<CapError> {
 pub fn check_cap<T: Scalar>(cap: &Cap<T>) {
     let f = cap.projected_solid_angle();
     assert!(f.is_finite() && f >= T::ZERO, "F = {f:?}");
+    // F ≤ π sin²α ≤ π, up to the 4-ulp slack of unit length that
+    // `from_sin_cos` accepts without renormalising (s² + c² ≤ 1 + 8 ε).
+    let slack = 1.0 + 16.0 * T::EPSILON.to_f64();
     assert!(
-        f.to_f64() <= core::f64::consts::PI * (1.0 + 1e-6),
+        f.to_f64() <= core::f64::consts::PI * slack,
         "F = {f:?} above π"
     );
     let omega = cap.solid_angle();
