@@ -71,7 +71,7 @@ pub use cone_sampling::ConeSampler;
 pub use frame::{Frame, Vec3};
 pub use parallel_map::ParallelMap;
 pub use radial_map::RadialMap;
-pub use root_finding::{solve_monotone, Root};
+pub use root_finding::{solve_monotone, solve_monotone_with, Root, RootOptions};
 pub use sampler::{Sample, Sampler};
 pub use scalar::Scalar;
 

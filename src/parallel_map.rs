@@ -10,7 +10,7 @@
 
 use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::solve_monotone;
+use crate::root_finding::{solve_monotone_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{x_minus_sin, x_plus_sin_inverse};
 use crate::Scalar;
@@ -23,6 +23,7 @@ pub struct ParallelMap<T> {
     phi_max: T,
     /// Ellipse + lune: A(φ_u), where the lune part of the partial area ends.
     area_at_phi_u: T,
+    options: RootOptions,
 }
 
 impl<T: Scalar> ParallelMap<T> {
@@ -37,11 +38,19 @@ impl<T: Scalar> ParallelMap<T> {
             cap,
             phi_max,
             area_at_phi_u: T::ZERO,
+            options: RootOptions::default(),
         };
         if cap.visibility() == Visibility::EllipseAndLune {
             map.area_at_phi_u = map.partial_area(cap.phi_u());
         }
         map
+    }
+
+    /// The same map with other root-finder settings (an opt-in speed for
+    /// accuracy trade; the default is exact, §6).
+    pub fn with_root_options(mut self, options: RootOptions) -> Self {
+        self.options = options;
+        self
     }
 
     /// The cap this map samples.
@@ -169,7 +178,14 @@ impl<T: Scalar> ParallelMap<T> {
             }
             _ => (T::ZERO, pu, pu * (T::ONE - (T::ONE - g).cbrt())),
         };
-        let root = solve_monotone(|phi| self.area_and_density(phi), target, lo, hi, guess);
+        let root = solve_monotone_with(
+            self.options,
+            |phi| self.area_and_density(phi),
+            target,
+            lo,
+            hi,
+            guess,
+        );
         (root.x, root.iterations, root.converged)
     }
 }

@@ -12,7 +12,7 @@
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::solve_monotone;
+use crate::root_finding::{solve_monotone_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{integrate_4, x_minus_sin};
 use crate::Scalar;
@@ -33,6 +33,7 @@ pub struct RadialMap<T> {
     /// Area of the lune part up to θ = π/4 (when φ_l > π/4): where the
     /// root search switches from θ to π/2 − θ.
     area_quarter: T,
+    options: RootOptions,
 }
 
 /// A ray from the ellipse centre: sin θ, cos θ and the distances to the unit
@@ -59,6 +60,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_max: cap.phi_l(),
             theta_max_complement: T::FRAC_PI_2 - cap.phi_l(),
             area_quarter: T::ZERO,
+            options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
             // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
@@ -72,6 +74,13 @@ impl<T: Scalar> RadialMap<T> {
             }
         }
         map
+    }
+
+    /// The same map with other root-finder settings (an opt-in speed for
+    /// accuracy trade; the default is exact, §6).
+    pub fn with_root_options(mut self, options: RootOptions) -> Self {
+        self.options = options;
+        self
     }
 
     /// The cap this map samples.
@@ -202,7 +211,8 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 frac * hi
             };
-            let root = solve_monotone(
+            let root = solve_monotone_with(
+                self.options,
                 |th| {
                     let ray = self.ray(th);
                     (self.lune_part_area(ray), self.lune_part_density(ray))
@@ -228,7 +238,8 @@ impl<T: Scalar> RadialMap<T> {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
             };
-            let root = solve_monotone(
+            let root = solve_monotone_with(
+                self.options,
                 |eta| {
                     let ray = ray_eta(eta);
                     (-self.lune_part_area(ray), self.lune_part_density(ray))
@@ -401,13 +412,21 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                     let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
                     done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
                 } else {
+                    // Area past the ray, measured from the end (χ = π) with
+                    // 1 − |t'| = 2 min(t, 1 − t), exact: F/2 − target =
+                    // (1 − |t'|) F/2 = ½ a_x a_y (π − χ). Subtracting from
+                    // K instead would lose the digits of a small ellipse.
                     let pu = self.cap.phi_u();
-                    let chi = (pu + T::TWO * (target - self.k) / axay).clamp_to(pu, T::PI);
-                    let (sc, cc) = chi.sin_cos();
+                    let one_minus_g = T::TWO * t.min(T::ONE - t);
+                    let zeta = (one_minus_g * self.cap.projected_solid_angle() / axay)
+                        .clamp_to(T::ZERO, T::PI - pu);
+                    // χ = π − ζ.
+                    let (sz, cz) = zeta.sin_cos();
+                    let (sc, cc) = (sz, -cz);
                     let omc = if cc >= T::ZERO {
                         sc * sc / (T::ONE + cc)
                     } else {
-                        T::ONE - cc
+                        T::ONE + cz
                     };
                     done(self.ellipse_point(sc, cc, omc, s, tp), 0, true)
                 }

@@ -15,8 +15,8 @@
 //! new iterate below that tolerance (quadratic convergence makes the last
 //! confirming evaluation unnecessary).
 //!
-//! *Bound.* At most [`Scalar::MAX_ROOT_ITERATIONS`] evaluations of G, fixed
-//! at compile time (48 for f32, 96 for f64: more than bisection alone needs
+//! *Bound.* At most [`Scalar::MAX_ROOT_ITERATIONS`] evaluations of G (or
+//! fewer, with [`RootOptions`]), fixed at compile time (48 for f32, 96 for f64: more than bisection alone needs
 //! to reach the tolerance from any bracket of the crate).
 //!
 //! *Fallback.* When the budget is spent, the current iterate (always inside
@@ -42,12 +42,47 @@ pub struct Root<T> {
     pub converged: bool,
 }
 
+/// Knobs of the root finder, for trading accuracy for speed (opt-in: the
+/// default is the exact mode, and the lab charts what each setting costs
+/// in accuracy).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct RootOptions {
+    /// Most evaluations of G; values above [`Scalar::MAX_ROOT_ITERATIONS`]
+    /// are clamped to it, 0 returns the first guess unrefined.
+    pub max_iterations: u32,
+    /// Relative tolerance on x, in units of ε (default 4).
+    pub tolerance_ulps: u32,
+}
+
+impl Default for RootOptions {
+    /// The exact mode: the full iteration bound and a 4-ulp tolerance.
+    fn default() -> Self {
+        Self {
+            max_iterations: u32::MAX,
+            tolerance_ulps: 4,
+        }
+    }
+}
+
 /// Solves G(x) = `target` for x in [`lo`, `hi`], where `g(x)` returns
-/// (G(x), G'(x)) for a non-decreasing G, starting from `guess`.
+/// (G(x), G'(x)) for a non-decreasing G, starting from `guess`, with the
+/// default (exact) [`RootOptions`].
 ///
 /// See the module documentation for the method, the stopping rule and the
 /// bounds.
 pub fn solve_monotone<T: Scalar, G: FnMut(T) -> (T, T)>(
+    g: G,
+    target: T,
+    lo: T,
+    hi: T,
+    guess: T,
+) -> Root<T> {
+    solve_monotone_with(RootOptions::default(), g, target, lo, hi, guess)
+}
+
+/// [`solve_monotone`] with explicit [`RootOptions`].
+pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
+    options: RootOptions,
     mut g: G,
     target: T,
     lo: T,
@@ -57,16 +92,24 @@ pub fn solve_monotone<T: Scalar, G: FnMut(T) -> (T, T)>(
     let mut lo = lo;
     let mut hi = hi.max(lo);
     let (lo0, hi0) = (lo, hi);
-    let tol = T::from_f64(4.0) * T::EPSILON;
+    let budget = options.max_iterations.min(T::MAX_ROOT_ITERATIONS);
+    let tol = T::from_f64(options.tolerance_ulps.max(1) as f64) * T::EPSILON;
     let mut x = if guess >= lo && guess <= hi {
         guess
     } else {
         (lo + hi) * T::HALF
     };
+    if budget == 0 {
+        return Root {
+            x,
+            iterations: 0,
+            converged: false,
+        };
+    }
     let mut iterations = 0;
     // Length of the previous Newton step (0: the previous step bisected).
     let mut last_newton = T::ZERO;
-    while iterations < T::MAX_ROOT_ITERATIONS {
+    while iterations < budget {
         iterations += 1;
         let (value, slope) = g(x);
         let r = value - target;
