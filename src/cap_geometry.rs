@@ -61,7 +61,7 @@ pub struct Ellipse<T> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum LuneMethod {
     /// No lune, or the segment difference of §3 is well conditioned
-    /// (condition number ≤ 4 in f32, ≤ 64 in f64): the maps then use the
+    /// (condition number ≤ 4 in f32, ≤ 64 in f64, ≤ 1e12 in wider types): the maps then use the
     /// closed-form partial areas of §4 and §5 too.
     Closed,
     /// Lune only, α near π/2: the regrouped difference
@@ -547,8 +547,11 @@ impl<T: Scalar> Cap<T> {
         // 1e-13 of F).
         let c = if T::EPSILON > T::from_f64(1e-10) {
             T::from_f64(4.0)
-        } else {
+        } else if T::EPSILON > T::from_f64(1e-20) {
             T::from_f64(64.0)
+        } else {
+            // Wider types (double-double, used as a truth by the lab).
+            T::from_f64(1e12)
         };
         if subtracted * (c + T::ONE) <= seg_x * (c - T::ONE) {
             return (seg_x - subtracted, LuneMethod::Closed);

@@ -7,6 +7,7 @@
 //! - `projcap-lab bench --json [--quick]`: the speed measurements alone.
 
 mod bench;
+mod dd;
 mod query;
 mod report;
 

@@ -2,7 +2,8 @@
 //!
 //! *Method.* For |x| < 1 the Taylor series
 //! x − sin x = x³/3! − x⁵/5! + x⁷/7! − …, summed by Horner's rule in x² up to
-//! the x¹⁹ term: the first omitted term is below 2⁻⁵⁷ of the sum at |x| = 1.
+//! the x¹⁹ term: the first omitted term is below 2⁻⁵⁷ of the sum at |x| = 1
+//! (enough for f64; wider types are not served beyond that).
 //! For |x| ≥ 1 the direct difference loses at most a factor
 //! 1/(1 − sin 1) ≈ 6.3 of relative precision, so it is used as it is.
 //!
@@ -15,18 +16,9 @@
 
 use crate::Scalar;
 
-/// 1/(2k+1)! for k = 1..=9, the coefficients of the series of `x − sin x`.
-const INV_ODD_FACTORIALS: [f64; 9] = [
-    1.0 / 6.0,
-    1.0 / 120.0,
-    1.0 / 5040.0,
-    1.0 / 362_880.0,
-    1.0 / 39_916_800.0,
-    1.0 / 6_227_020_800.0,
-    1.0 / 1_307_674_368_000.0,
-    1.0 / 355_687_428_096_000.0,
-    1.0 / 121_645_100_408_832_000.0,
-];
+/// The ratios of consecutive series terms, x²/((2k+2)(2k+3)) for
+/// k = 1..=8, as the integers (2k+2)(2k+3).
+const TERM_RATIOS: [f64; 8] = [20.0, 42.0, 72.0, 110.0, 156.0, 210.0, 272.0, 342.0];
 
 /// `x − sin x`, accurate to a few ulps also for small x (see the module
 /// documentation for the method and bounds).
@@ -34,12 +26,14 @@ const INV_ODD_FACTORIALS: [f64; 9] = [
 pub fn x_minus_sin<T: Scalar>(x: T) -> T {
     if x.abs() < T::ONE {
         let x2 = x * x;
-        // Horner from the highest term: c1 − x²(c2 − x²(c3 − …)).
-        let mut acc = T::ZERO;
-        for &c in INV_ODD_FACTORIALS.iter().rev() {
-            acc = T::from_f64(c) - x2 * acc;
+        // x³/3! (1 − x²/20 (1 − x²/42 (1 − …))): each coefficient is the
+        // reciprocal of a small integer, formed in T (folded to a constant in
+        // f32 and f64, exact in wider types).
+        let mut acc = T::ONE;
+        for &d in TERM_RATIOS.iter().rev() {
+            acc = T::ONE - x2 * (T::ONE / T::from_f64(d)) * acc;
         }
-        x * x2 * acc
+        x * x2 * (T::ONE / T::from_f64(6.0)) * acc
     } else {
         x - x.sin()
     }
