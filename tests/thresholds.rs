@@ -151,7 +151,7 @@ fn radial_chart_switch_at_a_quarter_turn_is_seamless() {
             let d = m.sample([0.5, t]).unwrap().direction;
             d.y.atan2(d.x - cap.ellipse().centre_x)
         };
-        if !(theta(1.0 - 1e-9) > quarter) {
+        if theta(1.0 - 1e-9).is_nan() || theta(1.0 - 1e-9) <= quarter {
             continue;
         }
         let (mut lo, mut hi) = (0.5, 1.0 - 1e-9);
