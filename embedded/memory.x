@@ -1,0 +1,6 @@
+/* mps2-an386 (Cortex-M4F): 4 MiB SSRAM1 for code at 0, SRAM at 0x20000000. */
+MEMORY
+{
+  FLASH : ORIGIN = 0x00000000, LENGTH = 4M
+  RAM   : ORIGIN = 0x20000000, LENGTH = 2M
+}

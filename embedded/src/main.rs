@@ -1,0 +1,89 @@
+//! Firmware self-test: samples a fixed set of caps with both projected maps
+//! and the cone in f32 on the (emulated) Cortex-M4F, checks the invariants —
+//! finite unit directions inside the cap, z ≥ 0 for the projected maps, the
+//! inverse round trip, F against values computed on the host — prints a
+//! one-line summary over semihosting and exits with success or failure.
+#![no_std]
+#![no_main]
+
+use cortex_m_rt::entry;
+use cortex_m_semihosting::{debug, hprintln};
+use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Vec3, Visibility};
+
+include!(concat!(env!("OUT_DIR"), "/caps.rs"));
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    hprintln!("projcap selftest: PANIC");
+    debug::exit(debug::EXIT_FAILURE);
+    loop {}
+}
+
+/// §3 membership in f64 with the fuzz targets' tolerance (16 ε of f32).
+fn in_cap(cap: &Cap<f32>, d: Vec3<f32>, projected: bool) -> bool {
+    let (_, ca) = cap.sin_cos_alpha();
+    let (sb, cb) = cap.sin_cos_beta();
+    let (x, y, z) = (d.x as f64, d.y as f64, d.z as f64);
+    let eps = f32::EPSILON as f64;
+    let len2 = x * x + y * y + z * z;
+    x.is_finite()
+        && y.is_finite()
+        && z.is_finite()
+        && (len2 - 1.0).abs() <= 16.0 * eps
+        && x * cb as f64 + z * sb as f64 >= ca as f64 - 16.0 * eps
+        && (!projected || z >= 0.0)
+}
+
+#[entry]
+fn main() -> ! {
+    let (mut checks, mut failures) = (0u32, 0u32);
+    let mut check = |ok: bool| {
+        checks += 1;
+        if !ok {
+            failures += 1;
+        }
+    };
+    for &(alpha, beta, f_host) in CAPS {
+        let Ok(cap) = Cap::<f32>::from_angles(alpha, beta) else {
+            check(false);
+            continue;
+        };
+        let f = cap.projected_solid_angle();
+        check(if f_host == 0.0 { f == 0.0 } else { ((f / f_host) - 1.0).abs() <= 1e-5 });
+        if cap.visibility() == Visibility::Hidden {
+            continue;
+        }
+        let maps: [(&dyn Sampler<f32>, bool); 3] = [
+            (&ParallelMap::new(cap), true),
+            (&RadialMap::new(cap), true),
+            (&ConeSampler::new(&cap), false),
+        ];
+        for (m, projected) in maps {
+            for i in 0..4 {
+                for j in 0..4 {
+                    let u = [(i as f32 + 0.5) / 4.0, (j as f32 + 0.5) / 4.0];
+                    let Some(s) = m.sample(u) else {
+                        check(false);
+                        continue;
+                    };
+                    check(in_cap(&cap, s.direction, projected));
+                    check(s.iterations <= 48);
+                    // Round trip, within what an f32 direction resolves on a
+                    // cap of radius α (about ε / α).
+                    let tol = 1e-4 + 64.0 * f32::EPSILON / cap.sin_cos_alpha().0;
+                    match m.invert(s.direction) {
+                        Some([si, ti]) => {
+                            let dt = (ti - u[1]).abs();
+                            let dt = if projected { dt } else { dt.min(1.0 - dt) };
+                            check((si - u[0]).abs() <= tol && dt <= tol);
+                        }
+                        None => check(false),
+                    }
+                }
+            }
+        }
+    }
+    hprintln!("projcap selftest: {} caps, {} checks, {} failures", CAPS.len(), checks, failures);
+    debug::exit(if failures == 0 { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
+    loop {}
+}
