@@ -65,6 +65,7 @@ pub mod root_finding;
 pub mod sampler;
 pub mod scalar;
 pub mod special;
+pub mod stratified;
 
 pub use cap_geometry::{Cap, CapError, Ellipse, LuneMethod, Visibility};
 pub use cone_sampling::ConeSampler;
