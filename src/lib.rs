@@ -58,6 +58,8 @@
 
 pub mod cap_geometry;
 pub mod cone_sampling;
+#[cfg(feature = "micromath")]
+pub mod fast_f32;
 pub mod frame;
 pub mod parallel_map;
 pub mod radial_map;
@@ -69,6 +71,8 @@ pub mod stratified;
 
 pub use cap_geometry::{Cap, CapError, Ellipse, LuneMethod, Visibility};
 pub use cone_sampling::ConeSampler;
+#[cfg(feature = "micromath")]
+pub use fast_f32::FastF32;
 pub use frame::{Frame, Vec3};
 pub use parallel_map::ParallelMap;
 pub use radial_map::RadialMap;
