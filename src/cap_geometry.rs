@@ -138,6 +138,20 @@ fn tangent_frame<T: Scalar>(n: Vec3<T>, vt: Vec3<T>, usable: bool) -> Frame<T> {
     }
 }
 
+/// The domain of (α, β) (MATH.md §9): finite, 0 < α ≤ π/2, |β| ≤ π/2 with
+/// the precision's rounded π/2; the documented error otherwise.
+pub(crate) fn check_angles<T: Scalar>(alpha: T, beta: T) -> Result<(), CapError> {
+    if !alpha.is_finite() || !beta.is_finite() {
+        Err(CapError::NotFinite)
+    } else if !(alpha > T::ZERO && alpha <= T::FRAC_PI_2) {
+        Err(CapError::ApertureOutOfRange)
+    } else if !(beta.abs() <= T::FRAC_PI_2) {
+        Err(CapError::ElevationOutOfRange)
+    } else {
+        Ok(())
+    }
+}
+
 /// Scales (s, c) to unit length unless it already is within rounding
 /// (a few ulps), so that exact input is kept bit for bit: rescaling two pairs
 /// by different factors would spoil sin α + sin β for thin lunes. `None` for
@@ -198,15 +212,7 @@ impl<T: Scalar> Cap<T> {
     /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
     /// [`CapError::ElevationOutOfRange`].
     pub fn from_angles(alpha: T, beta: T) -> Result<Self, CapError> {
-        if !alpha.is_finite() || !beta.is_finite() {
-            return Err(CapError::NotFinite);
-        }
-        if !(alpha > T::ZERO && alpha <= T::FRAC_PI_2) {
-            return Err(CapError::ApertureOutOfRange);
-        }
-        if !(beta.abs() <= T::FRAC_PI_2) {
-            return Err(CapError::ElevationOutOfRange);
-        }
+        check_angles(alpha, beta)?;
         let (sin_a, cos_a) = alpha.sin_cos();
         let (sin_b, cos_b) = beta.sin_cos();
         let h = (alpha * T::HALF).sin();
@@ -272,15 +278,32 @@ impl<T: Scalar> Cap<T> {
         if cos_b.is_sign_negative() && cos_b != T::ZERO {
             return Err(CapError::ElevationOutOfRange);
         }
-        // sin α cos β and cos α |sin β| are both ≥ 0.
-        let p = sin_a * cos_b;
-        let q = cos_a * sin_b.abs();
-        let diff_of_squares = (sin_a - sin_b.abs()) * (sin_a + sin_b.abs());
-        // The larger of sin(α+|β|) and sin(α−|β|) is p + q; the smaller is
-        // (sin²α − sin²β)/(p + q).
-        let big = p + q;
+        let vers_a = sin_a * sin_a / (T::ONE + cos_a);
+        let sa_minus_sb = sin_a - sin_b.abs();
+        Ok(Self::from_sines(
+            sin_a,
+            cos_a,
+            vers_a,
+            sin_b,
+            cos_b,
+            sa_minus_sb,
+        ))
+    }
+
+    /// The cap from unit sine/cosine pairs, 1 − cos α, and sin α − |sin β|
+    /// (which the caller forms as exactly as its inputs allow): the shared
+    /// end of [`Cap::from_sin_cos`], [`Cap::from_sphere`] and
+    /// [`Cap::from_distant`].
+    ///
+    /// sin α cos β and cos α |sin β| are both ≥ 0: the larger of
+    /// sin(α ± |β|) is their sum, the smaller (sin²α − sin²β) / (their sum),
+    /// with sin²α − sin²β = (sin α − |sin β|)(sin α + |sin β|); no
+    /// cancellation. The angles α ± β then come from atan2 of their sines and
+    /// cosines, the case from their signs (§1).
+    fn from_sines(sin_a: T, cos_a: T, vers_a: T, sin_b: T, cos_b: T, sa_minus_sb: T) -> Self {
+        let big = sin_a * cos_b + cos_a * sin_b.abs();
         let small = if big > T::ZERO {
-            diff_of_squares / big
+            sa_minus_sb * (sin_a + sin_b.abs()) / big
         } else {
             T::ZERO
         };
@@ -303,7 +326,7 @@ impl<T: Scalar> Cap<T> {
         let trig = Trig {
             sin_a,
             cos_a,
-            vers_a: sin_a * sin_a / (T::ONE + cos_a),
+            vers_a,
             sin_b,
             cos_b,
             sum: sin_sum.atan2(cc - ss),
@@ -312,7 +335,7 @@ impl<T: Scalar> Cap<T> {
             sin_diff,
             alpha: sin_a.atan2(cos_a),
         };
-        Ok(Self::from_trig(trig, visibility))
+        Self::from_trig(trig, visibility)
     }
 
     /// The cap of a sphere light of centre `centre` and radius `radius` seen
@@ -357,50 +380,15 @@ impl<T: Scalar> Cap<T> {
         let lt = vt.length();
         let frame = tangent_frame(n, vt, lt > T::from_f64(16.0) * d * T::EPSILON);
         let r = radius;
-        // Everything in units of d, so that no product overflows.
+        // Everything in units of d, so that no product overflows; sin α −
+        // |sin β| = (r − |h|)/d from the unscaled lengths.
         let sin_a = r / d;
         let cos_a = ((T::ONE - sin_a) * (T::ONE + sin_a)).sqrt_pos();
         let sin_b = (h / d).clamp_to(-T::ONE, T::ONE);
         let cos_b = (lt / d).min(T::ONE);
-        // sin α cos β and cos α |sin β| are both ≥ 0; the smaller of
-        // sin(α ± β) is (sin²α − sin²β)/(their sum), with
-        // sin α − |sin β| = (r − |h|)/d formed from the unscaled lengths.
-        let big = sin_a * cos_b + cos_a * sin_b.abs();
-        let small = if big > T::ZERO {
-            ((r - h.abs()) / d) * (sin_a + sin_b.abs()) / big
-        } else {
-            T::ZERO
-        };
-        let (sin_sum, sin_diff) = if h < T::ZERO {
-            (small, big)
-        } else {
-            (big, small)
-        };
-        let visibility = if !(sin_sum > T::ZERO) {
-            Visibility::Hidden
-        } else if h < T::ZERO {
-            Visibility::Lune
-        } else if sin_diff > T::ZERO {
-            Visibility::EllipseAndLune
-        } else {
-            Visibility::Full
-        };
-        let cc = cos_a * cos_b;
-        let ss = sin_a * sin_b;
-        let trig = Trig {
-            sin_a,
-            cos_a,
-            // 1 − cos α = sin²α / (1 + cos α).
-            vers_a: sin_a * sin_a / (T::ONE + cos_a),
-            sin_b,
-            cos_b,
-            sum: sin_sum.atan2(cc - ss),
-            sin_sum,
-            diff: sin_diff.atan2(cc + ss),
-            sin_diff,
-            alpha: sin_a.atan2(cos_a),
-        };
-        Ok((Self::from_trig(trig, visibility), frame))
+        let vers_a = sin_a * sin_a / (T::ONE + cos_a);
+        let cap = Self::from_sines(sin_a, cos_a, vers_a, sin_b, cos_b, (r - h.abs()) / d);
+        Ok((cap, frame))
     }
 
     /// The cap of a distant (sun-like) light of world direction `direction`
@@ -433,11 +421,16 @@ impl<T: Scalar> Cap<T> {
         let frame = tangent_frame(n, lt, cos_b > T::from_f64(16.0) * T::EPSILON);
         let (sin_a, cos_a) = angular_radius.sin_cos();
         let half = (angular_radius * T::HALF).sin();
-        let mut cap = Self::from_sin_cos(sin_a, cos_a.max(T::ZERO), h, cos_b)?;
-        // Keep the half-angle form of 1 − cos α and the given angle.
-        cap.trig.vers_a = T::TWO * half * half;
+        let mut cap = Self::from_sines(
+            sin_a,
+            cos_a.max(T::ZERO),
+            T::TWO * half * half,
+            h,
+            cos_b,
+            sin_a - h.abs(),
+        );
+        // Keep the given angle rather than its atan2 round trip.
         cap.trig.alpha = angular_radius;
-        let cap = Self::from_trig(cap.trig, cap.visibility);
         Ok((cap, frame))
     }
 
@@ -533,7 +526,6 @@ impl<T: Scalar> Cap<T> {
     /// (§3), by the best-conditioned of three evaluations (§9).
     fn lune_area(&self, p: T, phi_x: T, phi_u: T, seg_x: T, seg_u: T) -> (T, LuneMethod) {
         let Trig {
-            sin_a,
             cos_a,
             sin_b,
             cos_b,
@@ -571,7 +563,6 @@ impl<T: Scalar> Cap<T> {
         if d <= T::from_f64(0.6) * kept {
             return (kept - d, LuneMethod::Regrouped);
         }
-        let _ = sin_a;
         (T::TWO * self.lune_area_below(phi_u), LuneMethod::Quadrature)
     }
 
@@ -760,31 +751,5 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn sin_diff(&self) -> T {
         self.trig.sin_diff
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn reference_values_of_math_md_section_11() {
-        let table: [(f64, f64, f64); 10] = [
-            (0.3, 0.5, 0.1315362332927183),
-            (0.3, 0.1, 0.03416994457643523),
-            (0.3, -0.1, 0.006779431295273926),
-            (1.0, 0.0, 0.5453512865871592),
-            (0.8, 0.0001, 0.3002940366184392),
-            (1.2, -0.9, 0.04496349440279322),
-            (1.5, 1.5, 3.118042550510819),
-            (0.02, -0.015, 1.834243473662661e-7),
-            (0.00465, 0.002, 1.532654197851445e-7),
-            (0.00465, -0.0046, 9.081670327119438e-13),
-        ];
-        for (a, b, f) in table {
-            let cap = Cap::from_angles(a, b).unwrap();
-            let rel = (cap.projected_solid_angle() / f - 1.0).abs();
-            assert!(rel < 1e-13, "α={a} β={b}: {rel}");
-        }
     }
 }

@@ -40,15 +40,7 @@ impl<T: Scalar> ConeSampler<T> {
     /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
     /// [`CapError::ElevationOutOfRange`].
     pub fn from_angles(alpha: T, beta: T) -> Result<Self, CapError> {
-        if !alpha.is_finite() || !beta.is_finite() {
-            return Err(CapError::NotFinite);
-        }
-        if !(alpha > T::ZERO && alpha <= T::FRAC_PI_2) {
-            return Err(CapError::ApertureOutOfRange);
-        }
-        if !(beta.abs() <= T::FRAC_PI_2) {
-            return Err(CapError::ElevationOutOfRange);
-        }
+        crate::cap_geometry::check_angles(alpha, beta)?;
         let h = (alpha * T::HALF).sin();
         let (sin_b, cos_b) = beta.sin_cos();
         Ok(Self::from_parts(sin_b, cos_b.max(T::ZERO), T::TWO * h * h))

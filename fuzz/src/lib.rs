@@ -278,3 +278,19 @@ pub fn unit_pair<T: Precision>(b: &mut Bytes) -> [T; 2] {
     let near = [T::ZERO, T::ONE, T::HALF];
     [number::<T>(b, &near), number::<T>(b, &near)]
 }
+
+/// The whole body of the three sampler targets: decode a cap and (s, t) in
+/// f32, then in f64, and check sampler `which` (0 parallel, 1 radial, 2 cone).
+pub fn fuzz_map(data: &[u8], which: u8) {
+    let mut b = Bytes::new(data);
+    let (a, be) = angles::<f32>(&mut b);
+    let u = unit_pair::<f32>(&mut b);
+    if let Ok(cap) = Cap::from_angles(a, be) {
+        check_map(cap, which, u);
+    }
+    let (a, be) = angles::<f64>(&mut b);
+    let u = unit_pair::<f64>(&mut b);
+    if let Ok(cap) = Cap::from_angles(a, be) {
+        check_map(cap, which, u);
+    }
+}

@@ -1,0 +1,490 @@
+//! `report`: the main job. Writes `index.html` (open it in a browser),
+//! `results.json` (every figure shown), SVG charts and PNG renders into the
+//! output directory (default `report/`).
+
+mod accuracy;
+mod render;
+mod stability;
+pub mod svg;
+mod tradeoff;
+mod warp;
+
+use crate::bench::{self, sampler_name, Record};
+use crate::query::MapKind;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+fn bar(len: u64, what: &str) -> ProgressBar {
+    let pb = ProgressBar::new(len);
+    pb.set_style(
+        ProgressStyle::with_template("{msg:<28} [{bar:40}] {pos}/{len} {elapsed}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    pb.set_message(what.to_string());
+    pb
+}
+
+fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> Result<(), String> {
+    std::fs::write(dir.join(name), bytes).map_err(|e| format!("writing {name}: {e}"))
+}
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let quick = args.iter().any(|a| a == "--quick");
+    let out: PathBuf = crate::flag_value(args, "--out").unwrap_or("report").into();
+    std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
+    let started = Instant::now();
+    let mut results = serde_json::Map::new();
+    let mut html = String::new();
+
+    // 1. Speed.
+    let pb = bar(12, "speed (bench)");
+    let records = bench::measure(quick, || pb.inc(1));
+    pb.finish();
+    let speed_files = speed_charts(&records);
+    for (name, svg) in &speed_files {
+        write(&out, name, svg)?;
+    }
+    results.insert(
+        "speed".into(),
+        records
+            .iter()
+            .map(Record::to_json)
+            .collect::<Vec<_>>()
+            .into(),
+    );
+
+    // 2. Accuracy against the truth tables, and iteration statistics.
+    let pb = ProgressBar::new_spinner();
+    pb.set_message("accuracy against mpmath truth");
+    pb.enable_steady_tick(std::time::Duration::from_millis(120));
+    let acc = accuracy::run(quick);
+    pb.finish_with_message("accuracy against mpmath truth: done");
+    results.insert("accuracy".into(), acc.clone());
+
+    // 2b. The root finder's speed–accuracy trade-off.
+    let pb = bar(tradeoff::ticks(), "root-finder trade-off");
+    let (trade_files, trade) = tradeoff::run(quick, || pb.inc(1));
+    pb.finish();
+    for (name, svg) in &trade_files {
+        write(&out, name, svg)?;
+    }
+    results.insert("root_finder_tradeoff".into(), trade.clone());
+
+    // 3. Stability maps.
+    let n = if quick { 24 } else { 48 };
+    let pb = bar(n as u64, "stability maps");
+    let (stab_files, stab) = stability::run(n, || pb.inc(1));
+    pb.finish();
+    for (name, svg) in &stab_files {
+        write(&out, name, svg)?;
+    }
+    results.insert("stability".into(), stab.clone());
+
+    // 4. Warping plots.
+    let warp_files = warp::run();
+    for (name, svg) in &warp_files {
+        write(&out, name, svg)?;
+    }
+
+    // 5. Rendering.
+    let (render_json, render_files) = render_section(&out, quick)?;
+    results.insert("render".into(), render_json.clone());
+
+    results.insert(
+        "run".into(),
+        json!({"quick": quick, "seconds": started.elapsed().as_secs_f64(),
+               "threads": std::thread::available_parallelism().map_or(1, |n| n.get())}),
+    );
+    let results = Value::Object(results);
+    write(
+        &out,
+        "results.json",
+        serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?,
+    )?;
+
+    html_page(
+        &mut html,
+        &records,
+        &acc,
+        &stab,
+        &stab_files,
+        &warp_files,
+        &render_json,
+        &render_files,
+        &speed_files,
+        &trade,
+        quick,
+    );
+    write(&out, "index.html", &html)?;
+    println!(
+        "report written to {}/index.html in {:.1} s",
+        out.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+fn speed_charts(records: &[Record]) -> Vec<(String, String)> {
+    let mut files = Vec::new();
+    for caps in ["mixed", "partial"] {
+        let rows: Vec<(String, f64, &'static str)> = records
+            .iter()
+            .filter(|r| r.caps.name() == caps)
+            .map(|r| {
+                let colour = match r.sampler {
+                    MapKind::Cone => svg::PALETTE[2],
+                    MapKind::Parallel => svg::PALETTE[0],
+                    MapKind::Radial => svg::PALETTE[1],
+                };
+                (
+                    format!("{} {}", sampler_name(r.sampler), r.precision),
+                    r.ratio_to_cone,
+                    colour,
+                )
+            })
+            .collect();
+        let title =
+            format!("cost per sample relative to cone sampling, {caps} caps (16 samples per cap)");
+        files.push((
+            format!("speed_{caps}.svg"),
+            svg::bar_chart(&title, "× cone (dashed: 1×)", &rows, Some(1.0)),
+        ));
+    }
+    files
+}
+
+fn render_section(out: &Path, quick: bool) -> Result<(Value, Vec<String>), String> {
+    let scene = render::Scene::new();
+    let (w, h, ref_m) = if quick {
+        (160, 100, 16)
+    } else {
+        (320, 200, 32)
+    };
+    let ms = [1usize, 2, 4, 8];
+    let kinds = [MapKind::Cone, MapKind::Parallel, MapKind::Radial];
+    let pb = bar((1 + ms.len() * kinds.len()) as u64, "rendering");
+    let reference = render::render(&scene, MapKind::Parallel, ref_m, w, h, 1);
+    pb.inc(1);
+    let exposure = 1.6;
+    write(
+        out,
+        "render_reference.png",
+        render::to_png(&reference, exposure),
+    )?;
+    let mut files = vec!["render_reference.png".to_string()];
+    let mut table = Vec::new();
+    let mut series_spp = Vec::new();
+    let mut series_time = Vec::new();
+    for (k, &kind) in kinds.iter().enumerate() {
+        let mut pts_spp = Vec::new();
+        let mut pts_time = Vec::new();
+        for &m in &ms {
+            let img = render::render(&scene, kind, m, w, h, 1000 + m as u64);
+            pb.inc(1);
+            let spp = m * m;
+            let e = render::rmse(&img, &reference);
+            let (unocc, n_unocc) = render::unoccluded_error(&img, &reference);
+            let name = format!("render_{}_{spp}spp.png", sampler_name(kind));
+            write(out, &name, render::to_png(&img, exposure))?;
+            files.push(name);
+            if m == 1 {
+                let en = format!("error_{}_1spp.png", sampler_name(kind));
+                write(out, &en, render::error_png(&img, &reference, 4.0))?;
+                files.push(en);
+            }
+            pts_spp.push((spp as f64, e));
+            pts_time.push((img.seconds, e));
+            table.push(json!({"sampler": sampler_name(kind), "spp": spp, "rmse": e, "seconds": img.seconds,
+                              "unoccluded_max_relative_error": unocc, "unoccluded_pixels": n_unocc}));
+        }
+        let colour = svg::PALETTE[k];
+        series_spp.push(svg::Series {
+            name: sampler_name(kind).into(),
+            points: pts_spp,
+            colour,
+        });
+        series_time.push(svg::Series {
+            name: sampler_name(kind).into(),
+            points: pts_time,
+            colour,
+        });
+    }
+    pb.finish();
+    write(
+        out,
+        "render_rmse_spp.svg",
+        svg::line_chart(
+            "RMSE against samples per pixel (per light)",
+            "spp",
+            "RMSE",
+            &series_spp,
+            true,
+            true,
+        ),
+    )?;
+    write(
+        out,
+        "render_rmse_time.svg",
+        svg::line_chart(
+            "RMSE against render time",
+            "seconds",
+            "RMSE",
+            &series_time,
+            true,
+            true,
+        ),
+    )?;
+    // Equal time: each sampler's RMSE interpolated (log–log) at the time of cone @ 64 spp.
+    let budget = table
+        .iter()
+        .find(|r| r["sampler"] == "cone" && r["spp"] == 64)
+        .and_then(|r| r["seconds"].as_f64())
+        .unwrap_or(1.0);
+    let equal_time: Vec<Value> = series_time
+        .iter()
+        .map(
+            |s| json!({"sampler": s.name, "rmse_at_budget": interpolate_loglog(&s.points, budget)}),
+        )
+        .collect();
+    Ok((
+        json!({"width": w, "height": h, "reference": {"sampler": "parallel", "spp": ref_m * ref_m, "seconds": reference.seconds},
+               "runs": table, "equal_time": {"budget_seconds": budget, "by_sampler": equal_time}}),
+        files,
+    ))
+}
+
+fn interpolate_loglog(points: &[(f64, f64)], x: f64) -> f64 {
+    let mut p: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|q| q.0 > 0.0 && q.1 > 0.0)
+        .collect();
+    p.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if p.is_empty() {
+        return f64::NAN;
+    }
+    if x <= p[0].0 {
+        return p[0].1;
+    }
+    for w in p.windows(2) {
+        if x <= w[1].0 {
+            let f = (x.ln() - w[0].0.ln()) / (w[1].0.ln() - w[0].0.ln());
+            return (w[0].1.ln() + f * (w[1].1.ln() - w[0].1.ln())).exp();
+        }
+    }
+    // Beyond the last point: extrapolate with the last slope.
+    let (a, b) = (p[p.len() - 2], p[p.len() - 1]);
+    let slope = (b.1.ln() - a.1.ln()) / (b.0.ln() - a.0.ln());
+    (b.1.ln() + slope * (x.ln() - b.0.ln())).exp()
+}
+
+fn e(v: &Value) -> String {
+    match v.as_f64() {
+        Some(0.0) => "0".into(),
+        Some(x) if x.abs() < 1e-3 || x.abs() >= 1e4 => format!("{x:.2e}"),
+        Some(x) => format!("{x:.3}"),
+        None => v.to_string(),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn html_page(
+    h: &mut String,
+    records: &[Record],
+    acc: &Value,
+    stab: &Value,
+    stab_files: &[(String, String)],
+    warp_files: &[(String, String)],
+    render: &Value,
+    render_files: &[String],
+    speed_files: &[(String, String)],
+    trade: &Value,
+    quick: bool,
+) {
+    let _ = write!(
+        h,
+        r#"<!doctype html><html><head><meta charset="utf-8"><title>projcap lab report</title>
+<style>body{{font-family:sans-serif;max-width:1300px;margin:auto;padding:1em;color:#222}}
+table{{border-collapse:collapse;margin:.5em 0}}td,th{{border:1px solid #bbb;padding:3px 8px;text-align:right}}
+th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}img{{margin:4px;vertical-align:top}}
+.note{{color:#555;font-size:90%}}</style></head><body>
+<h1>projcap lab report{}</h1>
+<p>Which sampler should I use, and what does it cost? Projected-solid-angle sampling of spherical caps
+(Ureña &amp; Georgiev 2018): the <b>parallel</b> and <b>radial</b> maps against <b>cone</b> (uniform solid angle) sampling,
+in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
+        if quick { " (quick run)" } else { "" }
+    );
+
+    // Speed.
+    h.push_str("<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run. Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th></tr>");
+    for r in records {
+        let _ = write!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.1}</td><td>{:.2}</td></tr>",
+            sampler_name(r.sampler),
+            r.precision,
+            r.caps.name(),
+            r.ns_per_sample,
+            r.ns_setup,
+            r.ratio_to_cone
+        );
+    }
+    h.push_str("</table>");
+    for (name, _) in speed_files {
+        let _ = write!(h, r#"<img src="{name}">"#);
+    }
+    h.push_str("<h3>Accuracy (the other axis)</h3><p class=note>Against the mpmath truth of <code>tests/data</code>: exact F of 349 caps (f32-representable inputs covering thin lunes, sun-sized caps at the horizon, β within ulps of α and 0, α up to π/2) and exact images of 5292 (s, t) points under both maps. “naive”: the closed forms of MATH.md §3 evaluated as written, like a direct transcription of the paper.</p>");
+    h.push_str("<table><tr><th>F relative error</th><th>f32 ours worst</th><th>f32 naive worst</th><th>f64 ours worst</th><th>f64 naive worst</th></tr>");
+    if let Some(regions) = acc["area"]["f32"]["ours"].as_object() {
+        for region in regions.keys() {
+            let g = |p: &str, w: &str| e(&acc["area"][p][w][region]["worst"]);
+            let _ = write!(
+                h,
+                "<tr><td>{region}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                g("f32", "ours"),
+                g("f32", "naive"),
+                g("f64", "ours"),
+                g("f64", "naive")
+            );
+        }
+    }
+    let _ = write!(h, "</table><p>Naive f32: {:.0} % of caps above 1e-4 relative error, {:.0} % above 1e-2; projcap f32: worst {}.</p>",
+        100.0 * acc["area"]["f32"]["naive_fraction_above_1e-4"].as_f64().unwrap_or(0.0),
+        100.0 * acc["area"]["f32"]["naive_fraction_above_1e-2"].as_f64().unwrap_or(0.0),
+        e(&acc["area"]["f32"]["ours"]["all caps"]["worst"]));
+    h.push_str("<table><tr><th>samples vs exact maps</th><th>worst |Δs|</th><th>worst |Δt|</th><th>pdf vs cos θ/F</th><th>outside cap</th><th>iterations mean / max</th></tr>");
+    for p in ["f32", "f64"] {
+        for m in ["parallel", "radial"] {
+            let s = &acc["samples"][p][m];
+            let _ = write!(h, "<tr><td>{m} {p}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2} / {}</td></tr>", e(&s["s_error"]["worst"]), e(&s["t_error"]["worst"]), e(&s["pdf_relative_error"]["worst"]), s["outside_cap"], s["iterations_mean"].as_f64().unwrap_or(0.0), s["iterations_max"]);
+        }
+    }
+    h.push_str("</table><table><tr><th>root finder, caps uniform over the domain</th><th>mean iterations</th><th>max</th><th>bound</th><th>fallback rate</th></tr>");
+    for p in ["f32", "f64"] {
+        for m in ["parallel", "radial"] {
+            let s = &acc["iterations_uniform_domain"][p][m];
+            let _ = write!(
+                h,
+                "<tr><td>{m} {p}</td><td>{:.2}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                s["mean"].as_f64().unwrap_or(0.0),
+                s["max"],
+                s["bound"],
+                e(&s["fallback_rate"])
+            );
+        }
+    }
+    h.push_str("</table>");
+    if let Some(eq) = render["equal_time"]["by_sampler"].as_array() {
+        let _ = write!(
+            h,
+            "<p>Render RMSE at equal time (the time of cone at 64 spp, {:.2} s): ",
+            render["equal_time"]["budget_seconds"]
+                .as_f64()
+                .unwrap_or(0.0)
+        );
+        for r in eq {
+            let _ = write!(
+                h,
+                "{} {}; ",
+                r["sampler"].as_str().unwrap_or(""),
+                e(&r["rmse_at_budget"])
+            );
+        }
+        h.push_str("at equal sample count see section 5.</p>");
+    }
+    h.push_str("<h3>Root finder: speed against accuracy</h3><p class=note>Opt-in <code>RootOptions</code>: an iteration budget (0 = the first guess alone) or a looser tolerance, against the exact default; and the opt-in <code>FastF32</code> scalar (micromath's sin, cos, atan2). Mixed caps; error judged by the exact (f64) inverse map at the returned direction.</p><img src=\"tradeoff.svg\"><table><tr><th>map</th><th>scalar</th><th>setting</th><th>ns/sample</th><th>mean error</th><th>worst error</th><th>worst F error</th><th>samples outside cap</th></tr>");
+    if let Some(rows) = trade.as_array() {
+        for r in rows {
+            let _ = write!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                r["map"].as_str().unwrap_or(""),
+                r["scalar"].as_str().unwrap_or(""),
+                r["setting"].as_str().unwrap_or(""),
+                r["ns_per_sample"].as_f64().unwrap_or(0.0),
+                e(&r["mean_error"]),
+                e(&r["worst_error"]),
+                e(&r["worst_area_error"]),
+                r["outside_cap"]
+            );
+        }
+    }
+    h.push_str("</table>");
+
+    // Stability.
+    h.push_str("<h2>2. Stability maps</h2><p class=note>Over (α, β) with a logarithmic axis for the lune thickness (α+β)/α: below 1 a lune, from 1 to 2 an ellipse + lune, 2 and above a full cap. Truth for f32: the crate in f64 (itself checked to ≤ 1e-12 against mpmath by the tests); for f64: the crate in double-double (checked against mpmath to 1e-18); CDF error = largest |Δs|, |Δt| of the exact inverse map (the wider type) at the sample's direction, over 8 probe points per cell. Grey: hidden or outside the domain.</p><table><tr><th>map</th><th>worst</th><th>mean</th><th>cells above 1e-12</th><th>above 1e-5</th><th>above 1e-2</th></tr>");
+    for k in [
+        "f32_area_error_ours",
+        "f32_area_error_naive",
+        "f32_cdf_error_parallel",
+        "f32_cdf_error_radial",
+        "f64_area_error_ours",
+        "f64_area_error_naive",
+        "f64_cdf_error_parallel",
+        "f64_cdf_error_radial",
+    ] {
+        let s = &stab[k];
+        let pct = |key: &str| 100.0 * s[key].as_f64().unwrap_or(0.0);
+        let _ = write!(h, "<tr><td>{k}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{:.1} %</td><td>{:.1} %</td></tr>", e(&s["worst"]), e(&s["mean"]), pct("fraction_above_1e-12"), pct("fraction_above_1e-5"), pct("fraction_above_1e-2"));
+    }
+    h.push_str("</table>");
+    for (name, _) in stab_files {
+        let _ = write!(h, r#"<img src="{name}">"#);
+    }
+
+    // Warping.
+    h.push_str("<h2>3. Warping</h2><p class=note>Blue: s-isocurves (s = k/10, t varying); red: t-isocurves. Parallel map: horizontal t-isocurves; radial map: rays from the ellipse centre.</p>");
+    for (name, _) in warp_files.iter().filter(|f| f.0.starts_with("warp_")) {
+        let _ = write!(h, r#"<img src="{name}">"#);
+    }
+    h.push_str("<p>The radial map as β goes from 1.4 α (full) through α and 0 to −0.6 α (lune): it changes continuously.</p>");
+    for (name, _) in warp_files.iter().filter(|f| f.0.starts_with("strip_")) {
+        let _ = write!(h, r#"<img src="{name}">"#);
+    }
+
+    // Rendering.
+    let _ = write!(h, "<h2>4. Rendering</h2><p class=note>Diffuse ground and occluder, a sphere light cut by the ground plane, a sun-sized light (α = 0.00465) 0.004 rad above the horizon; direct lighting only, one primary ray per pixel centre, stratified light samples (spp per light). Reference: parallel map, {} spp.</p>", render["reference"]["spp"]);
+    let _ = write!(
+        h,
+        r#"<p><img src="render_reference.png"> reference</p><table><tr><th>sampler</th>"#
+    );
+    for spp in [1, 4, 16, 64] {
+        let _ = write!(h, "<th>{spp} spp</th>");
+    }
+    h.push_str("</tr>");
+    for s in ["cone", "parallel", "radial"] {
+        let _ = write!(h, "<tr><td>{s}</td>");
+        for spp in [1, 4, 16, 64] {
+            let _ = write!(
+                h,
+                r#"<td><img src="render_{s}_{spp}spp.png" width="240"></td>"#
+            );
+        }
+        h.push_str("</tr>");
+    }
+    h.push_str("</table><table><tr><th>sampler</th><th>spp</th><th>RMSE</th><th>seconds</th><th>max relative error, unoccluded pixels</th></tr>");
+    if let Some(runs) = render["runs"].as_array() {
+        for r in runs {
+            let _ = write!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
+                r["sampler"].as_str().unwrap_or(""),
+                r["spp"],
+                e(&r["rmse"]),
+                r["seconds"].as_f64().unwrap_or(0.0),
+                e(&r["unoccluded_max_relative_error"])
+            );
+        }
+    }
+    h.push_str("</table><p>Error at 1 spp (|image − reference| / mean, ×4): unoccluded pixels are exact with the projected maps, noisy with the cone.</p>");
+    for name in render_files.iter().filter(|f| f.starts_with("error_")) {
+        let _ = write!(h, r#"<img src="{name}" width="320"> "#);
+    }
+    h.push_str(
+        r#"<p><img src="render_rmse_spp.svg"><img src="render_rmse_time.svg"></p></body></html>"#,
+    );
+}

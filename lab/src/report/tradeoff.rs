@@ -1,0 +1,204 @@
+//! The speed–accuracy trade-off of the root finder: each map sampled with a
+//! smaller iteration budget or a looser tolerance (`RootOptions`, opt-in),
+//! timed on the mixed cap distribution in f32 and judged by the exact inverse
+//! map (f64) at the returned direction.
+
+use super::svg;
+use crate::bench::{caps, Caps, Rng, SAMPLES_PER_CAP};
+use projcap::{Cap, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3};
+use serde_json::{json, Value};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// The settings swept: (label, options).
+fn settings() -> Vec<(String, RootOptions)> {
+    let mut v: Vec<(String, RootOptions)> = [0u32, 1, 2, 3, 4]
+        .iter()
+        .map(|&n| {
+            (
+                format!("budget {n}"),
+                RootOptions {
+                    max_iterations: n,
+                    tolerance_ulps: 4,
+                },
+            )
+        })
+        .collect();
+    for ulps in [1u32 << 20, 1 << 12] {
+        v.push((
+            format!("tol 2^{} ulps", ulps.trailing_zeros()),
+            RootOptions {
+                max_iterations: u32::MAX,
+                tolerance_ulps: ulps,
+            },
+        ));
+    }
+    v.push(("exact (default)".into(), RootOptions::default()));
+    v
+}
+
+fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
+    if map == "parallel" {
+        Box::new(ParallelMap::new(cap).with_root_options(o))
+    } else {
+        Box::new(RadialMap::new(cap).with_root_options(o))
+    }
+}
+
+fn time_ns<T: Scalar>(
+    map: &str,
+    o: RootOptions,
+    capset: &[(T, T)],
+    pts: &[[T; 2]],
+    rounds: usize,
+) -> f64 {
+    let mut best = f64::INFINITY;
+    for _ in 0..rounds {
+        let start = Instant::now();
+        let mut acc = T::ZERO;
+        for (i, &(a, b)) in capset.iter().enumerate() {
+            let cap = Cap::from_angles(a, b).expect("valid");
+            let p = &pts[(i * SAMPLES_PER_CAP) % pts.len()..][..SAMPLES_PER_CAP];
+            if map == "parallel" {
+                let m = ParallelMap::new(cap).with_root_options(o);
+                for &u in p {
+                    if let Some(s) = m.sample(black_box(u)) {
+                        acc += s.direction.z;
+                    }
+                }
+            } else {
+                let m = RadialMap::new(cap).with_root_options(o);
+                for &u in p {
+                    if let Some(s) = m.sample(black_box(u)) {
+                        acc += s.direction.z;
+                    }
+                }
+            }
+        }
+        black_box(acc);
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    best * 1e9 / (capset.len() * SAMPLES_PER_CAP) as f64
+}
+
+/// Mean and worst max(|Δs|, |Δt|) of T samples judged by the exact (f64)
+/// inverse map, the worst relative F error, and the number of samples
+/// outside their cap (§3 test in f64, 16 ε of f32 tolerance).
+fn accuracy<T: Scalar>(
+    map: &str,
+    o: RootOptions,
+    acc_caps: &[(f64, f64)],
+) -> (f64, f64, f64, usize) {
+    let (mut worst, mut sum, mut n, mut f_worst, mut outside) =
+        (0.0f64, 0.0f64, 0usize, 0.0f64, 0usize);
+    let mut rng = Rng(17);
+    for &(a, b) in acc_caps {
+        let (a32, b32) = (a as f32, b as f32);
+        let Ok(ct) = Cap::<T>::from_angles(T::from_f64(a32 as f64), T::from_f64(b32 as f64)) else {
+            continue;
+        };
+        let Ok(c64) = Cap::<f64>::from_angles(a32 as f64, b32 as f64) else {
+            continue;
+        };
+        let u = [rng.uniform() as f32, rng.uniform() as f32];
+        if c64.projected_solid_angle() > 0.0 {
+            f_worst = f_worst.max(
+                (ct.projected_solid_angle().to_f64() / c64.projected_solid_angle() - 1.0).abs(),
+            );
+        }
+        let Some(s) =
+            sampler(map, ct, o).sample([T::from_f64(u[0] as f64), T::from_f64(u[1] as f64)])
+        else {
+            continue;
+        };
+        let exact: Box<dyn Sampler<f64>> = if map == "parallel" {
+            Box::new(ParallelMap::new(c64))
+        } else {
+            Box::new(RadialMap::new(c64))
+        };
+        let d = Vec3::new(
+            s.direction.x.to_f64(),
+            s.direction.y.to_f64(),
+            s.direction.z.to_f64(),
+        );
+        let (sb, cb) = c64.sin_cos_beta();
+        if d.x * cb + d.z * sb < c64.sin_cos_alpha().1 - 16.0 * f32::EPSILON as f64 || d.z < 0.0 {
+            outside += 1;
+        }
+        let Some([si, ti]) = exact.invert(d) else {
+            continue;
+        };
+        let e = (si - u[0] as f64).abs().max((ti - u[1] as f64).abs());
+        worst = worst.max(e);
+        sum += e;
+        n += 1;
+    }
+    (sum / n.max(1) as f64, worst, f_worst, outside)
+}
+
+/// (svg files, results).
+pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value) {
+    let (n_time, n_acc, rounds) = if quick {
+        (1024, 2000, 2)
+    } else {
+        (8192, 20000, 5)
+    };
+    let capset: Vec<(f32, f32)> = caps(Caps::Mixed, n_time, 7)
+        .iter()
+        .map(|&(a, b)| (a as f32, b as f32))
+        .collect();
+    let mut rng = Rng(5);
+    let pts: Vec<[f32; 2]> = (0..4096)
+        .map(|_| [rng.uniform() as f32, rng.uniform() as f32])
+        .collect();
+    let acc_caps = caps(Caps::Mixed, n_acc, 11);
+    let mut series = Vec::new();
+    let mut rows = Vec::new();
+    for (k, map) in ["parallel", "radial"].iter().enumerate() {
+        let mut points = Vec::new();
+        for (label, o) in settings() {
+            let ns = time_ns(map, o, &capset, &pts, rounds);
+            let (mean, worst, f_worst, outside) = accuracy::<f32>(map, o, &acc_caps);
+            tick();
+            points.push((ns, mean.max(1e-12)));
+            rows.push(json!({"map": map, "scalar": "f32", "setting": label, "max_iterations": o.max_iterations.min(48), "tolerance_ulps": o.tolerance_ulps,
+                             "ns_per_sample": ns, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
+        }
+        series.push(svg::Series {
+            name: format!("{map} f32"),
+            points,
+            colour: svg::PALETTE[k],
+        });
+        // The micromath scalar, exact root-finder settings: its own point.
+        let cf: Vec<(FastF32, FastF32)> = capset
+            .iter()
+            .map(|&(a, b)| (FastF32(a), FastF32(b)))
+            .collect();
+        let pf: Vec<[FastF32; 2]> = pts.iter().map(|p| [FastF32(p[0]), FastF32(p[1])]).collect();
+        let o = RootOptions::default();
+        let ns = time_ns(map, o, &cf, &pf, rounds);
+        let (mean, worst, f_worst, outside) = accuracy::<FastF32>(map, o, &acc_caps);
+        tick();
+        series.push(svg::Series {
+            name: format!("{map} f32-micromath"),
+            points: vec![(ns, mean.max(1e-12))],
+            colour: svg::PALETTE[k + 3],
+        });
+        rows.push(json!({"map": map, "scalar": "f32-micromath", "setting": "exact (default)", "max_iterations": 48, "tolerance_ulps": 4,
+                         "ns_per_sample": ns, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
+    }
+    let chart = svg::line_chart(
+        "speed against accuracy (mixed caps): root-finder budget 0–4, loose tolerances, exact; micromath",
+        "ns per sample",
+        "mean max(|Δs|, |Δt|)",
+        &series,
+        true,
+        true,
+    );
+    (vec![("tradeoff.svg".into(), chart)], Value::Array(rows))
+}
+
+/// Number of progress ticks of [`run`].
+pub fn ticks() -> u64 {
+    2 * (settings().len() as u64 + 1)
+}
