@@ -158,24 +158,23 @@ fn area_errors<T: Scalar>() -> Value {
             .collect::<serde_json::Map<_, _>>()
             .into()
     };
-    let naive_bad = |thr: f64| -> f64 {
-        naive.get("all caps").map_or(0.0, |_| {
-            let rows = area_rows();
-            let mut n = 0;
-            let mut bad = 0;
-            for row in &rows {
-                let (a, b) = (T::from_f64(row.alpha), T::from_f64(row.beta));
-                if Cap::<T>::from_angles(a, b).is_err() || row.area == 0.0 {
-                    continue;
-                }
-                n += 1;
-                let f = naive_area(a, b).to_f64();
-                if !(f / row.area - 1.0).abs().le(&thr) {
-                    bad += 1;
-                }
-            }
-            bad as f64 / n.max(1) as f64
+    // Share of caps (F > 0) whose naive F is off by more than `thr`
+    // (a NaN counts as off).
+    let naive_errors: Vec<f64> = area_rows()
+        .iter()
+        .filter(|r| {
+            r.area > 0.0 && Cap::<T>::from_angles(T::from_f64(r.alpha), T::from_f64(r.beta)).is_ok()
         })
+        .map(|r| {
+            (naive_area(T::from_f64(r.alpha), T::from_f64(r.beta)).to_f64() / r.area - 1.0).abs()
+        })
+        .collect();
+    let naive_bad = |thr: f64| {
+        naive_errors
+            .iter()
+            .filter(|e| e.is_nan() || **e > thr)
+            .count() as f64
+            / naive_errors.len().max(1) as f64
     };
     json!({"ours": table(&ours), "naive": table(&naive),
            "naive_fraction_above_1e-4": naive_bad(1e-4), "naive_fraction_above_1e-2": naive_bad(1e-2)})
