@@ -188,7 +188,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
                          "ns_per_sample": ns, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
     }
     let chart = svg::line_chart(
-        "speed against accuracy (mixed caps): root-finder budget 0–4, loose tolerances, exact; micromath",
+        "speed against accuracy, mixed caps (root-finder settings; micromath)",
         "ns per sample",
         "mean max(|Δs|, |Δt|)",
         &series,
