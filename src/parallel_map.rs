@@ -143,6 +143,26 @@ impl<T: Scalar> ParallelMap<T> {
         (xe - half_width, x_max)
     }
 
+    /// A fully visible cap's point at height y = sin α sin φ and fraction s
+    /// of its chord, through the boundary disk (the plane of the cap's
+    /// boundary circle, §3): with disk coordinates ξ = (1 − 2s) cos φ,
+    /// η = sin φ, x = x_e − sin α sin β ξ and
+    /// z² = z_d² + sin²α (1 − ξ² − η²) = z_d² + 4 sin²α s (1 − s) cos²φ, where
+    /// the disk point's height z_d = cos α sin β + sin α cos β ξ is formed
+    /// from non-negative terms, sin(β − α) + sin α cos β (1 + ξ) with
+    /// 1 + ξ = 2 sin²(φ/2) + 2 (1 − s) cos φ. No chord angles, one sin_cos.
+    fn full_cap_point(&self, phi: T, s: T, sign: T) -> Vec3<T> {
+        let (sa, _) = self.cap.sin_cos_alpha();
+        let (sb, cb) = self.cap.sin_cos_beta();
+        let (sp, cp) = phi.sin_cos();
+        let xi = (T::ONE - T::TWO * s) * cp;
+        let one_plus_xi = sp * sp / (T::ONE + cp) + T::TWO * (T::ONE - s) * cp;
+        let zd = (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi;
+        let z = (zd * zd + T::from_f64(4.0) * sa * sa * s * (T::ONE - s) * cp * cp).sqrt_pos();
+        let e = self.cap.ellipse();
+        Vec3::new(e.centre_x - sa * sb * xi, (sa * sp).copysign(sign), z)
+    }
+
     /// The height parameter φ at which the partial area is `target`, and the
     /// iterations used (§6). First guesses: on an ellipse piece the exact
     /// equation x + sin x = c (x = 2φ) and its fitted inverse
@@ -220,6 +240,13 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let g = tp.abs();
         let target = g * (self.cap.projected_solid_angle() * T::HALF);
         let (phi, iterations, converged) = self.solve_phi(target);
+        if self.cap.visibility() == Visibility::Full {
+            return Some(Sample {
+                direction: self.full_cap_point(phi, s, tp),
+                iterations,
+                converged,
+            });
+        }
         let c = self.cap.chord(phi);
         let y = c.y.copysign(tp);
         let (x_min, x_max) = self.chord_ends(&c);
