@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use projcap::Cap;
+use projcap::{Cap, CapError};
 use projcap_fuzz::{angles, check_cap, expected_angle_error, number, Bytes, Precision};
 
 fn run<T: Precision>(b: &mut Bytes) {
@@ -31,9 +31,29 @@ fn run<T: Precision>(b: &mut Bytes) {
         let (t, d) = be.sin_cos();
         (s, c, t, d)
     };
-    if let Ok(cap) = Cap::<T>::from_sin_cos(sa, ca, sb, cb) {
-        assert!(sa.is_finite() && ca.is_finite() && sb.is_finite() && cb.is_finite());
-        check_cap(&cap);
+    match Cap::<T>::from_sin_cos(sa, ca, sb, cb) {
+        Ok(cap) => {
+            assert!(sa.is_finite() && ca.is_finite() && sb.is_finite() && cb.is_finite());
+            check_cap(&cap);
+        }
+        Err(e) => {
+            // The documented order: NotFinite, Degenerate (a zero pair),
+            // ApertureOutOfRange (sin α ≤ 0 or cos α < 0), ElevationOutOfRange
+            // (cos β < 0); normalisation keeps the signs.
+            let expected =
+                if !(sa.is_finite() && ca.is_finite() && sb.is_finite() && cb.is_finite()) {
+                    CapError::NotFinite
+                } else if (sa == T::ZERO && ca == T::ZERO) || (sb == T::ZERO && cb == T::ZERO) {
+                    CapError::Degenerate
+                } else if !(sa / sa.hypot(ca) > T::ZERO) || ca / sa.hypot(ca) < T::ZERO {
+                    // Signs after scaling the pair to unit length (which may
+                    // underflow a tiny component to ±0).
+                    CapError::ApertureOutOfRange
+                } else {
+                    CapError::ElevationOutOfRange
+                };
+            assert_eq!(e, expected, "sin/cos ({sa:?}, {ca:?}, {sb:?}, {cb:?})");
+        }
     }
 }
 
