@@ -24,6 +24,8 @@ pub struct RadialMap<T> {
     cap: Cap<T>,
     /// 1 − x_e² = sin²α + cos²α sin²β.
     one_minus_xe2: T,
+    /// sqrt(1 − x_e²), per cap.
+    sqrt_one_minus_xe2: T,
     /// Ellipse + lune: area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l).
     k: T,
     /// The lune's θ-extent φ_l (partial caps).
@@ -56,6 +58,7 @@ impl<T: Scalar> RadialMap<T> {
         let mut map = Self {
             cap,
             one_minus_xe2: sa * sa + ca * ca * sb * sb,
+            sqrt_one_minus_xe2: (sa * sa + ca * ca * sb * sb).sqrt(),
             k: T::ZERO,
             theta_max: cap.phi_l(),
             theta_max_complement: T::FRAC_PI_2 - cap.phi_l(),
@@ -105,7 +108,7 @@ impl<T: Scalar> RadialMap<T> {
     #[inline]
     fn ray_sc(&self, s: T, c: T) -> Ray<T> {
         let xe = self.cap.ellipse().centre_x;
-        let root = c.hypot(s * self.one_minus_xe2.sqrt());
+        let root = c.hypot(s * self.sqrt_one_minus_xe2);
         Ray {
             sin: s,
             cos: c,
