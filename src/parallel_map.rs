@@ -23,6 +23,8 @@ pub struct ParallelMap<T> {
     phi_max: T,
     /// Ellipse + lune: A(φ_u), where the lune part of the partial area ends.
     area_at_phi_u: T,
+    /// Lune only: a = 3 − k of the first-guess model (see `lune_guess`).
+    lune_shape: T,
     options: RootOptions,
 }
 
@@ -38,10 +40,17 @@ impl<T: Scalar> ParallelMap<T> {
             cap,
             phi_max,
             area_at_phi_u: T::ZERO,
+            lune_shape: T::ZERO,
             options: RootOptions::default(),
         };
         if cap.visibility() == Visibility::EllipseAndLune {
             map.area_at_phi_u = map.partial_area(cap.phi_u());
+        }
+        if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
+            // k = A'(0) φ_u / A_max with A'(0) = w(0) sin α, w(0) = 2 sin²(δ/2).
+            let d0 = cap.parallel_density(T::ZERO);
+            let k = d0 * cap.phi_u() / cap.half_lune();
+            map.lune_shape = (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
         }
         map
     }
@@ -163,6 +172,27 @@ impl<T: Scalar> ParallelMap<T> {
         Vec3::new(e.centre_x - sa * sb * xi, (sa * sp).copysign(sign), z)
     }
 
+    /// First guess on a lune: the model A/A_max = 1 − (1 − v)³ (1 + a v),
+    /// v = φ/φ_u, closes like the lune (cubically, §6) and starts with the
+    /// lune's slope k = A'(0) φ_u / A_max (a = 3 − k, A'(0) = 2 sin α
+    /// sin²((α+β)/2)), inverted by Newton steps on the polynomial from the
+    /// cube-root guess (no transcendental functions).
+    fn lune_guess(&self, g: T) -> T {
+        let pu = self.cap.phi_u();
+        let a = self.lune_shape;
+        let target = T::ONE - g; // (1 − v)³ (1 + a v) = 1 − g
+        let mut v = T::ONE - target.cbrt();
+        for _ in 0..3 {
+            let w = T::ONE - v;
+            let f = w * w * w * (T::ONE + a * v) - target;
+            let df = w * w * (a * w - T::from_f64(3.0) * (T::ONE + a * v));
+            if df < T::ZERO {
+                v = (v - f / df).clamp_to(T::ZERO, T::ONE);
+            }
+        }
+        v * pu
+    }
+
     /// The height parameter φ at which the partial area is `target`, and the
     /// iterations used (§6). First guesses: on an ellipse piece the exact
     /// equation x + sin x = c (x = 2φ) and its fitted inverse
@@ -189,14 +219,12 @@ impl<T: Scalar> ParallelMap<T> {
                 (pu, T::FRAC_PI_2, x_plus_sin_inverse(c) * T::HALF)
             }
             Visibility::EllipseAndLune => {
-                let frac = if self.area_at_phi_u > T::ZERO {
-                    (target / self.area_at_phi_u).clamp01()
-                } else {
-                    T::ZERO
-                };
-                (T::ZERO, pu, frac * pu)
+                // The whole region closes at y = a_y like an ellipse: its
+                // inverse is the first guess, within the lune piece.
+                let guess = (x_plus_sin_inverse(T::PI * g) * T::HALF).min(pu);
+                (T::ZERO, pu, guess)
             }
-            _ => (T::ZERO, pu, pu * (T::ONE - (T::ONE - g).cbrt())),
+            _ => (T::ZERO, pu, self.lune_guess(g)),
         };
         let root = solve_monotone_with(
             self.options,

@@ -108,3 +108,38 @@ fn radial_map_f32_within_1e_5_in_s_and_t() {
 fn radial_map_f64_within_1e_12_in_s_and_t() {
     check::<f64>("radial", 1e-12);
 }
+
+/// Mean root-finder evaluations per sample, caps uniform over the domain
+/// (α uniform in (0, π/2], β uniform in (−α, π/2]) and uniform (s, t), in f32:
+/// the target is ≤ 2 for both maps (deterministic: a fixed-seed generator).
+#[test]
+fn f32_root_finder_averages_at_most_two_evaluations_over_the_domain() {
+    for map in ["parallel", "radial"] {
+        let mut rng = common::Rng(2024);
+        let (mut total, mut n, mut fallbacks) = (0u64, 0u64, 0u64);
+        while n < 50_000 {
+            let a = (core::f64::consts::FRAC_PI_2 * (1.0 - rng.uniform())).max(1e-6);
+            let b = -a + (core::f64::consts::FRAC_PI_2 + a) * rng.uniform();
+            let Ok(cap) = Cap::<f32>::from_angles(a as f32, b as f32) else {
+                continue;
+            };
+            let u = [rng.uniform() as f32, rng.uniform() as f32];
+            let s = if map == "parallel" {
+                ParallelMap::new(cap).sample(u)
+            } else {
+                RadialMap::new(cap).sample(u)
+            };
+            let Some(s) = s else { continue };
+            assert!(s.iterations <= f32::MAX_ROOT_ITERATIONS);
+            total += s.iterations as u64;
+            fallbacks += u64::from(!s.converged);
+            n += 1;
+        }
+        let mean = total as f64 / n as f64;
+        println!(
+            "{map} f32: mean {mean:.3} evaluations per sample, fallback rate {}",
+            fallbacks as f64 / n as f64
+        );
+        assert!(mean <= 2.0, "{map}: {mean}");
+    }
+}
