@@ -1,6 +1,7 @@
 //! `FastF32`: f32 with micromath's approximate sine, cosine and arctangent
 //! (feature `micromath`), an opt-in speed-for-accuracy trade for firmware
-//! without an FPU-friendly libm.
+//! without an FPU-friendly libm. The robustness of MATH.md §9 assumes exact
+//! trigonometry: with this scalar it holds only to micromath's accuracy.
 //!
 //! *Method.* sin, cos and atan2 come from `micromath::F32Ext` (polynomial
 //! approximations; measured here: sin and cos within 1.1e-3 absolute, atan2
