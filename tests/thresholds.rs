@@ -133,6 +133,26 @@ fn lune_methods_agree_across_their_thresholds_f32() {
     assert!(n >= 5, "only {n} switches found");
 }
 
+/// The t (to 60 halvings) at which `below(t)` turns false, as a bracket.
+fn bisect_t(mut lo: f64, mut hi: f64, below: impl Fn(f64) -> bool) -> (f64, f64) {
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if below(mid) {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    (lo, hi)
+}
+
+/// Samples at s = ½ and the two ends of a tiny t bracket are neighbours.
+fn assert_seamless(m: &dyn Sampler<f64>, lo: f64, hi: f64, a: f64, b: f64) {
+    let d0 = m.sample([0.5, lo]).unwrap().direction;
+    let d1 = m.sample([0.5, hi]).unwrap().direction;
+    assert!((d0 - d1).length() < 1e-9 * a, "α={a} β={b}");
+}
+
 #[test]
 fn radial_chart_switch_at_a_quarter_turn_is_seamless() {
     // The radial lune part is solved in θ up to π/4 and in π/2 − θ beyond:
@@ -154,18 +174,8 @@ fn radial_chart_switch_at_a_quarter_turn_is_seamless() {
         if theta(1.0 - 1e-9).is_nan() || theta(1.0 - 1e-9) <= quarter {
             continue;
         }
-        let (mut lo, mut hi) = (0.5, 1.0 - 1e-9);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if theta(mid) < quarter {
-                lo = mid
-            } else {
-                hi = mid
-            }
-        }
-        let d0 = m.sample([0.5, lo]).unwrap().direction;
-        let d1 = m.sample([0.5, hi]).unwrap().direction;
-        assert!((d0 - d1).length() < 1e-9 * a, "α={a} β={b}");
+        let (lo, hi) = bisect_t(0.5, 1.0 - 1e-9, |t| theta(t) < quarter);
+        assert_seamless(&m, lo, hi, a, b);
     }
 }
 
@@ -177,17 +187,7 @@ fn parallel_ellipse_and_lune_pieces_meet_at_the_tangency_height() {
         let cap = Cap::<f64>::from_angles(a, b).unwrap();
         let m = ParallelMap::new(cap);
         let (_, y_l) = cap.tangency().unwrap();
-        let (mut lo, mut hi) = (0.5, 1.0);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if m.sample([0.5, mid]).unwrap().direction.y < y_l {
-                lo = mid
-            } else {
-                hi = mid
-            }
-        }
-        let d0 = m.sample([0.5, lo]).unwrap().direction;
-        let d1 = m.sample([0.5, hi]).unwrap().direction;
-        assert!((d0 - d1).length() < 1e-9 * a, "α={a} β={b}");
+        let (lo, hi) = bisect_t(0.5, 1.0, |t| m.sample([0.5, t]).unwrap().direction.y < y_l);
+        assert_seamless(&m, lo, hi, a, b);
     }
 }

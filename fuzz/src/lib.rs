@@ -48,55 +48,36 @@ pub trait Precision: Scalar {
     fn nan() -> Self;
 }
 
-impl Precision for f32 {
-    fn from_bits64(bits: u64) -> Self {
-        f32::from_bits(bits as u32)
-    }
-    fn ulps(self, k: i32) -> Self {
-        if !self.is_finite() {
-            return self;
+macro_rules! impl_precision {
+    ($t:ty, $bits:ty) => {
+        impl Precision for $t {
+            fn from_bits64(bits: u64) -> Self {
+                <$t>::from_bits(bits as $bits)
+            }
+            fn ulps(self, k: i32) -> Self {
+                if !self.is_finite() {
+                    return self;
+                }
+                let mut v = self;
+                for _ in 0..k.unsigned_abs() {
+                    v = if k > 0 { v.next_up() } else { v.next_down() };
+                }
+                v
+            }
+            fn subnormal() -> Self {
+                <$t>::from_bits(3)
+            }
+            fn infinity() -> Self {
+                <$t>::INFINITY
+            }
+            fn nan() -> Self {
+                <$t>::NAN
+            }
         }
-        let mut v = self;
-        for _ in 0..k.unsigned_abs() {
-            v = if k > 0 { v.next_up() } else { v.next_down() };
-        }
-        v
-    }
-    fn subnormal() -> Self {
-        f32::from_bits(3)
-    }
-    fn infinity() -> Self {
-        f32::INFINITY
-    }
-    fn nan() -> Self {
-        f32::NAN
-    }
+    };
 }
-
-impl Precision for f64 {
-    fn from_bits64(bits: u64) -> Self {
-        f64::from_bits(bits)
-    }
-    fn ulps(self, k: i32) -> Self {
-        if !self.is_finite() {
-            return self;
-        }
-        let mut v = self;
-        for _ in 0..k.unsigned_abs() {
-            v = if k > 0 { v.next_up() } else { v.next_down() };
-        }
-        v
-    }
-    fn subnormal() -> Self {
-        f64::from_bits(3)
-    }
-    fn infinity() -> Self {
-        f64::INFINITY
-    }
-    fn nan() -> Self {
-        f64::NAN
-    }
-}
+impl_precision!(f32, u32);
+impl_precision!(f64, u64);
 
 /// A number that hits the special values often; `near` are values whose
 /// neighbourhood matters (case boundaries, ends of ranges).
