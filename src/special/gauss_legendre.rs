@@ -35,17 +35,30 @@ const WEIGHTS: [f64; 6] = [
     0.047_175_336_386_511_41,
 ];
 
-/// ∫ₐᵇ f(x) dx by the 12-point Gauss–Legendre rule.
+/// ∫ₐᵇ f(x) dx by a symmetric rule given by its positive nodes and their
+/// weights on [−1, 1].
 #[inline]
-pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
+fn integrate_symmetric<T: Scalar, F: FnMut(T) -> T>(
+    nodes: &[f64],
+    weights: &[f64],
+    a: T,
+    b: T,
+    mut f: F,
+) -> T {
     let half = (b - a) * T::HALF;
     let mid = a + half;
     let mut sum = T::ZERO;
-    for (&x, &w) in NODES.iter().zip(WEIGHTS.iter()) {
+    for (&x, &w) in nodes.iter().zip(weights.iter()) {
         let dx = half * T::from_f64(x);
         sum += T::from_f64(w) * (f(mid - dx) + f(mid + dx));
     }
     sum * half
+}
+
+/// ∫ₐᵇ f(x) dx by the 12-point Gauss–Legendre rule.
+#[inline]
+pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, f: F) -> T {
+    integrate_symmetric(&NODES, &WEIGHTS, a, b, f)
 }
 
 /// Nodes of the 4-point rule on [−1, 1] (positive half).
@@ -56,15 +69,8 @@ const WEIGHTS_4: [f64; 2] = [0.652_145_154_862_546_1, 0.347_854_845_137_453_8];
 /// ∫ₐᵇ f(x) dx by the 4-point Gauss–Legendre rule (exact for degree ≤ 7),
 /// for short intervals over which f is smooth.
 #[inline]
-pub fn integrate_4<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, mut f: F) -> T {
-    let half = (b - a) * T::HALF;
-    let mid = a + half;
-    let mut sum = T::ZERO;
-    for (&x, &w) in NODES_4.iter().zip(WEIGHTS_4.iter()) {
-        let dx = half * T::from_f64(x);
-        sum += T::from_f64(w) * (f(mid - dx) + f(mid + dx));
-    }
-    sum * half
+pub fn integrate_4<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, f: F) -> T {
+    integrate_symmetric(&NODES_4, &WEIGHTS_4, a, b, f)
 }
 
 #[cfg(test)]
