@@ -8,7 +8,7 @@
 //! it.
 
 use crate::frame::{Frame, Vec3};
-use crate::special::{integrate_12, segment_area, x_minus_sin};
+use crate::special::{integrate_12, segment_area, x_minus_sin, PrimitiveSeries};
 use crate::Scalar;
 
 /// Which part of the cap is above the horizon (MATH.md §1).
@@ -117,6 +117,18 @@ pub struct Cap<T> {
     /// F.
     area: T,
     lune_method: LuneMethod,
+    /// Lune only, thin (not [`LuneMethod::Closed`]): the chord-length
+    /// integrand on [0, φ_u] as a Legendre series, when accurate (§9).
+    lune_series: Option<LuneSeries<T>>,
+}
+
+/// The partial area of a thin lune as a polynomial in φ (MATH.md §9): the
+/// 12-point rule's node values of the integrand, interpolated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LuneSeries<T> {
+    series: PrimitiveSeries<T>,
+    /// 2/φ_u: x = φ · 2/φ_u − 1 ∈ [−1, 1].
+    scale: T,
 }
 
 /// The frame with Z = `n` and X along the tangential part `vt` of the
@@ -462,6 +474,7 @@ impl<T: Scalar> Cap<T> {
             half_lune: T::ZERO,
             area: T::ZERO,
             lune_method: LuneMethod::Closed,
+            lune_series: None,
         };
         cap.compute_area();
         // A visible cap whose F underflows below the smallest normal number
@@ -473,6 +486,7 @@ impl<T: Scalar> Cap<T> {
             cap.area = T::ZERO;
             cap.half_lune = T::ZERO;
             cap.half_ellipse = T::ZERO;
+            cap.lune_series = None;
         }
         cap
     }
@@ -515,6 +529,17 @@ impl<T: Scalar> Cap<T> {
                 } else {
                     let (f, method) = cap.lune_area(p, phi_x, phi_u, seg_x, seg_u);
                     cap.lune_method = method;
+                    let f = if method == LuneMethod::Closed {
+                        f
+                    } else {
+                        let (half_area, series) = cap.fit_lune_series();
+                        cap.lune_series = series;
+                        if method == LuneMethod::Quadrature {
+                            T::TWO * half_area
+                        } else {
+                            f
+                        }
+                    };
                     cap.area = f.max(T::ZERO);
                     cap.half_lune = cap.area * T::HALF;
                 }
@@ -563,7 +588,37 @@ impl<T: Scalar> Cap<T> {
         if d <= T::from_f64(0.6) * kept {
             return (kept - d, LuneMethod::Regrouped);
         }
-        (T::TWO * self.lune_area_below(phi_u), LuneMethod::Quadrature)
+        // The caller integrates (see `fit_lune_series`).
+        (T::ZERO, LuneMethod::Quadrature)
+    }
+
+    /// The half-lune area ∫₀^φ_u w(y(φ)) sin α cos φ dφ by the 12-point
+    /// Gauss–Legendre rule, and the Legendre series of the integrand on
+    /// [0, φ_u] from the same 12 node values, kept where its error estimate
+    /// is below the precision's rounding level (0.01 · tail ≤ 2ε, see
+    /// [`PrimitiveSeries`]); otherwise the maps integrate each partial area
+    /// with the 12-point rule (§9).
+    fn fit_lune_series(&self) -> (T, Option<LuneSeries<T>>) {
+        let pu = self.phi_u;
+        if !(pu > T::ZERO) {
+            return (T::ZERO, None);
+        }
+        let half = pu * T::HALF;
+        let at = |x: f64| self.parallel_density(half + half * T::from_f64(x));
+        let at_neg = crate::special::NODES_12.map(|x| at(-x));
+        let at_pos = crate::special::NODES_12.map(at);
+        let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
+        // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
+        let half_area = series.integral() * half;
+        let kept = if series.tail() <= T::from_f64(200.0) * T::EPSILON {
+            Some(LuneSeries {
+                series,
+                scale: T::TWO / pu,
+            })
+        } else {
+            None
+        };
+        (half_area, kept)
     }
 
     /// Area of the upper half of a lune-only region below y = sin α sin φ,
@@ -572,7 +627,24 @@ impl<T: Scalar> Cap<T> {
     /// analytic in φ, so no difference of large areas is ever formed).
     #[inline]
     pub(crate) fn lune_area_below(&self, phi: T) -> T {
-        integrate_12(T::ZERO, phi, |p| self.parallel_density(p))
+        self.lune_area_and_density(phi).0
+    }
+
+    /// The thin lune's partial area below y = sin α sin φ and its
+    /// derivative: from the Legendre series where it was kept, else by the
+    /// 12-point rule and the chord length (§9).
+    #[inline]
+    pub(crate) fn lune_area_and_density(&self, phi: T) -> (T, T) {
+        match self.lune_series {
+            Some(LuneSeries { series, scale }) => {
+                let (prim, val) = series.eval(phi * scale - T::ONE);
+                ((prim / scale).max(T::ZERO), val.max(T::ZERO))
+            }
+            None => (
+                integrate_12(T::ZERO, phi, |p| self.parallel_density(p)),
+                self.parallel_density(phi),
+            ),
+        }
     }
 
     /// The chord of the projected region at y = sin α sin φ (MATH.md §4).
@@ -584,6 +656,13 @@ impl<T: Scalar> Cap<T> {
     /// Then β + γ = (α + β) − (α − γ) and β − γ = (α − γ) − (α − β).
     #[inline]
     pub(crate) fn chord(&self, phi: T) -> Chord<T> {
+        let (sp, cp) = phi.sin_cos();
+        self.chord_sc(sp, cp)
+    }
+
+    /// [`Cap::chord`] at the height given by sin φ and cos φ.
+    #[inline]
+    pub(crate) fn chord_sc(&self, sp: T, cp: T) -> Chord<T> {
         let Trig {
             sin_a,
             cos_a,
@@ -591,7 +670,6 @@ impl<T: Scalar> Cap<T> {
             diff,
             ..
         } = self.trig;
-        let (sp, cp) = phi.sin_cos();
         let rho = cp.hypot(cos_a * sp);
         let two_sin2_half = sp * sp / (T::ONE + cp);
         let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);

@@ -12,7 +12,7 @@ use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{solve_monotone_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
-use crate::special::{x_minus_sin, x_plus_sin_inverse};
+use crate::special::{x_minus_sin, x_plus_sin_inverse, x_plus_sin_root};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
@@ -125,10 +125,7 @@ impl<T: Scalar> ParallelMap<T> {
                     let (c, dc) = circle();
                     ((c - T::HALF * two_e).max(T::ZERO), dc - T::HALF * d_two_e)
                 }
-                _ => (
-                    self.cap.lune_area_below(phi),
-                    self.cap.parallel_density(phi),
-                ),
+                _ => self.cap.lune_area_and_density(phi),
             },
         }
     }
@@ -152,7 +149,7 @@ impl<T: Scalar> ParallelMap<T> {
         (xe - half_width, x_max)
     }
 
-    /// A fully visible cap's point at height y = sin α sin φ and fraction s
+    /// A fully visible cap's point at height y = sin α sin φ (given by sin φ and cos φ) and fraction s
     /// of its chord, through the boundary disk (the plane of the cap's
     /// boundary circle, §3): with disk coordinates ξ = (1 − 2s) cos φ,
     /// η = sin φ, x = x_e − sin α sin β ξ and
@@ -160,10 +157,9 @@ impl<T: Scalar> ParallelMap<T> {
     /// the disk point's height z_d = cos α sin β + sin α cos β ξ is formed
     /// from non-negative terms, sin(β − α) + sin α cos β (1 + ξ) with
     /// 1 + ξ = 2 sin²(φ/2) + 2 (1 − s) cos φ. No chord angles, one sin_cos.
-    fn full_cap_point(&self, phi: T, s: T, sign: T) -> Vec3<T> {
+    fn full_cap_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
         let (sa, _) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
-        let (sp, cp) = phi.sin_cos();
         let xi = (T::ONE - T::TWO * s) * cp;
         let one_plus_xi = sp * sp / (T::ONE + cp) + T::TWO * (T::ONE - s) * cp;
         let zd = (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi;
@@ -193,22 +189,37 @@ impl<T: Scalar> ParallelMap<T> {
         v * pu
     }
 
-    /// The height parameter φ at which the partial area is `target`, and the
-    /// iterations used (§6). First guesses: on an ellipse piece the exact
-    /// equation x + sin x = c (x = 2φ) and its fitted inverse
-    /// ([`x_plus_sin_inverse`], error ≤ 3.5e-6); on a lune, whose area closes
-    /// like (φ_u − φ)³, the guess φ_u (1 − (1 − g)^(1/3)), exact at both ends.
-    fn solve_phi(&self, target: T) -> (T, u32, bool) {
+    /// The height parameter φ at which the partial area is `target` (a
+    /// fraction `g` of F/2), with sin φ and cos φ, the evaluations used and
+    /// whether the tolerance was met (§6).
+    ///
+    /// Where the area is an ellipse slice (a full cap, and an ellipse + lune
+    /// above the tangency), the equation is 2φ + sin 2φ = c for every cap and
+    /// [`x_plus_sin_root`] solves it with one evaluation (guess and one Halley
+    /// step). Elsewhere the safeguarded Newton iteration of §6 starts from:
+    /// on the lower part of an ellipse + lune, the ellipse inverse of the
+    /// whole region (which closes at y = a_y like an ellipse); on a lune,
+    /// whose area closes like (φ_u − φ)³, the model of `lune_guess`.
+    fn solve_phi(&self, target: T, g: T) -> Solved<T> {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
         let half_f = self.cap.projected_solid_angle() * T::HALF;
-        let g = if half_f > T::ZERO {
-            (target / half_f).clamp01()
-        } else {
-            T::ZERO
-        };
         let pu = self.cap.phi_u();
+        let refine = self.options.max_iterations > 0;
+        let closed = |c: T, d: T| {
+            let r = x_plus_sin_root(c, d);
+            Solved {
+                phi: r.phi,
+                sin_cos: Some((r.sin, r.cos)),
+                iterations: 1,
+                converged: true,
+            }
+        };
+        let remaining = half_f - target;
         let (lo, hi, guess) = match self.cap.visibility() {
+            Visibility::Full if refine => {
+                return closed(T::PI * g, T::PI * ((T::ONE - g).max(T::ZERO)));
+            }
             Visibility::Full => (
                 T::ZERO,
                 T::FRAC_PI_2,
@@ -216,11 +227,22 @@ impl<T: Scalar> ParallelMap<T> {
             ),
             Visibility::EllipseAndLune if target >= self.area_at_phi_u && axay > T::ZERO => {
                 let c = T::TWO * (target - self.cap.half_lune()) / axay;
+                if refine {
+                    let r = closed(c, T::TWO * remaining.max(T::ZERO) / axay);
+                    // The ellipse piece starts at φ_u (rounding can put the
+                    // root a hair below it).
+                    if r.phi >= pu {
+                        return r;
+                    }
+                    return Solved {
+                        phi: pu,
+                        sin_cos: None,
+                        ..r
+                    };
+                }
                 (pu, T::FRAC_PI_2, x_plus_sin_inverse(c) * T::HALF)
             }
             Visibility::EllipseAndLune => {
-                // The whole region closes at y = a_y like an ellipse: its
-                // inverse is the first guess, within the lune piece.
                 let guess = (x_plus_sin_inverse(T::PI * g) * T::HALF).min(pu);
                 (T::ZERO, pu, guess)
             }
@@ -234,8 +256,23 @@ impl<T: Scalar> ParallelMap<T> {
             hi,
             guess,
         );
-        (root.x, root.iterations, root.converged)
+        Solved {
+            phi: root.x,
+            sin_cos: None,
+            iterations: root.iterations,
+            converged: root.converged,
+        }
     }
+}
+
+/// The solution of `solve_phi`.
+#[derive(Clone, Copy, Debug)]
+struct Solved<T> {
+    phi: T,
+    /// sin φ and cos φ, when the solver has them.
+    sin_cos: Option<(T, T)>,
+    iterations: u32,
+    converged: bool,
 }
 
 /// sin²(x/2).
@@ -267,15 +304,20 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
         let target = g * (self.cap.projected_solid_angle() * T::HALF);
-        let (phi, iterations, converged) = self.solve_phi(target);
+        let solved = self.solve_phi(target, g);
+        let (iterations, converged) = (solved.iterations, solved.converged);
+        let (sp, cp) = match solved.sin_cos {
+            Some(sc) => sc,
+            None => solved.phi.sin_cos(),
+        };
         if self.cap.visibility() == Visibility::Full {
             return Some(Sample {
-                direction: self.full_cap_point(phi, s, tp),
+                direction: self.full_cap_point(sp, cp, s, tp),
                 iterations,
                 converged,
             });
         }
-        let c = self.cap.chord(phi);
+        let c = self.cap.chord_sc(sp, cp);
         let y = c.y.copysign(tp);
         let (x_min, x_max) = self.chord_ends(&c);
         let x = (T::ONE - s) * x_min + s * x_max;

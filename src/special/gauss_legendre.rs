@@ -16,7 +16,7 @@
 use crate::Scalar;
 
 /// Positive nodes of the 12-point rule on [−1, 1]; the rule is symmetric.
-const NODES: [f64; 6] = [
+pub(crate) const NODES_12: [f64; 6] = [
     0.125_233_408_511_468_9,
     0.367_831_498_998_180_2,
     0.587_317_954_286_617_5,
@@ -26,7 +26,7 @@ const NODES: [f64; 6] = [
 ];
 
 /// Weights of the nodes above (each used twice).
-const WEIGHTS: [f64; 6] = [
+pub(crate) const WEIGHTS_12: [f64; 6] = [
     0.249_147_045_813_402_7,
     0.233_492_536_538_354_6,
     0.203_167_426_723_065_73,
@@ -58,7 +58,7 @@ fn integrate_symmetric<T: Scalar, F: FnMut(T) -> T>(
 /// ∫ₐᵇ f(x) dx by the 12-point Gauss–Legendre rule.
 #[inline]
 pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, f: F) -> T {
-    integrate_symmetric(&NODES, &WEIGHTS, a, b, f)
+    integrate_symmetric(&NODES_12, &WEIGHTS_12, a, b, f)
 }
 
 /// Nodes of the 4-point rule on [−1, 1] (positive half).

@@ -2,11 +2,16 @@
 //! manner of libm: *Method*, *Error bound*, *Special cases* (MATH.md §9).
 
 mod gauss_legendre;
+mod legendre_series;
 mod segment_area;
 mod x_minus_sin;
 mod x_plus_sin_inverse;
+mod x_plus_sin_root;
 
+pub(crate) use gauss_legendre::NODES_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
+pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
+pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};

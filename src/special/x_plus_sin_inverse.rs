@@ -37,10 +37,21 @@ pub fn x_plus_sin_inverse<T: Scalar>(c: T) -> T {
     if !(c > T::ZERO) {
         return T::ZERO;
     }
-    if c >= T::PI {
+    x_plus_sin_inverse_from_remainder(T::PI - c)
+}
+
+/// The same, given the remainder d = π − c ∈ [0, π] instead of c (exact
+/// where c is close to π when the caller forms d from what remains, §9).
+/// d ≤ 0 gives π; d ≥ π or NaN gives 0.
+#[inline]
+pub(crate) fn x_plus_sin_inverse_from_remainder<T: Scalar>(d: T) -> T {
+    if !(d < T::PI) {
+        return T::ZERO;
+    }
+    if !(d > T::ZERO) {
         return T::PI;
     }
-    let q = (T::from_f64(6.0) * (T::PI - c)).cbrt();
+    let q = (T::from_f64(6.0) * d).cbrt();
     let q2 = q * q;
     let mut p = T::ZERO;
     for &k in COEFFS.iter().rev() {
