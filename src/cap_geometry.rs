@@ -670,7 +670,7 @@ impl<T: Scalar> Cap<T> {
             diff,
             ..
         } = self.trig;
-        let rho = cp.hypot(cos_a * sp);
+        let rho = cp.hypot_fast(cos_a * sp);
         let two_sin2_half = sp * sp / (T::ONE + cp);
         let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);
         Chord {

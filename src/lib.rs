@@ -76,7 +76,9 @@ pub use fast_f32::FastF32;
 pub use frame::{Frame, Vec3};
 pub use parallel_map::ParallelMap;
 pub use radial_map::RadialMap;
-pub use root_finding::{solve_monotone, solve_monotone_with, Root, RootOptions};
+pub use root_finding::{
+    solve_monotone, solve_monotone_curved_with, solve_monotone_with, Root, RootOptions,
+};
 pub use sampler::{Sample, Sampler};
 pub use scalar::Scalar;
 

@@ -10,7 +10,7 @@
 
 use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{solve_monotone_with, RootOptions};
+use crate::root_finding::{solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{x_minus_sin, x_plus_sin_inverse, x_plus_sin_root};
 use crate::Scalar;
@@ -92,40 +92,65 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// A(φ) and dA/dφ, with the half-ellipse slice
-    /// A_E = ½ a_x a_y (φ + sin φ cos φ) (§4). The derivative comes from the same closed forms,
-    /// d(2E)/dφ = 2 a_x a_y cos²φ and dA_C/dφ = (ρ − x_e) sin α cos φ with
-    /// ρ − x_e = (1 − x_e) − y²/(1 + ρ), so that no chord needs evaluating;
-    /// thin lunes use the chord length w sin α cos φ of their integrand.
+    /// A_E = ½ a_x a_y (φ + sin φ cos φ) (§4). The derivative comes from the
+    /// same closed forms, d(2E)/dφ = 2 a_x a_y cos²φ and
+    /// dA_C/dφ = (ρ − x_e) sin α cos φ with ρ − x_e = (1 − x_e) − y²/(1 + ρ),
+    /// so that no chord needs evaluating; thin lunes use the chord length
+    /// w sin α cos φ of their integrand.
     fn area_and_density(&self, phi: T) -> (T, T) {
         let (sp, cp) = phi.sin_cos();
+        let (a, d, _) = self.area_and_density_sc(phi, sp, cp);
+        (a, d)
+    }
+
+    /// [`Self::area_and_density`] given sin φ and cos φ, with d²A/dφ² where
+    /// it is a closed form (for Halley's step, §6):
+    /// d²(2E)/dφ² = −4 a_x a_y sin φ cos φ and, with dρ/dφ = −y sin α cos φ/ρ,
+    /// d²A_C/dφ² = −sin α [y sin α cos²φ/ρ + (ρ − x_e) sin φ].
+    #[inline]
+    fn area_and_density_sc(&self, phi: T, sp: T, cp: T) -> (T, T, Option<T>) {
         let (sa, ca) = self.cap.sin_cos_alpha();
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
         let two_e = axay * (phi + sp * cp);
         let d_two_e = T::TWO * axay * cp * cp;
+        let dd_two_e = T::from_f64(-4.0) * axay * sp * cp;
         let circle = || {
             let y = sa * sp;
-            let rho = cp.hypot(ca * sp);
-            let d = (self.cap.one_minus_xe() - y * y / (T::ONE + rho)) * sa * cp;
-            (self.circle_slice(y, rho), d)
+            let rho = cp.hypot_fast(ca * sp);
+            let rho_minus_xe = self.cap.one_minus_xe() - y * y / (T::ONE + rho);
+            let d = rho_minus_xe * sa * cp;
+            let dd = -sa * (y * sa * cp * cp / rho + rho_minus_xe * sp);
+            (self.circle_slice(y, rho), d, dd)
         };
         match self.cap.visibility() {
-            Visibility::Hidden => (T::ZERO, T::ZERO),
-            Visibility::Full => (two_e, d_two_e),
+            Visibility::Hidden => (T::ZERO, T::ZERO, None),
+            Visibility::Full => (two_e, d_two_e, Some(dd_two_e)),
             Visibility::EllipseAndLune => {
                 if phi <= self.cap.phi_u() {
-                    let (c, dc) = circle();
-                    (c + T::HALF * two_e, dc + T::HALF * d_two_e)
+                    let (c, dc, ddc) = circle();
+                    (
+                        c + T::HALF * two_e,
+                        dc + T::HALF * d_two_e,
+                        Some(ddc + T::HALF * dd_two_e),
+                    )
                 } else {
-                    (two_e + self.cap.half_lune(), d_two_e)
+                    (two_e + self.cap.half_lune(), d_two_e, Some(dd_two_e))
                 }
             }
             Visibility::Lune => match self.cap.lune_method() {
                 LuneMethod::Closed => {
-                    let (c, dc) = circle();
-                    ((c - T::HALF * two_e).max(T::ZERO), dc - T::HALF * d_two_e)
+                    let (c, dc, ddc) = circle();
+                    (
+                        (c - T::HALF * two_e).max(T::ZERO),
+                        dc - T::HALF * d_two_e,
+                        Some(ddc - T::HALF * dd_two_e),
+                    )
                 }
-                _ => self.cap.lune_area_and_density(phi),
+                _ => {
+                    let (a, d) = self.cap.lune_area_and_density(phi);
+                    (a, d, None)
+                }
             },
         }
     }
@@ -248,9 +273,17 @@ impl<T: Scalar> ParallelMap<T> {
             }
             _ => (T::ZERO, pu, self.lune_guess(g)),
         };
-        let root = solve_monotone_with(
+        // The last evaluation's sin φ and cos φ: the root is within one
+        // (short) step of it, and a rotation by that step gives its sine and
+        // cosine without another evaluation.
+        let mut last = (T::ZERO, T::ZERO, T::ONE);
+        let root = solve_monotone_curved_with(
             self.options,
-            |phi| self.area_and_density(phi),
+            |phi| {
+                let (sp, cp) = phi.sin_cos();
+                last = (phi, sp, cp);
+                self.area_and_density_sc(phi, sp, cp)
+            },
             target,
             lo,
             hi,
@@ -258,7 +291,7 @@ impl<T: Scalar> ParallelMap<T> {
         );
         Solved {
             phi: root.x,
-            sin_cos: None,
+            sin_cos: rotate_small(last, root.x),
             iterations: root.iterations,
             converged: root.converged,
         }
@@ -275,18 +308,35 @@ struct Solved<T> {
     converged: bool,
 }
 
+/// sin x and cos x from (x₀, sin x₀, cos x₀) when δ = x − x₀ is at most
+/// 2e-6: sin δ = δ and cos δ = 1 − δ²/2 to within δ³/6 ≤ 1.4e-18 (below f64
+/// rounding of numbers near 1); `None` for a longer step.
+#[inline]
+fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
+    let d = x - x0;
+    if d.abs() <= T::from_f64(2.0e-6) {
+        let k = T::ONE - T::HALF * d * d;
+        Some((s0 * k + c0 * d, (c0 * k - s0 * d).max(T::ZERO)))
+    } else {
+        None
+    }
+}
+
+/// (sin²(x/2), cos²(x/2)) from one sin/cos pair.
+#[inline]
+fn sin2_cos2_half<T: Scalar>(x: T) -> (T, T) {
+    if x == T::ZERO {
+        return (T::ZERO, T::ONE);
+    }
+    let (s, c) = (x * T::HALF).sin_cos();
+    (s * s, c * c)
+}
+
 /// sin²(x/2).
 #[inline]
 fn sin2_half<T: Scalar>(x: T) -> T {
     let s = (x * T::HALF).sin();
     s * s
-}
-
-/// cos²(x/2).
-#[inline]
-fn cos2_half<T: Scalar>(x: T) -> T {
-    let c = (x * T::HALF).cos();
-    c * c
 }
 
 impl<T: Scalar> Sampler<T> for ParallelMap<T> {
@@ -324,10 +374,10 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         // ρ ∓ x as blends of the ends' 2ρ sin²(ψ/2) and 2ρ cos²(ψ/2): both
         // factors of z² = (ρ − x)(ρ + x) keep their relative precision, near
         // the horizon on either side of the cap.
-        let rho_minus_x =
-            T::TWO * c.rho * ((T::ONE - s) * sin2_half(c.psi_hi) + s * sin2_half(c.psi_lo));
-        let rho_plus_x =
-            T::TWO * c.rho * ((T::ONE - s) * cos2_half(c.psi_hi) + s * cos2_half(c.psi_lo));
+        let (sh, ch) = sin2_cos2_half(c.psi_hi);
+        let (sl, cl) = sin2_cos2_half(c.psi_lo);
+        let rho_minus_x = T::TWO * c.rho * ((T::ONE - s) * sh + s * sl);
+        let rho_plus_x = T::TWO * c.rho * ((T::ONE - s) * ch + s * cl);
         let z = (rho_minus_x * rho_plus_x).sqrt_pos();
         Some(Sample {
             direction: Vec3::new(x, y, z),

@@ -7,9 +7,15 @@
 //! otherwise the bracket is bisected. This converges quadratically from a good
 //! first guess, and at worst like bisection near the ends where G' → 0.
 //!
+//! Where G'' is known as well ([`solve_monotone_curved_with`]), the step is
+//! Halley's (cubic convergence from the same guess).
+//!
 //! *Stopping rule.* Stop when G(x) = g exactly, when the accepted step is at
 //! most a few ulps of x (4 ε |x|), when
-//! the bracket has shrunk to that size, or when two successive Newton steps
+//! the bracket has shrunk to that size, when a Halley step δ is short against
+//! the distance to the bracket's ends and the local estimate of the error it
+//! leaves, K²|δ|³ with K = |G''/(2G')| at the iterate, is below that
+//! tolerance, or when two successive Newton steps
 //! δₙ₋₁, δₙ shrink superlinearly (|δₙ| ≤ |δₙ₋₁|/64, with δₙ₋₁ short
 //! against the distance to the bracket's ends) and predict an error |δₙ|³/|δₙ₋₁|² of the
 //! new iterate below that tolerance (quadratic convergence makes the last
@@ -89,6 +95,34 @@ pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
     hi: T,
     guess: T,
 ) -> Root<T> {
+    solve_monotone_curved_with(
+        options,
+        |x| {
+            let (v, d) = g(x);
+            (v, d, None)
+        },
+        target,
+        lo,
+        hi,
+        guess,
+    )
+}
+
+/// [`solve_monotone_with`] for a G whose second derivative is known too:
+/// `g(x)` returns (G(x), G'(x), G''(x) or `None`). Where G'' is given, the
+/// step is Halley's, x − (r/G') / (1 − r G''/(2G'²)) with r = G(x) − target
+/// (cubic convergence; Newton's where the correction exceeds ½), and a
+/// single step is accepted when the local estimate of the error left after
+/// it, K² |δ|³ with K = |G''/(2G')|, is below the tolerance (see the module
+/// documentation).
+pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
+    options: RootOptions,
+    mut g: G,
+    target: T,
+    lo: T,
+    hi: T,
+    guess: T,
+) -> Root<T> {
     let mut lo = lo;
     let mut hi = hi.max(lo);
     let (lo0, hi0) = (lo, hi);
@@ -111,7 +145,7 @@ pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
     let mut last_newton = T::ZERO;
     while iterations < budget {
         iterations += 1;
-        let (value, slope) = g(x);
+        let (value, slope, curvature) = g(x);
         let r = value - target;
         if r == T::ZERO {
             return Root {
@@ -125,7 +159,21 @@ pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
         } else if r > T::ZERO {
             hi = x;
         }
-        let newton = x - r / slope;
+        let newton_step = r / slope;
+        // Halley's correction, where it is small (|c| ≤ ½).
+        let (step_len, k) = match curvature {
+            Some(d2) => {
+                let k = d2 / (T::TWO * slope);
+                let c = newton_step * k;
+                if c.abs() <= T::HALF {
+                    (newton_step / (T::ONE - c), k.abs())
+                } else {
+                    (newton_step, T::ZERO)
+                }
+            }
+            None => (newton_step, T::ZERO),
+        };
+        let newton = x - step_len;
         let is_newton = newton > lo && newton < hi;
         let next = if is_newton {
             newton
@@ -142,12 +190,26 @@ pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
                 converged: true,
             };
         }
+        // A Halley step short against the distance to the bracket's ends
+        // (where the area functions are singular, §6) whose local error
+        // estimate K²|δ|³ is below the tolerance: accept it.
+        if is_newton
+            && k > T::ZERO
+            && step * T::from_f64(16.0) <= (x - lo0).min(hi0 - x)
+            && k * k * step * step * step <= scale
+        {
+            return Root {
+                x,
+                iterations,
+                converged: true,
+            };
+        }
         // Two Newton steps in a row that shrink superlinearly
         // (|δₙ| ≤ |δₙ₋₁|/64: far below the 2/3 ratio of Newton on a cubic
         // end), the first of them short against the distance to the ends of
-        // the bracket (where the area functions are singular, §6), predict
-        // the error of the new iterate as |δₙ|³/|δₙ₋₁|²: when that is below
-        // the tolerance, accept it without another evaluation.
+        // the bracket, predict the error of the new iterate as
+        // |δₙ|³/|δₙ₋₁|²: when that is below the tolerance, accept it without
+        // another evaluation.
         if is_newton {
             if last_newton > T::ZERO
                 && step * T::from_f64(64.0) <= last_newton

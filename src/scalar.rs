@@ -151,6 +151,21 @@ pub trait Scalar:
         self.max(Self::ZERO).sqrt()
     }
 
+    /// `sqrt(self² + y²)` by one square root where the sum of squares is a
+    /// finite number far enough above underflow that a square lost to it
+    /// would be below rounding (sum ≥ MIN_POSITIVE/ε); [`Scalar::hypot`]
+    /// otherwise. Exact to the same ulp or two as `hypot`, at the cost of a
+    /// `sqrt`.
+    #[inline]
+    fn hypot_fast(self, y: Self) -> Self {
+        let r2 = self * self + y * y;
+        if r2 >= Self::MIN_POSITIVE / Self::EPSILON && r2 <= Self::MAX {
+            r2.sqrt()
+        } else {
+            self.hypot(y)
+        }
+    }
+
     /// `self * self`.
     #[inline]
     fn sq(self) -> Self {
