@@ -184,8 +184,6 @@ fn normalize_pair<T: Scalar>(s: T, c: T) -> Option<(T, T)> {
 /// variable φ with y = sin α sin φ.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Chord<T> {
-    /// Height y = sin α sin φ.
-    pub y: T,
     /// ρ = sqrt(1 − y²) = hypot(cos φ, cos α sin φ).
     pub rho: T,
     /// Lower elevation of the visible arc on the circle y = const:
@@ -674,7 +672,6 @@ impl<T: Scalar> Cap<T> {
         let two_sin2_half = sp * sp / (T::ONE + cp);
         let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);
         Chord {
-            y: sin_a * sp,
             rho,
             psi_lo: (a_minus_g - diff).max(T::ZERO),
             psi_hi: sum - a_minus_g,

@@ -10,7 +10,7 @@
 
 use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{solve_monotone_curved_with, RootOptions};
+use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{x_minus_sin, x_plus_sin_inverse, x_plus_sin_root};
 use crate::Scalar;
@@ -25,6 +25,10 @@ pub struct ParallelMap<T> {
     area_at_phi_u: T,
     /// Lune only: a = 3 − k of the first-guess model (see `lune_guess`).
     lune_shape: T,
+    /// sin φ_u and cos φ_u (partially visible caps): the tangency height
+    /// y_l = sin α sin φ_u, for chord ends near it (see `partial_point`).
+    sin_phi_u: T,
+    cos_phi_u: T,
     options: RootOptions,
 }
 
@@ -41,8 +45,22 @@ impl<T: Scalar> ParallelMap<T> {
             phi_max,
             area_at_phi_u: T::ZERO,
             lune_shape: T::ZERO,
+            sin_phi_u: T::ZERO,
+            cos_phi_u: T::ONE,
             options: RootOptions::default(),
         };
+        if let Some((_, y_l)) = cap.tangency() {
+            // tan φ_u = P / (cos α |sin β|) with P = cos β y_l (§3).
+            let (_, ca) = cap.sin_cos_alpha();
+            let (sb, cb) = cap.sin_cos_beta();
+            let p = y_l * cb;
+            let q = ca * sb.abs();
+            let h = p.hypot(q);
+            if h > T::ZERO {
+                map.sin_phi_u = p / h;
+                map.cos_phi_u = q / h;
+            }
+        }
         if cap.visibility() == Visibility::EllipseAndLune {
             map.area_at_phi_u = map.partial_area(cap.phi_u());
         }
@@ -174,44 +192,86 @@ impl<T: Scalar> ParallelMap<T> {
         (xe - half_width, x_max)
     }
 
-    /// A fully visible cap's point at height y = sin α sin φ (given by sin φ and cos φ) and fraction s
-    /// of its chord, through the boundary disk (the plane of the cap's
-    /// boundary circle, §3): with disk coordinates ξ = (1 − 2s) cos φ,
-    /// η = sin φ, x = x_e − sin α sin β ξ and
+    /// cos φ_u − cos φ, formed from whichever of the two pairs carries the
+    /// angles' difference: cos φ_u − cos φ itself where φ_u > π/4 (both
+    /// angles near π/2 differ in their cosines), else
+    /// (sin φ − sin φ_u)(sin φ + sin φ_u)/(cos φ_u + cos φ) (near 0, in their
+    /// sines). Only the difference of the root's and the kept value is formed.
+    #[inline]
+    fn cos_gap(&self, sp: T, cp: T) -> T {
+        cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
+    }
+
+    /// A point of a chord whose both ends are on the ellipse (a full cap, or
+    /// an ellipse + lune above the tangency, φ ≥ φ_u) at height
+    /// y = sin α sin φ (given by sin φ and cos φ) and fraction s of the
+    /// chord, through the boundary disk (the plane of the cap's boundary
+    /// circle, §3): with disk coordinates ξ = (1 − 2s) cos φ, η = sin φ,
+    /// x = x_e − sin α sin β ξ and
     /// z² = z_d² + sin²α (1 − ξ² − η²) = z_d² + 4 sin²α s (1 − s) cos²φ, where
     /// the disk point's height z_d = cos α sin β + sin α cos β ξ is formed
-    /// from non-negative terms, sin(β − α) + sin α cos β (1 + ξ) with
-    /// 1 + ξ = 2 sin²(φ/2) + 2 (1 − s) cos φ. No chord angles, one sin_cos.
-    fn full_cap_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
+    /// from non-negative terms: for a full cap sin(β − α) + sin α cos β (1 + ξ)
+    /// with 1 + ξ = 2 sin²(φ/2) + 2 (1 − s) cos φ; above the tangency of an
+    /// ellipse + lune (cos α sin β = sin α cos β cos φ_u)
+    /// sin α cos β [(cos φ_u − cos φ) + 2 (1 − s) cos φ]. No chord angles.
+    fn ellipse_chord_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
         let (sa, _) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
         let xi = (T::ONE - T::TWO * s) * cp;
-        let one_plus_xi = sp * sp / (T::ONE + cp) + T::TWO * (T::ONE - s) * cp;
-        let zd = (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi;
+        let two_rest = T::TWO * (T::ONE - s) * cp;
+        let zd = if self.cap.visibility() == Visibility::Full {
+            let one_plus_xi = sp * sp / (T::ONE + cp) + two_rest;
+            (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi
+        } else {
+            sa * cb * (self.cos_gap(sp, cp).max(T::ZERO) + two_rest)
+        };
         let z = (zd * zd + T::from_f64(4.0) * sa * sa * s * (T::ONE - s) * cp * cp).sqrt_pos();
         let e = self.cap.ellipse();
         Vec3::new(e.centre_x - sa * sb * xi, (sa * sp).copysign(sign), z)
     }
 
-    /// First guess on a lune: the model A/A_max = 1 − (1 − v)³ (1 + a v),
-    /// v = φ/φ_u, closes like the lune (cubically, §6) and starts with the
+    /// A point of a chord from the ellipse to the unit circle (an ellipse +
+    /// lune below the tangency, or a lune) at height y = sin α sin φ and
+    /// fraction s: x = x_ell + s (ρ − x_ell), x_ell = x_e − sin α sin β cos φ,
+    /// ρ = hypot(cos φ, cos α sin φ), z² = (ρ − x)(ρ + x) with
+    /// ρ − x = (1 − s)(ρ − x_ell) and ρ + x = (ρ + x_ell) + s (ρ − x_ell).
+    /// The ellipse end is on the cap's boundary, so
+    /// (ρ − x_ell)(ρ + x_ell) = z_ell², its height, z_ell = cos α sin β +
+    /// sin α cos β cos φ: a sum for β ≥ 0, and for a lune
+    /// sin α cos β (cos φ − cos φ_u). Of ρ ± x_ell the sum of like-signed
+    /// terms is formed directly and the other as z_ell² over it: z keeps its
+    /// relative precision near the horizon (§4, §9), with one square root
+    /// and no chord angles.
+    fn partial_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
+        let (sa, ca) = self.cap.sin_cos_alpha();
+        let (sb, cb) = self.cap.sin_cos_beta();
+        let rho = cp.hypot_fast(ca * sp);
+        let x_ell = self.cap.ellipse().centre_x - sa * sb * cp;
+        let z_ell = if sb >= T::ZERO {
+            ca * sb + sa * cb * cp
+        } else {
+            sa * cb * (-self.cos_gap(sp, cp)).max(T::ZERO)
+        };
+        let z2 = z_ell * z_ell;
+        let (gap, sum) = if x_ell >= T::ZERO {
+            let sum = rho + x_ell;
+            (if sum > T::ZERO { z2 / sum } else { T::ZERO }, sum)
+        } else {
+            let gap = rho - x_ell;
+            (gap, if gap > T::ZERO { z2 / gap } else { T::ZERO })
+        };
+        let x = x_ell + s * gap;
+        let rho_minus_x = (T::ONE - s) * gap;
+        let rho_plus_x = sum + s * gap;
+        let z = (rho_minus_x * rho_plus_x).sqrt_pos();
+        Vec3::new(x.min(rho), (sa * sp).copysign(sign), z)
+    }
+
+    /// First guess on a lune: [`cubic_end_guess`] on v = φ/φ_u with the
     /// lune's slope k = A'(0) φ_u / A_max (a = 3 − k, A'(0) = 2 sin α
-    /// sin²((α+β)/2)), inverted by Newton steps on the polynomial from the
-    /// cube-root guess (no transcendental functions).
+    /// sin²((α+β)/2)).
     fn lune_guess(&self, g: T) -> T {
-        let pu = self.cap.phi_u();
-        let a = self.lune_shape;
-        let target = T::ONE - g; // (1 − v)³ (1 + a v) = 1 − g
-        let mut v = T::ONE - target.cbrt();
-        for _ in 0..3 {
-            let w = T::ONE - v;
-            let f = w * w * w * (T::ONE + a * v) - target;
-            let df = w * w * (a * w - T::from_f64(3.0) * (T::ONE + a * v));
-            if df < T::ZERO {
-                v = (v - f / df).clamp_to(T::ZERO, T::ONE);
-            }
-        }
-        v * pu
+        cubic_end_guess(g, self.lune_shape) * self.cap.phi_u()
     }
 
     /// The height parameter φ at which the partial area is `target` (a
@@ -322,14 +382,19 @@ fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
     }
 }
 
-/// (sin²(x/2), cos²(x/2)) from one sin/cos pair.
+/// cos φ₀ − cos φ from the sines and cosines of both (see
+/// `ParallelMap::cos_gap`).
 #[inline]
-fn sin2_cos2_half<T: Scalar>(x: T) -> (T, T) {
-    if x == T::ZERO {
-        return (T::ZERO, T::ONE);
+pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
+    if c0 < s0 {
+        return c0 - cp;
     }
-    let (s, c) = (x * T::HALF).sin_cos();
-    (s * s, c * c)
+    let den = c0 + cp;
+    if den > T::ZERO {
+        (sp - s0) * (sp + s0) / den
+    } else {
+        T::ZERO
+    }
 }
 
 /// sin²(x/2).
@@ -360,27 +425,18 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
             Some(sc) => sc,
             None => solved.phi.sin_cos(),
         };
-        if self.cap.visibility() == Visibility::Full {
-            return Some(Sample {
-                direction: self.full_cap_point(sp, cp, s, tp),
-                iterations,
-                converged,
-            });
-        }
-        let c = self.cap.chord_sc(sp, cp);
-        let y = c.y.copysign(tp);
-        let (x_min, x_max) = self.chord_ends(&c);
-        let x = (T::ONE - s) * x_min + s * x_max;
-        // ρ ∓ x as blends of the ends' 2ρ sin²(ψ/2) and 2ρ cos²(ψ/2): both
-        // factors of z² = (ρ − x)(ρ + x) keep their relative precision, near
-        // the horizon on either side of the cap.
-        let (sh, ch) = sin2_cos2_half(c.psi_hi);
-        let (sl, cl) = sin2_cos2_half(c.psi_lo);
-        let rho_minus_x = T::TWO * c.rho * ((T::ONE - s) * sh + s * sl);
-        let rho_plus_x = T::TWO * c.rho * ((T::ONE - s) * ch + s * cl);
-        let z = (rho_minus_x * rho_plus_x).sqrt_pos();
+        let below_tangency = match self.cap.visibility() {
+            Visibility::Lune => true,
+            Visibility::EllipseAndLune => solved.phi < self.cap.phi_u(),
+            _ => false,
+        };
+        let direction = if below_tangency {
+            self.partial_point(sp, cp, s, tp)
+        } else {
+            self.ellipse_chord_point(sp, cp, s, tp)
+        };
         Some(Sample {
-            direction: Vec3::new(x, y, z),
+            direction,
             iterations,
             converged,
         })

@@ -12,7 +12,8 @@
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{solve_monotone_with, RootOptions};
+use crate::parallel_map::cos_gap;
+use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{integrate_4, x_minus_sin};
 use crate::Scalar;
@@ -35,6 +36,13 @@ pub struct RadialMap<T> {
     /// Area of the lune part up to θ = π/4 (when φ_l > π/4): where the
     /// root search switches from θ to π/2 − θ.
     area_quarter: T,
+    /// sin φ_u and cos φ_u (partially visible caps), for the height of the
+    /// cap's boundary on a ray (see `lune_gap`).
+    sin_phi_u: T,
+    cos_phi_u: T,
+    /// Lune only, θ-chart: a = 3 − k of the first-guess model (see
+    /// [`cubic_end_guess`]).
+    lune_shape: T,
     options: RootOptions,
 }
 
@@ -47,6 +55,20 @@ struct Ray<T> {
     /// r_C(θ) = (1 − x_e²) / (sqrt(1 − x_e² sin²θ) + x_e cos θ) (§5, the form
     /// without cancellation for cos θ ≥ 0).
     r_c: T,
+    /// sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
+    root: T,
+}
+
+/// Where a ray meets the ellipse: the ellipse-polar angle χ of the point,
+/// tan χ = |sin β| tan θ, its sine and cosine, and the distance r_E (§5).
+#[derive(Clone, Copy, Debug)]
+struct EllipseRay<T> {
+    chi: T,
+    sin_chi: T,
+    cos_chi: T,
+    r_e: T,
+    /// cos²θ + sin²β sin²θ = (a_x / r_E)².
+    h2: T,
 }
 
 impl<T: Scalar> RadialMap<T> {
@@ -63,6 +85,9 @@ impl<T: Scalar> RadialMap<T> {
             theta_max: cap.phi_l(),
             theta_max_complement: T::FRAC_PI_2 - cap.phi_l(),
             area_quarter: T::ZERO,
+            sin_phi_u: T::ZERO,
+            cos_phi_u: T::ONE,
+            lune_shape: T::ZERO,
             options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
@@ -70,7 +95,22 @@ impl<T: Scalar> RadialMap<T> {
             // atan2(cos α sin²β, P).
             let p = y_l * cap.sin_cos_beta().1;
             map.theta_max_complement = (ca * sb * sb).atan2(p);
+            // tan φ_u = P / (cos α |sin β|).
+            let q = ca * sb.abs();
+            let h = p.hypot(q);
+            if h > T::ZERO {
+                map.sin_phi_u = p / h;
+                map.cos_phi_u = q / h;
+            }
             map.k = map.lune_part_area(map.ray(cap.phi_l()));
+            let quarter = T::FRAC_PI_2 * T::HALF;
+            let half_f = cap.projected_solid_angle() * T::HALF;
+            if cap.visibility() == Visibility::Lune && map.theta_max <= quarter && half_f > T::ZERO
+            {
+                // k = A'(0) φ_l / A_max.
+                let k = map.lune_part_eval(map.ray(T::ZERO)).1 * map.theta_max / half_f;
+                map.lune_shape = (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
+            }
             let quarter = T::FRAC_PI_2 * T::HALF;
             if map.theta_max > quarter {
                 map.area_quarter = map.lune_part_area(map.ray(quarter));
@@ -108,11 +148,47 @@ impl<T: Scalar> RadialMap<T> {
     #[inline]
     fn ray_sc(&self, s: T, c: T) -> Ray<T> {
         let xe = self.cap.ellipse().centre_x;
-        let root = c.hypot(s * self.sqrt_one_minus_xe2);
+        let root = c.hypot_fast(s * self.sqrt_one_minus_xe2);
         Ray {
             sin: s,
             cos: c,
             r_c: self.one_minus_xe2 / (root + xe * c),
+            root,
+        }
+    }
+
+    /// The ray's meeting with the ellipse: with h = hypot(cos θ, |sin β| sin θ),
+    /// sin χ = |sin β| sin θ / h, cos χ = cos θ / h and r_E = a_x / h (or, where
+    /// a_x = sin α |sin β| is near underflow, sin α / hypot(cos θ / |sin β|,
+    /// sin θ), so that r_E(π/2) = sin α survives).
+    #[inline]
+    fn ellipse_ray(&self, ray: Ray<T>) -> EllipseRay<T> {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let sa = self.cap.sin_cos_alpha().0;
+        let num = sb * ray.sin;
+        let h = ray.cos.hypot_fast(num);
+        let chi = num.atan2(ray.cos);
+        if !(h > T::ZERO) {
+            return EllipseRay {
+                chi,
+                sin_chi: T::ZERO,
+                cos_chi: T::ONE,
+                r_e: T::ZERO,
+                h2: T::ZERO,
+            };
+        }
+        let ax = sa * sb;
+        let r_e = if ax >= T::MIN_POSITIVE / T::EPSILON {
+            ax / h
+        } else {
+            self.r_e(ray)
+        };
+        EllipseRay {
+            chi,
+            sin_chi: num / h,
+            cos_chi: ray.cos / h,
+            r_e,
+            h2: h * h,
         }
     }
 
@@ -149,40 +225,61 @@ impl<T: Scalar> RadialMap<T> {
 
     /// Lune only: r_C − r_E = z_E² / (r_C + r_E + 2 x_e cos θ), where z_E is
     /// the height of the cap boundary point on the ray,
-    /// z_E = sin α cos β (cos χ − cos φ_u)
-    ///     = 2 sin α cos β sin((φ_u + χ)/2) sin((φ_u − χ)/2)
-    /// (from |p(r_C)|² − |p(r_E)|² = z_E²; no cancellation for thin lunes).
+    /// z_E = sin α cos β (cos χ − cos φ_u), the difference formed from the
+    /// cosines where φ_u > π/4 and as
+    /// (sin φ_u − sin χ)(sin φ_u + sin χ)/(cos χ + cos φ_u) otherwise
+    /// (from |p(r_C)|² − |p(r_E)|² = z_E²; no cancellation for thin lunes but
+    /// the inherent one of χ against φ_u at the tip).
     #[inline]
-    fn lune_gap(&self, ray: Ray<T>, r_e: T) -> T {
+    fn lune_gap(&self, ray: Ray<T>, er: EllipseRay<T>) -> T {
         let (sa, _) = self.cap.sin_cos_alpha();
         let (_, cb) = self.cap.sin_cos_beta();
-        let chi = self.chi(ray).min(self.cap.phi_u());
-        let pu = self.cap.phi_u();
-        let z_e = T::TWO * sa * cb * ((pu + chi) * T::HALF).sin() * ((pu - chi) * T::HALF).sin();
+        let cos_gap =
+            (-cos_gap(self.sin_phi_u, self.cos_phi_u, er.sin_chi, er.cos_chi)).max(T::ZERO);
+        let z_e = sa * cb * cos_gap;
         let xe = self.cap.ellipse().centre_x;
-        z_e * z_e / (ray.r_c + r_e + T::TWO * xe * ray.cos)
+        z_e * z_e / (ray.r_c + er.r_e + T::TWO * xe * ray.cos)
     }
 
-    /// dA_r/dθ in the lune part: ½ r_C² (ellipse + lune), or
-    /// ½(r_C² − r_E²) = ½ (r_C − r_E)(r_C + r_E) (lune only).
+    /// A_r along the lune part (θ ≤ φ_l), dA_r/dθ and, where it is a
+    /// closed form without cancellation, d²A_r/dθ² (for Halley's step, §6).
+    /// Ellipse + lune: A_rC, ½ r_C² and r_C r_C' with
+    /// r_C' = x_e sin θ r_C / sqrt(1 − x_e² sin²θ). Lune only: the lune
+    /// sector, ½(r_C² − r_E²) = ½ (r_C − r_E)(r_C + r_E) and (closed-form
+    /// lunes) r_C r_C' − r_E r_E' with r_E' = r_E cos²β sin θ cos θ / h².
     #[inline]
-    fn lune_part_density(&self, ray: Ray<T>) -> T {
+    fn lune_part_eval(&self, ray: Ray<T>) -> (T, T, Option<T>) {
+        let xe = self.cap.ellipse().centre_x;
+        let d_rc = if ray.root > T::ZERO {
+            xe * ray.sin * ray.r_c / ray.root
+        } else {
+            T::ZERO
+        };
         if self.cap.visibility() == Visibility::EllipseAndLune {
-            return T::HALF * ray.r_c * ray.r_c;
+            return (
+                self.circle_sector(ray),
+                T::HALF * ray.r_c * ray.r_c,
+                Some(ray.r_c * d_rc),
+            );
         }
-        let r_e = self.r_e(ray);
-        T::HALF * self.lune_gap(ray, r_e) * (ray.r_c + r_e)
+        let er = self.ellipse_ray(ray);
+        let gap = self.lune_gap(ray, er);
+        let density = T::HALF * gap * (ray.r_c + er.r_e);
+        let area = self.lune_sector(ray, er, gap);
+        if self.cap.lune_method() == LuneMethod::Closed && er.h2 > T::ZERO {
+            let (_, cb) = self.cap.sin_cos_beta();
+            let d_re = er.r_e * cb * cb * ray.sin * ray.cos / er.h2;
+            (area, density, Some(ray.r_c * d_rc - er.r_e * d_re))
+        } else {
+            (area, density, None)
+        }
     }
 
     /// A_r along the lune part (θ ≤ φ_l): A_rC (ellipse + lune) or the lune
     /// sector (lune only).
     #[inline]
     fn lune_part_area(&self, ray: Ray<T>) -> T {
-        if self.cap.visibility() == Visibility::EllipseAndLune {
-            self.circle_sector(ray)
-        } else {
-            self.lune_sector(ray)
-        }
+        self.lune_part_eval(ray).0
     }
 
     /// The ray θ ∈ [0, φ_l] at which the lune-part area is `target` (§6).
@@ -191,7 +288,13 @@ impl<T: Scalar> RadialMap<T> {
     /// sine and the cosine of the ray keep full relative precision: for a
     /// tiny cap whose ellipse is nearly a segment (|β| ≪ α) nearly all the
     /// area lies within a few 10⁻⁶ rad of θ = π/2, finer than the spacing of
-    /// f32 numbers near π/2.
+    /// f32 numbers near π/2. Steps are Halley's where the curvature is known
+    /// (see `lune_part_eval`). First guesses: a lune that ends within the
+    /// θ-chart closes like (φ_l − θ)³, and the slope-matched model of
+    /// [`cubic_end_guess`] inverts that; the lune part of an ellipse + lune
+    /// starts with density ½ (1 − x_e)², and A ≈ d₀ θ + c θ² through the
+    /// chart's end inverts in closed form; in the η-chart, the cube root of
+    /// the remaining fraction (lunes) or the fraction itself.
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.k_or_half();
@@ -207,25 +310,41 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 T::ZERO
             };
-            // A lune's area closes like (φ_l − θ)³ at its end: invert that.
             let lune_end = self.theta_max <= quarter && self.cap.visibility() == Visibility::Lune;
             let guess = if lune_end {
-                hi * (T::ONE - (T::ONE - frac).cbrt())
+                hi * cubic_end_guess(frac, self.lune_shape)
+            } else if self.cap.visibility() == Visibility::EllipseAndLune && hi > T::ZERO {
+                // A ≈ d₀ θ + c θ², c = (top − d₀ hi)/hi²: θ = 2A/(d₀ + sqrt(d₀² + 4cA)).
+                let d0 = T::HALF * self.cap.one_minus_xe() * self.cap.one_minus_xe();
+                let c = (top - d0 * hi) / (hi * hi);
+                let disc = d0 * d0 + T::from_f64(4.0) * c * target;
+                let den = d0 + disc.sqrt_pos();
+                if den > T::ZERO {
+                    (T::TWO * target / den).clamp_to(T::ZERO, hi)
+                } else {
+                    frac * hi
+                }
             } else {
                 frac * hi
             };
-            let root = solve_monotone_with(
+            let mut last = None;
+            let root = solve_monotone_curved_with(
                 self.options,
                 |th| {
                     let ray = self.ray(th);
-                    (self.lune_part_area(ray), self.lune_part_density(ray))
+                    last = Some((th, ray));
+                    self.lune_part_eval(ray)
                 },
                 target,
                 T::ZERO,
                 hi,
                 guess,
             );
-            (self.ray(root.x), root.iterations, root.converged)
+            let ray = match last {
+                Some((th, ray)) if th == root.x => ray,
+                _ => self.ray(root.x),
+            };
+            (ray, root.iterations, root.converged)
         } else {
             let lo = self.theta_max_complement;
             let span = total - self.area_quarter;
@@ -241,11 +360,11 @@ impl<T: Scalar> RadialMap<T> {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
             };
-            let root = solve_monotone_with(
+            let root = solve_monotone_curved_with(
                 self.options,
                 |eta| {
-                    let ray = ray_eta(eta);
-                    (-self.lune_part_area(ray), self.lune_part_density(ray))
+                    let (a, d, dd) = self.lune_part_eval(ray_eta(eta));
+                    (-a, d, dd.map(|v| -v))
                 },
                 -target,
                 lo,
@@ -281,15 +400,13 @@ impl<T: Scalar> RadialMap<T> {
     /// the integral is ½ (r_C − r_E)² sin θ cos θ plus
     /// h² ∫₀¹ v (2 y_C − h v)/(ρ(y_C − h v) + ρ_C) dv (4-point Gauss–Legendre;
     /// the integrand is a low-degree smooth function on a short interval).
-    fn lune_sector(&self, ray: Ray<T>) -> T {
+    fn lune_sector(&self, ray: Ray<T>, er: EllipseRay<T>, gap: T) -> T {
         if self.cap.lune_method() == LuneMethod::Closed {
             let e = self.cap.ellipse();
-            return (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * self.chi(ray))
-                .max(T::ZERO);
+            return (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * er.chi).max(T::ZERO);
         }
         let (sa, _) = self.cap.sin_cos_alpha();
-        let r_e = self.r_e(ray);
-        let gap = self.lune_gap(ray, r_e);
+        let r_e = er.r_e;
         let y_e = (r_e * ray.sin).min(sa);
         let h = gap * ray.sin;
         let y_c = y_e + h;
@@ -320,7 +437,7 @@ impl<T: Scalar> RadialMap<T> {
                     self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO)
                 }
             }
-            Visibility::Lune => self.lune_sector(self.ray(theta.min(self.theta_max))),
+            Visibility::Lune => self.lune_part_area(self.ray(theta.min(self.theta_max))),
         }
     }
 
@@ -437,8 +554,9 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             Visibility::Lune => {
                 let target = g * half_f;
                 let (ray, it, ok) = self.solve_lune_part(target);
-                let r_e = self.r_e(ray);
-                let span = self.lune_gap(ray, r_e) * (ray.r_c + r_e); // r_C² − r_E²
+                let er = self.ellipse_ray(ray);
+                let r_e = er.r_e;
+                let span = self.lune_gap(ray, er) * (ray.r_c + r_e); // r_C² − r_E²
                 let r = (r_e * r_e + s * span).sqrt_pos();
                 let rc_minus_r = (T::ONE - s) * span / (ray.r_c + r);
                 done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
@@ -502,8 +620,10 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 (self.circle_sector(ray), q * q)
             }
             _ => {
-                let r_e = self.r_e(ray);
-                let span = self.lune_gap(ray, r_e) * (ray.r_c + r_e);
+                let er = self.ellipse_ray(ray);
+                let r_e = er.r_e;
+                let gap = self.lune_gap(ray, er);
+                let span = gap * (ray.r_c + r_e);
                 let z = direction.z.max(T::ZERO);
                 let xe = e.centre_x;
                 let denom = (ray.r_c + r + T::TWO * xe * ray.cos) * span;
@@ -512,7 +632,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 } else {
                     T::HALF
                 };
-                (self.lune_sector(ray), s)
+                (self.lune_sector(ray, er, gap), s)
             }
         };
         let a = area / f;
@@ -522,5 +642,45 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             T::HALF + a
         };
         Some([s.clamp01(), t.clamp01()])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// dA/dθ and d²A/dθ² of the lune part against central differences of
+    /// the area and of the density (an independent check of the closed forms).
+    #[test]
+    fn lune_part_derivatives_match_finite_differences() {
+        for &(a, b) in &[
+            (0.7f64, -0.4786),
+            (0.3, 0.1),
+            (0.5, -0.2),
+            (1.2, 0.4),
+            (1.0, -0.3),
+        ] {
+            let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
+            let hi = m.theta_max;
+            for k in 1..10 {
+                let th = hi * k as f64 / 10.0;
+                let h = 1e-5 * hi;
+                let (_, d, dd) = m.lune_part_eval(m.ray(th));
+                let (ap, dp, _) = m.lune_part_eval(m.ray(th + h));
+                let (am, dm, _) = m.lune_part_eval(m.ray(th - h));
+                let fd = (ap - am) / (2.0 * h);
+                assert!(
+                    (fd - d).abs() <= 1e-7 * d.abs() + 1e-14,
+                    "{a} {b} {th}: {fd} {d}"
+                );
+                if let Some(dd) = dd {
+                    let fdd = (dp - dm) / (2.0 * h);
+                    assert!(
+                        (fdd - dd).abs() <= 1e-5 * fdd.abs().max(d) + 1e-12,
+                        "{a} {b} {th}: {fdd} {dd}"
+                    );
+                }
+            }
+        }
     }
 }

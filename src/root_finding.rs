@@ -13,8 +13,8 @@
 //! *Stopping rule.* Stop when G(x) = g exactly, when the accepted step is at
 //! most a few ulps of x (4 ε |x|), when
 //! the bracket has shrunk to that size, when a Halley step δ is short against
-//! the distance to the bracket's ends and the local estimate of the error it
-//! leaves, K²|δ|³ with K = |G''/(2G')| at the iterate, is below that
+//! the distance L to the bracket's ends and the estimate of the error it
+//! leaves, (K² + 4/L²)|δ|³ with K = |G''/(2G')| at the iterate, is below that
 //! tolerance, or when two successive Newton steps
 //! δₙ₋₁, δₙ shrink superlinearly (|δₙ| ≤ |δₙ₋₁|/64, with δₙ₋₁ short
 //! against the distance to the bracket's ends) and predict an error |δₙ|³/|δₙ₋₁|² of the
@@ -112,9 +112,9 @@ pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
 /// `g(x)` returns (G(x), G'(x), G''(x) or `None`). Where G'' is given, the
 /// step is Halley's, x − (r/G') / (1 − r G''/(2G'²)) with r = G(x) − target
 /// (cubic convergence; Newton's where the correction exceeds ½), and a
-/// single step is accepted when the local estimate of the error left after
-/// it, K² |δ|³ with K = |G''/(2G')|, is below the tolerance (see the module
-/// documentation).
+/// single step is accepted when the estimate of the error left after it,
+/// (K² + 4/L²) |δ|³ with K = |G''/(2G')| and L the distance to the bracket's
+/// ends, is below the tolerance (see the module documentation).
 pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
     options: RootOptions,
     mut g: G,
@@ -190,13 +190,17 @@ pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
                 converged: true,
             };
         }
-        // A Halley step short against the distance to the bracket's ends
-        // (where the area functions are singular, §6) whose local error
-        // estimate K²|δ|³ is below the tolerance: accept it.
+        // A Halley step short against the distance L to the bracket's ends
+        // (where the area functions are singular, §6) whose error estimate
+        // (K² + 4/L²)|δ|³ is below the tolerance: accept it. The 4/L² term
+        // stands for G‴/(6G′), which K cannot see where G″ vanishes (an
+        // inflection point); it bounds it for a cubic end at distance L
+        // (1/(3L²)) and for a function analytic on the scale of the bracket.
+        let dist = (x - lo0).min(hi0 - x);
         if is_newton
             && k > T::ZERO
-            && step * T::from_f64(16.0) <= (x - lo0).min(hi0 - x)
-            && k * k * step * step * step <= scale
+            && step * T::from_f64(16.0) <= dist
+            && (k * k * dist * dist + T::from_f64(4.0)) * step * step * step <= scale * dist * dist
         {
             return Root {
                 x,
@@ -232,6 +236,28 @@ pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
         iterations,
         converged: false,
     }
+}
+
+/// The first guess for an area that closes cubically at its end (a lune,
+/// MATH.md §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v) = g, the model that is
+/// exact at both ends, closes like (1 − v)³ and starts with slope 3 − a (the
+/// caller matches that to the area's k = A'(0) · extent / A_max with
+/// a = 3 − k, clamped to [−1, 3], where the model is monotone). Three Newton
+/// steps on the polynomial from the cube-root solution of a = 0; no
+/// transcendental function but one cube root.
+#[inline]
+pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
+    let target = T::ONE - g.clamp01(); // (1 − v)³ (1 + a v) = 1 − g
+    let mut v = T::ONE - target.cbrt();
+    for _ in 0..3 {
+        let w = T::ONE - v;
+        let f = w * w * w * (T::ONE + a * v) - target;
+        let df = w * w * (a * w - T::from_f64(3.0) * (T::ONE + a * v));
+        if df < T::ZERO {
+            v = (v - f / df).clamp_to(T::ZERO, T::ONE);
+        }
+    }
+    v
 }
 
 #[cfg(test)]
