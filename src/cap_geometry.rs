@@ -108,6 +108,9 @@ pub struct Cap<T> {
     /// acos u, u = cot α tan|β| (§3): the φ-extent of the lune in the
     /// parallel map and the ellipse-polar angle of the tangency point.
     phi_u: T,
+    /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u.
+    sin_phi_u: T,
+    cos_phi_u: T,
     /// Angle of the tangency point seen from the ellipse centre (§5).
     phi_l: T,
     /// Half-ellipse area E (β ≥ 0 only).
@@ -129,6 +132,24 @@ struct LuneSeries<T> {
     series: PrimitiveSeries<T>,
     /// 2/φ_u: x = φ · 2/φ_u − 1 ∈ [−1, 1].
     scale: T,
+}
+
+/// cos φ₀ − cos φ from the sines and cosines of both, formed from whichever
+/// pair carries the angles' difference: the cosines where φ₀ > π/4 (angles
+/// near π/2 differ in their cosines), else
+/// (sin φ − sin φ₀)(sin φ + sin φ₀)/(cos φ₀ + cos φ) (near 0, in their
+/// sines). Only the difference of a root's value and a kept one is formed.
+#[inline]
+pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
+    if c0 < s0 {
+        return c0 - cp;
+    }
+    let den = c0 + cp;
+    if den > T::ZERO {
+        (sp - s0) * (sp + s0) / den
+    } else {
+        T::ZERO
+    }
 }
 
 /// The frame with Z = `n` and X along the tangential part `vt` of the
@@ -467,6 +488,8 @@ impl<T: Scalar> Cap<T> {
             ellipse,
             tangency: (T::ZERO, T::ZERO),
             phi_u: T::ZERO,
+            sin_phi_u: T::ZERO,
+            cos_phi_u: T::ONE,
             phi_l: T::ZERO,
             half_ellipse: T::ZERO,
             half_lune: T::ZERO,
@@ -516,6 +539,12 @@ impl<T: Scalar> Cap<T> {
                 let phi_x = p.atan2(cos_a);
                 let phi_u = p.atan2(cos_a * sb);
                 cap.phi_u = phi_u;
+                let q = cos_a * sb;
+                let h = p.hypot(q);
+                if h > T::ZERO {
+                    cap.sin_phi_u = p / h;
+                    cap.cos_phi_u = q / h;
+                }
                 // tan φ_l = y_l / (x_l − x_e) = P / (cos α sin²β).
                 cap.phi_l = p.atan2(cos_a * sin_b * sin_b);
                 let seg_x = segment_area(phi_x);
@@ -679,11 +708,49 @@ impl<T: Scalar> Cap<T> {
         }
     }
 
-    /// dA/dφ of the parallel map's partial area: w(y(φ)) · sin α cos φ (§4).
+    /// Lune only: the height z_ell = sin α cos β cos φ − cos α |sin β| of the
+    /// cap's boundary point at y = sin α sin φ (the chord's ellipse end),
+    /// without cancellation: near φ = 0 as sin(α + β) − sin α cos β (1 − cos φ)
+    /// with 1 − cos φ = sin²φ/(1 + cos φ) (the kept sin(α + β) carries the
+    /// lune's thickness; the difference loses at most one bit), and nearer the
+    /// tip as sin α cos β (cos φ − cos φ_u) by [`cos_gap`].
+    #[inline]
+    pub(crate) fn lune_boundary_height(&self, sp: T, cp: T) -> T {
+        let scb = self.trig.sin_a * self.trig.cos_b;
+        let drop = scb * sp * sp / (T::ONE + cp);
+        let sin_sum = self.trig.sin_sum;
+        let z = if drop * T::TWO <= sin_sum {
+            sin_sum - drop
+        } else {
+            -scb * cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
+        };
+        z.max(T::ZERO)
+    }
+
+    /// dA/dφ of a lune's partial area in the parallel map:
+    /// w(y(φ)) · sin α cos φ (§4), with the chord w = ρ − x_ell =
+    /// z_ell² / (ρ + x_ell), x_ell = x_e + sin α |sin β| cos φ > 0 and z_ell
+    /// the height of the chord's ellipse end ([`Cap::lune_boundary_height`]):
+    /// no cancellation for thin lunes (§9), one sin/cos.
     #[inline]
     pub(crate) fn parallel_density(&self, phi: T) -> T {
-        let c = self.chord(phi);
-        c.width() * self.trig.sin_a * c.cos_phi
+        let (sp, cp) = phi.sin_cos();
+        let Trig {
+            sin_a,
+            cos_a,
+            sin_b,
+            ..
+        } = self.trig;
+        let rho = cp.hypot_fast(cos_a * sp);
+        let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
+        let z_ell = self.lune_boundary_height(sp, cp);
+        let sum = rho + x_ell;
+        let w = if sum > T::ZERO {
+            z_ell * z_ell / sum
+        } else {
+            T::ZERO
+        };
+        w * sin_a * cp
     }
 
     /// Which part of the cap is visible (§1).
@@ -814,6 +881,11 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn phi_u(&self) -> T {
         self.phi_u
+    }
+    /// sin φ_u and cos φ_u (partially visible caps; (0, 1) otherwise).
+    #[inline]
+    pub(crate) fn sin_cos_phi_u(&self) -> (T, T) {
+        (self.sin_phi_u, self.cos_phi_u)
     }
     #[inline]
     pub(crate) fn phi_l(&self) -> T {

@@ -8,7 +8,7 @@
 //! expression (see [`Cap`]'s chord). The partial area A(φ) is inverted by the
 //! safeguarded Newton iteration of §6.
 
-use crate::cap_geometry::{Cap, Chord, LuneMethod, Visibility};
+use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
@@ -49,18 +49,7 @@ impl<T: Scalar> ParallelMap<T> {
             cos_phi_u: T::ONE,
             options: RootOptions::default(),
         };
-        if let Some((_, y_l)) = cap.tangency() {
-            // tan φ_u = P / (cos α |sin β|) with P = cos β y_l (§3).
-            let (_, ca) = cap.sin_cos_alpha();
-            let (sb, cb) = cap.sin_cos_beta();
-            let p = y_l * cb;
-            let q = ca * sb.abs();
-            let h = p.hypot(q);
-            if h > T::ZERO {
-                map.sin_phi_u = p / h;
-                map.cos_phi_u = q / h;
-            }
-        }
+        (map.sin_phi_u, map.cos_phi_u) = cap.sin_cos_phi_u();
         if cap.visibility() == Visibility::EllipseAndLune {
             map.area_at_phi_u = map.partial_area(cap.phi_u());
         }
@@ -238,7 +227,7 @@ impl<T: Scalar> ParallelMap<T> {
     /// The ellipse end is on the cap's boundary, so
     /// (ρ − x_ell)(ρ + x_ell) = z_ell², its height, z_ell = cos α sin β +
     /// sin α cos β cos φ: a sum for β ≥ 0, and for a lune
-    /// sin α cos β (cos φ − cos φ_u). Of ρ ± x_ell the sum of like-signed
+    /// [`Cap::lune_boundary_height`]. Of ρ ± x_ell the sum of like-signed
     /// terms is formed directly and the other as z_ell² over it: z keeps its
     /// relative precision near the horizon (§4, §9), with one square root
     /// and no chord angles.
@@ -250,7 +239,7 @@ impl<T: Scalar> ParallelMap<T> {
         let z_ell = if sb >= T::ZERO {
             ca * sb + sa * cb * cp
         } else {
-            sa * cb * (-self.cos_gap(sp, cp)).max(T::ZERO)
+            self.cap.lune_boundary_height(sp, cp)
         };
         let z2 = z_ell * z_ell;
         let (gap, sum) = if x_ell >= T::ZERO {
@@ -379,21 +368,6 @@ fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
         Some((s0 * k + c0 * d, (c0 * k - s0 * d).max(T::ZERO)))
     } else {
         None
-    }
-}
-
-/// cos φ₀ − cos φ from the sines and cosines of both (see
-/// `ParallelMap::cos_gap`).
-#[inline]
-pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
-    if c0 < s0 {
-        return c0 - cp;
-    }
-    let den = c0 + cp;
-    if den > T::ZERO {
-        (sp - s0) * (sp + s0) / den
-    } else {
-        T::ZERO
     }
 }
 

@@ -12,7 +12,6 @@
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::parallel_map::cos_gap;
 use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{integrate_4, x_minus_sin};
@@ -95,13 +94,7 @@ impl<T: Scalar> RadialMap<T> {
             // atan2(cos α sin²β, P).
             let p = y_l * cap.sin_cos_beta().1;
             map.theta_max_complement = (ca * sb * sb).atan2(p);
-            // tan φ_u = P / (cos α |sin β|).
-            let q = ca * sb.abs();
-            let h = p.hypot(q);
-            if h > T::ZERO {
-                map.sin_phi_u = p / h;
-                map.cos_phi_u = q / h;
-            }
+            (map.sin_phi_u, map.cos_phi_u) = cap.sin_cos_phi_u();
             map.k = map.lune_part_area(map.ray(cap.phi_l()));
             let quarter = T::FRAC_PI_2 * T::HALF;
             let half_f = cap.projected_solid_angle() * T::HALF;
@@ -225,18 +218,13 @@ impl<T: Scalar> RadialMap<T> {
 
     /// Lune only: r_C − r_E = z_E² / (r_C + r_E + 2 x_e cos θ), where z_E is
     /// the height of the cap boundary point on the ray,
-    /// z_E = sin α cos β (cos χ − cos φ_u), the difference formed from the
-    /// cosines where φ_u > π/4 and as
-    /// (sin φ_u − sin χ)(sin φ_u + sin χ)/(cos χ + cos φ_u) otherwise
-    /// (from |p(r_C)|² − |p(r_E)|² = z_E²; no cancellation for thin lunes but
-    /// the inherent one of χ against φ_u at the tip).
+    /// z_E = sin α cos β (cos χ − cos φ_u), χ its ellipse-polar angle
+    /// ([`Cap::lune_boundary_height`] at χ: the thickness from the kept
+    /// sin(α + β) near χ = 0, the better-conditioned pair of cos χ − cos φ_u
+    /// near the tip; from |p(r_C)|² − |p(r_E)|² = z_E²).
     #[inline]
     fn lune_gap(&self, ray: Ray<T>, er: EllipseRay<T>) -> T {
-        let (sa, _) = self.cap.sin_cos_alpha();
-        let (_, cb) = self.cap.sin_cos_beta();
-        let cos_gap =
-            (-cos_gap(self.sin_phi_u, self.cos_phi_u, er.sin_chi, er.cos_chi)).max(T::ZERO);
-        let z_e = sa * cb * cos_gap;
+        let z_e = self.cap.lune_boundary_height(er.sin_chi, er.cos_chi);
         let xe = self.cap.ellipse().centre_x;
         z_e * z_e / (ray.r_c + er.r_e + T::TWO * xe * ray.cos)
     }

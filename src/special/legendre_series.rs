@@ -102,22 +102,41 @@ impl<T: Scalar> PrimitiveSeries<T> {
         T::TWO * a0
     }
 
-    /// (∫₋₁ˣ f, f(x)) from the series, x clamped to [−1, 1].
+    /// (∫₋₁ˣ f, f(x)) from the series, x clamped to [−1, 1]: one pass of
+    /// the recurrence, unrolled (the coefficients (2k + 1)/(k + 1) and
+    /// k/(k + 1) are constants).
     #[inline]
     pub fn eval(&self, x: T) -> (T, T) {
         let x = x.clamp_to(-T::ONE, T::ONE);
-        let (mut p_prev, mut p) = (T::ZERO, T::ONE);
-        let (mut prim, mut val) = (T::ZERO, T::ZERO);
-        for (k, &bk) in self.b.iter().enumerate() {
-            prim += bk * p;
-            if let Some(&ak) = self.a.get(k) {
-                val += ak * p;
-            }
-            let k = k as f64;
-            let next = T::from_f64((2.0 * k + 1.0) / (k + 1.0)) * x * p
-                - T::from_f64(k / (k + 1.0)) * p_prev;
+        let [b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12] = self.b;
+        let [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11] = self.a;
+        let mut prim = b0 + b1 * x;
+        let mut val = a0 + a1 * x;
+        let (mut p_prev, mut p) = (T::ONE, x);
+        for (k, (bk, ak)) in [
+            (b2, a2),
+            (b3, a3),
+            (b4, a4),
+            (b5, a5),
+            (b6, a6),
+            (b7, a7),
+            (b8, a8),
+            (b9, a9),
+            (b10, a10),
+            (b11, a11),
+            (b12, T::ZERO),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            // P_{n+1} from P_n, P_{n−1} with n = k + 1.
+            let n = (k + 1) as f64;
+            let next = T::from_f64((2.0 * n + 1.0) / (n + 1.0)) * x * p
+                - T::from_f64(n / (n + 1.0)) * p_prev;
             p_prev = p;
             p = next;
+            prim += bk * p;
+            val += ak * p;
         }
         (prim, val)
     }
