@@ -35,13 +35,14 @@ pub struct RadialMap<T> {
     /// Area of the lune part up to θ = π/4 (when φ_l > π/4): where the
     /// root search switches from θ to π/2 − θ.
     area_quarter: T,
-    /// sin φ_u and cos φ_u (partially visible caps), for the height of the
-    /// cap's boundary on a ray (see `lune_gap`).
-    sin_phi_u: T,
-    cos_phi_u: T,
-    /// Lune only, θ-chart: a = 3 − k of the first-guess model (see
-    /// [`cubic_end_guess`]).
+    /// dA_r/dθ at θ = 0: the first guess's slope in the θ-chart.
+    density_at_0: T,
+    /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
+    /// first-guess model of [`cubic_end_guess`].
     lune_shape: T,
+    /// η-chart (φ_l > π/4): for a lune, a = 3 − k of the mirrored model
+    /// (slope k at θ = π/4); for an ellipse + lune, dA_r/dθ at θ = φ_l.
+    eta_shape: T,
     options: RootOptions,
 }
 
@@ -56,6 +57,25 @@ struct Ray<T> {
     r_c: T,
     /// sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
     root: T,
+}
+
+/// The first guess of an area with slope d₀ at 0 and value `top` at `hi`:
+/// the quadratic A ≈ d₀ x + c x², c = (top − d₀ hi)/hi², inverted as
+/// x = 2A/(d₀ + sqrt(d₀² + 4cA)) (no cancellation), clamped to [0, hi]; the
+/// linear guess where that has no root.
+#[inline]
+fn quadratic_guess<T: Scalar>(d0: T, top: T, hi: T, target: T) -> T {
+    if !(hi > T::ZERO && top > T::ZERO) {
+        return T::ZERO;
+    }
+    let c = (top - d0 * hi) / (hi * hi);
+    let disc = d0 * d0 + T::from_f64(4.0) * c * target;
+    let den = d0 + disc.sqrt_pos();
+    if disc >= T::ZERO && den > T::ZERO {
+        (T::TWO * target / den).clamp_to(T::ZERO, hi)
+    } else {
+        (target / top).clamp01() * hi
+    }
 }
 
 /// Where a ray meets the ellipse: the ellipse-polar angle χ of the point,
@@ -84,9 +104,9 @@ impl<T: Scalar> RadialMap<T> {
             theta_max: cap.phi_l(),
             theta_max_complement: T::FRAC_PI_2 - cap.phi_l(),
             area_quarter: T::ZERO,
-            sin_phi_u: T::ZERO,
-            cos_phi_u: T::ONE,
+            density_at_0: T::ZERO,
             lune_shape: T::ZERO,
+            eta_shape: T::ZERO,
             options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
@@ -94,19 +114,29 @@ impl<T: Scalar> RadialMap<T> {
             // atan2(cos α sin²β, P).
             let p = y_l * cap.sin_cos_beta().1;
             map.theta_max_complement = (ca * sb * sb).atan2(p);
-            (map.sin_phi_u, map.cos_phi_u) = cap.sin_cos_phi_u();
-            map.k = map.lune_part_area(map.ray(cap.phi_l()));
+            let (k, density_at_end, _) = map.lune_part_eval(map.ray(cap.phi_l()));
+            map.k = k;
+            map.density_at_0 = map.lune_part_eval(map.ray(T::ZERO)).1;
             let quarter = T::FRAC_PI_2 * T::HALF;
             let half_f = cap.projected_solid_angle() * T::HALF;
-            if cap.visibility() == Visibility::Lune && map.theta_max <= quarter && half_f > T::ZERO
-            {
+            let lune = cap.visibility() == Visibility::Lune;
+            let shape = |k: T| (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
+            if lune && map.theta_max <= quarter && half_f > T::ZERO {
                 // k = A'(0) φ_l / A_max.
-                let k = map.lune_part_eval(map.ray(T::ZERO)).1 * map.theta_max / half_f;
-                map.lune_shape = (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
+                map.lune_shape = shape(map.density_at_0 * map.theta_max / half_f);
             }
-            let quarter = T::FRAC_PI_2 * T::HALF;
             if map.theta_max > quarter {
-                map.area_quarter = map.lune_part_area(map.ray(quarter));
+                let (a, d, _) = map.lune_part_eval(map.ray(quarter));
+                map.area_quarter = a;
+                let span = map.k_or_half() - a;
+                map.eta_shape = if !lune {
+                    density_at_end
+                } else if span > T::ZERO {
+                    // k = A'(π/4) (π/4 − (π/2 − φ_l)) / (area beyond π/4).
+                    shape(d * (quarter - map.theta_max_complement) / span)
+                } else {
+                    T::ZERO
+                };
             }
         }
         map
@@ -301,19 +331,9 @@ impl<T: Scalar> RadialMap<T> {
             let lune_end = self.theta_max <= quarter && self.cap.visibility() == Visibility::Lune;
             let guess = if lune_end {
                 hi * cubic_end_guess(frac, self.lune_shape)
-            } else if self.cap.visibility() == Visibility::EllipseAndLune && hi > T::ZERO {
-                // A ≈ d₀ θ + c θ², c = (top − d₀ hi)/hi²: θ = 2A/(d₀ + sqrt(d₀² + 4cA)).
-                let d0 = T::HALF * self.cap.one_minus_xe() * self.cap.one_minus_xe();
-                let c = (top - d0 * hi) / (hi * hi);
-                let disc = d0 * d0 + T::from_f64(4.0) * c * target;
-                let den = d0 + disc.sqrt_pos();
-                if den > T::ZERO {
-                    (T::TWO * target / den).clamp_to(T::ZERO, hi)
-                } else {
-                    frac * hi
-                }
             } else {
-                frac * hi
+                // A ≈ d₀ θ + c θ² through (hi, top): θ = 2A/(d₀ + sqrt(d₀² + 4cA)).
+                quadratic_guess(self.density_at_0, top, hi, target)
             };
             let mut last = None;
             let root = solve_monotone_curved_with(
@@ -336,14 +356,20 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             let lo = self.theta_max_complement;
             let span = total - self.area_quarter;
-            let mut frac = if span > T::ZERO {
-                ((total - target) / span).clamp01()
+            let width = quarter - lo;
+            // Area beyond the ray, from the end θ = φ_l (η = lo).
+            let rest = (total - target).max(T::ZERO);
+            let guess = if self.cap.visibility() == Visibility::Lune {
+                // Closes like (η − lo)³: the mirrored slope-matched model.
+                let f = if span > T::ZERO {
+                    (rest / span).clamp01()
+                } else {
+                    T::ZERO
+                };
+                lo + width * (T::ONE - cubic_end_guess(T::ONE - f, self.eta_shape))
             } else {
-                T::ZERO
+                lo + quadratic_guess(self.eta_shape, span, width, rest)
             };
-            if self.cap.visibility() == Visibility::Lune {
-                frac = frac.cbrt();
-            }
             let ray_eta = |eta: T| {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
@@ -357,7 +383,7 @@ impl<T: Scalar> RadialMap<T> {
                 -target,
                 lo,
                 quarter,
-                lo + frac * (quarter - lo),
+                guess,
             );
             (ray_eta(root.x), root.iterations, root.converged)
         }

@@ -174,6 +174,16 @@ pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
             None => (newton_step, T::ZERO),
         };
         let newton = x - step_len;
+        // A step below the tolerance: x is the root to within it (the
+        // step may round onto the bracket's end it just set, which would
+        // otherwise send the iteration to bisection).
+        if step_len.abs() <= tol * x.abs() + T::MIN_POSITIVE {
+            return Root {
+                x: newton.clamp_to(lo, hi),
+                iterations,
+                converged: true,
+            };
+        }
         let is_newton = newton > lo && newton < hi;
         let next = if is_newton {
             newton
