@@ -40,9 +40,13 @@ pub struct RadialMap<T> {
     /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
     /// first-guess model of [`cubic_end_guess`].
     lune_shape: T,
-    /// η-chart (φ_l > π/4): for a lune, a = 3 − k of the mirrored model
-    /// (slope k at θ = π/4); for an ellipse + lune, dA_r/dθ at θ = φ_l.
+    /// η-chart (φ_l > π/4), ellipse + lune: dA_r/dθ at θ = φ_l.
     eta_shape: T,
+    /// η-chart, lune only: knots (η_k, f_k^(1/3)) of the remaining-area
+    /// fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at
+    /// η_k = lo + (π/4 − lo) c_k, c = 1/128, 1/32, 1/8, 1/2 (lo = π/2 − φ_l),
+    /// for a first guess that is exact at the knots.
+    eta_knots: [(T, T); 4],
     options: RootOptions,
 }
 
@@ -107,6 +111,7 @@ impl<T: Scalar> RadialMap<T> {
             density_at_0: T::ZERO,
             lune_shape: T::ZERO,
             eta_shape: T::ZERO,
+            eta_knots: [(T::ZERO, T::ZERO); 4],
             options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
@@ -126,17 +131,21 @@ impl<T: Scalar> RadialMap<T> {
                 map.lune_shape = shape(map.density_at_0 * map.theta_max / half_f);
             }
             if map.theta_max > quarter {
-                let (a, d, _) = map.lune_part_eval(map.ray(quarter));
+                let a = map.lune_part_area(map.ray(quarter));
                 map.area_quarter = a;
                 let span = map.k_or_half() - a;
-                map.eta_shape = if !lune {
-                    density_at_end
+                if !lune {
+                    map.eta_shape = density_at_end;
                 } else if span > T::ZERO {
-                    // k = A'(π/4) (π/4 − (π/2 − φ_l)) / (area beyond π/4).
-                    shape(d * (quarter - map.theta_max_complement) / span)
-                } else {
-                    T::ZERO
-                };
+                    let lo = map.theta_max_complement;
+                    let total = map.k_or_half();
+                    map.eta_knots = [1.0 / 128.0, 1.0 / 32.0, 0.125, 0.5].map(|c| {
+                        let eta = lo + (quarter - lo) * T::from_f64(c);
+                        let (se, ce) = eta.sin_cos();
+                        let a = map.lune_part_area(map.ray_sc(ce, se));
+                        (eta, ((total - a) / span).clamp01().cbrt())
+                    });
+                }
             }
         }
         map
@@ -360,13 +369,29 @@ impl<T: Scalar> RadialMap<T> {
             // Area beyond the ray, from the end θ = φ_l (η = lo).
             let rest = (total - target).max(T::ZERO);
             let guess = if self.cap.visibility() == Visibility::Lune {
-                // Closes like (η − lo)³: the mirrored slope-matched model.
-                let f = if span > T::ZERO {
-                    (rest / span).clamp01()
+                // Closes like (η − lo)³: interpolate η linearly in f^(1/3)
+                // between the knots (and the ends, f = 0 at lo, 1 at π/4).
+                let q = if span > T::ZERO {
+                    (rest / span).clamp01().cbrt()
                 } else {
                     T::ZERO
                 };
-                lo + width * (T::ONE - cubic_end_guess(T::ONE - f, self.eta_shape))
+                let mut prev = (lo, T::ZERO);
+                let mut guess = quarter;
+                for next in self.eta_knots.into_iter().chain([(quarter, T::ONE)]) {
+                    if q <= next.1 {
+                        let dq = next.1 - prev.1;
+                        let v = if dq > T::ZERO {
+                            (q - prev.1) / dq
+                        } else {
+                            T::HALF
+                        };
+                        guess = prev.0 + (next.0 - prev.0) * v.clamp01();
+                        break;
+                    }
+                    prev = next;
+                }
+                guess
             } else {
                 lo + quadratic_guess(self.eta_shape, span, width, rest)
             };
