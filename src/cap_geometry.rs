@@ -111,8 +111,6 @@ pub struct Cap<T> {
     /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u.
     sin_phi_u: T,
     cos_phi_u: T,
-    /// Angle of the tangency point seen from the ellipse centre (§5).
-    phi_l: T,
     /// Half-ellipse area E (β ≥ 0 only).
     half_ellipse: T,
     /// Half-lune area L.
@@ -490,7 +488,6 @@ impl<T: Scalar> Cap<T> {
             phi_u: T::ZERO,
             sin_phi_u: T::ZERO,
             cos_phi_u: T::ONE,
-            phi_l: T::ZERO,
             half_ellipse: T::ZERO,
             half_lune: T::ZERO,
             area: T::ZERO,
@@ -545,8 +542,6 @@ impl<T: Scalar> Cap<T> {
                     cap.sin_phi_u = p / h;
                     cap.cos_phi_u = q / h;
                 }
-                // tan φ_l = y_l / (x_l − x_e) = P / (cos α sin²β).
-                cap.phi_l = p.atan2(cos_a * sin_b * sin_b);
                 let seg_x = segment_area(phi_x);
                 let seg_u = segment_area(phi_u);
                 if visibility == Visibility::EllipseAndLune {
@@ -887,9 +882,16 @@ impl<T: Scalar> Cap<T> {
     pub(crate) fn sin_cos_phi_u(&self) -> (T, T) {
         (self.sin_phi_u, self.cos_phi_u)
     }
+    /// P = sqrt(sin(α + β) sin(α − β)) = cos β · y_l (§3; 0 unless
+    /// partially visible).
     #[inline]
-    pub(crate) fn phi_l(&self) -> T {
-        self.phi_l
+    pub(crate) fn tangency_p(&self) -> T {
+        (self.trig.sin_sum.max(T::ZERO) * self.trig.sin_diff.max(T::ZERO)).sqrt()
+    }
+    /// sin(α + β) (the kept, cancellation-free value).
+    #[inline]
+    pub(crate) fn sin_sum(&self) -> T {
+        self.trig.sin_sum
     }
     #[inline]
     pub(crate) fn half_lune(&self) -> T {

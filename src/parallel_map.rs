@@ -51,11 +51,20 @@ impl<T: Scalar> ParallelMap<T> {
         };
         (map.sin_phi_u, map.cos_phi_u) = cap.sin_cos_phi_u();
         if cap.visibility() == Visibility::EllipseAndLune {
-            map.area_at_phi_u = map.partial_area(cap.phi_u());
+            // A(φ_u) from the ellipse side of the table (§4), closed form:
+            // ½ a_x a_y (2φ_u + sin 2φ_u) + L.
+            let e = cap.ellipse();
+            let pu = cap.phi_u();
+            map.area_at_phi_u =
+                e.semi_x * e.semi_y * (pu + map.sin_phi_u * map.cos_phi_u) + cap.half_lune();
         }
         if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
-            // k = A'(0) φ_u / A_max with A'(0) = w(0) sin α, w(0) = 2 sin²(δ/2).
-            let d0 = cap.parallel_density(T::ZERO);
+            // k = A'(0) φ_u / A_max with A'(0) = w(0) sin α, the chord at
+            // y = 0 being w(0) = sin²(α + β)/(1 + cos(α + β)) (z_ell = sin(α + β),
+            // ρ = 1, x_ell = x_e + a_x = cos(α + β)).
+            let e = cap.ellipse();
+            let cos_sum = e.centre_x + e.semi_x;
+            let d0 = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum) * e.semi_y;
             let k = d0 * cap.phi_u() / cap.half_lune();
             map.lune_shape = (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
         }

@@ -105,8 +105,8 @@ impl<T: Scalar> RadialMap<T> {
             one_minus_xe2: sa * sa + ca * ca * sb * sb,
             sqrt_one_minus_xe2: (sa * sa + ca * ca * sb * sb).sqrt(),
             k: T::ZERO,
-            theta_max: cap.phi_l(),
-            theta_max_complement: T::FRAC_PI_2 - cap.phi_l(),
+            theta_max: T::ZERO,
+            theta_max_complement: T::FRAC_PI_2,
             area_quarter: T::ZERO,
             density_at_0: T::ZERO,
             lune_shape: T::ZERO,
@@ -117,11 +117,36 @@ impl<T: Scalar> RadialMap<T> {
         if let Some((_, y_l)) = cap.tangency() {
             // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
             // atan2(cos α sin²β, P).
-            let p = y_l * cap.sin_cos_beta().1;
-            map.theta_max_complement = (ca * sb * sb).atan2(p);
-            let (k, density_at_end, _) = map.lune_part_eval(map.ray(cap.phi_l()));
-            map.k = k;
-            map.density_at_0 = map.lune_part_eval(map.ray(T::ZERO)).1;
+            let p = cap.tangency_p();
+            let cb = cap.sin_cos_beta().1.max(T::MIN_POSITIVE);
+            let q = ca * sb * sb;
+            map.theta_max = p.atan2(q);
+            map.theta_max_complement = q.atan2(p);
+            let e = cap.ellipse();
+            let one_minus_xe = cap.one_minus_xe();
+            let density_at_end;
+            if cap.visibility() == Visibility::EllipseAndLune {
+                // K = A_rC(φ_l), the function the lune part inverts (its
+                // closed form L + ½ a_x a_y φ_u is a few ulps less accurate);
+                // A_r'(θ) = ½ r_C² with r_C(φ_l)² = (x_l − x_e)² + y_l²,
+                // x_l − x_e = cos α sin²β / cos β, and r_C(0) = 1 − x_e.
+                let h = p.hypot(q);
+                map.k = if h > T::ZERO {
+                    map.lune_part_area(map.ray_sc(p / h, q / h))
+                } else {
+                    map.lune_part_area(map.ray(map.theta_max))
+                };
+                let dx = q / cb;
+                density_at_end = T::HALF * (dx * dx + y_l * y_l);
+                map.density_at_0 = T::HALF * one_minus_xe * one_minus_xe;
+            } else {
+                // A_r'(0) = ½ (r_C − r_E)(r_C + r_E) at θ = 0: r_C = 1 − x_e,
+                // r_E = a_x, r_C − r_E = 1 − cos(α + β) = sin²(α + β)/(1 + cos(α + β)).
+                let cos_sum = e.centre_x + e.semi_x;
+                let gap = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
+                map.density_at_0 = T::HALF * gap * (one_minus_xe + e.semi_x);
+                density_at_end = T::ZERO;
+            }
             let quarter = T::FRAC_PI_2 * T::HALF;
             let half_f = cap.projected_solid_angle() * T::HALF;
             let lune = cap.visibility() == Visibility::Lune;
