@@ -86,7 +86,10 @@ fn quadratic_guess<T: Scalar>(d0: T, top: T, hi: T, target: T) -> T {
 /// tan χ = |sin β| tan θ, its sine and cosine, and the distance r_E (§5).
 #[derive(Clone, Copy, Debug)]
 struct EllipseRay<T> {
-    chi: T,
+    /// tan χ = |sin β| tan θ numerator and denominator: χ = atan2(num, den),
+    /// formed only where an area needs the angle.
+    num: T,
+    den: T,
     sin_chi: T,
     cos_chi: T,
     r_e: T,
@@ -224,10 +227,10 @@ impl<T: Scalar> RadialMap<T> {
         let sa = self.cap.sin_cos_alpha().0;
         let num = sb * ray.sin;
         let h = ray.cos.hypot_fast(num);
-        let chi = num.atan2(ray.cos);
         if !(h > T::ZERO) {
             return EllipseRay {
-                chi,
+                num,
+                den: ray.cos,
                 sin_chi: T::ZERO,
                 cos_chi: T::ONE,
                 r_e: T::ZERO,
@@ -241,7 +244,8 @@ impl<T: Scalar> RadialMap<T> {
             self.r_e(ray)
         };
         EllipseRay {
-            chi,
+            num,
+            den: ray.cos,
             sin_chi: num / h,
             cos_chi: ray.cos / h,
             r_e,
@@ -467,7 +471,8 @@ impl<T: Scalar> RadialMap<T> {
     fn lune_sector(&self, ray: Ray<T>, er: EllipseRay<T>, gap: T) -> T {
         if self.cap.lune_method() == LuneMethod::Closed {
             let e = self.cap.ellipse();
-            return (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * er.chi).max(T::ZERO);
+            let chi = er.num.atan2(er.den);
+            return (self.circle_sector(ray) - T::HALF * e.semi_x * e.semi_y * chi).max(T::ZERO);
         }
         let (sa, _) = self.cap.sin_cos_alpha();
         let r_e = er.r_e;
