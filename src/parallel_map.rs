@@ -12,7 +12,7 @@ use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
-use crate::special::{x_minus_sin, x_plus_sin_inverse, x_plus_sin_root};
+use crate::special::{asin_minus_x, x_plus_sin_inverse, x_plus_sin_root};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
@@ -91,12 +91,11 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// A_C(y) = ∫₀^y (sqrt(1 − y'²) − x_e) dy' = y (1 − x_e) + (I(y) − y),
-    /// with I(y) − y = ½[(ω − sin ω) − y · y²/(1 + ρ)], ω = asin y (§4, §9:
+    /// with I(y) − y = ½[(asin y − y) − y · y²/(1 + ρ)] ([`asin_minus_x`]) (§4, §9:
     /// both brackets are cancellation-free for tiny caps, x_e ≈ 1).
     #[inline]
     fn circle_slice(&self, y: T, rho: T) -> T {
-        let omega = y.atan2(rho);
-        let i_minus_y = T::HALF * (x_minus_sin(omega) - y * y * y / (T::ONE + rho));
+        let i_minus_y = T::HALF * (asin_minus_x(y, rho) - y * y * y / (T::ONE + rho));
         y * self.cap.one_minus_xe() + i_minus_y
     }
 

@@ -14,7 +14,7 @@ use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
 use crate::sampler::{Sample, Sampler};
-use crate::special::{integrate_4, x_minus_sin};
+use crate::special::{asin_minus_x, integrate_4};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
@@ -261,8 +261,8 @@ impl<T: Scalar> RadialMap<T> {
     fn circle_sector(&self, ray: Ray<T>) -> T {
         let xe = self.cap.ellipse().centre_x;
         let sin_psi = ray.r_c * ray.sin;
-        let psi = sin_psi.atan2(xe + ray.r_c * ray.cos);
-        T::HALF * (x_minus_sin(psi) + self.cap.one_minus_xe() * sin_psi)
+        let psi_minus_sin = asin_minus_x(sin_psi, xe + ray.r_c * ray.cos);
+        T::HALF * (psi_minus_sin + self.cap.one_minus_xe() * sin_psi)
     }
 
     /// χ(θ) = atan2(|sin β| sin θ, cos θ), so A_rE(θ) = ½ a_x a_y χ (§5).

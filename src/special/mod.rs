@@ -1,6 +1,7 @@
 //! Hazard-prone elementary functions, one a file, each documented in the
 //! manner of libm: *Method*, *Error bound*, *Special cases* (MATH.md §9).
 
+mod asin_minus_x;
 mod gauss_legendre;
 mod legendre_series;
 mod segment_area;
@@ -8,6 +9,7 @@ mod x_minus_sin;
 mod x_plus_sin_inverse;
 mod x_plus_sin_root;
 
+pub use asin_minus_x::asin_minus_x;
 pub(crate) use gauss_legendre::NODES_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
 pub use legendre_series::PrimitiveSeries;
