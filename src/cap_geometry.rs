@@ -104,15 +104,12 @@ pub struct Cap<T> {
     one_minus_xe: T,
     ellipse: Ellipse<T>,
     /// (x_l, y_l), zero unless partially visible.
-    tangency: (T, T),
     /// acos u, u = cot α tan|β| (§3): the φ-extent of the lune in the
     /// parallel map and the ellipse-polar angle of the tangency point.
     phi_u: T,
     /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u.
     sin_phi_u: T,
     cos_phi_u: T,
-    /// Half-ellipse area E (β ≥ 0 only).
-    half_ellipse: T,
     /// Half-lune area L.
     half_lune: T,
     /// F.
@@ -484,11 +481,9 @@ impl<T: Scalar> Cap<T> {
             visibility,
             one_minus_xe: vers_a + cos_a * vers_b,
             ellipse,
-            tangency: (T::ZERO, T::ZERO),
             phi_u: T::ZERO,
             sin_phi_u: T::ZERO,
             cos_phi_u: T::ONE,
-            half_ellipse: T::ZERO,
             half_lune: T::ZERO,
             area: T::ZERO,
             lune_method: LuneMethod::Closed,
@@ -503,19 +498,18 @@ impl<T: Scalar> Cap<T> {
             cap.visibility = Visibility::Hidden;
             cap.area = T::ZERO;
             cap.half_lune = T::ZERO;
-            cap.half_ellipse = T::ZERO;
             cap.lune_series = None;
         }
         cap
     }
 
-    /// F and the case-specific quantities of §3 (tangency, φ_u, φ_l, E, L).
+    /// F and the case-specific quantities of §3 (φ_u and its sine and
+    /// cosine, L).
     fn compute_area(&mut self) {
         let Trig {
             sin_a,
             cos_a,
             sin_b,
-            cos_b,
             ..
         } = self.trig;
         let sb = sin_b.abs();
@@ -525,14 +519,11 @@ impl<T: Scalar> Cap<T> {
         match visibility {
             Visibility::Hidden => {}
             Visibility::Full => {
-                cap.half_ellipse = T::HALF * T::PI * axay;
                 cap.area = T::PI * sin_a * sin_a * sb;
             }
             Visibility::EllipseAndLune | Visibility::Lune => {
                 // P = sqrt(sin(α+β) sin(α−β)) = cos β · y_l (no cancellation).
                 let p = (cap.trig.sin_sum.max(T::ZERO) * cap.trig.sin_diff.max(T::ZERO)).sqrt();
-                let cb = cos_b.max(T::MIN_POSITIVE);
-                cap.tangency = ((cos_a / cb).min(T::ONE), (p / cb).min(T::ONE));
                 let phi_x = p.atan2(cos_a);
                 let phi_u = p.atan2(cos_a * sb);
                 cap.phi_u = phi_u;
@@ -545,7 +536,6 @@ impl<T: Scalar> Cap<T> {
                 let seg_x = segment_area(phi_x);
                 let seg_u = segment_area(phi_u);
                 if visibility == Visibility::EllipseAndLune {
-                    cap.half_ellipse = T::HALF * T::PI * axay;
                     cap.half_lune = (T::HALF * (seg_x - axay * seg_u)).max(T::ZERO);
                     cap.area = axay * (T::PI - seg_u) + seg_x;
                 } else {
@@ -766,7 +756,11 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub fn tangency(&self) -> Option<(T, T)> {
         match self.visibility {
-            Visibility::Lune | Visibility::EllipseAndLune => Some(self.tangency),
+            Visibility::Lune | Visibility::EllipseAndLune => {
+                let cb = self.trig.cos_b.max(T::MIN_POSITIVE);
+                let (ca, p) = (self.trig.cos_a, self.tangency_p());
+                Some(((ca / cb).min(T::ONE), (p / cb).min(T::ONE)))
+            }
             _ => None,
         }
     }

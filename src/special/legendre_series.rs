@@ -31,17 +31,18 @@ use crate::Scalar;
 /// documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PrimitiveSeries<T> {
-    /// aₖ, k = 0..11: the integrand.
-    a: [T; 12],
-    /// bⱼ, j = 0..12: its primitive from −1.
+    /// bⱼ, j = 0..12: the primitive from −1 (the integrand is its
+    /// derivative; a₀ = b₀ + b₁ is kept in the sum below).
     b: [T; 13],
+    /// The tail estimate (|a₁₀| + |a₁₁|)/|a₀|, from the fit.
+    tail: T,
 }
 
 impl<T: Scalar> Default for PrimitiveSeries<T> {
     fn default() -> Self {
         Self {
-            a: [T::ZERO; 12],
             b: [T::ZERO; 13],
+            tail: T::ZERO,
         }
     }
 }
@@ -64,9 +65,9 @@ impl<T: Scalar> PrimitiveSeries<T> {
             let (mut p_prev, mut p) = (T::ZERO, T::ONE);
             for (k, ak) in a.iter_mut().enumerate() {
                 *ak += if k % 2 == 0 { even * p } else { odd * p };
-                let kf = T::from_f64(k as f64);
-                let next = (T::from_f64(2.0 * k as f64 + 1.0) * x * p - kf * p_prev)
-                    / T::from_f64(k as f64 + 1.0);
+                let k = k as f64;
+                let next = T::from_f64((2.0 * k + 1.0) / (k + 1.0)) * x * p
+                    - T::from_f64(k / (k + 1.0)) * p_prev;
                 p_prev = p;
                 p = next;
             }
@@ -85,58 +86,53 @@ impl<T: Scalar> PrimitiveSeries<T> {
             };
             *bj = from_below - at(j + 1) / T::from_f64(2.0 * jf + 3.0);
         }
-        Self { a, b }
+        let [a0, .., a10, a11] = a;
+        Self {
+            b,
+            tail: (a10.abs() + a11.abs()) / a0.abs(),
+        }
     }
 
     /// (|a₁₀| + |a₁₁|)/|a₀|: the estimate of the relative interpolation
     /// error (NaN or ∞ when a₀ is 0 or a value was not finite).
     pub fn tail(&self) -> T {
-        let [a0, .., a10, a11] = self.a;
-        (a10.abs() + a11.abs()) / a0.abs()
+        self.tail
     }
 
     /// ∫₋₁¹ f = 2a₀ (the 12-point rule's value).
     #[inline]
     pub fn integral(&self) -> T {
-        let [a0, ..] = self.a;
-        T::TWO * a0
+        // Σ bⱼ Pⱼ(1) = Σ bⱼ (= 2a₀ up to rounding).
+        self.b.iter().fold(T::ZERO, |s, &b| s + b)
     }
 
     /// (∫₋₁ˣ f, f(x)) from the series, x clamped to [−1, 1]: one pass of
-    /// the recurrence, unrolled (the coefficients (2k + 1)/(k + 1) and
-    /// k/(k + 1) are constants).
+    /// the recurrence, unrolled (the coefficients (2n + 1)/(n + 1) and
+    /// n/(n + 1) are constants), with the derivatives of the Pₙ from
+    /// P′ₙ₊₁ = P′ₙ₋₁ + (2n + 1) Pₙ for f = Σ bⱼ P′ⱼ.
     #[inline]
     pub fn eval(&self, x: T) -> (T, T) {
         let x = x.clamp_to(-T::ONE, T::ONE);
         let [b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12] = self.b;
-        let [a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11] = self.a;
         let mut prim = b0 + b1 * x;
-        let mut val = a0 + a1 * x;
+        let mut val = b1;
         let (mut p_prev, mut p) = (T::ONE, x);
-        for (k, (bk, ak)) in [
-            (b2, a2),
-            (b3, a3),
-            (b4, a4),
-            (b5, a5),
-            (b6, a6),
-            (b7, a7),
-            (b8, a8),
-            (b9, a9),
-            (b10, a10),
-            (b11, a11),
-            (b12, T::ZERO),
-        ]
-        .into_iter()
-        .enumerate()
+        let (mut d_prev, mut d) = (T::ZERO, T::ONE);
+        for (k, bk) in [b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12]
+            .into_iter()
+            .enumerate()
         {
-            // P_{n+1} from P_n, P_{n−1} with n = k + 1.
+            // P_{n+1} and P′_{n+1} from n = k + 1.
             let n = (k + 1) as f64;
             let next = T::from_f64((2.0 * n + 1.0) / (n + 1.0)) * x * p
                 - T::from_f64(n / (n + 1.0)) * p_prev;
+            let d_next = d_prev + T::from_f64(2.0 * n + 1.0) * p;
             p_prev = p;
             p = next;
+            d_prev = d;
+            d = d_next;
             prim += bk * p;
-            val += ak * p;
+            val += bk * d;
         }
         (prim, val)
     }
