@@ -33,10 +33,12 @@ fn flag_value<'a>(args: &'a [String], name: &str) -> Option<&'a str> {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let command = args.first().map(|s| s.as_str()).unwrap_or("report");
+    // The arguments after the command (none when it was defaulted).
+    let rest = args.get(1..).unwrap_or(&[]);
     let result = match command {
-        "query" => query::run(&args[1..]),
-        "bench" => bench::run(&args[1..]),
-        "report" => report::run(&args[1..]),
+        "query" => query::run(rest),
+        "bench" => bench::run(rest),
+        "report" => report::run(rest),
         s if s.starts_with("--") => report::run(&args),
         "-h" | "--help" | "help" => {
             println!("{}", usage());
