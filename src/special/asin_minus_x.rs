@@ -8,8 +8,8 @@
 //!
 //! *Method.* For y ≤ ½, (asin y − y)/y³ = 1/6 + 3y²/40 + … is analytic in
 //! u = y² on [0, ¼] and is evaluated as a polynomial in u fitted by
-//! Chebyshev interpolation at 50 digits (degree 5 for f32, 12 for f64 and
-//! wider types). Above ½, ω = atan2(y, x) from the caller's x (which keeps
+//! Chebyshev interpolation at 50 digits (degree 5 for f32, 12 for f64; wider
+//! types take the next path everywhere). Above ½, ω = atan2(y, x) from the caller's x (which keeps
 //! its precision where y ≈ 1 better than sqrt((1 − y)(1 + y))) and
 //! [`x_minus_sin`](super::x_minus_sin)(ω), whose series covers ω < 1 and
 //! whose difference ω − sin ω loses at most 3 bits beyond.
@@ -59,7 +59,9 @@ pub fn asin_minus_x<T: Scalar>(y: T, x: T) -> T {
     if !(y > T::ZERO) {
         return T::ZERO;
     }
-    if y <= T::HALF {
+    // Wider types than f64 (the lab's double-double truth) take the
+    // arctangent path: the polynomials are fitted to f64's rounding.
+    if y <= T::HALF && T::EPSILON > T::from_f64(1e-20) {
         let u = y * y;
         let coeffs: &[f64] = if T::EPSILON > T::from_f64(1e-10) {
             &COEFFS_5
