@@ -299,9 +299,6 @@ impl<T: Scalar> ParallelMap<T> {
         };
         let remaining = half_f - target;
         let (lo, hi, guess) = match self.cap.visibility() {
-            Visibility::Full if refine => {
-                return closed(T::PI * g, T::PI * ((T::ONE - g).max(T::ZERO)));
-            }
             Visibility::Full => (
                 T::ZERO,
                 T::FRAC_PI_2,
@@ -400,6 +397,17 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let t = u[1].clamp01();
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
+        if self.cap.visibility() == Visibility::Full && self.options.max_iterations > 0 {
+            // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π, with
+            // the remainder 1 − g = 2 min(t, 1 − t) exact.
+            let one_minus_g = T::TWO * t.min(T::ONE - t);
+            let r = x_plus_sin_root(T::PI * g, T::PI * one_minus_g);
+            return Some(Sample {
+                direction: self.ellipse_chord_point(r.sin, r.cos, s, tp),
+                iterations: 1,
+                converged: true,
+            });
+        }
         let target = g * (self.cap.projected_solid_angle() * T::HALF);
         let solved = self.solve_phi(target, g);
         let (iterations, converged) = (solved.iterations, solved.converged);
