@@ -10,7 +10,7 @@
 
 use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
+use crate::root_finding::{cubic_end_guess, solve_monotone_to_floor, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, x_plus_sin_inverse, x_plus_sin_root};
 use crate::Scalar;
@@ -331,7 +331,7 @@ impl<T: Scalar> ParallelMap<T> {
         // (short) step of it, and a rotation by that step gives its sine and
         // cosine without another evaluation.
         let mut last = (T::ZERO, T::ZERO, T::ONE);
-        let root = solve_monotone_curved_with(
+        let root = solve_monotone_to_floor(
             self.options,
             |phi| {
                 let (sp, cp) = phi.sin_cos();
@@ -342,6 +342,7 @@ impl<T: Scalar> ParallelMap<T> {
             lo,
             hi,
             guess,
+            self.options.floor(half_f),
         );
         Solved {
             phi: root.x,

@@ -12,7 +12,7 @@
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{cubic_end_guess, solve_monotone_curved_with, RootOptions};
+use crate::root_finding::{cubic_end_guess, solve_monotone_to_floor, RootOptions};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, integrate_4};
 use crate::Scalar;
@@ -374,7 +374,7 @@ impl<T: Scalar> RadialMap<T> {
                 quadratic_guess(self.density_at_0, top, hi, target)
             };
             let mut last = None;
-            let root = solve_monotone_curved_with(
+            let root = solve_monotone_to_floor(
                 self.options,
                 |th| {
                     let ray = self.ray(th);
@@ -385,6 +385,7 @@ impl<T: Scalar> RadialMap<T> {
                 T::ZERO,
                 hi,
                 guess,
+                self.options.floor(total),
             );
             let ray = match last {
                 Some((th, ray)) if th == root.x => ray,
@@ -428,7 +429,7 @@ impl<T: Scalar> RadialMap<T> {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
             };
-            let root = solve_monotone_curved_with(
+            let root = solve_monotone_to_floor(
                 self.options,
                 |eta| {
                     let (a, d, dd) = self.lune_part_eval(ray_eta(eta));
@@ -438,6 +439,7 @@ impl<T: Scalar> RadialMap<T> {
                 lo,
                 quarter,
                 guess,
+                self.options.floor(total),
             );
             (ray_eta(root.x), root.iterations, root.converged)
         }

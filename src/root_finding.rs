@@ -10,7 +10,9 @@
 //! Where G'' is known as well ([`solve_monotone_curved_with`]), the step is
 //! Halley's (cubic convergence from the same guess).
 //!
-//! *Stopping rule.* Stop when G(x) = g exactly, when the accepted step is at
+//! *Stopping rule.* Stop when G(x) = g exactly (or, for the crate's
+//! samplers, within the rounding floor of G: a few ulps of the whole area),
+//! when the accepted step is at
 //! most a few ulps of x (4 ε |x|), when
 //! the bracket has shrunk to that size, when a Halley step δ is short against
 //! the distance L to the bracket's ends and the estimate of the error it
@@ -58,6 +60,16 @@ pub struct RootOptions {
     pub max_iterations: u32,
     /// Relative tolerance on x, in units of ε (default 4).
     pub tolerance_ulps: u32,
+}
+
+impl RootOptions {
+    /// The residual below which a sampler's search stops: the tolerance in
+    /// ulps of `whole`, the total of the area being inverted (see
+    /// `solve_monotone_to_floor`).
+    #[inline]
+    pub(crate) fn floor<T: Scalar>(&self, whole: T) -> T {
+        T::from_f64(self.tolerance_ulps.max(1) as f64) * T::EPSILON * whole.abs()
+    }
 }
 
 impl Default for RootOptions {
@@ -117,11 +129,29 @@ pub fn solve_monotone_with<T: Scalar, G: FnMut(T) -> (T, T)>(
 /// ends, is below the tolerance (see the module documentation).
 pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
     options: RootOptions,
+    g: G,
+    target: T,
+    lo: T,
+    hi: T,
+    guess: T,
+) -> Root<T> {
+    solve_monotone_to_floor(options, g, target, lo, hi, guess, T::ZERO)
+}
+
+/// [`solve_monotone_curved_with`] that also stops when the residual
+/// |G(x) − target| is at most `floor`: the caller's bound on the rounding
+/// error of its G (a partial area known to a few ulps of the whole area),
+/// below which a Newton step would only follow noise and the bracket would
+/// shrink by bisection alone. A sampler passes a few ulps of the total
+/// area, so that the stop costs at most that fraction of t.
+pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
+    options: RootOptions,
     mut g: G,
     target: T,
     lo: T,
     hi: T,
     guess: T,
+    floor: T,
 ) -> Root<T> {
     let mut lo = lo;
     let mut hi = hi.max(lo);
@@ -147,7 +177,7 @@ pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
         iterations += 1;
         let (value, slope, curvature) = g(x);
         let r = value - target;
-        if r == T::ZERO {
+        if r.abs() <= floor {
             return Root {
                 x,
                 iterations,
