@@ -44,9 +44,9 @@ pub struct RadialMap<T> {
     eta_shape: T,
     /// η-chart, lune only: knots (η_k, f_k^(1/3)) of the remaining-area
     /// fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at
-    /// η_k = lo + (π/4 − lo) c_k, c = 1/128, 1/32, 1/8, 1/2 (lo = π/2 − φ_l),
-    /// for a first guess that is exact at the knots.
-    eta_knots: [(T, T); 4],
+    /// η_k = lo + c_k (π/4 − lo), c = 1/1024, 1/128, 1/32, 1/8, 1/2
+    /// (lo = π/2 − φ_l), for a first guess that is exact at the knots.
+    eta_knots: [(T, T); 5],
     options: RootOptions,
 }
 
@@ -114,7 +114,7 @@ impl<T: Scalar> RadialMap<T> {
             density_at_0: T::ZERO,
             lune_shape: T::ZERO,
             eta_shape: T::ZERO,
-            eta_knots: [(T::ZERO, T::ZERO); 4],
+            eta_knots: [(T::ZERO, T::ZERO); 5],
             options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
@@ -167,8 +167,11 @@ impl<T: Scalar> RadialMap<T> {
                 } else if span > T::ZERO {
                     let lo = map.theta_max_complement;
                     let total = map.k_or_half();
-                    map.eta_knots = [1.0 / 128.0, 1.0 / 32.0, 0.125, 0.5].map(|c| {
-                        let eta = lo + (quarter - lo) * T::from_f64(c);
+                    // Knots spread geometrically over the chart (the area can
+                    // sit within ~α of η = lo for a small cap).
+                    let width = quarter - lo;
+                    map.eta_knots = [1.0 / 1024.0, 1.0 / 128.0, 1.0 / 32.0, 0.125, 0.5].map(|c| {
+                        let eta = lo + width * T::from_f64(c);
                         let (se, ce) = eta.sin_cos();
                         let a = map.lune_part_area(map.ray_sc(ce, se));
                         (eta, ((total - a) / span).clamp01().cbrt())
