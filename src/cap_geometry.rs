@@ -69,9 +69,11 @@ pub enum LuneMethod {
     /// whose terms are each computed without cancellation.
     Regrouped,
     /// Lune only and thin: 12-point Gauss–Legendre integration of the
-    /// cancellation-free chord length of §4 in the variable y = sin α sin φ.
-    /// With [`LuneMethod::Regrouped`], this is also how the maps evaluate
-    /// their partial areas.
+    /// cancellation-free chord length of §4 in the variable φ
+    /// (y = sin α sin φ). With [`LuneMethod::Regrouped`], the maps evaluate
+    /// their partial areas from the same 12 node values, as the Legendre
+    /// series of the integrand ([`crate::special::PrimitiveSeries`]) where its
+    /// error estimate is below rounding, else by the 12-point rule on [0, φ].
     Quadrature,
 }
 

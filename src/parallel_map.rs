@@ -3,10 +3,17 @@
 //!
 //! Heights are parametrised as y = sin α sin φ, φ ∈ [0, φ_max] (φ_max = π/2,
 //! or φ_u = acos u for a lune only): in φ the half-ellipse slice is
-//! ½ a_x a_y (φ + sin φ cos φ), the square-root end behaviour of the chord at
-//! y = sin α disappears, and the chord's α − γ has a cancellation-free
-//! expression (see [`Cap`]'s chord). The partial area A(φ) is inverted by the
-//! safeguarded Newton iteration of §6.
+//! ½ a_x a_y (φ + sin φ cos φ) and the square-root end behaviour of the chord
+//! at y = sin α disappears.
+//!
+//! Cost per sample (§6): where the partial area is an ellipse slice (every
+//! full cap, and an ellipse + lune above the tangency) the equation is the
+//! same for every cap and one evaluation solves it ([`x_plus_sin_root`]);
+//! elsewhere Halley steps with the closed-form curvature start from
+//! per-cap first guesses, and a thin lune's partial area is a polynomial
+//! (its Legendre series, fitted at set-up). The point on the chord is built
+//! from the root's sine and cosine alone (no chord angles), with z free of
+//! cancellation near the horizon.
 
 use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
@@ -386,10 +393,10 @@ fn sin2_half<T: Scalar>(x: T) -> T {
 
 impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// t' = 2t − 1; y = sign(t') A⁻¹(|t'| F/2); x = (1 − s) x_min + s x_max;
-    /// z = sqrt((ρ − x)(ρ + x)) with
-    /// ρ − x = 2ρ[(1 − s) sin²(ψ_hi/2) + s sin²(ψ_lo/2)] and
-    /// ρ + x = 2ρ[(1 − s) cos²(ψ_hi/2) + s cos²(ψ_lo/2)], so that z keeps
-    /// full relative precision near the horizon (§4).
+    /// z from the boundary disk where both chord ends are on the ellipse and
+    /// from z² = (ρ − x)(ρ + x) where one is on the unit circle, each factor
+    /// formed without cancellation (`ellipse_chord_point`, `partial_point`),
+    /// so that z keeps full relative precision near the horizon (§4).
     fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
         if self.cap.visibility() == Visibility::Hidden {
             return None;
