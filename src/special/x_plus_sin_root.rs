@@ -44,6 +44,26 @@ pub struct HalfAngleRoot<T> {
     pub cos: T,
 }
 
+impl<T: Scalar> HalfAngleRoot<T> {
+    /// φ = 0.
+    fn at_zero() -> Self {
+        Self {
+            phi: T::ZERO,
+            sin: T::ZERO,
+            cos: T::ONE,
+        }
+    }
+
+    /// φ = π/2 (the rounded constant, with the exact sine and cosine).
+    fn at_right_angle() -> Self {
+        Self {
+            phi: T::FRAC_PI_2,
+            sin: T::ONE,
+            cos: T::ZERO,
+        }
+    }
+}
+
 /// Longest Halley step taken: the guess's error bound in φ (1.75e-6) with a
 /// margin.
 const MAX_STEP: f64 = 2.0e-6;
@@ -54,18 +74,10 @@ const MAX_STEP: f64 = 2.0e-6;
 #[inline]
 pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     if !(c > T::ZERO) {
-        return HalfAngleRoot {
-            phi: T::ZERO,
-            sin: T::ZERO,
-            cos: T::ONE,
-        };
+        return HalfAngleRoot::at_zero();
     }
     if !(d > T::ZERO) {
-        return HalfAngleRoot {
-            phi: T::FRAC_PI_2,
-            sin: T::ONE,
-            cos: T::ZERO,
-        };
+        return HalfAngleRoot::at_right_angle();
     }
     let phi0 = if c < T::HALF {
         // x = c/2 + c³/96 + c⁵/1920 + O(c⁷): relative error ≤ 1.1e-6 here
@@ -86,18 +98,10 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     }
     let phi = phi0 - delta;
     if !(phi < T::FRAC_PI_2) {
-        return HalfAngleRoot {
-            phi: T::FRAC_PI_2,
-            sin: T::ONE,
-            cos: T::ZERO,
-        };
+        return HalfAngleRoot::at_right_angle();
     }
     if !(phi > T::ZERO) {
-        return HalfAngleRoot {
-            phi: T::ZERO,
-            sin: T::ZERO,
-            cos: T::ONE,
-        };
+        return HalfAngleRoot::at_zero();
     }
     let k = T::ONE - T::HALF * delta * delta;
     HalfAngleRoot {
