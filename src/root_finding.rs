@@ -321,6 +321,44 @@ mod tests {
         assert!(r.iterations <= f32::MAX_ROOT_ITERATIONS);
     }
 
+    /// A Newton step far below an ulp of x rounds back onto x, the bracket
+    /// end the residual's sign has just set: the search must end there, not
+    /// bisect the bracket down (it once took ~50 evaluations).
+    #[test]
+    fn a_step_below_the_tolerance_ends_the_search() {
+        // G = 1 + 1000 (x − ½), target one ulp below G(½) = 1: the residual
+        // 2⁻⁵³ over the slope is far below an ulp of ½.
+        let target = 1.0 - (2.0f64).powi(-53);
+        let g = |x: f64| (1.0 + 1000.0 * (x - 0.5), 1000.0);
+        let r = solve_monotone(g, target, 0.0, 1.0, 0.5);
+        assert!(r.converged);
+        assert!(r.iterations <= 2, "{}", r.iterations);
+        assert!((r.x - 0.5).abs() <= 2.0 * f64::EPSILON);
+    }
+
+    /// A G known only to a rounding floor (here: ±1e-12 of deterministic
+    /// noise): below the floor the residual carries no information, and the
+    /// search stops there instead of bisecting towards relative precision.
+    #[test]
+    fn the_residual_floor_stops_a_noisy_search() {
+        let noisy = |x: f64| (x + 1e-12 * (1e9 * x).sin(), 1.0, None);
+        let target = 3e-11;
+        let r =
+            solve_monotone_to_floor(RootOptions::default(), noisy, target, 0.0, 1.0, 0.4, 2e-12);
+        assert!(r.converged);
+        assert!(r.iterations <= 3, "{}", r.iterations);
+        assert!((noisy(r.x).0 - target).abs() <= 2e-12);
+        // Without the floor the same search runs on towards relative
+        // precision of a tiny x.
+        let r0 = solve_monotone_to_floor(RootOptions::default(), noisy, target, 0.0, 1.0, 0.4, 0.0);
+        assert!(
+            r0.iterations > r.iterations,
+            "{} {}",
+            r0.iterations,
+            r.iterations
+        );
+    }
+
     #[test]
     fn flat_derivative_at_the_end_falls_back_to_bisection() {
         // G(x) = 1 − (1 − x)³ has G'(1) = 0.

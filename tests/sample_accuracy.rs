@@ -109,37 +109,66 @@ fn radial_map_f64_within_1e_12_in_s_and_t() {
     check::<f64>("radial", 1e-12);
 }
 
-/// Mean root-finder evaluations per sample, caps uniform over the domain
-/// (α uniform in (0, π/2], β uniform in (−α, π/2]) and uniform (s, t), in f32:
-/// the target is ≤ 2 for both maps (deterministic: a fixed-seed generator).
+/// Root-finder evaluations per sample, caps uniform over the domain
+/// (α uniform in (0, π/2], β uniform in (−α, π/2]) and uniform (s, t):
+/// (mean, largest, fallback rate) over 50 000 samples of a fixed-seed
+/// generator.
+fn domain_iterations<T: Scalar>(map: &str) -> (f64, u32, f64) {
+    let mut rng = common::Rng(2024);
+    let (mut total, mut n, mut fallbacks, mut largest) = (0u64, 0u64, 0u64, 0u32);
+    while n < 50_000 {
+        let a = (core::f64::consts::FRAC_PI_2 * (1.0 - rng.uniform())).max(1e-6);
+        let b = -a + (core::f64::consts::FRAC_PI_2 + a) * rng.uniform();
+        let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)) else {
+            continue;
+        };
+        let u = [T::from_f64(rng.uniform()), T::from_f64(rng.uniform())];
+        let s = if map == "parallel" {
+            ParallelMap::new(cap).sample(u)
+        } else {
+            RadialMap::new(cap).sample(u)
+        };
+        let Some(s) = s else { continue };
+        assert!(s.iterations <= T::MAX_ROOT_ITERATIONS);
+        total += s.iterations as u64;
+        largest = largest.max(s.iterations);
+        fallbacks += u64::from(!s.converged);
+        n += 1;
+    }
+    (
+        total as f64 / n as f64,
+        largest,
+        fallbacks as f64 / n as f64,
+    )
+}
+
+/// The f32 target: at most two evaluations per sample on average for both
+/// maps, and no sample near the bound (a search that falls to bisection,
+/// as a step rounding onto the bracket's end once made it, takes 20 to 48).
 #[test]
 fn f32_root_finder_averages_at_most_two_evaluations_over_the_domain() {
     for map in ["parallel", "radial"] {
-        let mut rng = common::Rng(2024);
-        let (mut total, mut n, mut fallbacks) = (0u64, 0u64, 0u64);
-        while n < 50_000 {
-            let a = (core::f64::consts::FRAC_PI_2 * (1.0 - rng.uniform())).max(1e-6);
-            let b = -a + (core::f64::consts::FRAC_PI_2 + a) * rng.uniform();
-            let Ok(cap) = Cap::<f32>::from_angles(a as f32, b as f32) else {
-                continue;
-            };
-            let u = [rng.uniform() as f32, rng.uniform() as f32];
-            let s = if map == "parallel" {
-                ParallelMap::new(cap).sample(u)
-            } else {
-                RadialMap::new(cap).sample(u)
-            };
-            let Some(s) = s else { continue };
-            assert!(s.iterations <= f32::MAX_ROOT_ITERATIONS);
-            total += s.iterations as u64;
-            fallbacks += u64::from(!s.converged);
-            n += 1;
-        }
-        let mean = total as f64 / n as f64;
+        let (mean, largest, fallback) = domain_iterations::<f32>(map);
         println!(
-            "{map} f32: mean {mean:.3} evaluations per sample, fallback rate {}",
-            fallbacks as f64 / n as f64
+            "{map} f32: mean {mean:.3} evaluations per sample, largest {largest}, fallback rate {fallback}"
         );
         assert!(mean <= 2.0, "{map}: {mean}");
+        assert!(largest <= 12, "{map}: {largest}");
+        assert_eq!(fallback, 0.0, "{map}");
+    }
+}
+
+/// The same in f64: the guesses and Halley steps leave about one more
+/// evaluation for the extra digits at most.
+#[test]
+fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
+    for map in ["parallel", "radial"] {
+        let (mean, largest, fallback) = domain_iterations::<f64>(map);
+        println!(
+            "{map} f64: mean {mean:.3} evaluations per sample, largest {largest}, fallback rate {fallback}"
+        );
+        assert!(mean <= 2.5, "{map}: {mean}");
+        assert!(largest <= 12, "{map}: {largest}");
+        assert_eq!(fallback, 0.0, "{map}");
     }
 }
