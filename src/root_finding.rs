@@ -278,21 +278,26 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
     }
 }
 
-/// The first guess for an area that closes cubically at its end (a lune,
-/// MATH.md §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v) = g, the model that is
-/// exact at both ends, closes like (1 − v)³ and starts with slope 3 − a (the
+/// The first guess for an area that closes cubically at its end and is odd
+/// about its start (a lune, whose region is symmetric about y = 0, MATH.md
+/// §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v + b v²) = g, the model that is
+/// exact at both ends, closes like (1 − v)³, starts with slope 3 − a (the
 /// caller matches that to the area's k = A'(0) · extent / A_max with
-/// a = 3 − k, clamped to [−1, 3], where the model is monotone). Three Newton
-/// steps on the polynomial from the cube-root solution of a = 0; no
-/// transcendental function but one cube root.
+/// a = 3 − k, clamped to [−1, 3]) and with zero curvature (b = 3a − 3, the
+/// odd symmetry). Three Newton steps on the polynomial from the cube-root
+/// solution of the pure cubic closure; no transcendental function but one
+/// cube root.
 #[inline]
 pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
-    let target = T::ONE - g.clamp01(); // (1 − v)³ (1 + a v) = 1 − g
+    let target = T::ONE - g.clamp01(); // (1 − v)³ P(v) = 1 − g
+    let b = T::from_f64(3.0) * (a - T::ONE);
     let mut v = T::ONE - target.cbrt();
     for _ in 0..3 {
         let w = T::ONE - v;
-        let f = w * w * w * (T::ONE + a * v) - target;
-        let df = w * w * (a * w - T::from_f64(3.0) * (T::ONE + a * v));
+        let p = T::ONE + v * (a + b * v);
+        let dp = a + T::TWO * b * v;
+        let f = w * w * w * p - target;
+        let df = w * w * (w * dp - T::from_f64(3.0) * p);
         if df < T::ZERO {
             v = (v - f / df).clamp_to(T::ZERO, T::ONE);
         }
