@@ -32,6 +32,9 @@ pub struct ParallelMap<T> {
     area_at_phi_u: T,
     /// Lune only: a = 3 − k of the first-guess model (see `lune_guess`).
     lune_shape: T,
+    /// Ellipse + lune below the tangency: (k₀, c₃, c₄) of the first-guess
+    /// model A/A(φ_u) = k₀ v + c₃ v³ + c₄ v⁴, v = φ/φ_u (see `lower_guess`).
+    lower_model: [T; 3],
     /// sin φ_u and cos φ_u (partially visible caps): the tangency height
     /// y_l = sin α sin φ_u, for chord ends near it (see `partial_point`).
     sin_phi_u: T,
@@ -52,6 +55,7 @@ impl<T: Scalar> ParallelMap<T> {
             phi_max,
             area_at_phi_u: T::ZERO,
             lune_shape: T::ZERO,
+            lower_model: [T::ZERO; 3],
             sin_phi_u: T::ZERO,
             cos_phi_u: T::ONE,
             options: RootOptions::default(),
@@ -62,8 +66,26 @@ impl<T: Scalar> ParallelMap<T> {
             // ½ a_x a_y (2φ_u + sin 2φ_u) + L.
             let e = cap.ellipse();
             let pu = cap.phi_u();
-            map.area_at_phi_u =
-                e.semi_x * e.semi_y * (pu + map.sin_phi_u * map.cos_phi_u) + cap.half_lune();
+            let axay = e.semi_x * e.semi_y;
+            map.area_at_phi_u = axay * (pu + map.sin_phi_u * map.cos_phi_u) + cap.half_lune();
+            // The slopes at both ends (§4): A'(0) = (1 − x_e) sin α + a_x a_y,
+            // A'(φ_u) = (x_l − x_e) sin α cos φ_u + a_x a_y cos²φ_u with
+            // x_l − x_e = cos α sin²β / cos β (the tangency is on the circle).
+            let (sa, ca) = cap.sin_cos_alpha();
+            let (sb, cb) = cap.sin_cos_beta();
+            let a1 = map.area_at_phi_u;
+            if a1 > T::ZERO && cb > T::ZERO {
+                let cpu = map.cos_phi_u;
+                let d0 = cap.one_minus_xe() * sa + axay;
+                let d1 = ca * sb * sb / cb * sa * cpu + axay * cpu * cpu;
+                let k0 = d0 * pu / a1;
+                let k1 = d1 * pu / a1;
+                map.lower_model = [
+                    k0,
+                    T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1,
+                    k1 + T::TWO * k0 - T::from_f64(3.0),
+                ];
+            }
         }
         if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
             // k = A'(0) φ_u / A_max with A'(0) = w(0) sin α, the chord at
@@ -278,6 +300,31 @@ impl<T: Scalar> ParallelMap<T> {
         cubic_end_guess(g, self.lune_shape) * self.cap.phi_u()
     }
 
+    /// First guess below the tangency of an ellipse + lune: the quartic
+    /// A/A(φ_u) = k₀ v + c₃ v³ + c₄ v⁴ (v = φ/φ_u) that is 0 with zero
+    /// curvature at v = 0 (the area is odd in φ), 1 at v = 1, and has the
+    /// area's slopes at both ends (set-up, closed form); inverted for
+    /// f = target/A(φ_u) by three Newton steps on the polynomial from the
+    /// ellipse guess `start` (no transcendental function).
+    fn lower_guess(&self, f: T, start: T) -> T {
+        let pu = self.cap.phi_u();
+        let [k0, c3, c4] = self.lower_model;
+        if !(pu > T::ZERO && k0 > T::ZERO) {
+            return start;
+        }
+        let f = f.clamp01();
+        let mut v = (start / pu).clamp01();
+        for _ in 0..3 {
+            let v2 = v * v;
+            let m = v * (k0 + v2 * (c3 + c4 * v));
+            let dm = k0 + v2 * (T::from_f64(3.0) * c3 + T::from_f64(4.0) * c4 * v);
+            if dm > T::ZERO {
+                v = (v - (m - f) / dm).clamp01();
+            }
+        }
+        v * pu
+    }
+
     /// The height parameter φ at which the partial area is `target` (a
     /// fraction `g` of F/2), with sin φ and cos φ, the evaluations used and
     /// whether the tolerance was met (§6).
@@ -329,8 +376,13 @@ impl<T: Scalar> ParallelMap<T> {
                 (pu, T::FRAC_PI_2, x_plus_sin_inverse(c) * T::HALF)
             }
             Visibility::EllipseAndLune => {
-                let guess = (x_plus_sin_inverse(T::PI * g) * T::HALF).min(pu);
-                (T::ZERO, pu, guess)
+                let start = (x_plus_sin_inverse(T::PI * g) * T::HALF).min(pu);
+                let f = if self.area_at_phi_u > T::ZERO {
+                    target / self.area_at_phi_u
+                } else {
+                    T::ZERO
+                };
+                (T::ZERO, pu, self.lower_guess(f, start))
             }
             _ => (T::ZERO, pu, self.lune_guess(g)),
         };
