@@ -17,7 +17,9 @@
 
 use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{cubic_end_guess, solve_monotone_to_floor, RootOptions};
+use crate::root_finding::{
+    cubic_end_guess, odd_quartic_guess, solve_monotone_to_floor, RootOptions,
+};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, x_plus_sin_inverse, x_plus_sin_root};
 use crate::Scalar;
@@ -32,9 +34,9 @@ pub struct ParallelMap<T> {
     area_at_phi_u: T,
     /// Lune only: a = 3 − k of the first-guess model (see `lune_guess`).
     lune_shape: T,
-    /// Ellipse + lune below the tangency: (k₀, c₃, c₄) of the first-guess
-    /// model A/A(φ_u) = k₀ v + c₃ v³ + c₄ v⁴, v = φ/φ_u (see `lower_guess`).
-    lower_model: [T; 3],
+    /// Ellipse + lune below the tangency: the normalised slopes
+    /// A'(0) φ_u / A(φ_u) and A'(φ_u) φ_u / A(φ_u) (see `lower_guess`).
+    lower_slopes: [T; 2],
     /// sin φ_u and cos φ_u (partially visible caps): the tangency height
     /// y_l = sin α sin φ_u, for chord ends near it (see `partial_point`).
     sin_phi_u: T,
@@ -55,7 +57,7 @@ impl<T: Scalar> ParallelMap<T> {
             phi_max,
             area_at_phi_u: T::ZERO,
             lune_shape: T::ZERO,
-            lower_model: [T::ZERO; 3],
+            lower_slopes: [T::ZERO; 2],
             sin_phi_u: T::ZERO,
             cos_phi_u: T::ONE,
             options: RootOptions::default(),
@@ -78,13 +80,7 @@ impl<T: Scalar> ParallelMap<T> {
                 let cpu = map.cos_phi_u;
                 let d0 = cap.one_minus_xe() * sa + axay;
                 let d1 = ca * sb * sb / cb * sa * cpu + axay * cpu * cpu;
-                let k0 = d0 * pu / a1;
-                let k1 = d1 * pu / a1;
-                map.lower_model = [
-                    k0,
-                    T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1,
-                    k1 + T::TWO * k0 - T::from_f64(3.0),
-                ];
+                map.lower_slopes = [d0 * pu / a1, d1 * pu / a1];
             }
         }
         if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
@@ -300,29 +296,17 @@ impl<T: Scalar> ParallelMap<T> {
         cubic_end_guess(g, self.lune_shape) * self.cap.phi_u()
     }
 
-    /// First guess below the tangency of an ellipse + lune: the quartic
-    /// A/A(φ_u) = k₀ v + c₃ v³ + c₄ v⁴ (v = φ/φ_u) that is 0 with zero
-    /// curvature at v = 0 (the area is odd in φ), 1 at v = 1, and has the
-    /// area's slopes at both ends (set-up, closed form); inverted for
-    /// f = target/A(φ_u) by three Newton steps on the polynomial from the
-    /// ellipse guess `start` (no transcendental function).
+    /// First guess below the tangency of an ellipse + lune:
+    /// [`odd_quartic_guess`] on v = φ/φ_u with the area's slopes at both ends
+    /// (set-up, closed form) and its odd symmetry in φ, for
+    /// f = target/A(φ_u), from the ellipse guess `start`.
     fn lower_guess(&self, f: T, start: T) -> T {
         let pu = self.cap.phi_u();
-        let [k0, c3, c4] = self.lower_model;
-        if !(pu > T::ZERO && k0 > T::ZERO) {
+        if !(pu > T::ZERO) {
             return start;
         }
-        let f = f.clamp01();
-        let mut v = (start / pu).clamp01();
-        for _ in 0..3 {
-            let v2 = v * v;
-            let m = v * (k0 + v2 * (c3 + c4 * v));
-            let dm = k0 + v2 * (T::from_f64(3.0) * c3 + T::from_f64(4.0) * c4 * v);
-            if dm > T::ZERO {
-                v = (v - (m - f) / dm).clamp01();
-            }
-        }
-        v * pu
+        let [k0, k1] = self.lower_slopes;
+        odd_quartic_guess(f, k0, k1, start / pu) * pu
     }
 
     /// The height parameter φ at which the partial area is `target` (a

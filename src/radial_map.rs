@@ -12,7 +12,9 @@
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
-use crate::root_finding::{cubic_end_guess, solve_monotone_to_floor, RootOptions};
+use crate::root_finding::{
+    cubic_end_guess, odd_quartic_guess, solve_monotone_to_floor, RootOptions,
+};
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, integrate_4};
 use crate::Scalar;
@@ -37,6 +39,9 @@ pub struct RadialMap<T> {
     area_quarter: T,
     /// dA_r/dθ at θ = 0: the first guess's slope in the θ-chart.
     density_at_0: T,
+    /// θ-chart (unless a lune ends in it): the normalised slopes at its ends,
+    /// A'(0) hi / A(hi) and A'(hi) hi / A(hi), hi = min(φ_l, π/4).
+    theta_slopes: [T; 2],
     /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
     /// first-guess model of [`cubic_end_guess`].
     lune_shape: T,
@@ -112,6 +117,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_max_complement: T::FRAC_PI_2,
             area_quarter: T::ZERO,
             density_at_0: T::ZERO,
+            theta_slopes: [T::ZERO; 2],
             lune_shape: T::ZERO,
             eta_shape: T::ZERO,
             eta_knots: [(T::ZERO, T::ZERO); 5],
@@ -158,9 +164,16 @@ impl<T: Scalar> RadialMap<T> {
                 // k = A'(0) φ_l / A_max.
                 map.lune_shape = shape(map.density_at_0 * map.theta_max / half_f);
             }
+            if map.theta_max <= quarter && !lune && map.k > T::ZERO {
+                let hi = map.theta_max;
+                map.theta_slopes = [map.density_at_0 * hi / map.k, density_at_end * hi / map.k];
+            }
             if map.theta_max > quarter {
-                let a = map.lune_part_area(map.ray(quarter));
+                let (a, d_quarter, _) = map.lune_part_eval(map.ray(quarter));
                 map.area_quarter = a;
+                if a > T::ZERO {
+                    map.theta_slopes = [map.density_at_0 * quarter / a, d_quarter * quarter / a];
+                }
                 let span = map.k_or_half() - a;
                 if !lune {
                     map.eta_shape = density_at_end;
@@ -373,8 +386,15 @@ impl<T: Scalar> RadialMap<T> {
             let guess = if lune_end {
                 hi * cubic_end_guess(frac, self.lune_shape)
             } else {
-                // A ≈ d₀ θ + c θ² through (hi, top): θ = 2A/(d₀ + sqrt(d₀² + 4cA)).
-                quadratic_guess(self.density_at_0, top, hi, target)
+                // The odd quartic through the chart's end with both slopes,
+                // from A ≈ d₀ θ + c θ² through (hi, top).
+                let start = quadratic_guess(self.density_at_0, top, hi, target);
+                let [k0, k1] = self.theta_slopes;
+                if hi > T::ZERO {
+                    odd_quartic_guess(frac, k0, k1, start / hi) * hi
+                } else {
+                    start
+                }
             };
             let mut last = None;
             let root = solve_monotone_to_floor(

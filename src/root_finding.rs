@@ -305,6 +305,32 @@ pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
     v
 }
 
+/// The first guess for an area that is odd about its start (symmetric
+/// region, MATH.md §6) with normalised slopes k₀ at v = 0 and k₁ at v = 1
+/// (slope · extent / total): v ∈ [0, 1] with m(v) = g for the quartic
+/// m(v) = k₀ v + c₃ v³ + c₄ v⁴, c₃ = 4 − 3k₀ − k₁, c₄ = k₁ + 2k₀ − 3 (zero
+/// curvature at 0, m(1) = 1, m'(1) = k₁). Three Newton steps on the
+/// polynomial from `start`; `start` itself where k₀ ≤ 0.
+#[inline]
+pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, k0: T, k1: T, start: T) -> T {
+    if !(k0 > T::ZERO) {
+        return start;
+    }
+    let c3 = T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1;
+    let c4 = k1 + T::TWO * k0 - T::from_f64(3.0);
+    let g = g.clamp01();
+    let mut v = start.clamp01();
+    for _ in 0..3 {
+        let v2 = v * v;
+        let m = v * (k0 + v2 * (c3 + c4 * v));
+        let dm = k0 + v2 * (T::from_f64(3.0) * c3 + T::from_f64(4.0) * c4 * v);
+        if dm > T::ZERO {
+            v = (v - (m - g) / dm).clamp01();
+        }
+    }
+    v
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
