@@ -47,11 +47,11 @@ pub struct RadialMap<T> {
     lune_shape: T,
     /// η-chart (φ_l > π/4), ellipse + lune: dA_r/dθ at θ = φ_l.
     eta_shape: T,
-    /// η-chart, lune only: knots (η_k, f_k^(1/3)) of the remaining-area
-    /// fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at
-    /// η_k = lo + c_k (π/4 − lo), c = 1/1024, 1/128, 1/32, 1/8, 1/2
-    /// (lo = π/2 − φ_l), for a first guess that is exact at the knots.
-    eta_knots: [(T, T); 5],
+    /// η-chart, lune only: f_k^(1/3) of the remaining-area fraction
+    /// f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at the knots
+    /// η_k = lo + c_k (π/4 − lo), c = [`ETA_KNOTS`] (lo = π/2 − φ_l), for a
+    /// first guess that is exact at the knots.
+    eta_knots: [T; 5],
     options: RootOptions,
 }
 
@@ -67,6 +67,10 @@ struct Ray<T> {
     /// sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
     root: T,
 }
+
+/// The radial lune's η-chart knots, as fractions of the chart (spread
+/// geometrically: a small cap's area can sit within ~α of the chart's end).
+const ETA_KNOTS: [f64; 5] = [1.0 / 1024.0, 1.0 / 128.0, 1.0 / 32.0, 0.125, 0.5];
 
 /// The first guess of an area with slope d₀ at 0 and value `top` at `hi`:
 /// the quadratic A ≈ d₀ x + c x², c = (top − d₀ hi)/hi², inverted as
@@ -120,7 +124,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_slopes: [T::ZERO; 2],
             lune_shape: T::ZERO,
             eta_shape: T::ZERO,
-            eta_knots: [(T::ZERO, T::ZERO); 5],
+            eta_knots: [T::ZERO; 5],
             options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
@@ -180,14 +184,12 @@ impl<T: Scalar> RadialMap<T> {
                 } else if span > T::ZERO {
                     let lo = map.theta_max_complement;
                     let total = map.k_or_half();
-                    // Knots spread geometrically over the chart (the area can
-                    // sit within ~α of η = lo for a small cap).
                     let width = quarter - lo;
-                    map.eta_knots = [1.0 / 1024.0, 1.0 / 128.0, 1.0 / 32.0, 0.125, 0.5].map(|c| {
+                    map.eta_knots = ETA_KNOTS.map(|c| {
                         let eta = lo + width * T::from_f64(c);
                         let (se, ce) = eta.sin_cos();
                         let a = map.lune_part_area(map.ray_sc(ce, se));
-                        (eta, ((total - a) / span).clamp01().cbrt())
+                        ((total - a) / span).clamp01().cbrt()
                     });
                 }
             }
@@ -431,7 +433,11 @@ impl<T: Scalar> RadialMap<T> {
                 };
                 let mut prev = (lo, T::ZERO);
                 let mut guess = quarter;
-                for next in self.eta_knots.into_iter().chain([(quarter, T::ONE)]) {
+                let knots = ETA_KNOTS
+                    .into_iter()
+                    .zip(self.eta_knots)
+                    .map(|(c, q)| (lo + width * T::from_f64(c), q));
+                for next in knots.chain([(quarter, T::ONE)]) {
                     if q <= next.1 {
                         let dq = next.1 - prev.1;
                         let v = if dq > T::ZERO {
