@@ -649,14 +649,27 @@ impl<T: Scalar> Cap<T> {
     /// 12-point rule and the chord length (§9).
     #[inline]
     pub(crate) fn lune_area_and_density(&self, phi: T) -> (T, T) {
+        let (a, d, _) = self.lune_area_density_curvature(phi);
+        (a, d)
+    }
+
+    /// [`Cap::lune_area_and_density`] with d²A/dφ² where the series gives
+    /// it (for Halley's step, §6).
+    #[inline]
+    pub(crate) fn lune_area_density_curvature(&self, phi: T) -> (T, T, Option<T>) {
         match self.lune_series {
             Some(LuneSeries { series, scale }) => {
-                let (prim, val) = series.eval(phi * scale - T::ONE);
-                ((prim / scale).max(T::ZERO), val.max(T::ZERO))
+                let (prim, val, slope) = series.eval_curved(phi * scale - T::ONE);
+                (
+                    (prim / scale).max(T::ZERO),
+                    val.max(T::ZERO),
+                    Some(slope * scale),
+                )
             }
             None => (
                 integrate_12(T::ZERO, phi, |p| self.parallel_density(p)),
                 self.parallel_density(phi),
+                None,
             ),
         }
     }

@@ -187,10 +187,7 @@ impl<T: Scalar> ParallelMap<T> {
                         Some(ddc - T::HALF * dd_two_e),
                     )
                 }
-                _ => {
-                    let (a, d) = self.cap.lune_area_and_density(phi);
-                    (a, d, None)
-                }
+                _ => self.cap.lune_area_density_curvature(phi),
             },
         }
     }

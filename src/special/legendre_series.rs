@@ -106,35 +106,50 @@ impl<T: Scalar> PrimitiveSeries<T> {
         self.b.iter().fold(T::ZERO, |s, &b| s + b)
     }
 
-    /// (∫₋₁ˣ f, f(x)) from the series, x clamped to [−1, 1]: one pass of
-    /// the recurrence, unrolled (the coefficients (2n + 1)/(n + 1) and
-    /// n/(n + 1) are constants), with the derivatives of the Pₙ from
-    /// P′ₙ₊₁ = P′ₙ₋₁ + (2n + 1) Pₙ for f = Σ bⱼ P′ⱼ.
+    /// (∫₋₁ˣ f, f(x)) from the series, x clamped to [−1, 1] (see
+    /// [`PrimitiveSeries::eval_curved`]).
     #[inline]
     pub fn eval(&self, x: T) -> (T, T) {
+        let (prim, val, _) = self.eval_curved(x);
+        (prim, val)
+    }
+
+    /// (∫₋₁ˣ f, f(x), f′(x)) from the series, x clamped to [−1, 1]: one pass
+    /// of the recurrence, unrolled (the coefficients (2n + 1)/(n + 1) and
+    /// n/(n + 1) are constants), with the derivatives of the Pₙ from
+    /// P′ₙ₊₁ = P′ₙ₋₁ + (2n + 1) Pₙ and P″ₙ₊₁ = P″ₙ₋₁ + (2n + 1) P′ₙ, for
+    /// f = Σ bⱼ P′ⱼ and f′ = Σ bⱼ P″ⱼ.
+    #[inline]
+    pub fn eval_curved(&self, x: T) -> (T, T, T) {
         let x = x.clamp_to(-T::ONE, T::ONE);
         let [b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12] = self.b;
         let mut prim = b0 + b1 * x;
         let mut val = b1;
+        let mut slope = T::ZERO;
         let (mut p_prev, mut p) = (T::ONE, x);
         let (mut d_prev, mut d) = (T::ZERO, T::ONE);
+        let (mut dd_prev, mut dd) = (T::ZERO, T::ZERO);
         for (k, bk) in [b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12]
             .into_iter()
             .enumerate()
         {
-            // P_{n+1} and P′_{n+1} from n = k + 1.
+            // P_{n+1}, P′_{n+1} and P″_{n+1} from n = k + 1.
             let n = (k + 1) as f64;
             let next = T::from_f64((2.0 * n + 1.0) / (n + 1.0)) * x * p
                 - T::from_f64(n / (n + 1.0)) * p_prev;
             let d_next = d_prev + T::from_f64(2.0 * n + 1.0) * p;
+            let dd_next = dd_prev + T::from_f64(2.0 * n + 1.0) * d;
             p_prev = p;
             p = next;
             d_prev = d;
             d = d_next;
+            dd_prev = dd;
+            dd = dd_next;
             prim += bk * p;
             val += bk * d;
+            slope += bk * dd;
         }
-        (prim, val)
+        (prim, val, slope)
     }
 }
 
@@ -181,6 +196,17 @@ mod tests {
             let pos = core::array::from_fn(|i| (NODES_12[i] as f32).exp());
             PrimitiveSeries::<f32>::from_node_values(&neg, &pos)
         };
+        // f′ = eˣ too.
+        for k in 0..=20 {
+            let x = -1.0 + k as f64 / 10.0;
+            let (_, v, d) = s.eval_curved(x);
+            // Interpolation errors of the degree-11 fit (numpy's Legendre
+            // fit of the same nodes: 3.5e-12 for f, 2.7e-10 for f′ at ±1).
+            assert!(
+                (v - x.exp()).abs() < 5e-12 && (d - x.exp()).abs() < 4e-10,
+                "{x}"
+            );
+        }
         let (p, _) = s32.eval(0.3);
         assert!((p as f64 - (0.3f64.exp() - (-1f64).exp())).abs() < 1e-6);
     }
