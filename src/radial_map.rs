@@ -363,12 +363,14 @@ impl<T: Scalar> RadialMap<T> {
     /// tiny cap whose ellipse is nearly a segment (|β| ≪ α) nearly all the
     /// area lies within a few 10⁻⁶ rad of θ = π/2, finer than the spacing of
     /// f32 numbers near π/2. Steps are Halley's where the curvature is known
-    /// (see `lune_part_eval`). First guesses: a lune that ends within the
-    /// θ-chart closes like (φ_l − θ)³, and the slope-matched model of
-    /// [`cubic_end_guess`] inverts that; the lune part of an ellipse + lune
-    /// starts with density ½ (1 − x_e)², and A ≈ d₀ θ + c θ² through the
-    /// chart's end inverts in closed form; in the η-chart, the cube root of
-    /// the remaining fraction (lunes) or the fraction itself.
+    /// (see `lune_part_eval`), and the search stops at the area's rounding
+    /// floor. First guesses (§6): a lune that ends within the θ-chart closes
+    /// like (φ_l − θ)³, and [`cubic_end_guess`] inverts that; otherwise the
+    /// θ-chart's area is odd in θ and [`odd_quartic_guess`] matches its slopes
+    /// at both ends (from A ≈ d₀ θ + c θ² through the chart's end). In the
+    /// η-chart a lune's remaining area is interpolated in its cube root
+    /// between five set-up knots, and an ellipse + lune's by the quadratic
+    /// with its slope at θ = φ_l.
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.k_or_half();
