@@ -313,9 +313,10 @@ impl<T: Scalar> ParallelMap<T> {
     /// Where the area is an ellipse slice (a full cap, and an ellipse + lune
     /// above the tangency), the equation is 2φ + sin 2φ = c for every cap and
     /// [`x_plus_sin_root`] solves it with one evaluation (guess and one Halley
-    /// step). Elsewhere the safeguarded Newton iteration of §6 starts from:
-    /// on the lower part of an ellipse + lune, the ellipse inverse of the
-    /// whole region (which closes at y = a_y like an ellipse); on a lune,
+    /// step). Elsewhere the safeguarded Newton (Halley) iteration of §6,
+    /// stopped at the area's rounding floor, starts from: on the lower part
+    /// of an ellipse + lune, `lower_guess` (the odd quartic with the area's
+    /// end slopes, from the ellipse inverse of the whole region); on a lune,
     /// whose area closes like (φ_u − φ)³, the model of `lune_guess`.
     fn solve_phi(&self, target: T, g: T) -> Solved<T> {
         let e = self.cap.ellipse();
