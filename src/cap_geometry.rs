@@ -131,7 +131,8 @@ struct LuneSeries<T> {
     scale: T,
 }
 
-/// cos φ₀ − cos φ from the sines and cosines of both, formed from whichever
+/// cos φ₀ − cos φ from the sines and cosines of both (MATH.md §4, §9: the
+/// height of a chord's ellipse end near the tangency), formed from whichever
 /// pair carries the angles' difference: the cosines where φ₀ > π/4 (angles
 /// near π/2 differ in their cosines), else
 /// (sin φ − sin φ₀)(sin φ + sin φ₀)/(cos φ₀ + cos φ) (near 0, in their
@@ -684,12 +685,6 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn chord(&self, phi: T) -> Chord<T> {
         let (sp, cp) = phi.sin_cos();
-        self.chord_sc(sp, cp)
-    }
-
-    /// [`Cap::chord`] at the height given by sin φ and cos φ.
-    #[inline]
-    pub(crate) fn chord_sc(&self, sp: T, cp: T) -> Chord<T> {
         let Trig {
             sin_a,
             cos_a,
@@ -709,7 +704,8 @@ impl<T: Scalar> Cap<T> {
     }
 
     /// Lune only: the height z_ell = sin α cos β cos φ − cos α |sin β| of the
-    /// cap's boundary point at y = sin α sin φ (the chord's ellipse end),
+    /// cap's boundary point at y = sin α sin φ (the chord's ellipse end; the
+    /// boundary circle of §3, the chord of §4, the thin lunes of §9),
     /// without cancellation: near φ = 0 as sin(α + β) − sin α cos β (1 − cos φ)
     /// with 1 − cos φ = sin²φ/(1 + cos φ) (the kept sin(α + β) carries the
     /// lune's thickness; the difference loses at most one bit), and nearer the

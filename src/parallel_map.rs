@@ -18,7 +18,7 @@
 use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quartic_guess, solve_monotone_to_floor, RootOptions,
+    cubic_end_guess, odd_quartic_guess, odd_quartic_model, solve_monotone_to_floor, RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, x_plus_sin_inverse, x_plus_sin_root};
@@ -34,13 +34,10 @@ pub struct ParallelMap<T> {
     area_at_phi_u: T,
     /// Lune only: a = 3 − k of the first-guess model (see `lune_guess`).
     lune_shape: T,
-    /// Ellipse + lune below the tangency: the normalised slopes
-    /// A'(0) φ_u / A(φ_u) and A'(φ_u) φ_u / A(φ_u) (see `lower_guess`).
-    lower_slopes: [T; 2],
-    /// sin φ_u and cos φ_u (partially visible caps): the tangency height
-    /// y_l = sin α sin φ_u, for chord ends near it (see `partial_point`).
-    sin_phi_u: T,
-    cos_phi_u: T,
+    /// Ellipse + lune below the tangency: the first-guess model built from
+    /// the normalised slopes A'(0) φ_u / A(φ_u) and A'(φ_u) φ_u / A(φ_u)
+    /// (see `lower_guess`).
+    lower_model: [T; 3],
     options: RootOptions,
 }
 
@@ -57,19 +54,17 @@ impl<T: Scalar> ParallelMap<T> {
             phi_max,
             area_at_phi_u: T::ZERO,
             lune_shape: T::ZERO,
-            lower_slopes: [T::ZERO; 2],
-            sin_phi_u: T::ZERO,
-            cos_phi_u: T::ONE,
+            lower_model: [T::ZERO; 3],
             options: RootOptions::default(),
         };
-        (map.sin_phi_u, map.cos_phi_u) = cap.sin_cos_phi_u();
+        let (sin_phi_u, cos_phi_u) = cap.sin_cos_phi_u();
         if cap.visibility() == Visibility::EllipseAndLune {
             // A(φ_u) from the ellipse side of the table (§4), closed form:
             // ½ a_x a_y (2φ_u + sin 2φ_u) + L.
             let e = cap.ellipse();
             let pu = cap.phi_u();
             let axay = e.semi_x * e.semi_y;
-            map.area_at_phi_u = axay * (pu + map.sin_phi_u * map.cos_phi_u) + cap.half_lune();
+            map.area_at_phi_u = axay * (pu + sin_phi_u * cos_phi_u) + cap.half_lune();
             // The slopes at both ends (§4): A'(0) = (1 − x_e) sin α + a_x a_y,
             // A'(φ_u) = (x_l − x_e) sin α cos φ_u + a_x a_y cos²φ_u with
             // x_l − x_e = cos α sin²β / cos β (the tangency is on the circle).
@@ -77,10 +72,10 @@ impl<T: Scalar> ParallelMap<T> {
             let (sb, cb) = cap.sin_cos_beta();
             let a1 = map.area_at_phi_u;
             if a1 > T::ZERO && cb > T::ZERO {
-                let cpu = map.cos_phi_u;
+                let cpu = cos_phi_u;
                 let d0 = cap.one_minus_xe() * sa + axay;
                 let d1 = ca * sb * sb / cb * sa * cpu + axay * cpu * cpu;
-                map.lower_slopes = [d0 * pu / a1, d1 * pu / a1];
+                map.lower_model = odd_quartic_model(d0 * pu / a1, d1 * pu / a1);
             }
         }
         if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
@@ -220,7 +215,8 @@ impl<T: Scalar> ParallelMap<T> {
     /// sines). Only the difference of the root's and the kept value is formed.
     #[inline]
     fn cos_gap(&self, sp: T, cp: T) -> T {
-        cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
+        let (spu, cpu) = self.cap.sin_cos_phi_u();
+        cos_gap(spu, cpu, sp, cp)
     }
 
     /// A point of a chord whose both ends are on the ellipse (a full cap, or
@@ -304,8 +300,7 @@ impl<T: Scalar> ParallelMap<T> {
         if !(pu > T::ZERO) {
             return start;
         }
-        let [k0, k1] = self.lower_slopes;
-        odd_quartic_guess(f, k0, k1, start / pu) * pu
+        odd_quartic_guess(f, self.lower_model, start / pu) * pu
     }
 
     /// The height parameter φ at which the partial area is `target` (a

@@ -13,7 +13,7 @@
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quartic_guess, solve_monotone_to_floor, RootOptions,
+    cubic_end_guess, odd_quartic_guess, odd_quartic_model, solve_monotone_to_floor, RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, integrate_4};
@@ -39,19 +39,20 @@ pub struct RadialMap<T> {
     area_quarter: T,
     /// dA_r/dθ at θ = 0: the first guess's slope in the θ-chart.
     density_at_0: T,
-    /// θ-chart (unless a lune ends in it): the normalised slopes at its ends,
-    /// A'(0) hi / A(hi) and A'(hi) hi / A(hi), hi = min(φ_l, π/4).
-    theta_slopes: [T; 2],
+    /// θ-chart (unless a lune ends in it): the first-guess model built from
+    /// the normalised slopes at its ends, A'(0) hi / A(hi) and
+    /// A'(hi) hi / A(hi), hi = min(φ_l, π/4).
+    theta_model: [T; 3],
     /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
     /// first-guess model of [`cubic_end_guess`].
     lune_shape: T,
     /// η-chart (φ_l > π/4), ellipse + lune: dA_r/dθ at θ = φ_l.
     eta_shape: T,
-    /// η-chart, lune only: f_k^(1/3) of the remaining-area fraction
-    /// f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at the knots
+    /// η-chart, lune only: knots (η_k, f_k^(1/3)) of the remaining-area
+    /// fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at
     /// η_k = lo + c_k (π/4 − lo), c = [`ETA_KNOTS`] (lo = π/2 − φ_l), for a
     /// first guess that is exact at the knots.
-    eta_knots: [T; 5],
+    eta_knots: [(T, T); 5],
     options: RootOptions,
 }
 
@@ -121,10 +122,10 @@ impl<T: Scalar> RadialMap<T> {
             theta_max_complement: T::FRAC_PI_2,
             area_quarter: T::ZERO,
             density_at_0: T::ZERO,
-            theta_slopes: [T::ZERO; 2],
+            theta_model: [T::ZERO; 3],
             lune_shape: T::ZERO,
             eta_shape: T::ZERO,
-            eta_knots: [T::ZERO; 5],
+            eta_knots: [(T::ZERO, T::ZERO); 5],
             options: RootOptions::default(),
         };
         if let Some((_, y_l)) = cap.tangency() {
@@ -170,13 +171,15 @@ impl<T: Scalar> RadialMap<T> {
             }
             if map.theta_max <= quarter && !lune && map.k > T::ZERO {
                 let hi = map.theta_max;
-                map.theta_slopes = [map.density_at_0 * hi / map.k, density_at_end * hi / map.k];
+                map.theta_model =
+                    odd_quartic_model(map.density_at_0 * hi / map.k, density_at_end * hi / map.k);
             }
             if map.theta_max > quarter {
                 let (a, d_quarter, _) = map.lune_part_eval(map.ray(quarter));
                 map.area_quarter = a;
                 if a > T::ZERO {
-                    map.theta_slopes = [map.density_at_0 * quarter / a, d_quarter * quarter / a];
+                    map.theta_model =
+                        odd_quartic_model(map.density_at_0 * quarter / a, d_quarter * quarter / a);
                 }
                 let span = map.k_or_half() - a;
                 if !lune {
@@ -189,7 +192,7 @@ impl<T: Scalar> RadialMap<T> {
                         let eta = lo + width * T::from_f64(c);
                         let (se, ce) = eta.sin_cos();
                         let a = map.lune_part_area(map.ray_sc(ce, se));
-                        ((total - a) / span).clamp01().cbrt()
+                        (eta, ((total - a) / span).clamp01().cbrt())
                     });
                 }
             }
@@ -393,9 +396,8 @@ impl<T: Scalar> RadialMap<T> {
                 // The odd quartic through the chart's end with both slopes,
                 // from A ≈ d₀ θ + c θ² through (hi, top).
                 let start = quadratic_guess(self.density_at_0, top, hi, target);
-                let [k0, k1] = self.theta_slopes;
                 if hi > T::ZERO {
-                    odd_quartic_guess(frac, k0, k1, start / hi) * hi
+                    odd_quartic_guess(frac, self.theta_model, start / hi) * hi
                 } else {
                     start
                 }
@@ -435,11 +437,7 @@ impl<T: Scalar> RadialMap<T> {
                 };
                 let mut prev = (lo, T::ZERO);
                 let mut guess = quarter;
-                let knots = ETA_KNOTS
-                    .into_iter()
-                    .zip(self.eta_knots)
-                    .map(|(c, q)| (lo + width * T::from_f64(c), q));
-                for next in knots.chain([(quarter, T::ONE)]) {
+                for next in self.eta_knots.into_iter().chain([(quarter, T::ONE)]) {
                     if q <= next.1 {
                         let dq = next.1 - prev.1;
                         let v = if dq > T::ZERO {

@@ -305,19 +305,28 @@ pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
     v
 }
 
-/// The first guess for an area that is odd about its start (symmetric
-/// region, MATH.md §6) with normalised slopes k₀ at v = 0 and k₁ at v = 1
-/// (slope · extent / total): v ∈ [0, 1] with m(v) = g for the quartic
+/// The per-cap model of [`odd_quartic_guess`] for an area that is odd about
+/// its start (symmetric region, MATH.md §6) with normalised slopes k₀ at
+/// v = 0 and k₁ at v = 1 (slope · extent / total): [k₀, c₃, c₄] of
 /// m(v) = k₀ v + c₃ v³ + c₄ v⁴, c₃ = 4 − 3k₀ − k₁, c₄ = k₁ + 2k₀ − 3 (zero
-/// curvature at 0, m(1) = 1, m'(1) = k₁). Three Newton steps on the
-/// polynomial from `start`; `start` itself where k₀ ≤ 0.
+/// curvature at 0, m(1) = 1, m'(1) = k₁). Formed once at set-up.
 #[inline]
-pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, k0: T, k1: T, start: T) -> T {
+pub(crate) fn odd_quartic_model<T: Scalar>(k0: T, k1: T) -> [T; 3] {
+    [
+        k0,
+        T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1,
+        k1 + T::TWO * k0 - T::from_f64(3.0),
+    ]
+}
+
+/// The first guess v ∈ [0, 1] with m(v) = g for the model of
+/// [`odd_quartic_model`]: three Newton steps on the polynomial from
+/// `start`; `start` itself where k₀ ≤ 0 (no model).
+#[inline]
+pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T) -> T {
     if !(k0 > T::ZERO) {
         return start;
     }
-    let c3 = T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1;
-    let c4 = k1 + T::TWO * k0 - T::from_f64(3.0);
     let g = g.clamp01();
     let mut v = start.clamp01();
     for _ in 0..3 {
