@@ -240,6 +240,7 @@ impl<T: Scalar> Cap<T> {
     /// # Errors
     /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
     /// [`CapError::ElevationOutOfRange`].
+    #[inline]
     pub fn from_angles(alpha: T, beta: T) -> Result<Self, CapError> {
         check_angles(alpha, beta)?;
         let (sin_a, cos_a) = alpha.sin_cos();
@@ -464,6 +465,7 @@ impl<T: Scalar> Cap<T> {
     }
 
     /// Derives the projected geometry (§3) from the trigonometric inputs.
+    #[inline(always)]
     fn from_trig(trig: Trig<T>, visibility: Visibility) -> Self {
         let Trig {
             sin_a,
@@ -507,58 +509,61 @@ impl<T: Scalar> Cap<T> {
     }
 
     /// F and the case-specific quantities of §3 (φ_u and its sine and
-    /// cosine, L).
+    /// cosine, L). The fully visible case is one product, inlined; the
+    /// partially visible ones are `compute_partial_area`.
+    #[inline(always)]
     fn compute_area(&mut self) {
-        let Trig {
-            sin_a,
-            cos_a,
-            sin_b,
-            ..
-        } = self.trig;
+        match self.visibility {
+            Visibility::Hidden => {}
+            Visibility::Full => {
+                let Trig { sin_a, sin_b, .. } = self.trig;
+                self.area = T::PI * sin_a * sin_a * sin_b.abs();
+            }
+            Visibility::EllipseAndLune | Visibility::Lune => self.compute_partial_area(),
+        }
+    }
+
+    /// [`Cap::compute_area`] for a partially visible cap: φ_u, L and F (§3),
+    /// a thin lune's by quadrature (§9).
+    #[inline]
+    fn compute_partial_area(&mut self) {
+        let Trig { cos_a, sin_b, .. } = self.trig;
         let sb = sin_b.abs();
         let axay = self.ellipse.semi_x * self.ellipse.semi_y;
         let visibility = self.visibility;
         let cap = self;
-        match visibility {
-            Visibility::Hidden => {}
-            Visibility::Full => {
-                cap.area = T::PI * sin_a * sin_a * sb;
-            }
-            Visibility::EllipseAndLune | Visibility::Lune => {
-                // P = sqrt(sin(α+β) sin(α−β)) = cos β · y_l (no cancellation).
-                let p = (cap.trig.sin_sum.max(T::ZERO) * cap.trig.sin_diff.max(T::ZERO)).sqrt();
-                let phi_x = p.atan2(cos_a);
-                let phi_u = p.atan2(cos_a * sb);
-                cap.phi_u = phi_u;
-                let q = cos_a * sb;
-                let h = p.hypot(q);
-                if h > T::ZERO {
-                    cap.sin_phi_u = p / h;
-                    cap.cos_phi_u = q / h;
-                }
-                let seg_x = segment_area(phi_x);
-                let seg_u = segment_area(phi_u);
-                if visibility == Visibility::EllipseAndLune {
-                    cap.half_lune = (T::HALF * (seg_x - axay * seg_u)).max(T::ZERO);
-                    cap.area = axay * (T::PI - seg_u) + seg_x;
+        // P = sqrt(sin(α+β) sin(α−β)) = cos β · y_l (no cancellation).
+        let p = (cap.trig.sin_sum.max(T::ZERO) * cap.trig.sin_diff.max(T::ZERO)).sqrt();
+        let phi_x = p.atan2(cos_a);
+        let phi_u = p.atan2(cos_a * sb);
+        cap.phi_u = phi_u;
+        let q = cos_a * sb;
+        let h = p.hypot(q);
+        if h > T::ZERO {
+            cap.sin_phi_u = p / h;
+            cap.cos_phi_u = q / h;
+        }
+        let seg_x = segment_area(phi_x);
+        let seg_u = segment_area(phi_u);
+        if visibility == Visibility::EllipseAndLune {
+            cap.half_lune = (T::HALF * (seg_x - axay * seg_u)).max(T::ZERO);
+            cap.area = axay * (T::PI - seg_u) + seg_x;
+        } else {
+            let (f, method) = cap.lune_area(p, phi_x, phi_u, seg_x, seg_u);
+            cap.lune_method = method;
+            let f = if method == LuneMethod::Closed {
+                f
+            } else {
+                let (half_area, series) = cap.fit_lune_series();
+                cap.lune_series = series;
+                if method == LuneMethod::Quadrature {
+                    T::TWO * half_area
                 } else {
-                    let (f, method) = cap.lune_area(p, phi_x, phi_u, seg_x, seg_u);
-                    cap.lune_method = method;
-                    let f = if method == LuneMethod::Closed {
-                        f
-                    } else {
-                        let (half_area, series) = cap.fit_lune_series();
-                        cap.lune_series = series;
-                        if method == LuneMethod::Quadrature {
-                            T::TWO * half_area
-                        } else {
-                            f
-                        }
-                    };
-                    cap.area = f.max(T::ZERO);
-                    cap.half_lune = cap.area * T::HALF;
+                    f
                 }
-            }
+            };
+            cap.area = f.max(T::ZERO);
+            cap.half_lune = cap.area * T::HALF;
         }
     }
 

@@ -42,7 +42,13 @@ pub struct ParallelMap<T> {
 }
 
 impl<T: Scalar> ParallelMap<T> {
-    /// Set-up for one cap (no work beyond the cap's own).
+    /// Set-up for one cap: the φ-extent, and for a partially visible cap
+    /// the first-guess constants (`set_up_partial`).
+    ///
+    /// The fully visible case has nothing to compute and is inlined into
+    /// the caller, so that the map is built where it is used (copying a
+    /// freshly written struct of this size costs more than building it).
+    #[inline(always)]
     pub fn new(cap: Cap<T>) -> Self {
         let phi_max = match cap.visibility() {
             Visibility::Lune => cap.phi_u(),
@@ -57,6 +63,21 @@ impl<T: Scalar> ParallelMap<T> {
             lower_model: [T::ZERO; 3],
             options: RootOptions::default(),
         };
+        if matches!(
+            map.cap.visibility(),
+            Visibility::Lune | Visibility::EllipseAndLune
+        ) {
+            map.set_up_partial();
+        }
+        map
+    }
+
+    /// The partially visible cap's set-up: A(φ_u) and the end slopes of an
+    /// ellipse + lune, the slope of a lune at y = 0 (§4, closed forms).
+    #[inline(never)]
+    fn set_up_partial(&mut self) {
+        let map = self;
+        let cap = &map.cap;
         let (sin_phi_u, cos_phi_u) = cap.sin_cos_phi_u();
         if cap.visibility() == Visibility::EllipseAndLune {
             // A(φ_u) from the ellipse side of the table (§4), closed form:
@@ -88,7 +109,6 @@ impl<T: Scalar> ParallelMap<T> {
             let k = d0 * cap.phi_u() / cap.half_lune();
             map.lune_shape = (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
         }
-        map
     }
 
     /// The same map with other root-finder settings (an opt-in speed for

@@ -108,15 +108,21 @@ struct EllipseRay<T> {
 }
 
 impl<T: Scalar> RadialMap<T> {
-    /// Set-up for one cap: 1 − x_e² and, for an ellipse + lune, the area K of
-    /// the lune sector.
+    /// Set-up for one cap: 1 − x_e² and, for a partially visible cap, the
+    /// lune part's constants (`set_up_lune_part`).
+    ///
+    /// The fully visible case is a few products, inlined into the caller so
+    /// that the map is built where it is used: copying a freshly written
+    /// struct of this size costs more than building it (store forwarding).
+    #[inline(always)]
     pub fn new(cap: Cap<T>) -> Self {
         let (sa, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
+        let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
         let mut map = Self {
             cap,
-            one_minus_xe2: sa * sa + ca * ca * sb * sb,
-            sqrt_one_minus_xe2: (sa * sa + ca * ca * sb * sb).sqrt(),
+            one_minus_xe2,
+            sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
             k: T::ZERO,
             theta_max: T::ZERO,
             theta_max_complement: T::FRAC_PI_2,
@@ -128,6 +134,24 @@ impl<T: Scalar> RadialMap<T> {
             eta_knots: [(T::ZERO, T::ZERO); 5],
             options: RootOptions::default(),
         };
+        if matches!(
+            map.cap.visibility(),
+            Visibility::Lune | Visibility::EllipseAndLune
+        ) {
+            map.set_up_lune_part();
+        }
+        map
+    }
+
+    /// The partially visible cap's set-up: φ_l and its complement, the area
+    /// K of an ellipse + lune's lune sector, the slopes at the chart ends and
+    /// the first-guess models of `solve_lune_part`.
+    #[inline(never)]
+    fn set_up_lune_part(&mut self) {
+        let map = self;
+        let cap = &map.cap;
+        let (_, ca) = cap.sin_cos_alpha();
+        let (sb, _) = cap.sin_cos_beta();
         if let Some((_, y_l)) = cap.tangency() {
             // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
             // atan2(cos α sin²β, P).
@@ -197,7 +221,6 @@ impl<T: Scalar> RadialMap<T> {
                 }
             }
         }
-        map
     }
 
     /// The same map with other root-finder settings (an opt-in speed for
