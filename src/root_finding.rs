@@ -189,19 +189,18 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         } else if r > T::ZERO {
             hi = x;
         }
-        let newton_step = r / slope;
-        // Halley's correction, where it is small (|c| ≤ ½).
-        let (step_len, k) = match curvature {
-            Some(d2) => {
-                let k = d2 / (T::TWO * slope);
-                let c = newton_step * k;
-                if c.abs() <= T::HALF {
-                    (newton_step / (T::ONE - c), k.abs())
-                } else {
-                    (newton_step, T::ZERO)
-                }
-            }
-            None => (newton_step, T::ZERO),
+        // Halley's step r/G' / (1 − c), c = r G''/(2G'²), where the
+        // correction is small (|c| ≤ ½, i.e. |r G''| ≤ G'²), as the one
+        // quotient 2 r G' / (2G'² − r G''); else Newton's r/G'.
+        let slope2 = slope * slope;
+        let (halley, d2) = match curvature {
+            Some(d2) => ((r * d2).abs() <= slope2 && slope2 >= T::MIN_POSITIVE, d2),
+            None => (false, T::ZERO),
+        };
+        let step_len = if halley {
+            T::TWO * r * slope / (T::TWO * slope2 - r * d2)
+        } else {
+            r / slope
         };
         let newton = x - step_len;
         // A step below the tolerance: x is the root to within it (the
@@ -236,11 +235,15 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         // stands for G‴/(6G′), which K cannot see where G″ vanishes (an
         // inflection point); it bounds it for a cubic end at distance L
         // (1/(3L²)) and for a function analytic on the scale of the bracket.
+        // In the quotient-free form: K² = G''²/(4G'²), multiplied through
+        // by 4G'² (G'² ≥ the smallest normal number, checked above).
         let dist = (x - lo0).min(hi0 - x);
         if is_newton
-            && k > T::ZERO
+            && halley
+            && d2 != T::ZERO
             && step * T::from_f64(16.0) <= dist
-            && (k * k * dist * dist + T::from_f64(4.0)) * step * step * step <= scale * dist * dist
+            && (d2 * d2 * dist * dist + T::from_f64(16.0) * slope2) * step * step * step
+                <= T::from_f64(4.0) * slope2 * scale * dist * dist
         {
             return Root {
                 x,
@@ -320,8 +323,9 @@ pub(crate) fn odd_quartic_model<T: Scalar>(k0: T, k1: T) -> [T; 3] {
 }
 
 /// The first guess v ∈ [0, 1] with m(v) = g for the model of
-/// [`odd_quartic_model`]: three Newton steps on the polynomial from
-/// `start`; `start` itself where k₀ ≤ 0 (no model).
+/// [`odd_quartic_model`]: two Newton steps on the polynomial from
+/// `start` (a third changed the evaluations per sample of the maps by less
+/// than 0.01 on average); `start` itself where k₀ ≤ 0 (no model).
 #[inline]
 pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T) -> T {
     if !(k0 > T::ZERO) {
@@ -329,7 +333,7 @@ pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T)
     }
     let g = g.clamp01();
     let mut v = start.clamp01();
-    for _ in 0..3 {
+    for _ in 0..2 {
         let v2 = v * v;
         let m = v * (k0 + v2 * (c3 + c4 * v));
         let dm = k0 + v2 * (T::from_f64(3.0) * c3 + T::from_f64(4.0) * c4 * v);
