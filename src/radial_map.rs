@@ -341,12 +341,18 @@ impl<T: Scalar> RadialMap<T> {
         z_e * z_e / (ray.r_c + er.r_e + T::TWO * xe * ray.cos)
     }
 
-    /// A_r along the lune part (θ ≤ φ_l), dA_r/dθ and, where it is a
-    /// closed form without cancellation, d²A_r/dθ² (for Halley's step, §6).
+    /// A_r along the lune part (θ ≤ φ_l), dA_r/dθ and d²A_r/dθ² (for
+    /// Halley's step, §6), each without cancellation.
     /// Ellipse + lune: A_rC, ½ r_C² and r_C r_C' with
     /// r_C' = x_e sin θ r_C / sqrt(1 − x_e² sin²θ). Lune only: the lune
-    /// sector, ½(r_C² − r_E²) = ½ (r_C − r_E)(r_C + r_E) and (closed-form
-    /// lunes) r_C r_C' − r_E r_E' with r_E' = r_E cos²β sin θ cos θ / h².
+    /// sector, ½(r_C² − r_E²) = ½ g (r_C + r_E) with the gap g = r_C − r_E =
+    /// z_E²/D, D = r_C + r_E + 2 x_e cos θ (see `lune_gap`), and
+    /// ½[g' (r_C + r_E) + g (r_C' + r_E')], where g' follows from g D = z_E²:
+    /// g' = (2 z_E z_E' − g D')/D, D' = r_C' + r_E' − 2 x_e sin θ,
+    /// r_E' = r_E cos²β sin θ cos θ / h², z_E' = −sin α cos β sin χ · |sin β|/h²
+    /// (z_E = sin α cos β cos χ − cos α |sin β| and dχ/dθ = |sin β|/h²). The
+    /// difference r_C r_C' − r_E r_E' is never formed: a thin lune's (§9)
+    /// curvature keeps its relative precision.
     #[inline]
     fn lune_part_eval(&self, ray: Ray<T>) -> (T, T, Option<T>) {
         let xe = self.cap.ellipse().centre_x;
@@ -363,16 +369,24 @@ impl<T: Scalar> RadialMap<T> {
             );
         }
         let er = self.ellipse_ray(ray);
-        let gap = self.lune_gap(ray, er);
-        let density = T::HALF * gap * (ray.r_c + er.r_e);
+        let z_e = self.cap.lune_boundary_height(er.sin_chi, er.cos_chi);
+        let sum = ray.r_c + er.r_e;
+        let den = sum + T::TWO * xe * ray.cos;
+        let gap = if den > T::ZERO { z_e * z_e / den } else { T::ZERO };
+        let density = T::HALF * gap * sum;
         let area = self.lune_sector(ray, er, gap);
-        if self.cap.lune_method() == LuneMethod::Closed && er.h2 > T::ZERO {
-            let (_, cb) = self.cap.sin_cos_beta();
-            let d_re = er.r_e * cb * cb * ray.sin * ray.cos / er.h2;
-            (area, density, Some(ray.r_c * d_rc - er.r_e * d_re))
-        } else {
-            (area, density, None)
+        if !(er.h2 > T::ZERO && den > T::ZERO) {
+            return (area, density, None);
         }
+        let (sa, _) = self.cap.sin_cos_alpha();
+        let (sb, cb) = self.cap.sin_cos_beta();
+        let inv_h2 = T::ONE / er.h2;
+        let d_re = er.r_e * cb * cb * ray.sin * ray.cos * inv_h2;
+        let d_z = -(sa * cb) * er.sin_chi * sb.abs() * inv_h2;
+        let d_den = d_rc + d_re - T::TWO * xe * ray.sin;
+        let d_gap = (T::TWO * z_e * d_z - gap * d_den) / den;
+        let curvature = T::HALF * (d_gap * sum + gap * (d_rc + d_re));
+        (area, density, Some(curvature))
     }
 
     /// A_r along the lune part (θ ≤ φ_l): A_rC (ellipse + lune) or the lune
@@ -782,8 +796,16 @@ mod tests {
             (0.5, -0.2),
             (1.2, 0.4),
             (1.0, -0.3),
+            // Thin lunes (§9: quadrature and series), whose curvature is
+            // formed without the difference r_C r_C' − r_E r_E'.
+            (0.3, -0.2999),
+            (0.05, -0.04995),
+            (1.2, -1.1999),
         ] {
             let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
+            if b < 0.0 {
+                assert!(m.lune_part_eval(m.ray(0.5 * m.theta_max)).2.is_some());
+            }
             let hi = m.theta_max;
             for k in 1..10 {
                 let th = hi * k as f64 / 10.0;
