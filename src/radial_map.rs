@@ -372,7 +372,11 @@ impl<T: Scalar> RadialMap<T> {
         let z_e = self.cap.lune_boundary_height(er.sin_chi, er.cos_chi);
         let sum = ray.r_c + er.r_e;
         let den = sum + T::TWO * xe * ray.cos;
-        let gap = if den > T::ZERO { z_e * z_e / den } else { T::ZERO };
+        let gap = if den > T::ZERO {
+            z_e * z_e / den
+        } else {
+            T::ZERO
+        };
         let density = T::HALF * gap * sum;
         let area = self.lune_sector(ray, er, gap);
         if !(er.h2 > T::ZERO && den > T::ZERO) {

@@ -7,7 +7,8 @@
 //! in [0, 1); 0.5 gives cell centres). Jitter values outside [0, 1] are
 //! clamped into it (NaN reads as 0), and coordinates are kept below 1, so
 //! every point is in [0, 1)², in its cell up to the rounding of the cell's
-//! upper edge.
+//! upper edge. [`SplitMix64`] is a small deterministic source for that
+//! jitter.
 
 use crate::Scalar;
 
@@ -51,9 +52,69 @@ pub fn jittered_set<T: Scalar, J: FnMut() -> T, const CAP: usize>(
     out
 }
 
+/// A small deterministic source of uniform numbers for the jitter of
+/// [`jittered`]: SplitMix64 (Steele, Lea & Flood, *Fast splittable
+/// pseudorandom number generators*, OOPSLA 2014), 64 bits of state, no
+/// allocation, the same sequence on every platform. Any seed is valid; the
+/// field is the state.
+///
+/// Each step adds the golden-ratio increment 0x9E3779B97F4A7C15 to the state
+/// and returns it through the mixing function
+/// z ← (z ⊕ z≫30)·0xBF58476D1CE4E5B9, z ← (z ⊕ z≫27)·0x94D049BB133111EB,
+/// z ⊕ z≫31. Not for cryptography; ample for stratification jitter.
+///
+/// ```
+/// use projcap::stratified::{jittered, SplitMix64};
+/// let mut rng = SplitMix64(7);
+/// let points: Vec<[f32; 2]> = jittered(4, || rng.uniform_f32()).collect();
+/// assert_eq!(points.len(), 16);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    /// The next 64 random bits.
+    #[inline]
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1) with 53 random bits (every value a multiple of
+    /// 2⁻⁵³).
+    #[inline]
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// Uniform in [0, 1) with 24 random bits (every value a multiple of
+    /// 2⁻²⁴, so none rounds up to 1).
+    #[inline]
+    pub fn uniform_f32(&mut self) -> f32 {
+        (self.next_u64() >> 40) as f32 * (1.0 / (1u32 << 24) as f32)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The published SplitMix64 sequence for seed 0.
+    #[test]
+    fn splitmix64_reference_sequence() {
+        let mut r = SplitMix64(0);
+        assert_eq!(r.next_u64(), 0xe220_a839_7b1d_cdaf);
+        assert_eq!(r.next_u64(), 0x6e78_9e6a_a1b9_65f4);
+        assert_eq!(r.next_u64(), 0x06c4_5d18_8009_454f);
+        let mut r = SplitMix64(u64::MAX);
+        for _ in 0..1000 {
+            let (a, b) = (r.uniform(), r.uniform_f32());
+            assert!((0.0..1.0).contains(&a) && (0.0..1.0).contains(&b));
+        }
+    }
 
     #[test]
     fn one_point_per_cell() {

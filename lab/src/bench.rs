@@ -64,22 +64,8 @@ pub fn sampler_name(k: MapKind) -> &'static str {
     }
 }
 
-/// A small deterministic generator (SplitMix64).
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+/// The shared deterministic generator of the lab (SplitMix64).
+pub use projcap::stratified::SplitMix64 as Rng;
 
 /// (α, β) pairs of a distribution.
 pub fn caps(dist: Caps, n: usize, seed: u64) -> Vec<(f64, f64)> {
