@@ -24,8 +24,112 @@
 //! coefficients, which [`PrimitiveSeries::tail`] reports as NaN (callers
 //! then reject the series).
 
-use super::gauss_legendre::{NODES_12, WEIGHTS_12};
 use crate::Scalar;
+
+/// (k + ½) wᵢ Pₖ(xᵢ) for k = 0..11 at the 6 positive nodes xᵢ of the 12-point
+/// rule with their weights wᵢ (the crate's `NODES_12` and `WEIGHTS_12`,
+/// evaluated in 40-digit arithmetic and rounded once): the discrete Legendre
+/// transform aₖ = Σᵢ of these times fᵢ + f₋ᵢ (k even) or fᵢ − f₋ᵢ (k odd),
+/// as a table instead of a recurrence run at every set-up. Checked against
+/// the recurrence in the tests.
+const TRANSFORM: [[f64; 6]; 12] = [
+    [
+        0.12457352290670134,
+        0.1167462682691773,
+        0.10158371336153287,
+        0.08003916427167321,
+        0.05346966299765953,
+        0.023587668193255706,
+    ],
+    [
+        0.04680230065166328,
+        0.1288288645796855,
+        0.17898581616100084,
+        0.18486709983911534,
+        0.1450285350254935,
+        0.06945817965651971,
+    ],
+    [
+        -0.29678077817478754,
+        -0.17339738474149508,
+        0.008844675081166865,
+        0.15572627566251804,
+        0.1941328454625474,
+        0.11147436671005088,
+    ],
+    [
+        -0.15952627179834408,
+        -0.3492228359004435,
+        -0.26630156225322177,
+        -0.007818200019431187,
+        0.18394405305265749,
+        0.14726459296691902,
+    ],
+    [
+        0.35570350831598746,
+        -0.054937638829706814,
+        -0.36384861108283345,
+        -0.22377379162467792,
+        0.11211139191173693,
+        0.17474514130949276,
+    ],
+    [
+        0.2985484312028955,
+        0.39456584681068096,
+        -0.1353495014160114,
+        -0.36919629498002293,
+        -0.008247895470202929,
+        0.19221786265919977,
+    ],
+    [
+        -0.34715378214889275,
+        0.38058509091808257,
+        0.26573067079623,
+        -0.34650729031301053,
+        -0.15110587102212758,
+        0.19845118176971444,
+    ],
+    [
+        -0.4421139648302074,
+        -0.16119975028982314,
+        0.49263298871919053,
+        -0.14013662609566802,
+        -0.28311122883287293,
+        0.19274091629972961,
+    ],
+    [
+        0.2795682318114095,
+        -0.5614776561368405,
+        0.3107737133375182,
+        0.16721473157372838,
+        -0.3710272263176733,
+        0.17494820573185432,
+    ],
+    [
+        0.5717002828877977,
+        -0.2545070430409226,
+        -0.1693419595535896,
+        0.42956593949985916,
+        -0.3894144208746051,
+        0.1455128013282161,
+    ],
+    [
+        -0.16046254536054033,
+        0.42763805622507994,
+        -0.5543681498504455,
+        0.5086168908165712,
+        -0.3268652502223019,
+        0.10544099839163491,
+    ],
+    [
+        -0.6711612378327245,
+        0.6089769016633284,
+        -0.49442267934928236,
+        0.3460416235843224,
+        -0.18937270565563302,
+        0.056268555635290936,
+    ],
+];
 
 /// A degree-11 Legendre series and its primitive (see the module
 /// documentation).
@@ -52,28 +156,24 @@ impl<T: Scalar> PrimitiveSeries<T> {
     /// positive nodes: `at_neg[i]` = f(−xᵢ), `at_pos[i]` = f(xᵢ), xᵢ the
     /// positive nodes of the 12-point rule in increasing order.
     pub fn from_node_values(at_neg: &[T; 6], at_pos: &[T; 6]) -> Self {
-        let mut a = [T::ZERO; 12];
-        for ((&x, &w), (&fn_, &fp)) in NODES_12
-            .iter()
-            .zip(WEIGHTS_12.iter())
-            .zip(at_neg.iter().zip(at_pos.iter()))
+        // fᵢ ± f₋ᵢ: the even Pₖ see the sums, the odd ones the differences.
+        let mut even = [T::ZERO; 6];
+        let mut odd = [T::ZERO; 6];
+        for ((e, o), (&p, &n)) in even
+            .iter_mut()
+            .zip(odd.iter_mut())
+            .zip(at_pos.iter().zip(at_neg.iter()))
         {
-            let x = T::from_f64(x);
-            let w = T::from_f64(w);
-            let even = w * (fp + fn_);
-            let odd = w * (fp - fn_);
-            let (mut p_prev, mut p) = (T::ZERO, T::ONE);
-            for (k, ak) in a.iter_mut().enumerate() {
-                *ak += if k % 2 == 0 { even * p } else { odd * p };
-                let k = k as f64;
-                let next = T::from_f64((2.0 * k + 1.0) / (k + 1.0)) * x * p
-                    - T::from_f64(k / (k + 1.0)) * p_prev;
-                p_prev = p;
-                p = next;
-            }
+            *e = p + n;
+            *o = p - n;
         }
-        for (k, ak) in a.iter_mut().enumerate() {
-            *ak *= T::from_f64(k as f64 + 0.5);
+        let mut a = [T::ZERO; 12];
+        for ((ak, row), k) in a.iter_mut().zip(TRANSFORM.iter()).zip(0..) {
+            let f = if k % 2 == 0 { &even } else { &odd };
+            *ak = row
+                .iter()
+                .zip(f.iter())
+                .fold(T::ZERO, |acc, (&c, &v)| acc + T::from_f64(c) * v);
         }
         let at = |k: usize| a.get(k).copied().unwrap_or(T::ZERO);
         let mut b = [T::ZERO; 13];
@@ -82,9 +182,9 @@ impl<T: Scalar> PrimitiveSeries<T> {
             let from_below = if j == 0 {
                 at(0)
             } else {
-                at(j - 1) / T::from_f64(2.0 * jf - 1.0)
+                at(j - 1) * T::from_f64(1.0 / (2.0 * jf - 1.0))
             };
-            *bj = from_below - at(j + 1) / T::from_f64(2.0 * jf + 3.0);
+            *bj = from_below - at(j + 1) * T::from_f64(1.0 / (2.0 * jf + 3.0));
         }
         let [a0, .., a10, a11] = a;
         Self {
@@ -162,6 +262,50 @@ mod tests {
         let neg = core::array::from_fn(|i| f(-NODES_12[i]));
         let pos = core::array::from_fn(|i| f(NODES_12[i]));
         PrimitiveSeries::from_node_values(&neg, &pos)
+    }
+
+    /// The table against the three-term recurrence it replaces: the
+    /// coefficients aₖ = (k + ½) Σᵢ wᵢ fᵢ Pₖ(xᵢ) over all 12 nodes, with Pₖ
+    /// from (k + 1) Pₖ₊₁ = (2k + 1) x Pₖ − k Pₖ₋₁, give the same primitive.
+    #[test]
+    fn table_matches_the_recurrence() {
+        use crate::special::gauss_legendre::WEIGHTS_12;
+        let f = |x: f64| (1.3 * x).sin() + 0.2 / (1.5 - x);
+        let s = series(f);
+        let mut a = [0.0f64; 12];
+        for (&xp, &w) in NODES_12.iter().zip(WEIGHTS_12.iter()) {
+            for x in [xp, -xp] {
+                let (mut p0, mut p1) = (0.0, 1.0);
+                for (k, ak) in a.iter_mut().enumerate() {
+                    *ak += (k as f64 + 0.5) * w * f(x) * p1;
+                    let kf = k as f64;
+                    let next = ((2.0 * kf + 1.0) * x * p1 - kf * p0) / (kf + 1.0);
+                    p0 = p1;
+                    p1 = next;
+                }
+            }
+        }
+        for k in 0..=20 {
+            let x = -1.0 + k as f64 / 10.0;
+            // Σ aₖ Pₖ(x) against the series' value.
+            let (mut p0, mut p1, mut v) = (0.0, 1.0, 0.0);
+            for (k, &ak) in a.iter().enumerate() {
+                v += ak * p1;
+                let kf = k as f64;
+                let next = ((2.0 * kf + 1.0) * x * p1 - kf * p0) / (kf + 1.0);
+                p0 = p1;
+                p1 = next;
+            }
+            let (_, got) = s.eval(x);
+            assert!((got - v).abs() < 1e-14, "{x}: {got} {v}");
+        }
+        let tail = (a[10].abs() + a[11].abs()) / a[0].abs();
+        // a₁₀ and a₁₁ are small sums of O(1) terms: equal up to rounding.
+        assert!(
+            (s.tail() - tail).abs() <= 1e-14 / a[0].abs(),
+            "{} {tail}",
+            s.tail()
+        );
     }
 
     #[test]
