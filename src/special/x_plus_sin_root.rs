@@ -5,12 +5,15 @@
 //! (MATH.md §4): with y = a_y sin φ the slice below height y has area
 //! ½ a_x a_y (2φ + sin 2φ)/2, the same equation for every ellipse (§6).
 //!
-//! *Method.* The first guess φ₀ is half of [`x_plus_sin_inverse`], which
-//! takes the remainder d = π − c from the caller (so that it is exact where
+//! *Method.* The first guess φ₀: up to c = 3π/4 (three quarters of the
+//! samples of a full cap) the odd polynomial φ₀ = c/4 + c³ Q(c²), Q of
+//! degree 5, fitted for least relative error with the leading term c/4
+//! fixed (relative error ≤ 6.1e-7, absolute ≤ 4.2e-7: no cube root, and
+//! full relative precision for tiny c); beyond, where the root closes on
+//! π/2 like the cube root of d = π − c, half of [`x_plus_sin_inverse`],
+//! which takes the remainder d from the caller (so that it is exact where
 //! c is close to π: the caller forms it from the remaining area, not as a
-//! difference); below c = ½, where that fit's absolute error would be a
-//! large relative one, it is the series x = c/2 + c³/96 + c⁵/1920
-//! (relative error ≤ 1.1e-6, falling like c⁶). One sin/cos pair at φ₀ gives the residual
+//! difference). One sin/cos pair at φ₀ gives the residual
 //! f = 2φ₀ + 2 sin φ₀ cos φ₀ − c, f' = 4 cos²φ₀ and f'' = −8 sin φ₀ cos φ₀,
 //! and one Halley step δ = 2 f f' / (2 f'² − f f'') (cubic convergence: from
 //! the guess's 1.8e-6 the error falls to ~1e-17, below f64 rounding).
@@ -68,6 +71,37 @@ impl<T: Scalar> HalfAngleRoot<T> {
 /// margin.
 const MAX_STEP: f64 = 2.0e-6;
 
+/// Q of the first guess φ₀ = c/4 + c³ Q(c²) on c ∈ [0, 3π/4] (reweighted
+/// least squares on the root computed to 30 digits; relative error of φ₀
+/// ≤ 6.1e-7 on a 3000-point check).
+const Q_LOW: [f64; 6] = [
+    0.005_206_741_909_045_314,
+    0.000_265_591_112_429_527_7,
+    1.115_480_570_847_909e-5,
+    3.812_879_384_779_679e-6,
+    -4.945_882_129_728_672e-7,
+    6.227_830_496_026_28e-8,
+];
+
+/// Where the polynomial guess ends: c = 3π/4.
+const C_SPLIT: f64 = 0.75 * core::f64::consts::PI;
+
+/// The first guess φ₀ (see the module documentation), for c ∈ (0, π) with
+/// d = π − c: |φ₀ − φ| ≤ 1.75e-6, and relative ≤ 6.1e-7 below c = 3π/4.
+#[inline]
+fn first_guess<T: Scalar>(c: T, d: T) -> T {
+    if c <= T::from_f64(C_SPLIT) {
+        let c2 = c * c;
+        let mut q = T::ZERO;
+        for &k in Q_LOW.iter().rev() {
+            q = q * c2 + T::from_f64(k);
+        }
+        c * T::from_f64(0.25) + c * c2 * q
+    } else {
+        x_plus_sin_inverse_from_remainder(d) * T::HALF
+    }
+}
+
 /// Solves 2φ + sin 2φ = `c` for φ ∈ [0, π/2], given also the remainder
 /// `d` = π − c (formed by the caller without cancellation); see the module
 /// documentation.
@@ -79,14 +113,7 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     if !(d > T::ZERO) {
         return HalfAngleRoot::at_right_angle();
     }
-    let phi0 = if c < T::HALF {
-        // x = c/2 + c³/96 + c⁵/1920 + O(c⁷): relative error ≤ 1.1e-6 here
-        // and falling like c⁶, where the fit's absolute error would not be.
-        let c2 = c * c;
-        c * (T::from_f64(0.25) + c2 * (T::from_f64(1.0 / 192.0) + c2 * T::from_f64(1.0 / 3840.0)))
-    } else {
-        x_plus_sin_inverse_from_remainder(d) * T::HALF
-    };
+    let phi0 = first_guess(c, d);
     let (sp, cp) = phi0.sin_cos();
     let spcp = sp * cp;
     let f = T::TWO * (phi0 + spcp) - c;
@@ -158,6 +185,31 @@ mod tests {
         }
         assert!(worst64 < 4e-16, "{worst64}");
         assert!(worst32 < 3e-7, "{worst32}");
+    }
+
+    /// The first guess within the bound the Halley step's guard assumes
+    /// (1.75e-6 absolute), and within 6.1e-7 relative on the polynomial's
+    /// range (so that one step reaches f64 precision for tiny c too).
+    #[test]
+    fn first_guess_within_its_bounds() {
+        let mut worst_abs = 0.0f64;
+        let mut worst_rel = 0.0f64;
+        for k in 1..20_000 {
+            let g = k as f64 / 20_000.0;
+            let truth = bisect(PI * g);
+            let guess = super::first_guess(PI * g, PI * (1.0 - g));
+            worst_abs = worst_abs.max((guess - truth).abs());
+            if PI * g <= super::C_SPLIT {
+                worst_rel = worst_rel.max((guess - truth).abs() / truth);
+            }
+        }
+        for e in 1..=30 {
+            let c = 10f64.powi(-e);
+            let guess = super::first_guess(c, PI - c);
+            worst_rel = worst_rel.max((guess - bisect(c)).abs() / bisect(c));
+        }
+        assert!(worst_abs < 1.75e-6, "{worst_abs}");
+        assert!(worst_rel < 6.2e-7, "{worst_rel}");
     }
 
     #[test]
