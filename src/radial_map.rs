@@ -48,11 +48,14 @@ pub struct RadialMap<T> {
     lune_shape: T,
     /// η-chart (φ_l > π/4), ellipse + lune: dA_r/dθ at θ = φ_l.
     eta_shape: T,
-    /// η-chart, lune only: knots (η_k, f_k^(1/3)) of the remaining-area
-    /// fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)) at
-    /// η_k = lo + c_k (π/4 − lo), c = [`ETA_KNOTS`] (lo = π/2 − φ_l), for a
-    /// first guess that is exact at the knots.
-    eta_knots: [(T, T); 5],
+    /// η-chart, lune only: knots (η_k, q_k, dη/dq at q_k) of the
+    /// remaining-area fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)),
+    /// q = f^(1/3), at η_k = lo + c_k (π/4 − lo), c = [`ETA_KNOTS`]
+    /// (lo = π/2 − φ_l), for a first guess that is exact at the knots and
+    /// has their slopes (cubic Hermite in q, see `eta_guess`).
+    eta_knots: [(T, T, T); 5],
+    /// η-chart, lune only: dη/dq at η = π/4 (q = 1).
+    eta_quarter_slope: T,
     options: RootOptions,
 }
 
@@ -131,7 +134,8 @@ impl<T: Scalar> RadialMap<T> {
             theta_model: [T::ZERO; 3],
             lune_shape: T::ZERO,
             eta_shape: T::ZERO,
-            eta_knots: [(T::ZERO, T::ZERO); 5],
+            eta_knots: [(T::ZERO, T::ZERO, T::ZERO); 5],
+            eta_quarter_slope: T::ZERO,
             options: RootOptions::default(),
         };
         if matches!(
@@ -212,12 +216,16 @@ impl<T: Scalar> RadialMap<T> {
                     let lo = map.theta_max_complement;
                     let total = map.k_or_half();
                     let width = quarter - lo;
+                    // dη/dq = 3q² span / A_r'(θ) (d rest/dη = A_r'(θ)).
+                    let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
                     map.eta_knots = ETA_KNOTS.map(|c| {
                         let eta = lo + width * T::from_f64(c);
                         let (se, ce) = eta.sin_cos();
-                        let a = map.lune_part_area(map.ray_sc(ce, se));
-                        (eta, ((total - a) / span).clamp01().cbrt())
+                        let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
+                        let q = ((total - a) / span).clamp01().cbrt();
+                        (eta, q, slope(q, d))
                     });
+                    map.eta_quarter_slope = slope(T::ONE, d_quarter);
                 }
             }
         }
@@ -412,9 +420,9 @@ impl<T: Scalar> RadialMap<T> {
     /// like (φ_l − θ)³, and [`cubic_end_guess`] inverts that; otherwise the
     /// θ-chart's area is odd in θ and [`odd_quartic_guess`] matches its slopes
     /// at both ends (from A ≈ d₀ θ + c θ² through the chart's end). In the
-    /// η-chart a lune's remaining area is interpolated in its cube root
-    /// between five set-up knots, and an ellipse + lune's by the quadratic
-    /// with its slope at θ = φ_l.
+    /// η-chart a lune's η is interpolated in the cube root of its remaining
+    /// area, through five set-up knots with their slopes (`eta_guess`), and
+    /// an ellipse + lune's by the quadratic with its slope at θ = φ_l.
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.k_or_half();
@@ -469,29 +477,13 @@ impl<T: Scalar> RadialMap<T> {
             // Area beyond the ray, from the end θ = φ_l (η = lo).
             let rest = (total - target).max(T::ZERO);
             let guess = if self.cap.visibility() == Visibility::Lune {
-                // Closes like (η − lo)³: interpolate η linearly in f^(1/3)
-                // between the knots (and the ends, f = 0 at lo, 1 at π/4).
+                // Closes like (η − lo)³: η is smooth in q = f^(1/3).
                 let q = if span > T::ZERO {
                     (rest / span).clamp01().cbrt()
                 } else {
                     T::ZERO
                 };
-                let mut prev = (lo, T::ZERO);
-                let mut guess = quarter;
-                for next in self.eta_knots.into_iter().chain([(quarter, T::ONE)]) {
-                    if q <= next.1 {
-                        let dq = next.1 - prev.1;
-                        let v = if dq > T::ZERO {
-                            (q - prev.1) / dq
-                        } else {
-                            T::HALF
-                        };
-                        guess = prev.0 + (next.0 - prev.0) * v.clamp01();
-                        break;
-                    }
-                    prev = next;
-                }
-                guess
+                self.eta_guess(q, lo, quarter)
             } else {
                 lo + quadratic_guess(self.eta_shape, span, width, rest)
             };
@@ -513,6 +505,51 @@ impl<T: Scalar> RadialMap<T> {
             );
             (ray_eta(root.x), root.iterations, root.converged)
         }
+    }
+
+    /// The η-chart's first guess for a lune at q = f^(1/3) (see
+    /// `eta_knots`): the cubic Hermite interpolant of η(q) through the
+    /// knots and the chart's ends (lo, 0) and (π/4, 1), with the knots'
+    /// slopes; at the tip (q = 0) the slope is the secant to the first knot
+    /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C (η − lo)³, is not
+    /// formed). Clamped to its interval; a slope that is not finite gives
+    /// the interval's secant.
+    fn eta_guess(&self, q: T, lo: T, quarter: T) -> T {
+        let [(e1, q1, _), ..] = self.eta_knots;
+        let tip_slope = if q1 > T::ZERO {
+            (e1 - lo) / q1
+        } else {
+            T::ZERO
+        };
+        let mut prev = (lo, T::ZERO, tip_slope);
+        for next in self
+            .eta_knots
+            .into_iter()
+            .chain([(quarter, T::ONE, self.eta_quarter_slope)])
+        {
+            if q <= next.1 {
+                let (e0, q0, m0) = prev;
+                let (e2, q2, m2) = next;
+                let h = q2 - q0;
+                if !(h > T::ZERO) {
+                    return T::HALF * (e0 + e2);
+                }
+                let secant = (e2 - e0) / h;
+                let m0 = if m0.is_finite() { m0 } else { secant };
+                let m2 = if m2.is_finite() { m2 } else { secant };
+                let t = ((q - q0) / h).clamp01();
+                let t2 = t * t;
+                let t3 = t2 * t;
+                let three = T::from_f64(3.0);
+                let eta = e0 * (T::TWO * t3 - three * t2 + T::ONE)
+                    + h * m0 * (t3 - T::TWO * t2 + t)
+                    + e2 * (three * t2 - T::TWO * t3)
+                    + h * m2 * (t3 - t2);
+                return eta.clamp_to(e0, e2);
+            }
+            prev = next;
+        }
+        quarter
     }
 
     /// Area of the whole lune part: K (ellipse + lune) or F/2 (lune only).
