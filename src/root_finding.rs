@@ -194,7 +194,10 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         // quotient 2 r G' / (2G'² − r G''); else Newton's r/G'.
         let slope2 = slope * slope;
         let (halley, d2) = match curvature {
-            Some(d2) => ((r * d2).abs() <= slope2 && slope2 >= T::MIN_POSITIVE, d2),
+            Some(d2) => (
+                (r * d2).abs() <= slope2 && slope2 >= T::MIN_POSITIVE && slope2 <= T::MAX,
+                d2,
+            ),
             None => (false, T::ZERO),
         };
         let step_len = if halley {
@@ -236,7 +239,7 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         // inflection point); it bounds it for a cubic end at distance L
         // (1/(3L²)) and for a function analytic on the scale of the bracket.
         // In the quotient-free form: K² = G''²/(4G'²), multiplied through
-        // by 4G'² (G'² ≥ the smallest normal number, checked above).
+        // by 4G'² (G'² a normal finite number, checked above).
         let dist = (x - lo0).min(hi0 - x);
         if is_newton
             && halley
@@ -401,6 +404,16 @@ mod tests {
             r0.iterations,
             r.iterations
         );
+    }
+
+    /// A slope whose square overflows must not turn Halley's quotient into
+    /// a zero step (which would end the search at the guess).
+    #[test]
+    fn huge_slopes_still_converge() {
+        let g = |x: f32| (1e20 * (x - 0.25) + x * x, 1e20 + 2.0 * x, Some(2.0));
+        let r = solve_monotone_curved_with(RootOptions::default(), g, 0.0, 0.0, 1.0, 0.9);
+        assert!(r.converged);
+        assert!((r.x - 0.25).abs() < 1e-6, "{}", r.x);
     }
 
     #[test]
