@@ -512,8 +512,8 @@ impl<T: Scalar> RadialMap<T> {
     /// knots and the chart's ends (lo, 0) and (π/4, 1), with the knots'
     /// slopes; at the tip (q = 0) the slope is the secant to the first knot
     /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C (η − lo)³, is not
-    /// formed). Clamped to its interval; a slope that is not finite gives
-    /// the interval's secant.
+    /// formed). Slopes are limited to [0, 3 · secant] (monotone on each
+    /// interval); a slope that is not finite gives the interval's secant.
     fn eta_guess(&self, q: T, lo: T, quarter: T) -> T {
         let [(e1, q1, _), ..] = self.eta_knots;
         let tip_slope = if q1 > T::ZERO {
@@ -534,9 +534,19 @@ impl<T: Scalar> RadialMap<T> {
                 if !(h > T::ZERO) {
                     return T::HALF * (e0 + e2);
                 }
+                // Slopes within [0, 3 · secant] keep the cubic monotone on
+                // the interval (Fritsch–Carlson), so that it never leaves it
+                // (a guess clamped onto the tip, where the density is 0,
+                // would send the search to bisection).
                 let secant = (e2 - e0) / h;
-                let m0 = if m0.is_finite() { m0 } else { secant };
-                let m2 = if m2.is_finite() { m2 } else { secant };
+                let limit = |m: T| {
+                    if m.is_finite() {
+                        m.clamp_to(T::ZERO, T::from_f64(3.0) * secant)
+                    } else {
+                        secant
+                    }
+                };
+                let (m0, m2) = (limit(m0), limit(m2));
                 let t = ((q - q0) / h).clamp01();
                 let t2 = t * t;
                 let t3 = t2 * t;

@@ -172,3 +172,51 @@ fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
         assert_eq!(fallback, 0.0, "{map}");
     }
 }
+
+/// Tiny caps just below the horizon (the lab's stability map found them):
+/// a first guess that lands on a lune's tip, where the density is 0, sends
+/// the search to bisection (a mean of 14 evaluations per sample once). Per
+/// cap over a stratified 8 × 8 set: mean ≤ 6, every count ≤ 12.
+#[test]
+fn tiny_caps_below_the_horizon_take_few_evaluations() {
+    fn per_cap<T: Scalar>(map: &str) -> (f64, u32, f64, f64) {
+        let (mut worst_mean, mut largest, mut at) = (0.0f64, 0u32, (0.0, 0.0));
+        for a in [1e-4, 3e-4, 1e-3, 1e-2] {
+            for rel in [-0.015, -0.06, -0.15, -0.5, -0.9] {
+                let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
+                    continue;
+                };
+                let (par, rad) = (ParallelMap::new(cap), RadialMap::new(cap));
+                let mut total = 0u32;
+                for k in 0..64 {
+                    let u = [
+                        T::from_f64(((k % 8) as f64 + 0.37) / 8.0),
+                        T::from_f64(((k / 8) as f64 + 0.61) / 8.0),
+                    ];
+                    let s = if map == "parallel" {
+                        par.sample(u)
+                    } else {
+                        rad.sample(u)
+                    };
+                    let it = s.map_or(0, |s| s.iterations);
+                    total += it;
+                    largest = largest.max(it);
+                }
+                let mean = total as f64 / 64.0;
+                if mean > worst_mean {
+                    (worst_mean, at) = (mean, (a, a * rel));
+                }
+            }
+        }
+        (worst_mean, largest, at.0, at.1)
+    }
+    for map in ["parallel", "radial"] {
+        for (name, (mean, largest, a, b)) in
+            [("f32", per_cap::<f32>(map)), ("f64", per_cap::<f64>(map))]
+        {
+            println!("{map} {name}: worst mean {mean:.2} at α={a} β={b}, largest {largest}");
+            assert!(mean <= 6.0, "{map} {name}: {mean} at α={a} β={b}");
+            assert!(largest <= 12, "{map} {name}: {largest}");
+        }
+    }
+}
