@@ -253,7 +253,21 @@ macro_rules! impl_scalar {
 
 #[cfg(not(feature = "std"))]
 mod backend {
-    pub use libm::{atan2, atan2f, copysign, copysignf, cos, cosf, fabs, fabsf, hypot, hypotf};
+    pub use libm::{atan2, atan2f, cos, cosf, fabs, fabsf, hypot, hypotf};
+
+    /// The sign bit of `y` on the magnitude of `x` (IEEE copysign, NaN
+    /// included), by bits: inlined, where libm's is a call.
+    #[inline]
+    pub fn copysignf(x: f32, y: f32) -> f32 {
+        f32::from_bits((x.to_bits() & 0x7fff_ffff) | (y.to_bits() & 0x8000_0000))
+    }
+
+    /// [`copysignf`] for f64.
+    #[inline]
+    pub fn copysign(x: f64, y: f64) -> f64 {
+        const SIGN: u64 = 0x8000_0000_0000_0000;
+        f64::from_bits((x.to_bits() & !SIGN) | (y.to_bits() & SIGN))
+    }
     pub use libm::{cbrt, cbrtf, sin, sincos, sincosf, sinf, sqrt, sqrtf};
 }
 
@@ -374,6 +388,22 @@ mod tests {
         assert_eq!(2.0f64.clamp01(), 1.0);
         assert_eq!(f64::INFINITY.clamp01(), 1.0);
         assert_eq!(0.25f32.clamp01(), 0.25);
+    }
+
+    #[test]
+    fn copysign_is_ieee() {
+        for (x, y) in [
+            (1.5f64, -0.0),
+            (-2.0, 3.0),
+            (0.0, -1.0),
+            (-0.0, 0.0),
+            (f64::INFINITY, -1.0),
+        ] {
+            assert_eq!(Scalar::copysign(x, y).to_bits(), x.copysign(y).to_bits());
+            let (a, b) = (x as f32, y as f32);
+            assert_eq!(Scalar::copysign(a, b).to_bits(), a.copysign(b).to_bits());
+        }
+        assert!(Scalar::copysign(f32::NAN, -1.0).is_sign_negative());
     }
 
     #[test]
