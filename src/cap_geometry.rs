@@ -235,7 +235,7 @@ impl<T: Scalar> Cap<T> {
     /// point where it is small (Sterbenz: thin lunes, β ∈ [−α, −α/2], and
     /// near-full caps). The one that adds takes its sine from
     /// sin α cos β + cos α |sin β|, so that α − β ≈ π loses nothing.
-    /// 1 − cos α = 2 sin²(α/2).
+    /// 1 − cos α = sin²α / (1 + cos α) (no cancellation, and no third sine).
     ///
     /// # Errors
     /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
@@ -245,7 +245,6 @@ impl<T: Scalar> Cap<T> {
         check_angles(alpha, beta)?;
         let (sin_a, cos_a) = alpha.sin_cos();
         let (sin_b, cos_b) = beta.sin_cos();
-        let h = (alpha * T::HALF).sin();
         let sum = alpha + beta;
         let diff = alpha - beta;
         // Where α ± β adds two angles of one sign it may be rounded (and near
@@ -271,7 +270,7 @@ impl<T: Scalar> Cap<T> {
         let trig = Trig {
             sin_a,
             cos_a: cos_a.max(T::ZERO),
-            vers_a: T::TWO * h * h,
+            vers_a: sin_a * sin_a / (T::ONE + cos_a.max(T::ZERO)),
             sin_b,
             cos_b: cos_b.max(T::ZERO),
             sum,
@@ -788,8 +787,8 @@ impl<T: Scalar> Cap<T> {
         self.area
     }
 
-    /// Solid angle of the whole cap, Ω = 2π(1 − cos α) with
-    /// 1 − cos α = 2 sin²(α/2) (§7).
+    /// Solid angle of the whole cap, Ω = 2π(1 − cos α), with 1 − cos α
+    /// formed without cancellation (2 sin²(α/2) or sin²α/(1 + cos α), §7).
     #[inline]
     pub fn solid_angle(&self) -> T {
         T::TAU * self.trig.vers_a
