@@ -780,6 +780,16 @@ impl<T: Scalar> Cap<T> {
         }
     }
 
+    /// Partly above and partly below the horizon (|β| < α, §1): a lune, or
+    /// an ellipse and a lune.
+    #[inline]
+    pub fn is_partially_visible(&self) -> bool {
+        matches!(
+            self.visibility,
+            Visibility::Lune | Visibility::EllipseAndLune
+        )
+    }
+
     /// Projected solid angle F of the visible part of the cap (§2, §3): the
     /// area of its projection onto the tangent plane. 0 for a hidden cap.
     #[inline]

@@ -63,10 +63,7 @@ impl<T: Scalar> ParallelMap<T> {
             lower_model: [T::ZERO; 3],
             options: RootOptions::default(),
         };
-        if matches!(
-            map.cap.visibility(),
-            Visibility::Lune | Visibility::EllipseAndLune
-        ) {
+        if map.cap.is_partially_visible() {
             map.set_up_partial();
         }
         map

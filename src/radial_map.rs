@@ -138,10 +138,7 @@ impl<T: Scalar> RadialMap<T> {
             eta_quarter_slope: T::ZERO,
             options: RootOptions::default(),
         };
-        if matches!(
-            map.cap.visibility(),
-            Visibility::Lune | Visibility::EllipseAndLune
-        ) {
+        if map.cap.is_partially_visible() {
             map.set_up_lune_part();
         }
         map
