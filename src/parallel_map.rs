@@ -18,7 +18,8 @@
 use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quartic_guess, odd_quartic_model, solve_monotone_to_floor, RootOptions,
+    cubic_end_guess, odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor,
+    RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, x_plus_sin_inverse, x_plus_sin_root};
@@ -416,20 +417,6 @@ struct Solved<T> {
     sin_cos: Option<(T, T)>,
     iterations: u32,
     converged: bool,
-}
-
-/// sin x and cos x from (x₀, sin x₀, cos x₀) when δ = x − x₀ is at most
-/// 2e-6: sin δ = δ and cos δ = 1 − δ²/2 to within δ³/6 ≤ 1.4e-18 (below f64
-/// rounding of numbers near 1); `None` for a longer step.
-#[inline]
-fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
-    let d = x - x0;
-    if d.abs() <= T::from_f64(2.0e-6) {
-        let k = T::ONE - T::HALF * d * d;
-        Some((s0 * k + c0 * d, (c0 * k - s0 * d).max(T::ZERO)))
-    } else {
-        None
-    }
 }
 
 /// sin²(x/2).

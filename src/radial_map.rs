@@ -8,15 +8,19 @@
 //! coordinates (χ, r'): x = x_e + a_x r' cos χ, y = a_y r' sin χ, where χ is
 //! related to the ray angle θ by tan χ = |sin β| tan θ and A_rE(θ) = ½ a_x a_y χ.
 //! Only the circle sector A_rC and the lune sector A_rC − A_rE are inverted
-//! numerically (§6).
+//! numerically (§6): the circle sector of an ellipse + lune in the polar
+//! angle ψ of the ray's point on the unit circle, where A_rC = ½(ψ − x_e sin ψ)
+//! is Kepler's equation (one evaluation per sample); the lune sector in the
+//! ray angle θ, or η = π/2 − θ near the vertical.
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quartic_guess, odd_quartic_model, solve_monotone_to_floor, RootOptions,
+    cubic_end_guess, odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor,
+    RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
-use crate::special::{asin_minus_x, integrate_4};
+use crate::special::{asin_minus_x, integrate_4, x_minus_sin};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
@@ -28,26 +32,29 @@ pub struct RadialMap<T> {
     one_minus_xe2: T,
     /// sqrt(1 − x_e²), per cap.
     sqrt_one_minus_xe2: T,
-    /// Ellipse + lune: area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l).
+    /// Ellipse + lune: area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l)
+    /// (from `circle_angle_eval` at ψ_l).
     k: T,
     /// The lune's θ-extent φ_l (partial caps).
     theta_max: T,
     /// π/2 − φ_l, computed as its own arctangent (not as a difference).
     theta_max_complement: T,
-    /// Area of the lune part up to θ = π/4 (when φ_l > π/4): where the
-    /// root search switches from θ to π/2 − θ.
+    /// Lune only: area of the lune part up to θ = π/4 (when φ_l > π/4):
+    /// where the root search switches from θ to π/2 − θ.
     area_quarter: T,
-    /// dA_r/dθ at θ = 0: the first guess's slope in the θ-chart.
+    /// Lune only: dA_r/dθ at θ = 0, the first guess's slope in the θ-chart.
     density_at_0: T,
-    /// θ-chart (unless a lune ends in it): the first-guess model built from
+    /// Lune only, φ_l > π/4: the θ-chart's first-guess model built from
     /// the normalised slopes at its ends, A'(0) hi / A(hi) and
-    /// A'(hi) hi / A(hi), hi = min(φ_l, π/4).
+    /// A'(hi) hi / A(hi), hi = π/4.
     theta_model: [T; 3],
     /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
     /// first-guess model of [`cubic_end_guess`].
     lune_shape: T,
-    /// η-chart (φ_l > π/4), ellipse + lune: dA_r/dθ at θ = φ_l.
-    eta_shape: T,
+    /// Ellipse + lune: ψ_l, the polar angle (about the origin) of the
+    /// tangency point, where the lune part ends in `solve_circle_angle`'s
+    /// variable.
+    psi_max: T,
     /// η-chart, lune only: knots (η_k, q_k, dη/dq at q_k) of the
     /// remaining-area fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)),
     /// q = f^(1/3), at η_k = lo + c_k (π/4 − lo), c = [`ETA_KNOTS`]
@@ -95,6 +102,41 @@ fn quadratic_guess<T: Scalar>(d0: T, top: T, hi: T, target: T) -> T {
     }
 }
 
+/// The first guess of ψ with ψ − e sin ψ = m, e = x_e ∈ [0, 1] given with
+/// 1 − e (see `RadialMap::solve_circle_angle`): Cardano's root of the cubic
+/// (1 − e) ψ + e ψ³/6 = m, then one Newton step on
+/// (1 − e) ψ + e (ψ³/6 − ψ⁵/120 + ψ⁷/5040).
+#[inline]
+fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
+    let psi = if e < T::from_f64(1e-3) {
+        m / one_minus_e.max(T::HALF)
+    } else {
+        let p = T::from_f64(6.0) * one_minus_e / e;
+        let q = T::from_f64(6.0) * m / e;
+        let s = (q * q * T::from_f64(0.25) + p * p * p / T::from_f64(27.0)).sqrt_pos();
+        let w = (q * T::HALF + s).cbrt();
+        let third = p / T::from_f64(3.0);
+        let den = w * w + third + third * third / (w * w);
+        if den > T::ZERO && den.is_finite() {
+            q / den
+        } else {
+            T::ZERO
+        }
+    };
+    let x2 = psi * psi;
+    let odd = x2
+        * (T::from_f64(1.0 / 6.0)
+            - x2 * (T::from_f64(1.0 / 120.0) - x2 * T::from_f64(1.0 / 5040.0)));
+    let f = psi * (one_minus_e + e * odd) - m;
+    let df = one_minus_e
+        + e * x2 * (T::HALF - x2 * (T::from_f64(1.0 / 24.0) - x2 * T::from_f64(1.0 / 720.0)));
+    if df > T::ZERO {
+        (psi - f / df).max(T::ZERO)
+    } else {
+        psi
+    }
+}
+
 /// Where a ray meets the ellipse: the ellipse-polar angle χ of the point,
 /// tan χ = |sin β| tan θ, its sine and cosine, and the distance r_E (§5).
 #[derive(Clone, Copy, Debug)]
@@ -133,7 +175,7 @@ impl<T: Scalar> RadialMap<T> {
             density_at_0: T::ZERO,
             theta_model: [T::ZERO; 3],
             lune_shape: T::ZERO,
-            eta_shape: T::ZERO,
+            psi_max: T::ZERO,
             eta_knots: [(T::ZERO, T::ZERO, T::ZERO); 5],
             eta_quarter_slope: T::ZERO,
             options: RootOptions::default(),
@@ -144,60 +186,53 @@ impl<T: Scalar> RadialMap<T> {
         map
     }
 
-    /// The partially visible cap's set-up: φ_l and its complement, the area
-    /// K of an ellipse + lune's lune sector, the slopes at the chart ends and
-    /// the first-guess models of `solve_lune_part`.
+    /// The partially visible cap's set-up: φ_l and its complement; for an
+    /// ellipse + lune ψ_l and the area K of the lune sector; for a lune the
+    /// slopes at the chart ends and the first-guess models of
+    /// `solve_lune_part`.
     #[inline(never)]
     fn set_up_lune_part(&mut self) {
         let map = self;
         let cap = &map.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
-        if let Some((_, y_l)) = cap.tangency() {
+        if cap.tangency().is_some() {
             // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
             // atan2(cos α sin²β, P).
             let p = cap.tangency_p();
-            let cb = cap.sin_cos_beta().1.max(T::MIN_POSITIVE);
             let q = ca * sb * sb;
             map.theta_max = p.atan2(q);
             map.theta_max_complement = q.atan2(p);
             let e = cap.ellipse();
             let one_minus_xe = cap.one_minus_xe();
-            let density_at_end;
             if cap.visibility() == Visibility::EllipseAndLune {
-                // K = A_rC(φ_l), the function the lune part inverts (its
-                // closed form L + ½ a_x a_y φ_u is a few ulps less accurate);
-                // A_r'(θ) = ½ r_C² with r_C(φ_l)² = (x_l − x_e)² + y_l²,
-                // x_l − x_e = cos α sin²β / cos β, and r_C(0) = 1 − x_e.
-                let h = p.hypot(q);
-                map.k = if h > T::ZERO {
-                    map.lune_part_area(map.ray_sc(p / h, q / h))
+                // The lune part is solved in the polar angle ψ of the ray's
+                // point on the unit circle (`solve_circle_angle`), up to the
+                // tangency point's, ψ_l = atan2(P, cos α) (x_l = cos α/cos β,
+                // y_l = P/cos β, hypot(P, cos α) = cos β); K = A(ψ_l).
+                let psi_l = p.atan2(ca);
+                let h = p.hypot(ca);
+                let (sp, cp) = if h > T::ZERO {
+                    (p / h, ca / h)
                 } else {
-                    map.lune_part_area(map.ray(map.theta_max))
+                    psi_l.sin_cos()
                 };
-                let dx = q / cb;
-                density_at_end = T::HALF * (dx * dx + y_l * y_l);
-                map.density_at_0 = T::HALF * one_minus_xe * one_minus_xe;
-            } else {
-                // A_r'(0) = ½ (r_C − r_E)(r_C + r_E) at θ = 0: r_C = 1 − x_e,
-                // r_E = a_x, r_C − r_E = 1 − cos(α + β) = sin²(α + β)/(1 + cos(α + β)).
-                let cos_sum = e.centre_x + e.semi_x;
-                let gap = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
-                map.density_at_0 = T::HALF * gap * (one_minus_xe + e.semi_x);
-                density_at_end = T::ZERO;
+                map.psi_max = psi_l;
+                map.k = map.circle_angle_eval(psi_l, sp, cp).0;
+                return;
             }
+            // Lune only: A_r'(0) = ½ (r_C − r_E)(r_C + r_E) at θ = 0:
+            // r_C = 1 − x_e, r_E = a_x, r_C − r_E = 1 − cos(α + β) =
+            // sin²(α + β)/(1 + cos(α + β)).
+            let cos_sum = e.centre_x + e.semi_x;
+            let gap = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
+            map.density_at_0 = T::HALF * gap * (one_minus_xe + e.semi_x);
             let quarter = T::FRAC_PI_2 * T::HALF;
             let half_f = cap.projected_solid_angle() * T::HALF;
-            let lune = cap.visibility() == Visibility::Lune;
             let shape = |k: T| (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
-            if lune && map.theta_max <= quarter && half_f > T::ZERO {
+            if map.theta_max <= quarter && half_f > T::ZERO {
                 // k = A'(0) φ_l / A_max.
                 map.lune_shape = shape(map.density_at_0 * map.theta_max / half_f);
-            }
-            if map.theta_max <= quarter && !lune && map.k > T::ZERO {
-                let hi = map.theta_max;
-                map.theta_model =
-                    odd_quartic_model(map.density_at_0 * hi / map.k, density_at_end * hi / map.k);
             }
             if map.theta_max > quarter {
                 let (a, d_quarter, _) = map.lune_part_eval(map.ray(quarter));
@@ -207,9 +242,7 @@ impl<T: Scalar> RadialMap<T> {
                         odd_quartic_model(map.density_at_0 * quarter / a, d_quarter * quarter / a);
                 }
                 let span = map.k_or_half() - a;
-                if !lune {
-                    map.eta_shape = density_at_end;
-                } else if span > T::ZERO {
+                if span > T::ZERO {
                     let lo = map.theta_max_complement;
                     let total = map.k_or_half();
                     let width = quarter - lo;
@@ -346,14 +379,13 @@ impl<T: Scalar> RadialMap<T> {
         z_e * z_e / (ray.r_c + er.r_e + T::TWO * xe * ray.cos)
     }
 
-    /// A_r along the lune part (θ ≤ φ_l), dA_r/dθ and d²A_r/dθ² (for
-    /// Halley's step, §6), each without cancellation.
-    /// Ellipse + lune: A_rC, ½ r_C² and r_C r_C' with
-    /// r_C' = x_e sin θ r_C / sqrt(1 − x_e² sin²θ). Lune only: the lune
+    /// Lune only: A_r along the lune part (θ ≤ φ_l), dA_r/dθ and
+    /// d²A_r/dθ² (for Halley's step, §6), each without cancellation: the lune
     /// sector, ½(r_C² − r_E²) = ½ g (r_C + r_E) with the gap g = r_C − r_E =
     /// z_E²/D, D = r_C + r_E + 2 x_e cos θ (see `lune_gap`), and
     /// ½[g' (r_C + r_E) + g (r_C' + r_E')], where g' follows from g D = z_E²:
     /// g' = (2 z_E z_E' − g D')/D, D' = r_C' + r_E' − 2 x_e sin θ,
+    /// r_C' = x_e sin θ r_C / sqrt(1 − x_e² sin²θ),
     /// r_E' = r_E cos²β sin θ cos θ / h², z_E' = −sin α cos β sin χ · |sin β|/h²
     /// (z_E = sin α cos β cos χ − cos α |sin β| and dχ/dθ = |sin β|/h²). The
     /// difference r_C r_C' − r_E r_E' is never formed: a thin lune's (§9)
@@ -366,13 +398,6 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             T::ZERO
         };
-        if self.cap.visibility() == Visibility::EllipseAndLune {
-            return (
-                self.circle_sector(ray),
-                T::HALF * ray.r_c * ray.r_c,
-                Some(ray.r_c * d_rc),
-            );
-        }
         let er = self.ellipse_ray(ray);
         let z_e = self.cap.lune_boundary_height(er.sin_chi, er.cos_chi);
         let sum = ray.r_c + er.r_e;
@@ -398,14 +423,103 @@ impl<T: Scalar> RadialMap<T> {
         (area, density, Some(curvature))
     }
 
-    /// A_r along the lune part (θ ≤ φ_l): A_rC (ellipse + lune) or the lune
-    /// sector (lune only).
+    /// Lune only: the lune sector A_r(θ), θ ≤ φ_l (see `lune_part_eval`).
     #[inline]
     fn lune_part_area(&self, ray: Ray<T>) -> T {
         self.lune_part_eval(ray).0
     }
 
-    /// The ray θ ∈ [0, φ_l] at which the lune-part area is `target` (§6).
+    /// Ellipse + lune: A_rC as a function of the polar angle ψ (about the
+    /// origin) of the ray's point on the unit circle, with its first two
+    /// derivatives, from sin ψ and cos ψ. The sector from the ellipse centre
+    /// is the disk's sector ψ/2 less the triangle ½ x_e sin ψ (§5), so
+    /// A = ½(ψ − x_e sin ψ) = ½[(ψ − sin ψ) + (1 − x_e) sin ψ],
+    /// dA/dψ = ½(1 − x_e cos ψ) = ½[(1 − x_e) + x_e (1 − cos ψ)] and
+    /// d²A/dψ² = ½ x_e sin ψ: sums of non-negative terms, with ψ − sin ψ by
+    /// its series below 1 ([`x_minus_sin`]) and 1 − cos ψ = sin²ψ/(1 + cos ψ).
+    #[inline]
+    fn circle_angle_eval(&self, psi: T, sp: T, cp: T) -> (T, T, Option<T>) {
+        let xe = self.cap.ellipse().centre_x;
+        let omx = self.cap.one_minus_xe();
+        let psi_minus_sin = if psi < T::ONE {
+            x_minus_sin(psi)
+        } else {
+            psi - sp
+        };
+        let vers = sp * sp / (T::ONE + cp);
+        (
+            T::HALF * (psi_minus_sin + omx * sp),
+            T::HALF * (omx + xe * vers),
+            Some(T::HALF * xe * sp),
+        )
+    }
+
+    /// The ray from the ellipse centre to the point (cos ψ, sin ψ) of the
+    /// unit circle: r_C = |(cos ψ − x_e, sin ψ)|, with
+    /// cos ψ − x_e = (1 − x_e) − sin²ψ/(1 + cos ψ) (≥ 0 on the lune part,
+    /// θ ≤ φ_l ≤ π/2; clamped), and sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
+    #[inline]
+    fn ray_to_circle_point(&self, sp: T, cp: T) -> Ray<T> {
+        let xe = self.cap.ellipse().centre_x;
+        let dx = (self.cap.one_minus_xe() - sp * sp / (T::ONE + cp)).max(T::ZERO);
+        let r_c = dx.hypot_fast(sp);
+        if !(r_c > T::ZERO) {
+            return Ray {
+                sin: T::ZERO,
+                cos: T::ONE,
+                r_c: T::ZERO,
+                root: T::ONE,
+            };
+        }
+        let cos = dx / r_c;
+        Ray {
+            sin: sp / r_c,
+            cos,
+            r_c,
+            root: r_c + xe * cos,
+        }
+    }
+
+    /// Ellipse + lune: the ray of the lune part (θ ≤ φ_l) whose sector A_rC
+    /// is `target`, found in the circle point's polar angle ψ ∈ [0, ψ_l]:
+    /// ψ − x_e sin ψ = 2 · target is Kepler's equation (eccentricity x_e),
+    /// whose area function is smooth and cheap (one sin/cos, no ray per
+    /// evaluation; see `circle_angle_eval`). First guess (§6): the cubic
+    /// (1 − x_e) ψ + x_e ψ³/6 = m of the series, solved by Cardano's formula
+    /// in the cancellation-free form ψ = q/(w² + p/3 + p²/(9w²)),
+    /// w³ = q/2 + sqrt(q²/4 + p³/27), p = 6(1 − x_e)/x_e, q = 6m/x_e
+    /// (m/(1 − x_e) where x_e < 10⁻³, almost linear), then one Newton step on
+    /// the series to ψ⁷. Halley steps follow, stopped at the area's rounding
+    /// floor; the root's sine and cosine are the last evaluation's, rotated.
+    fn solve_circle_angle(&self, target: T) -> (Ray<T>, u32, bool) {
+        let xe = self.cap.ellipse().centre_x;
+        let omx = self.cap.one_minus_xe();
+        let m = T::TWO * target.max(T::ZERO);
+        let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, self.psi_max);
+        let mut last = (T::ZERO, T::ZERO, T::ONE);
+        let root = solve_monotone_to_floor(
+            self.options,
+            |psi| {
+                let (sp, cp) = psi.sin_cos();
+                last = (psi, sp, cp);
+                self.circle_angle_eval(psi, sp, cp)
+            },
+            target,
+            T::ZERO,
+            self.psi_max,
+            guess,
+            self.options.floor(self.k),
+        );
+        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| root.x.sin_cos());
+        (
+            self.ray_to_circle_point(sp, cp),
+            root.iterations,
+            root.converged,
+        )
+    }
+
+    /// The ray θ ∈ [0, φ_l] at which the lune-part area is `target` (§6):
+    /// for an ellipse + lune `solve_circle_angle`; for a lune, as follows.
     ///
     /// The unknown is θ up to π/4 and η = π/2 − θ beyond, so that both the
     /// sine and the cosine of the ray keep full relative precision: for a
@@ -417,10 +531,12 @@ impl<T: Scalar> RadialMap<T> {
     /// like (φ_l − θ)³, and [`cubic_end_guess`] inverts that; otherwise the
     /// θ-chart's area is odd in θ and [`odd_quartic_guess`] matches its slopes
     /// at both ends (from A ≈ d₀ θ + c θ² through the chart's end). In the
-    /// η-chart a lune's η is interpolated in the cube root of its remaining
-    /// area, through five set-up knots with their slopes (`eta_guess`), and
-    /// an ellipse + lune's by the quadratic with its slope at θ = φ_l.
+    /// η-chart η is interpolated in the cube root of the remaining area,
+    /// through five set-up knots with their slopes (`eta_guess`).
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
+        if self.cap.visibility() == Visibility::EllipseAndLune {
+            return self.solve_circle_angle(target);
+        }
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.k_or_half();
         if self.theta_max <= quarter || target <= self.area_quarter {
@@ -470,20 +586,15 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             let lo = self.theta_max_complement;
             let span = total - self.area_quarter;
-            let width = quarter - lo;
             // Area beyond the ray, from the end θ = φ_l (η = lo).
             let rest = (total - target).max(T::ZERO);
-            let guess = if self.cap.visibility() == Visibility::Lune {
-                // Closes like (η − lo)³: η is smooth in q = f^(1/3).
-                let q = if span > T::ZERO {
-                    (rest / span).clamp01().cbrt()
-                } else {
-                    T::ZERO
-                };
-                self.eta_guess(q, lo, quarter)
+            // Closes like (η − lo)³: η is smooth in q = f^(1/3).
+            let q = if span > T::ZERO {
+                (rest / span).clamp01().cbrt()
             } else {
-                lo + quadratic_guess(self.eta_shape, span, width, rest)
+                T::ZERO
             };
+            let guess = self.eta_guess(q, lo, quarter);
             let ray_eta = |eta: T| {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
@@ -834,15 +945,80 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
 mod tests {
     use super::*;
 
+    /// Ellipse + lune: the sector as a function of the circle point's polar
+    /// angle ψ against the ray-angle form of §5 (`circle_sector`, an
+    /// independent expression: asin of the hit point's height), and its
+    /// derivatives against central differences.
+    #[test]
+    fn circle_angle_area_matches_the_ray_sector() {
+        for &(a, b) in &[
+            (0.3f64, 0.1),
+            (1.2, 0.4),
+            (0.01, 0.005),
+            (1.5, 0.01),
+            (0.5, 0.499),
+        ] {
+            let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
+            let xe = m.cap.ellipse().centre_x;
+            for k in 1..20 {
+                let th = m.theta_max * k as f64 / 20.0;
+                let ray = m.ray(th);
+                let psi = (ray.r_c * ray.sin).atan2(xe + ray.r_c * ray.cos);
+                let (sp, cp) = psi.sin_cos();
+                let (area, d, dd) = m.circle_angle_eval(psi, sp, cp);
+                let truth = m.circle_sector(ray);
+                assert!(
+                    (area - truth).abs() <= 1e-13 * truth,
+                    "{a} {b} {th}: {area} {truth}"
+                );
+                // The ray back from the circle point.
+                let back = m.ray_to_circle_point(sp, cp);
+                assert!(
+                    (back.sin - ray.sin).abs() < 1e-12
+                        && (back.r_c - ray.r_c).abs() < 1e-12 * ray.r_c
+                );
+                let h = 1e-6 * psi;
+                let at = |x: f64| {
+                    let (s, c) = x.sin_cos();
+                    m.circle_angle_eval(x, s, c)
+                };
+                let fd = (at(psi + h).0 - at(psi - h).0) / (2.0 * h);
+                // A longer step for the curvature: d is nearly constant on
+                // tiny caps, and its rounding would swamp a short one.
+                let h2 = 1e-3 * psi;
+                let fdd = (at(psi + h2).1 - at(psi - h2).1) / (2.0 * h2);
+                assert!((fd - d).abs() <= 1e-7 * d, "{a} {b} {psi}: {fd} {d}");
+                assert!(
+                    (fdd - dd.unwrap()).abs() <= 1e-6 * fdd.abs().max(d),
+                    "{a} {b} {psi}"
+                );
+            }
+        }
+    }
+
+    /// The Kepler first guess against bisection of ψ − e sin ψ = m, over
+    /// eccentricities from 0 to 1 − 10⁻⁹ and ψ ∈ (0, π/2].
+    #[test]
+    fn kepler_guess_is_close() {
+        let mut worst = 0.0f64;
+        for &e in &[0.0f64, 5e-4, 0.3, 0.7, 0.9, 0.99, 0.9999, 1.0 - 1e-9] {
+            for k in 1..=400 {
+                let psi = core::f64::consts::FRAC_PI_2 * k as f64 / 400.0;
+                let m = psi - e * psi.sin();
+                let g = kepler_guess(m, 1.0 - e, e);
+                worst = worst.max((g - psi).abs() / psi);
+            }
+        }
+        assert!(worst < 2e-3, "{worst}");
+    }
+
     /// dA/dθ and d²A/dθ² of the lune part against central differences of
     /// the area and of the density (an independent check of the closed forms).
     #[test]
     fn lune_part_derivatives_match_finite_differences() {
         for &(a, b) in &[
             (0.7f64, -0.4786),
-            (0.3, 0.1),
             (0.5, -0.2),
-            (1.2, 0.4),
             (1.0, -0.3),
             // Thin lunes (§9: quadrature and series), whose curvature is
             // formed without the difference r_C r_C' − r_E r_E'.
@@ -851,9 +1027,7 @@ mod tests {
             (1.2, -1.1999),
         ] {
             let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
-            if b < 0.0 {
-                assert!(m.lune_part_eval(m.ray(0.5 * m.theta_max)).2.is_some());
-            }
+            assert!(m.lune_part_eval(m.ray(0.5 * m.theta_max)).2.is_some());
             let hi = m.theta_max;
             for k in 1..10 {
                 let th = hi * k as f64 / 10.0;

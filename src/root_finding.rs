@@ -284,6 +284,20 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
     }
 }
 
+/// sin x and cos x from (x₀, sin x₀, cos x₀) when δ = x − x₀ is at most
+/// 2e-6: sin δ = δ and cos δ = 1 − δ²/2 to within δ³/6 ≤ 1.4e-18 (below f64
+/// rounding of numbers near 1); `None` for a longer step.
+#[inline]
+pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
+    let d = x - x0;
+    if d.abs() <= T::from_f64(2.0e-6) {
+        let k = T::ONE - T::HALF * d * d;
+        Some((s0 * k + c0 * d, (c0 * k - s0 * d).max(T::ZERO)))
+    } else {
+        None
+    }
+}
+
 /// The first guess for an area that closes cubically at its end and is odd
 /// about its start (a lune, whose region is symmetric about y = 0, MATH.md
 /// §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v + b v²) = g, the model that is
