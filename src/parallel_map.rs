@@ -22,7 +22,7 @@ use crate::root_finding::{
     RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
-use crate::special::{asin_minus_x, x_plus_sin_inverse, x_plus_sin_root};
+use crate::special::{asin_minus_x, x_plus_sin_root, x_plus_sin_root_guess};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
@@ -353,7 +353,7 @@ impl<T: Scalar> ParallelMap<T> {
             Visibility::Full => (
                 T::ZERO,
                 T::FRAC_PI_2,
-                x_plus_sin_inverse(T::PI * g) * T::HALF,
+                x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)),
             ),
             Visibility::EllipseAndLune if target >= self.area_at_phi_u && axay > T::ZERO => {
                 let c = T::TWO * (target - self.cap.half_lune()) / axay;
@@ -370,10 +370,10 @@ impl<T: Scalar> ParallelMap<T> {
                         ..r
                     };
                 }
-                (pu, T::FRAC_PI_2, x_plus_sin_inverse(c) * T::HALF)
+                (pu, T::FRAC_PI_2, x_plus_sin_root_guess(c, T::PI - c))
             }
             Visibility::EllipseAndLune => {
-                let start = (x_plus_sin_inverse(T::PI * g) * T::HALF).min(pu);
+                let start = x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)).min(pu);
                 let f = if self.area_at_phi_u > T::ZERO {
                     target / self.area_at_phi_u
                 } else {

@@ -16,4 +16,5 @@ pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
+pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
 pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};

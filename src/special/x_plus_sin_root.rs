@@ -89,7 +89,7 @@ const C_SPLIT: f64 = 0.75 * core::f64::consts::PI;
 /// The first guess φ₀ (see the module documentation), for c ∈ (0, π) with
 /// d = π − c: |φ₀ − φ| ≤ 1.75e-6, and relative ≤ 6.1e-7 below c = 3π/4.
 #[inline]
-fn first_guess<T: Scalar>(c: T, d: T) -> T {
+pub(crate) fn first_guess<T: Scalar>(c: T, d: T) -> T {
     if c <= T::from_f64(C_SPLIT) {
         let c2 = c * c;
         let mut q = T::ZERO;
