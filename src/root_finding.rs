@@ -304,15 +304,16 @@ pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(
 /// exact at both ends, closes like (1 − v)³, starts with slope 3 − a (the
 /// caller matches that to the area's k = A'(0) · extent / A_max with
 /// a = 3 − k, clamped to [−1, 3]) and with zero curvature (b = 3a − 3, the
-/// odd symmetry). Three Newton steps on the polynomial from the cube-root
-/// solution of the pure cubic closure; no transcendental function but one
-/// cube root.
+/// odd symmetry). Two Newton steps on the polynomial from the cube-root
+/// solution of the pure cubic closure (a third changed the maps'
+/// evaluations per sample by less than 0.01); no transcendental function
+/// but one cube root.
 #[inline]
 pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
     let target = T::ONE - g.clamp01(); // (1 − v)³ P(v) = 1 − g
     let b = T::from_f64(3.0) * (a - T::ONE);
     let mut v = T::ONE - target.cbrt();
-    for _ in 0..3 {
+    for _ in 0..2 {
         let w = T::ONE - v;
         let p = T::ONE + v * (a + b * v);
         let dp = a + T::TWO * b * v;
