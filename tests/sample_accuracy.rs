@@ -220,3 +220,40 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
         }
     }
 }
+
+/// The radial map's ellipse + lune solves its lune part as Kepler's
+/// equation in the circle point's angle, from a guess good enough for one
+/// Halley step (MATH.md §5, §6): over a grid of such caps, from tiny to
+/// hemispherical and from grazing to nearly full, no sample takes more than
+/// two evaluations, and the mean is at most one.
+#[test]
+fn radial_ellipse_and_lune_takes_one_evaluation() {
+    fn grid<T: Scalar>() -> (f64, u32) {
+        let (mut total, mut n, mut largest) = (0u64, 0u64, 0u32);
+        for a in [1e-4, 1e-3, 0.01, 0.1, 0.5, 1.0, 1.4, 1.5707] {
+            for rel in [1e-6, 1e-3, 0.05, 0.3, 0.6, 0.9, 0.999, 0.999_999] {
+                let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
+                    continue;
+                };
+                let map = RadialMap::new(cap);
+                for k in 0..64 {
+                    let u = [
+                        T::from_f64(((k % 8) as f64 + 0.37) / 8.0),
+                        T::from_f64(((k / 8) as f64 + 0.61) / 8.0),
+                    ];
+                    if let Some(s) = map.sample(u) {
+                        total += s.iterations as u64;
+                        largest = largest.max(s.iterations);
+                        n += 1;
+                    }
+                }
+            }
+        }
+        (total as f64 / n as f64, largest)
+    }
+    for (name, (mean, largest)) in [("f32", grid::<f32>()), ("f64", grid::<f64>())] {
+        println!("radial ellipse + lune {name}: mean {mean:.3}, largest {largest}");
+        assert!(mean <= 1.0, "{name}: {mean}");
+        assert!(largest <= 2, "{name}: {largest}");
+    }
+}
