@@ -230,7 +230,16 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
 fn radial_ellipse_and_lune_takes_one_evaluation() {
     fn grid<T: Scalar>() -> (f64, u32) {
         let (mut total, mut n, mut largest) = (0u64, 0u64, 0u32);
-        for a in [1e-4, 1e-3, 0.01, 0.1, 0.5, 1.0, 1.4, 1.5707] {
+        for a in [
+            1e-4,
+            1e-3,
+            0.01,
+            0.1,
+            0.5,
+            1.0,
+            1.4,
+            core::f64::consts::FRAC_PI_2,
+        ] {
             for rel in [1e-6, 1e-3, 0.05, 0.3, 0.6, 0.9, 0.999, 0.999_999] {
                 let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
                     continue;
