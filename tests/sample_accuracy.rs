@@ -5,6 +5,7 @@
 
 mod common;
 
+use projcap::stratified::jittered;
 use projcap::{Cap, ParallelMap, RadialMap, Sampler, Scalar};
 
 struct Worst {
@@ -176,7 +177,7 @@ fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
 /// Tiny caps just below the horizon (the lab's stability map found them):
 /// a first guess that lands on a lune's tip, where the density is 0, sends
 /// the search to bisection (a mean of 14 evaluations per sample once). Per
-/// cap over a stratified 8 × 8 set: mean ≤ 6, every count ≤ 12.
+/// cap over the 8 × 8 cell centres: mean ≤ 6, every count ≤ 12.
 #[test]
 fn tiny_caps_below_the_horizon_take_few_evaluations() {
     fn per_cap<T: Scalar>(map: &str) -> (f64, u32, f64, f64) {
@@ -188,11 +189,7 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
                 };
                 let (par, rad) = (ParallelMap::new(cap), RadialMap::new(cap));
                 let mut total = 0u32;
-                for k in 0..64 {
-                    let u = [
-                        T::from_f64(((k % 8) as f64 + 0.37) / 8.0),
-                        T::from_f64(((k / 8) as f64 + 0.61) / 8.0),
-                    ];
+                for u in jittered(8, || T::HALF) {
                     let s = if map == "parallel" {
                         par.sample(u)
                     } else {
@@ -245,11 +242,7 @@ fn radial_ellipse_and_lune_takes_one_evaluation() {
                     continue;
                 };
                 let map = RadialMap::new(cap);
-                for k in 0..64 {
-                    let u = [
-                        T::from_f64(((k % 8) as f64 + 0.37) / 8.0),
-                        T::from_f64(((k / 8) as f64 + 0.61) / 8.0),
-                    ];
+                for u in jittered(8, || T::HALF) {
                     if let Some(s) = map.sample(u) {
                         total += s.iterations as u64;
                         largest = largest.max(s.iterations);
