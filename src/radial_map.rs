@@ -103,7 +103,8 @@ fn quadratic_guess<T: Scalar>(d0: T, top: T, hi: T, target: T) -> T {
 }
 
 /// The first guess of ψ with ψ − e sin ψ = m, e = x_e ∈ [0, 1] given with
-/// 1 − e (see `RadialMap::solve_circle_angle`): Cardano's root of the cubic
+/// 1 − e (MATH.md §5, §6; see `RadialMap::solve_circle_angle`): Cardano's
+/// root of the cubic
 /// (1 − e) ψ + e ψ³/6 = m, then one Newton step on
 /// (1 − e) ψ + e (ψ³/6 − ψ⁵/120 + ψ⁷/5040).
 #[inline]
@@ -455,7 +456,7 @@ impl<T: Scalar> RadialMap<T> {
     }
 
     /// The ray from the ellipse centre to the point (cos ψ, sin ψ) of the
-    /// unit circle: r_C = |(cos ψ − x_e, sin ψ)|, with
+    /// unit circle (§5): r_C = |(cos ψ − x_e, sin ψ)|, with
     /// cos ψ − x_e = (1 − x_e) − sin²ψ/(1 + cos ψ) (≥ 0 on the lune part,
     /// θ ≤ φ_l ≤ π/2; clamped), and sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
     #[inline]
