@@ -55,12 +55,12 @@ pub struct RadialMap<T> {
     /// tangency point, where the lune part ends in `solve_circle_angle`'s
     /// variable.
     psi_max: T,
-    /// η-chart, lune only: knots (η_k, q_k, dη/dq at q_k) of the
-    /// remaining-area fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)),
-    /// q = f^(1/3), at η_k = lo + c_k (π/4 − lo), c = [`ETA_KNOTS`]
-    /// (lo = π/2 − φ_l), for a first guess that is exact at the knots and
-    /// has their slopes (cubic Hermite in q, see `eta_guess`).
-    eta_knots: [(T, T, T); 5],
+    /// η-chart, lune only: knots (η_k, q_k, dη/dq at q_k), in increasing η,
+    /// of the remaining-area fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)),
+    /// q = f^(1/3), on (lo, π/4) (lo = π/2 − φ_l), placed where the area is
+    /// (`place_eta_knots`), for a first guess that is exact at the knots
+    /// and has their slopes (cubic Hermite in q, see `eta_guess`).
+    eta_knots: [(T, T, T); 4],
     /// η-chart, lune only: dη/dq at η = π/4 (q = 1).
     eta_quarter_slope: T,
     options: RootOptions,
@@ -79,9 +79,10 @@ struct Ray<T> {
     root: T,
 }
 
-/// The radial lune's η-chart knots, as fractions of the chart (spread
-/// geometrically: a small cap's area can sit within ~α of the chart's end).
-const ETA_KNOTS: [f64; 5] = [1.0 / 1024.0, 1.0 / 128.0, 1.0 / 32.0, 0.125, 0.5];
+/// Where `place_eta_knots` cuts the interval at the lune's tip
+/// (lo, η₁): at lo + (η₁ − lo)/8, so that four cuts reach 8⁻⁴ of the chart
+/// when a small cap's area sits within ~α of its end.
+const TIP_CUT: f64 = 0.125;
 
 /// The first guess of an area with slope d₀ at 0 and value `top` at `hi`:
 /// the quadratic A ≈ d₀ x + c x², c = (top − d₀ hi)/hi², inverted as
@@ -177,7 +178,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_model: [T::ZERO; 3],
             lune_shape: T::ZERO,
             psi_max: T::ZERO,
-            eta_knots: [(T::ZERO, T::ZERO, T::ZERO); 5],
+            eta_knots: [(T::ZERO, T::ZERO, T::ZERO); 4],
             eta_quarter_slope: T::ZERO,
             options: RootOptions::default(),
         };
@@ -246,16 +247,15 @@ impl<T: Scalar> RadialMap<T> {
                 if span > T::ZERO {
                     let lo = map.theta_max_complement;
                     let total = map.k_or_half();
-                    let width = quarter - lo;
                     // dη/dq = 3q² span / A_r'(θ) (d rest/dη = A_r'(θ)).
                     let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
-                    map.eta_knots = ETA_KNOTS.map(|c| {
-                        let eta = lo + width * T::from_f64(c);
-                        let (se, ce) = eta.sin_cos();
-                        let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
-                        let q = ((total - a) / span).clamp01().cbrt();
-                        (eta, q, slope(q, d))
-                    });
+                    map.eta_knots =
+                        map.place_eta_knots((lo, quarter), slope(T::ONE, d_quarter), |eta| {
+                            let (se, ce) = eta.sin_cos();
+                            let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
+                            let q = ((total - a) / span).clamp01().cbrt();
+                            (eta, q, slope(q, d))
+                        });
                     map.eta_quarter_slope = slope(T::ONE, d_quarter);
                 }
             }
@@ -533,7 +533,7 @@ impl<T: Scalar> RadialMap<T> {
     /// θ-chart's area is odd in θ and [`odd_quartic_guess`] matches its slopes
     /// at both ends (from A ≈ d₀ θ + c θ² through the chart's end). In the
     /// η-chart η is interpolated in the cube root of the remaining area,
-    /// through five set-up knots with their slopes (`eta_guess`).
+    /// through four set-up knots with their slopes (`eta_guess`).
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         if self.cap.visibility() == Visibility::EllipseAndLune {
             return self.solve_circle_angle(target);
@@ -614,6 +614,61 @@ impl<T: Scalar> RadialMap<T> {
             );
             (ray_eta(root.x), root.iterations, root.converged)
         }
+    }
+
+    /// The η-chart's knots (see `eta_knots`), placed one at a time where
+    /// the samples are: each cuts the interval between neighbouring points
+    /// (the chart's ends included, q = 0 at lo and 1 at π/4) that holds the
+    /// largest share of the area, q₂³ − q₁³ (samples are uniform in f = q³),
+    /// at its midpoint, or at lo + (η₁ − lo)/8 for the interval at the tip,
+    /// where a small cap's area can sit within ~α of lo. Four evaluations of
+    /// `knot`, which returns (η, q, dη/dq); `end_slope` is dη/dq at π/4.
+    #[inline(always)]
+    fn place_eta_knots(
+        &self,
+        (lo, quarter): (T, T),
+        end_slope: T,
+        mut knot: impl FnMut(T) -> (T, T, T),
+    ) -> [(T, T, T); 4] {
+        // pts[..n], in increasing η: the tip, the knots so far, the end.
+        let mut pts = [(lo, T::ZERO, T::ZERO); 6];
+        if let Some(end) = pts.get_mut(1) {
+            *end = (quarter, T::ONE, end_slope);
+        }
+        for n in 2..6 {
+            // The interval with the largest share (the first of equals;
+            // NaN shares are never chosen over the tip's).
+            let mut best = (0, T::ZERO, (lo, quarter));
+            for (i, (a, b)) in pts.iter().zip(pts.iter().skip(1)).take(n - 1).enumerate() {
+                let share = b.1 * b.1 * b.1 - a.1 * a.1 * a.1;
+                if share > best.1 {
+                    best = (i, share, (a.0, b.0));
+                }
+            }
+            let (i, _, (ea, eb)) = best;
+            let eta = if i == 0 {
+                lo + (eb - lo) * T::from_f64(TIP_CUT)
+            } else {
+                T::HALF * (ea + eb)
+            };
+            let new = knot(eta);
+            // Shift pts[i + 1..n] up by one and put the knot at i + 1.
+            for j in (i + 2..=n).rev() {
+                if let (Some(&p), Some(_)) = (pts.get(j - 1), pts.get(j)) {
+                    if let Some(d) = pts.get_mut(j) {
+                        *d = p;
+                    }
+                }
+            }
+            if let Some(d) = pts.get_mut(i + 1) {
+                *d = new;
+            }
+        }
+        let mut knots = [(T::ZERO, T::ZERO, T::ZERO); 4];
+        for (k, p) in knots.iter_mut().zip(pts.iter().skip(1)) {
+            *k = *p;
+        }
+        knots
     }
 
     /// The η-chart's first guess for a lune at q = f^(1/3) (see
@@ -994,6 +1049,60 @@ mod tests {
                     "{a} {b} {psi}"
                 );
             }
+        }
+    }
+
+    /// The η-chart's knots of a lune: in increasing η inside the chart,
+    /// each with the q of its own η (the remaining-area fraction recomputed
+    /// through `partial_area` at θ = π/2 − η: the insertion kept each knot's
+    /// values together), and spread over the area: after four cuts no
+    /// interval between neighbours holds more than half of it (for
+    /// α ≥ 0.01; a smaller cap's area sits so close to the tip that all four
+    /// cuts go to the tip's interval, whose neighbour keeps up to 0.81).
+    fn check_eta_knots<T: Scalar>(tol: f64) -> f64 {
+        let mut worst_share = 0.0f64;
+        for a in [1e-4, 1e-2, 0.1, 0.3, 0.5, 0.9, 1.3] {
+            for rel in [-0.015, -0.06, -0.15, -0.5, -0.9] {
+                let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)).unwrap();
+                let m = RadialMap::new(cap);
+                let quarter = T::FRAC_PI_2 * T::HALF;
+                if !(m.theta_max > quarter) {
+                    continue;
+                }
+                let lo = m.theta_max_complement.to_f64();
+                let total = m.k_or_half().to_f64();
+                let span = total - m.area_quarter.to_f64();
+                let mut prev = (lo, 0.0f64);
+                for (eta, q, _) in m.eta_knots.map(|(e, q, d)| (e.to_f64(), q.to_f64(), d)) {
+                    assert!(eta > prev.0 && eta < quarter.to_f64(), "{a} {rel}: {eta}");
+                    assert!(q >= prev.1 && q <= 1.0, "{a} {rel}: {q}");
+                    let theta = T::FRAC_PI_2 - T::from_f64(eta);
+                    let rest = (total - m.partial_area(theta).to_f64()) / span;
+                    let q_again = rest.clamp(0.0, 1.0).cbrt();
+                    assert!((q - q_again).abs() <= tol, "{a} {rel} {eta}: {q} {q_again}");
+                    if a >= 0.01 {
+                        worst_share = worst_share.max(q * q * q - prev.1 * prev.1 * prev.1);
+                    }
+                    prev = (eta, q);
+                }
+                if a >= 0.01 {
+                    worst_share = worst_share.max(1.0 - prev.1 * prev.1 * prev.1);
+                }
+            }
+        }
+        worst_share
+    }
+
+    #[test]
+    fn eta_knots_are_ordered_consistent_and_spread() {
+        for (name, share) in [
+            ("f64", check_eta_knots::<f64>(1e-9)),
+            ("f32", check_eta_knots::<f32>(2e-3)),
+        ] {
+            assert!(
+                share <= 0.5,
+                "{name}: an interval holds {share} of the area"
+            );
         }
     }
 

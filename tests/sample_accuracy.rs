@@ -176,8 +176,10 @@ fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
 
 /// Tiny caps just below the horizon (the lab's stability map found them):
 /// a first guess that lands on a lune's tip, where the density is 0, sends
-/// the search to bisection (a mean of 14 evaluations per sample once). Per
-/// cap over the 8 × 8 cell centres: mean ≤ 6, every count ≤ 12.
+/// the search to bisection (a mean of 14 evaluations per sample once), and
+/// η-chart knots that miss where a tiny lune's area is leave the radial map
+/// at 4.5–5.25 (largest 6). Per cap over the 8 × 8 cell centres: mean ≤ 4,
+/// every count ≤ 6.
 #[test]
 fn tiny_caps_below_the_horizon_take_few_evaluations() {
     fn per_cap<T: Scalar>(map: &str) -> (f64, u32, f64, f64) {
@@ -212,8 +214,8 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
             [("f32", per_cap::<f32>(map)), ("f64", per_cap::<f64>(map))]
         {
             println!("{map} {name}: worst mean {mean:.2} at α={a} β={b}, largest {largest}");
-            assert!(mean <= 6.0, "{map} {name}: {mean} at α={a} β={b}");
-            assert!(largest <= 12, "{map} {name}: {largest}");
+            assert!(mean <= 4.0, "{map} {name}: {mean} at α={a} β={b}");
+            assert!(largest <= 6, "{map} {name}: {largest}");
         }
     }
 }
