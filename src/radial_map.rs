@@ -17,7 +17,7 @@ use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
     cubic_end_guess, odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor,
-    RootOptions,
+    RootOptions, TipKnots,
 };
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, integrate_4, x_minus_sin};
@@ -55,14 +55,11 @@ pub struct RadialMap<T> {
     /// tangency point, where the lune part ends in `solve_circle_angle`'s
     /// variable.
     psi_max: T,
-    /// η-chart, lune only: knots (η_k, q_k, dη/dq at q_k), in increasing η,
-    /// of the remaining-area fraction f(η) = (A_max − A_r)/(A_max − A_r(π/4)),
-    /// q = f^(1/3), on (lo, π/4) (lo = π/2 − φ_l), placed where the area is
-    /// (`place_eta_knots`), for a first guess that is exact at the knots
-    /// and has their slopes (cubic Hermite in q, see `eta_guess`).
-    eta_knots: [(T, T, T); 4],
-    /// η-chart, lune only: dη/dq at η = π/4 (q = 1).
-    eta_quarter_slope: T,
+    /// η-chart, lune only: the first guess of η − lo (lo = π/2 − φ_l, the
+    /// lune's tip) from q = f^(1/3) of the remaining-area fraction
+    /// f(η) = (A_max − A_r)/(A_max − A_r(π/4)), through knots placed where
+    /// the area is ([`TipKnots`]).
+    eta_knots: TipKnots<T>,
     options: RootOptions,
 }
 
@@ -78,11 +75,6 @@ struct Ray<T> {
     /// sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
     root: T,
 }
-
-/// Where `place_eta_knots` cuts the interval at the lune's tip
-/// (lo, η₁): at lo + (η₁ − lo)/8, so that four cuts reach 8⁻⁴ of the chart
-/// when a small cap's area sits within ~α of its end.
-const TIP_CUT: f64 = 0.125;
 
 /// The first guess of an area with slope d₀ at 0 and value `top` at `hi`:
 /// the quadratic A ≈ d₀ x + c x², c = (top − d₀ hi)/hi², inverted as
@@ -178,8 +170,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_model: [T::ZERO; 3],
             lune_shape: T::ZERO,
             psi_max: T::ZERO,
-            eta_knots: [(T::ZERO, T::ZERO, T::ZERO); 4],
-            eta_quarter_slope: T::ZERO,
+            eta_knots: TipKnots::default(),
             options: RootOptions::default(),
         };
         if map.cap.is_partially_visible() {
@@ -249,14 +240,12 @@ impl<T: Scalar> RadialMap<T> {
                     let total = map.k_or_half();
                     // dη/dq = 3q² span / A_r'(θ) (d rest/dη = A_r'(θ)).
                     let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
-                    map.eta_knots =
-                        map.place_eta_knots((lo, quarter), slope(T::ONE, d_quarter), |eta| {
-                            let (se, ce) = eta.sin_cos();
-                            let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
-                            let q = ((total - a) / span).clamp01().cbrt();
-                            (eta, q, slope(q, d))
-                        });
-                    map.eta_quarter_slope = slope(T::ONE, d_quarter);
+                    map.eta_knots = TipKnots::place(quarter - lo, slope(T::ONE, d_quarter), |x| {
+                        let (se, ce) = (lo + x).sin_cos();
+                        let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
+                        let q = ((total - a) / span).clamp01().cbrt();
+                        (q, slope(q, d))
+                    });
                 }
             }
         }
@@ -533,7 +522,7 @@ impl<T: Scalar> RadialMap<T> {
     /// θ-chart's area is odd in θ and [`odd_quartic_guess`] matches its slopes
     /// at both ends (from A ≈ d₀ θ + c θ² through the chart's end). In the
     /// η-chart η is interpolated in the cube root of the remaining area,
-    /// through four set-up knots with their slopes (`eta_guess`).
+    /// through four set-up knots with their slopes ([`TipKnots`]).
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         if self.cap.visibility() == Visibility::EllipseAndLune {
             return self.solve_circle_angle(target);
@@ -595,7 +584,7 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 T::ZERO
             };
-            let guess = self.eta_guess(q, lo, quarter);
+            let guess = lo + self.eta_knots.guess(q);
             let ray_eta = |eta: T| {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
@@ -614,116 +603,6 @@ impl<T: Scalar> RadialMap<T> {
             );
             (ray_eta(root.x), root.iterations, root.converged)
         }
-    }
-
-    /// The η-chart's knots (see `eta_knots`), placed one at a time where
-    /// the samples are: each cuts the interval between neighbouring points
-    /// (the chart's ends included, q = 0 at lo and 1 at π/4) that holds the
-    /// largest share of the area, q₂³ − q₁³ (samples are uniform in f = q³),
-    /// at its midpoint, or at lo + (η₁ − lo)/8 for the interval at the tip,
-    /// where a small cap's area can sit within ~α of lo. Four evaluations of
-    /// `knot`, which returns (η, q, dη/dq); `end_slope` is dη/dq at π/4.
-    #[inline(always)]
-    fn place_eta_knots(
-        &self,
-        (lo, quarter): (T, T),
-        end_slope: T,
-        mut knot: impl FnMut(T) -> (T, T, T),
-    ) -> [(T, T, T); 4] {
-        // pts[..n], in increasing η: the tip, the knots so far, the end.
-        let mut pts = [(lo, T::ZERO, T::ZERO); 6];
-        if let Some(end) = pts.get_mut(1) {
-            *end = (quarter, T::ONE, end_slope);
-        }
-        for n in 2..6 {
-            // The interval with the largest share (the first of equals;
-            // NaN shares are never chosen over the tip's).
-            let mut best = (0, T::ZERO, (lo, quarter));
-            for (i, (a, b)) in pts.iter().zip(pts.iter().skip(1)).take(n - 1).enumerate() {
-                let share = b.1 * b.1 * b.1 - a.1 * a.1 * a.1;
-                if share > best.1 {
-                    best = (i, share, (a.0, b.0));
-                }
-            }
-            let (i, _, (ea, eb)) = best;
-            let eta = if i == 0 {
-                lo + (eb - lo) * T::from_f64(TIP_CUT)
-            } else {
-                T::HALF * (ea + eb)
-            };
-            let new = knot(eta);
-            // Shift pts[i + 1..n] up by one and put the knot at i + 1.
-            for j in (i + 2..=n).rev() {
-                if let (Some(&p), Some(_)) = (pts.get(j - 1), pts.get(j)) {
-                    if let Some(d) = pts.get_mut(j) {
-                        *d = p;
-                    }
-                }
-            }
-            if let Some(d) = pts.get_mut(i + 1) {
-                *d = new;
-            }
-        }
-        let mut knots = [(T::ZERO, T::ZERO, T::ZERO); 4];
-        for (k, p) in knots.iter_mut().zip(pts.iter().skip(1)) {
-            *k = *p;
-        }
-        knots
-    }
-
-    /// The η-chart's first guess for a lune at q = f^(1/3) (see
-    /// `eta_knots`): the cubic Hermite interpolant of η(q) through the
-    /// knots and the chart's ends (lo, 0) and (π/4, 1), with the knots'
-    /// slopes; at the tip (q = 0) the slope is the secant to the first knot
-    /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C (η − lo)³, is not
-    /// formed). Slopes are limited to [0, 3 · secant] (monotone on each
-    /// interval); a slope that is not finite gives the interval's secant.
-    fn eta_guess(&self, q: T, lo: T, quarter: T) -> T {
-        let [(e1, q1, _), ..] = self.eta_knots;
-        let tip_slope = if q1 > T::ZERO {
-            (e1 - lo) / q1
-        } else {
-            T::ZERO
-        };
-        let mut prev = (lo, T::ZERO, tip_slope);
-        for next in self
-            .eta_knots
-            .into_iter()
-            .chain([(quarter, T::ONE, self.eta_quarter_slope)])
-        {
-            if q <= next.1 {
-                let (e0, q0, m0) = prev;
-                let (e2, q2, m2) = next;
-                let h = q2 - q0;
-                if !(h > T::ZERO) {
-                    return T::HALF * (e0 + e2);
-                }
-                // Slopes within [0, 3 · secant] keep the cubic monotone on
-                // the interval (Fritsch–Carlson), so that it never leaves it
-                // (a guess clamped onto the tip, where the density is 0,
-                // would send the search to bisection).
-                let secant = (e2 - e0) / h;
-                let limit = |m: T| {
-                    if m.is_finite() {
-                        m.clamp_to(T::ZERO, T::from_f64(3.0) * secant)
-                    } else {
-                        secant
-                    }
-                };
-                let (m0, m2) = (limit(m0), limit(m2));
-                let t = ((q - q0) / h).clamp01();
-                let t2 = t * t;
-                let t3 = t2 * t;
-                let three = T::from_f64(3.0);
-                let eta = e0 * (T::TWO * t3 - three * t2 + T::ONE)
-                    + h * m0 * (t3 - T::TWO * t2 + t)
-                    + e2 * (three * t2 - T::TWO * t3)
-                    + h * m2 * (t3 - t2);
-                return eta.clamp_to(e0, e2);
-            }
-            prev = next;
-        }
-        quarter
     }
 
     /// Area of the whole lune part: K (ellipse + lune) or F/2 (lune only).
@@ -1073,7 +952,11 @@ mod tests {
                 let total = m.k_or_half().to_f64();
                 let span = total - m.area_quarter.to_f64();
                 let mut prev = (lo, 0.0f64);
-                for (eta, q, _) in m.eta_knots.map(|(e, q, d)| (e.to_f64(), q.to_f64(), d)) {
+                for (eta, q) in m
+                    .eta_knots
+                    .knots()
+                    .map(|(x, q, _)| (lo + x.to_f64(), q.to_f64()))
+                {
                     assert!(eta > prev.0 && eta < quarter.to_f64(), "{a} {rel}: {eta}");
                     assert!(q >= prev.1 && q <= 1.0, "{a} {rel}: {q}");
                     let theta = T::FRAC_PI_2 - T::from_f64(eta);

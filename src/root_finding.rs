@@ -298,6 +298,148 @@ pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(
     }
 }
 
+/// Where [`TipKnots::place`] cuts the interval at the tip (0, x₁): at
+/// x₁/8, so that four cuts reach 8⁻⁴ of the width when a small cap's area
+/// sits within ~α of the tip.
+const TIP_CUT: f64 = 0.125;
+
+/// First guesses for the inverse of an area that closes like the cube of
+/// the distance x to a tip (a lune's end, MATH.md §6): with rest(x) the
+/// area between the tip and x and span its value at the far end x = w,
+/// x is a smooth function of q = (rest/span)^(1/3) ∈ [0, 1], interpolated
+/// through four knots (x, q, dx/dq) placed at set-up where the area is
+/// (`place`), by the monotone cubic Hermite interpolant (`guess`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct TipKnots<T> {
+    /// (x, q, dx/dq) in increasing x, inside (0, w).
+    knots: [(T, T, T); 4],
+    /// The width w: q = 1 there.
+    width: T,
+    /// dx/dq at x = w.
+    end_slope: T,
+}
+
+impl<T: Scalar> Default for TipKnots<T> {
+    fn default() -> Self {
+        Self {
+            knots: [(T::ZERO, T::ZERO, T::ZERO); 4],
+            width: T::ZERO,
+            end_slope: T::ZERO,
+        }
+    }
+}
+
+impl<T: Scalar> TipKnots<T> {
+    /// Places the knots one at a time where the samples are: each cuts the
+    /// interval between neighbouring points (the ends included, q = 0 at
+    /// the tip and 1 at w) that holds the largest share of the area,
+    /// q₂³ − q₁³ (samples are uniform in rest/span = q³), at its midpoint,
+    /// or at x₁/8 for the interval at the tip, where a small cap's area can
+    /// sit within ~α of it. Four evaluations of `knot`, which returns
+    /// (q, dx/dq) at x; `end_slope` is dx/dq at w, where q = 1.
+    #[inline(always)]
+    pub(crate) fn place(width: T, end_slope: T, mut knot: impl FnMut(T) -> (T, T)) -> Self {
+        // pts[..n], in increasing x: the tip, the knots so far, the end.
+        let mut pts = [(T::ZERO, T::ZERO, T::ZERO); 6];
+        if let Some(end) = pts.get_mut(1) {
+            *end = (width, T::ONE, end_slope);
+        }
+        for n in 2..6 {
+            // The interval with the largest share (the first of equals;
+            // NaN shares are never chosen over the tip's).
+            let mut best = (0, T::ZERO, (T::ZERO, width));
+            for (i, (a, b)) in pts.iter().zip(pts.iter().skip(1)).take(n - 1).enumerate() {
+                let share = b.1 * b.1 * b.1 - a.1 * a.1 * a.1;
+                if share > best.1 {
+                    best = (i, share, (a.0, b.0));
+                }
+            }
+            let (i, _, (xa, xb)) = best;
+            let x = if i == 0 {
+                xb * T::from_f64(TIP_CUT)
+            } else {
+                T::HALF * (xa + xb)
+            };
+            let (q, slope) = knot(x);
+            // Shift pts[i + 1..n] up by one and put the knot at i + 1.
+            for j in (i + 2..=n).rev() {
+                if let (Some(&p), Some(_)) = (pts.get(j - 1), pts.get(j)) {
+                    if let Some(d) = pts.get_mut(j) {
+                        *d = p;
+                    }
+                }
+            }
+            if let Some(d) = pts.get_mut(i + 1) {
+                *d = (x, q, slope);
+            }
+        }
+        let mut knots = [(T::ZERO, T::ZERO, T::ZERO); 4];
+        for (k, p) in knots.iter_mut().zip(pts.iter().skip(1)) {
+            *k = *p;
+        }
+        Self {
+            knots,
+            width,
+            end_slope,
+        }
+    }
+
+    /// The knots (x, q, dx/dq), in increasing x.
+    #[cfg(test)]
+    pub(crate) fn knots(&self) -> [(T, T, T); 4] {
+        self.knots
+    }
+
+    /// x at q = (rest/span)^(1/3): the cubic Hermite interpolant of x(q)
+    /// through the knots and the ends (0, 0) and (w, 1), with the knots'
+    /// slopes; at the tip (q = 0) the slope is the secant to the first knot
+    /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C x³, is not formed).
+    /// Slopes are limited to [0, 3 · secant] (monotone on each interval,
+    /// Fritsch–Carlson), so that the guess never leaves its interval (a
+    /// guess clamped onto the tip, where the density is 0, would send the
+    /// search to bisection); a slope that is not finite gives the
+    /// interval's secant.
+    pub(crate) fn guess(&self, q: T) -> T {
+        let [(x1, q1, _), ..] = self.knots;
+        let tip_slope = if q1 > T::ZERO { x1 / q1 } else { T::ZERO };
+        let mut prev = (T::ZERO, T::ZERO, tip_slope);
+        for next in self
+            .knots
+            .into_iter()
+            .chain([(self.width, T::ONE, self.end_slope)])
+        {
+            if q <= next.1 {
+                let (x0, q0, m0) = prev;
+                let (x2, q2, m2) = next;
+                let h = q2 - q0;
+                if !(h > T::ZERO) {
+                    return T::HALF * (x0 + x2);
+                }
+                let secant = (x2 - x0) / h;
+                let limit = |m: T| {
+                    if m.is_finite() {
+                        m.clamp_to(T::ZERO, T::from_f64(3.0) * secant)
+                    } else {
+                        secant
+                    }
+                };
+                let (m0, m2) = (limit(m0), limit(m2));
+                let t = ((q - q0) / h).clamp01();
+                let t2 = t * t;
+                let t3 = t2 * t;
+                let three = T::from_f64(3.0);
+                let x = x0 * (T::TWO * t3 - three * t2 + T::ONE)
+                    + h * m0 * (t3 - T::TWO * t2 + t)
+                    + x2 * (three * t2 - T::TWO * t3)
+                    + h * m2 * (t3 - t2);
+                return x.clamp_to(x0, x2);
+            }
+            prev = next;
+        }
+        self.width
+    }
+}
+
 /// The first guess for an area that closes cubically at its end and is odd
 /// about its start (a lune, whose region is symmetric about y = 0, MATH.md
 /// §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v + b v²) = g, the model that is
