@@ -385,11 +385,18 @@ impl<T: Scalar> ParallelMap<T> {
         };
         // The last evaluation's sin φ and cos φ: the root is within one
         // (short) step of it, and a rotation by that step gives its sine and
-        // cosine without another evaluation.
+        // cosine without another evaluation. A thin lune's area is a
+        // function of φ alone (§9): its evaluations take no sine or cosine,
+        // and the root's pair is formed once, by the caller.
+        let thin_lune = self.cap.visibility() == Visibility::Lune
+            && self.cap.lune_method() != LuneMethod::Closed;
         let mut last = (T::ZERO, T::ZERO, T::ONE);
         let root = solve_monotone_to_floor(
             self.options,
             |phi| {
+                if thin_lune {
+                    return self.cap.lune_area_density_curvature(phi);
+                }
                 let (sp, cp) = phi.sin_cos();
                 last = (phi, sp, cp);
                 self.area_and_density_sc(phi, sp, cp)
@@ -402,7 +409,11 @@ impl<T: Scalar> ParallelMap<T> {
         );
         Solved {
             phi: root.x,
-            sin_cos: rotate_small(last, root.x),
+            sin_cos: if thin_lune {
+                None
+            } else {
+                rotate_small(last, root.x)
+            },
             iterations: root.iterations,
             converged: root.converged,
         }
