@@ -955,7 +955,7 @@ mod tests {
                 for (eta, q) in m
                     .eta_knots
                     .knots()
-                    .map(|(x, q, _)| (lo + x.to_f64(), q.to_f64()))
+                    .map(|(x, q)| (lo + x.to_f64(), q.to_f64()))
                 {
                     assert!(eta > prev.0 && eta < quarter.to_f64(), "{a} {rel}: {eta}");
                     assert!(q >= prev.1 && q <= 1.0, "{a} {rel}: {q}");

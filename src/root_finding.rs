@@ -308,23 +308,23 @@ const TIP_CUT: f64 = 0.125;
 /// area between the tip and x and span its value at the far end x = w,
 /// x is a smooth function of q = (rest/span)^(1/3) ∈ [0, 1], interpolated
 /// through four knots (x, q, dx/dq) placed at set-up where the area is
-/// (`place`), by the monotone cubic Hermite interpolant (`guess`).
+/// (`place`), by the monotone cubic Hermite interpolant (`guess`), whose
+/// five pieces are stored as polynomials in the local variable.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct TipKnots<T> {
-    /// (x, q, dx/dq) in increasing x, inside (0, w).
-    knots: [(T, T, T); 4],
+    /// Per interval between neighbouring points (the tip, the four knots,
+    /// the end at w): [q₀, 1/(q₂ − q₀), c₀, c₁, c₂, c₃], with
+    /// x = c₀ + τ(c₁ + τ(c₂ + τ c₃)), τ = (q − q₀)/(q₂ − q₀) ∈ [0, 1].
+    pieces: [[T; 6]; 5],
     /// The width w: q = 1 there.
     width: T,
-    /// dx/dq at x = w.
-    end_slope: T,
 }
 
 impl<T: Scalar> Default for TipKnots<T> {
     fn default() -> Self {
         Self {
-            knots: [(T::ZERO, T::ZERO, T::ZERO); 4],
+            pieces: [[T::ZERO; 6]; 5],
             width: T::ZERO,
-            end_slope: T::ZERO,
         }
     }
 }
@@ -337,6 +337,15 @@ impl<T: Scalar> TipKnots<T> {
     /// or at x₁/8 for the interval at the tip, where a small cap's area can
     /// sit within ~α of it. Four evaluations of `knot`, which returns
     /// (q, dx/dq) at x; `end_slope` is dx/dq at w, where q = 1.
+    ///
+    /// Then each interval's cubic Hermite piece through its ends with their
+    /// slopes: at the tip (q = 0) the slope is the secant to the first knot
+    /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C x³, is not formed).
+    /// Slopes are limited to [0, 3 · secant] (monotone on each interval,
+    /// Fritsch–Carlson), so that the guess never leaves its interval (a
+    /// guess clamped onto the tip, where the density is 0, would send the
+    /// search to bisection); a slope that is not finite gives the
+    /// interval's secant, an interval of no width in q its midpoint.
     #[inline(always)]
     pub(crate) fn place(width: T, end_slope: T, mut knot: impl FnMut(T) -> (T, T)) -> Self {
         // pts[..n], in increasing x: the tip, the knots so far, the end.
@@ -373,48 +382,18 @@ impl<T: Scalar> TipKnots<T> {
                 *d = (x, q, slope);
             }
         }
-        let mut knots = [(T::ZERO, T::ZERO, T::ZERO); 4];
-        for (k, p) in knots.iter_mut().zip(pts.iter().skip(1)) {
-            *k = *p;
+        // The tip's slope: the secant to the first knot.
+        if let Some(&(x1, q1, _)) = pts.get(1) {
+            if let Some(tip) = pts.first_mut() {
+                tip.2 = if q1 > T::ZERO { x1 / q1 } else { T::ZERO };
+            }
         }
-        Self {
-            knots,
-            width,
-            end_slope,
-        }
-    }
-
-    /// The knots (x, q, dx/dq), in increasing x.
-    #[cfg(test)]
-    pub(crate) fn knots(&self) -> [(T, T, T); 4] {
-        self.knots
-    }
-
-    /// x at q = (rest/span)^(1/3): the cubic Hermite interpolant of x(q)
-    /// through the knots and the ends (0, 0) and (w, 1), with the knots'
-    /// slopes; at the tip (q = 0) the slope is the secant to the first knot
-    /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C x³, is not formed).
-    /// Slopes are limited to [0, 3 · secant] (monotone on each interval,
-    /// Fritsch–Carlson), so that the guess never leaves its interval (a
-    /// guess clamped onto the tip, where the density is 0, would send the
-    /// search to bisection); a slope that is not finite gives the
-    /// interval's secant.
-    pub(crate) fn guess(&self, q: T) -> T {
-        let [(x1, q1, _), ..] = self.knots;
-        let tip_slope = if q1 > T::ZERO { x1 / q1 } else { T::ZERO };
-        let mut prev = (T::ZERO, T::ZERO, tip_slope);
-        for next in self
-            .knots
-            .into_iter()
-            .chain([(self.width, T::ONE, self.end_slope)])
+        let mut pieces = [[T::ZERO; 6]; 5];
+        for (piece, (&(x0, q0, m0), &(x2, q2, m2))) in
+            pieces.iter_mut().zip(pts.iter().zip(pts.iter().skip(1)))
         {
-            if q <= next.1 {
-                let (x0, q0, m0) = prev;
-                let (x2, q2, m2) = next;
-                let h = q2 - q0;
-                if !(h > T::ZERO) {
-                    return T::HALF * (x0 + x2);
-                }
+            let h = q2 - q0;
+            *piece = if h > T::ZERO {
                 let secant = (x2 - x0) / h;
                 let limit = |m: T| {
                     if m.is_finite() {
@@ -423,20 +402,49 @@ impl<T: Scalar> TipKnots<T> {
                         secant
                     }
                 };
-                let (m0, m2) = (limit(m0), limit(m2));
-                let t = ((q - q0) / h).clamp01();
-                let t2 = t * t;
-                let t3 = t2 * t;
+                let (d0, d2) = (h * limit(m0), h * limit(m2));
                 let three = T::from_f64(3.0);
-                let x = x0 * (T::TWO * t3 - three * t2 + T::ONE)
-                    + h * m0 * (t3 - T::TWO * t2 + t)
-                    + x2 * (three * t2 - T::TWO * t3)
-                    + h * m2 * (t3 - t2);
-                return x.clamp_to(x0, x2);
-            }
-            prev = next;
+                [
+                    q0,
+                    T::ONE / h,
+                    x0,
+                    d0,
+                    three * (x2 - x0) - T::TWO * d0 - d2,
+                    T::TWO * (x0 - x2) + d0 + d2,
+                ]
+            } else {
+                [q0, T::ZERO, T::HALF * (x0 + x2), T::ZERO, T::ZERO, T::ZERO]
+            };
         }
-        self.width
+        Self { pieces, width }
+    }
+
+    /// The knots (x, q), in increasing x.
+    #[cfg(test)]
+    pub(crate) fn knots(&self) -> [(T, T); 4] {
+        let mut k = [(T::ZERO, T::ZERO); 4];
+        for (k, p) in k.iter_mut().zip(self.pieces.iter().skip(1)) {
+            *k = (p[2], p[0]);
+        }
+        k
+    }
+
+    /// x at q = (rest/span)^(1/3): the piece of the interval holding q (see
+    /// `place`), clamped to the interval's ends.
+    #[inline]
+    pub(crate) fn guess(&self, q: T) -> T {
+        let mut hi = self.width;
+        let mut piece = [T::ZERO; 6];
+        // The last interval whose start is below q (the first if none).
+        for (k, p) in self.pieces.iter().enumerate() {
+            if k == 0 || q > p[0] {
+                piece = *p;
+                hi = self.pieces.get(k + 1).map_or(self.width, |next| next[2]);
+            }
+        }
+        let [q0, inv_h, c0, c1, c2, c3] = piece;
+        let t = ((q - q0) * inv_h).clamp01();
+        (c0 + t * (c1 + t * (c2 + t * c3))).clamp_to(c0.min(hi), hi.max(c0))
     }
 }
 
