@@ -58,8 +58,9 @@ pub struct RadialMap<T> {
     /// η-chart, lune only: the first guess of η − lo (lo = π/2 − φ_l, the
     /// lune's tip) from q = f^(1/3) of the remaining-area fraction
     /// f(η) = (A_max − A_r)/(A_max − A_r(π/4)), through knots placed where
-    /// the area is ([`TipKnots`]).
-    eta_knots: TipKnots<T>,
+    /// the area is ([`TipKnots`]); `None` for the other cases (a fully
+    /// visible cap's map does not write them).
+    eta_knots: Option<TipKnots<T>>,
     options: RootOptions,
 }
 
@@ -170,7 +171,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_model: [T::ZERO; 3],
             lune_shape: T::ZERO,
             psi_max: T::ZERO,
-            eta_knots: TipKnots::default(),
+            eta_knots: None,
             options: RootOptions::default(),
         };
         if map.cap.is_partially_visible() {
@@ -240,12 +241,16 @@ impl<T: Scalar> RadialMap<T> {
                     let total = map.k_or_half();
                     // dη/dq = 3q² span / A_r'(θ) (d rest/dη = A_r'(θ)).
                     let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
-                    map.eta_knots = TipKnots::place(quarter - lo, slope(T::ONE, d_quarter), |x| {
-                        let (se, ce) = (lo + x).sin_cos();
-                        let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
-                        let q = ((total - a) / span).clamp01().cbrt();
-                        (q, slope(q, d))
-                    });
+                    map.eta_knots = Some(TipKnots::place(
+                        quarter - lo,
+                        slope(T::ONE, d_quarter),
+                        |x| {
+                            let (se, ce) = (lo + x).sin_cos();
+                            let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
+                            let q = ((total - a) / span).clamp01().cbrt();
+                            (q, slope(q, d))
+                        },
+                    ));
                 }
             }
         }
@@ -584,7 +589,7 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 T::ZERO
             };
-            let guess = lo + self.eta_knots.guess(q);
+            let guess = lo + self.eta_knots.as_ref().map_or(T::ZERO, |k| k.guess(q));
             let ray_eta = |eta: T| {
                 let (s, c) = eta.sin_cos();
                 self.ray_sc(c, s)
@@ -954,6 +959,7 @@ mod tests {
                 let mut prev = (lo, 0.0f64);
                 for (eta, q) in m
                     .eta_knots
+                    .unwrap()
                     .knots()
                     .map(|(x, q)| (lo + x.to_f64(), q.to_f64()))
                 {

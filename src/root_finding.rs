@@ -320,15 +320,6 @@ pub(crate) struct TipKnots<T> {
     width: T,
 }
 
-impl<T: Scalar> Default for TipKnots<T> {
-    fn default() -> Self {
-        Self {
-            pieces: [[T::ZERO; 6]; 5],
-            width: T::ZERO,
-        }
-    }
-}
-
 impl<T: Scalar> TipKnots<T> {
     /// Places the knots one at a time where the samples are: each cuts the
     /// interval between neighbouring points (the ends included, q = 0 at
