@@ -581,4 +581,58 @@ mod tests {
         assert!((r.x - (1.0 - 1e-4)).abs() < 1e-9);
         assert!(r.iterations <= f64::MAX_ROOT_ITERATIONS);
     }
+
+    /// The tip knots on rest(x) = x³ (1 + 3x + 10x⁴), w = 1 (cubic at the
+    /// tip, then far from it; the true inverse by bisection): the guess
+    /// passes through each knot, never decreases in q, stays in [0, w] (NaN
+    /// and out-of-range q included), lands within 5e-4 of the target's area
+    /// fraction (measured: 2.1e-4) and within 3e-3 of the inverse (2.0e-3,
+    /// in the tip's interval).
+    #[test]
+    fn tip_knots_interpolate_the_inverse_monotonically() {
+        let rest = |x: f64| x * x * x * (1.0 + 3.0 * x + 10.0 * x.powi(4));
+        let d_rest = |x: f64| x * x * (3.0 + 12.0 * x + 70.0 * x.powi(4));
+        let span = rest(1.0);
+        // dx/dq = 3q² span / rest'(x).
+        let knot = |x: f64| {
+            let q = (rest(x) / span).cbrt();
+            (q, 3.0 * q * q * span / d_rest(x))
+        };
+        let k = TipKnots::place(1.0f64, knot(1.0).1, knot);
+        let inverse = |q: f64| {
+            let target = q * q * q * span;
+            let (mut lo, mut hi) = (0.0f64, 1.0f64);
+            for _ in 0..100 {
+                let m = 0.5 * (lo + hi);
+                if rest(m) < target {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        for (x, q) in k.knots() {
+            assert!((k.guess(q) - x).abs() <= 1e-15, "{x} {q}");
+        }
+        let (mut prev, mut worst) = (0.0f64, 0.0f64);
+        for i in 0..=2000 {
+            let q = i as f64 / 2000.0;
+            let g = k.guess(q);
+            assert!(
+                g >= prev && (0.0..=1.0).contains(&g),
+                "{q}: {g} after {prev}"
+            );
+            // What a sample sees: the area fraction at the guess against
+            // the target's (and x against the inverse, loosely: the tip's
+            // interval, with its secant slope, holds almost no area).
+            worst = worst.max((rest(g) / span - q * q * q).abs());
+            assert!((g - inverse(q)).abs() <= 3e-3, "{q}: {g}");
+            prev = g;
+        }
+        assert!(worst <= 5e-4, "worst area fraction error {worst}");
+        for q in [f64::NAN, -1.0, 2.0, f64::INFINITY] {
+            assert!((0.0..=1.0).contains(&k.guess(q)), "{q}");
+        }
+    }
 }
