@@ -363,7 +363,7 @@ impl<T: Scalar> TipKnots<T> {
             let (q, slope) = knot(x);
             // Shift pts[i + 1..n] up by one and put the knot at i + 1.
             for j in (i + 2..=n).rev() {
-                if let (Some(&p), Some(_)) = (pts.get(j - 1), pts.get(j)) {
+                if let Some(&p) = pts.get(j - 1) {
                     if let Some(d) = pts.get_mut(j) {
                         *d = p;
                     }
