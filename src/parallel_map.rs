@@ -18,8 +18,8 @@
 use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor,
-    RootOptions,
+    lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
+    solve_monotone_to_floor, RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
 use crate::special::{asin_minus_x, x_plus_sin_root, x_plus_sin_root_guess};
@@ -33,8 +33,9 @@ pub struct ParallelMap<T> {
     phi_max: T,
     /// Ellipse + lune: A(φ_u), where the lune part of the partial area ends.
     area_at_phi_u: T,
-    /// Lune only: a = 3 − k of the first-guess model (see `lune_guess`).
-    lune_shape: T,
+    /// Lune only: the first-guess model of [`lune_end_guess`] (see
+    /// `lune_guess`).
+    lune_model: [T; 5],
     /// Ellipse + lune below the tangency: the first-guess model built from
     /// the normalised slopes A'(0) φ_u / A(φ_u) and A'(φ_u) φ_u / A(φ_u)
     /// (see `lower_guess`).
@@ -60,7 +61,7 @@ impl<T: Scalar> ParallelMap<T> {
             cap,
             phi_max,
             area_at_phi_u: T::ZERO,
-            lune_shape: T::ZERO,
+            lune_model: [T::ZERO; 5],
             lower_model: [T::ZERO; 3],
             options: RootOptions::default(),
         };
@@ -98,14 +99,36 @@ impl<T: Scalar> ParallelMap<T> {
             }
         }
         if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
-            // k = A'(0) φ_u / A_max with A'(0) = w(0) sin α, the chord at
-            // y = 0 being w(0) = sin²(α + β)/(1 + cos(α + β)) (z_ell = sin(α + β),
-            // ρ = 1, x_ell = x_e + a_x = cos(α + β)).
+            // The model of `lune_end_model` in v = φ/φ_u from the lune's
+            // Taylor data (§4, closed forms; each ratio to A_max is formed
+            // before the powers of φ_u, so that a tiny cap cannot overflow):
+            // - the chord at y = 0 is w₀ = 1 − cos(α + β) =
+            //   sin²(α + β)/(1 + cos(α + β)) (x_e + a_x = cos(α + β)), and
+            //   A'(0) = w₀ sin α;
+            // - A‴(0) = sin α (w″(0) sin²α − w₀), where w = sqrt(1 − y²) −
+            //   x_e − a_x sqrt(1 − y²/a_y²) gives w″(0) = |sin β|/sin α − 1:
+            //   A‴(0) = −sin α [sin α (sin α − |sin β|) + w₀], with
+            //   sin α − |sin β| = P²/(sin α + |sin β|), P² = sin(α + β) sin(α − β);
+            // - at the tip w ≈ ½ W (y_l − y)², W = w″(y_l) =
+            //   |sin β|/(sin α cos³φ_u) − 1/x_l³, and y_l − y ≈ sin α cos φ_u
+            //   (φ_u − φ), so A_max − A ≈ D (φ_u − φ)³ with
+            //   D = W sin³α cos³φ_u / 6 = |sin β| (sin²α − sin²β)/6 = |sin β| P²/6
+            //   (sin α cos φ_u = cos α |sin β|/cos β, x_l = cos α/cos β).
             let e = cap.ellipse();
+            let (sa, _) = cap.sin_cos_alpha();
+            let sb = cap.sin_cos_beta().0.abs();
             let cos_sum = e.centre_x + e.semi_x;
-            let d0 = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum) * e.semi_y;
-            let k = d0 * cap.phi_u() / cap.half_lune();
-            map.lune_shape = (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
+            let w0 = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
+            let p = cap.tangency_p();
+            let p2 = p * p;
+            let pu = cap.phi_u();
+            let pu3 = pu * pu * pu;
+            let half = cap.half_lune();
+            let k = w0 * sa / half * pu;
+            let d3 = -sa * (sa * p2 / (sa + sb) + w0);
+            let g3 = d3 / half * pu3;
+            let closure = sb * p2 / (T::from_f64(6.0) * half) * pu3;
+            map.lune_model = lune_end_model(k, g3, closure);
         }
     }
 
@@ -302,11 +325,11 @@ impl<T: Scalar> ParallelMap<T> {
         Vec3::new(x.min(rho), (sa * sp).copysign(sign), z)
     }
 
-    /// First guess on a lune: [`cubic_end_guess`] on v = φ/φ_u with the
-    /// lune's slope k = A'(0) φ_u / A_max (a = 3 − k, A'(0) = 2 sin α
-    /// sin²((α+β)/2)).
+    /// First guess on a lune: [`lune_end_guess`] on v = φ/φ_u, with the
+    /// model formed at set-up from the lune's slope and third derivative at
+    /// y = 0 and its cubic closure at the tip (`set_up_partial`).
     fn lune_guess(&self, g: T) -> T {
-        cubic_end_guess(g, self.lune_shape) * self.cap.phi_u()
+        lune_end_guess(g, self.lune_model) * self.cap.phi_u()
     }
 
     /// First guess below the tangency of an ellipse + lune:
@@ -526,5 +549,163 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
             T::HALF
         };
         Some([s.clamp01(), t.clamp01()])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::format;
+    use std::vec::Vec;
+
+    /// A lune's half area A(φ) = ∫₀^φ w(sin α sin φ') sin α cos φ' dφ' from
+    /// the chord of MATH.md §4 (w = 2ρ sin²((β + γ)/2), cos γ = cos α/ρ,
+    /// sin γ = sqrt((sin α − y)(sin α + y))/ρ), independent of the map's
+    /// closed forms: the integrand, and A on a fine grid by composite
+    /// Simpson (cumulative), inverted by cubic Hermite interpolation.
+    struct LuneTruth {
+        alpha: f64,
+        beta: f64,
+        phi_u: f64,
+        grid: Vec<(f64, f64, f64)>,
+    }
+
+    impl LuneTruth {
+        fn density(&self, phi: f64) -> f64 {
+            let (sa, ca) = self.alpha.sin_cos();
+            let y = sa * phi.sin();
+            let rho = (1.0 - y * y).sqrt();
+            let gamma = (((sa - y) * (sa + y)).max(0.0).sqrt() / rho).atan2(ca / rho);
+            let w = 2.0 * rho * ((self.beta + gamma) * 0.5).sin().powi(2);
+            w * sa * phi.cos()
+        }
+
+        fn new(alpha: f64, beta: f64) -> Self {
+            let p = ((alpha + beta).sin() * (alpha - beta).sin()).sqrt();
+            let phi_u = p.atan2(alpha.cos() * beta.sin().abs());
+            let mut t = LuneTruth {
+                alpha,
+                beta,
+                phi_u,
+                grid: Vec::new(),
+            };
+            let n = 4000;
+            let h = phi_u / n as f64;
+            let mut area = 0.0;
+            t.grid.push((0.0, 0.0, t.density(0.0)));
+            for i in 0..n {
+                let (x0, x1) = (i as f64 * h, (i + 1) as f64 * h);
+                area +=
+                    h / 6.0 * (t.density(x0) + 4.0 * t.density(0.5 * (x0 + x1)) + t.density(x1));
+                t.grid.push((x1, area, t.density(x1)));
+            }
+            t
+        }
+
+        fn half_area(&self) -> f64 {
+            self.grid.last().unwrap().1
+        }
+
+        /// φ with A(φ) = g A_max.
+        fn inverse(&self, g: f64) -> f64 {
+            let target = g * self.half_area();
+            let i = self
+                .grid
+                .partition_point(|p| p.1 < target)
+                .clamp(1, self.grid.len() - 1);
+            let ((x0, a0, d0), (x1, a1, d1)) = (self.grid[i - 1], self.grid[i]);
+            let h = x1 - x0;
+            // Newton on the cubic Hermite piece through both ends.
+            let mut x = x0 + h * 0.5;
+            for _ in 0..30 {
+                let s = (x - x0) / h;
+                let (h00, h10, h01, h11) = (
+                    2.0 * s.powi(3) - 3.0 * s * s + 1.0,
+                    s.powi(3) - 2.0 * s * s + s,
+                    -2.0 * s.powi(3) + 3.0 * s * s,
+                    s.powi(3) - s * s,
+                );
+                let a = h00 * a0 + h10 * h * d0 + h01 * a1 + h11 * h * d1;
+                let d = self.density(x).max(1e-300);
+                x = (x - (a - target) / d).clamp(x0, x1);
+            }
+            x
+        }
+    }
+
+    /// The lune model's Taylor data against the independent integral: the
+    /// slope at φ = 0 (from the chord there), the third derivative (a
+    /// central difference of the integrand) and the tip's cubic closure
+    /// A_max − A ≈ D (φ_u − φ)³ (from the integrand, ≈ 3D (φ_u − φ)² near the
+    /// tip), each as `lune_end_model` holds it.
+    #[test]
+    fn lune_model_matches_the_lunes_taylor_data() {
+        for alpha in [0.01, 0.1, 0.4, 1.0, 1.5] {
+            for rel in [0.1, 0.3, 0.5, 0.7, 0.9, 0.99] {
+                let beta = -alpha * rel;
+                let truth = LuneTruth::new(alpha, beta);
+                let map = ParallelMap::new(Cap::from_angles(alpha, beta).unwrap());
+                let [p1, p2, p3, p4, p5] = map.lune_model;
+                let half = truth.half_area();
+                let pu = truth.phi_u;
+                let k = 3.0 - p1;
+                let g3 = 6.0 * (3.0 * (p2 - p1) + 1.0 - p3);
+                let closure = 1.0 + p1 + p2 + p3 + p4 + p5;
+                let k_truth = truth.density(0.0) * pu / half;
+                let h = 1e-3 * pu;
+                let d2 = (2.0 * truth.density(h) - 2.0 * truth.density(0.0)) / (h * h);
+                let g3_truth = d2 * pu.powi(3) / half;
+                // Richardson on the O(δ) error of the tip estimate.
+                let tip = |delta: f64| {
+                    truth.density(pu - delta) / (3.0 * delta * delta) * pu.powi(3) / half
+                };
+                let c_truth = 2.0 * tip(1e-4 * pu) - tip(2e-4 * pu);
+                let at = format!("α={alpha} β={beta}");
+                assert!(
+                    (k - k_truth).abs() <= 1e-9 * k_truth,
+                    "k {k} {k_truth} {at}"
+                );
+                assert!(
+                    (g3 - g3_truth).abs() <= 1e-5 * g3_truth.abs().max(1.0),
+                    "g3 {g3} {g3_truth} {at}"
+                );
+                assert!(
+                    (closure - c_truth).abs() <= 1e-3 * c_truth,
+                    "closure {closure} {c_truth} {at}"
+                );
+            }
+        }
+    }
+
+    /// The first guess on a lune against the independent inverse: within
+    /// 5e-4 φ_u on lunes with α ≤ 0.6 and |β|/α ≥ 0.2 (measured: 4e-4),
+    /// within 1e-3 φ_u at |β|/α = 0.1 (7e-4; the closure turns quartic as
+    /// β → 0) and within 0.02 φ_u up to α = 1.5 (0.014). The
+    /// two-coefficient model of `cubic_end_guess` that it replaced was off
+    /// by up to 0.035 φ_u (0.03 at |β|/α = 0.1, 2e-3 at 0.9).
+    #[test]
+    fn lune_first_guess_is_close_to_the_inverse() {
+        for alpha in [0.01, 0.1, 0.3, 0.6, 1.0, 1.5] {
+            for rel in [0.1, 0.2, 0.4, 0.6, 0.8, 0.95] {
+                let beta = -alpha * rel;
+                let truth = LuneTruth::new(alpha, beta);
+                let map = ParallelMap::new(Cap::from_angles(alpha, beta).unwrap());
+                let bound = if alpha > 0.6 {
+                    0.02
+                } else if rel < 0.2 {
+                    1e-3
+                } else {
+                    5e-4
+                };
+                let mut worst = 0.0f64;
+                for i in 1..100 {
+                    let g = i as f64 / 100.0;
+                    worst = worst.max((map.lune_guess(g) - truth.inverse(g)).abs() / truth.phi_u);
+                }
+                std::println!("α={alpha} β={beta}: {worst:.2e}");
+                assert!(worst <= bound, "α={alpha} β={beta}: {worst:e} > {bound:e}");
+            }
+        }
     }
 }

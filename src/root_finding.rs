@@ -467,6 +467,66 @@ pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
     v
 }
 
+/// The per-cap model of [`lune_end_guess`] for an area g(v) (normalised,
+/// v ∈ [0, 1]) that is odd about its start and closes cubically at its end,
+/// 1 − g ≈ C (1 − v)³ (a lune in the parallel map, MATH.md §6):
+/// 1 − g = (1 − v)³ P(v), P(v) = 1 + p₁ v + … + p₅ v⁵, whose coefficients
+/// match the area's Taylor data at both ends. Expanding (1 − v)³ P(v), the
+/// coefficient of vⁿ is pₙ − 3pₙ₋₁ + 3pₙ₋₂ − pₙ₋₃, so
+///
+/// - slope k = g′(0): p₁ = 3 − k (clamped to [−1, 3], as for
+///   [`cubic_end_guess`]);
+/// - no v² term (odd): p₂ = 3p₁ − 3;
+/// - g‴(0) = g₃: p₃ = 3p₂ − 3p₁ + 1 − g₃/6;
+/// - no v⁴ term (odd): p₄ = 3p₃ − 3p₂ + p₁;
+/// - the closure's coefficient C = P(1): p₅ = C − (1 + p₁ + p₂ + p₃ + p₄).
+///
+/// Non-finite g₃ or C (a degenerate cap) give the two-coefficient model of
+/// [`cubic_end_guess`]. Formed once at set-up.
+#[inline]
+pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
+    let three = T::from_f64(3.0);
+    let p1 = if k.is_finite() {
+        (three - k).clamp_to(-T::ONE, three)
+    } else {
+        T::ZERO
+    };
+    let p2 = three * p1 - three;
+    if !(g3.is_finite() && closure.is_finite()) {
+        return [p1, p2, T::ZERO, T::ZERO, T::ZERO];
+    }
+    let p3 = three * (p2 - p1) + T::ONE - g3 / T::from_f64(6.0);
+    let p4 = three * (p3 - p2) + p1;
+    let p5 = closure - (T::ONE + p1 + p2 + p3 + p4);
+    [p1, p2, p3, p4, p5]
+}
+
+/// The first guess v ∈ [0, 1] with g(v) = g for the model of
+/// [`lune_end_model`]: three Newton steps on (1 − v)³ P(v) = 1 − g from the
+/// pure closure's v = 1 − (1 − g)^(1/3) (a fourth changes the guess by
+/// less than 1e-6 of the extent), each clamped to [0, 1] and skipped where
+/// the model is not decreasing. No transcendental function but one cube
+/// root.
+#[inline]
+pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
+    let target = T::ONE - g.clamp01();
+    let three = T::from_f64(3.0);
+    let four = T::from_f64(4.0);
+    let five = T::from_f64(5.0);
+    let mut v = T::ONE - target.cbrt();
+    for _ in 0..3 {
+        let w = T::ONE - v;
+        let p = T::ONE + v * (p1 + v * (p2 + v * (p3 + v * (p4 + v * p5))));
+        let dp = p1 + v * (T::TWO * p2 + v * (three * p3 + v * (four * p4 + v * five * p5)));
+        let f = w * w * w * p - target;
+        let df = w * w * (w * dp - three * p);
+        if df < T::ZERO {
+            v = (v - f / df).clamp_to(T::ZERO, T::ONE);
+        }
+    }
+    v
+}
+
 /// The per-cap model of [`odd_quartic_guess`] for an area that is odd about
 /// its start (symmetric region, MATH.md §6) with normalised slopes k₀ at
 /// v = 0 and k₁ at v = 1 (slope · extent / total): [k₀, c₃, c₄] of

@@ -261,3 +261,41 @@ fn radial_ellipse_and_lune_takes_one_evaluation() {
         assert!(largest <= 2, "{name}: {largest}");
     }
 }
+
+/// The parallel map's lunes start from a first guess that matches the
+/// area's slope and third derivative at y = 0 and its cubic closure at the
+/// tip (MATH.md §4, §6), close enough for one Halley step in f32: over a
+/// grid of lunes from tiny to α = 1 and from thick to thin, the f32 mean is
+/// at most 1.1 evaluations per sample and no sample takes more than two;
+/// f64, with its extra digits, at most 1.8 and 3 (measured: 1.000 and 1;
+/// 1.52 and 2). The two-coefficient guess before it took 1.46 in f32 here.
+#[test]
+fn parallel_lune_takes_one_evaluation_in_f32() {
+    fn grid<T: Scalar>() -> (f64, u32) {
+        let (mut total, mut n, mut largest) = (0u64, 0u64, 0u32);
+        for a in [1e-4, 1e-3, 0.01, 0.1, 0.3, 0.5, 1.0] {
+            for rel in [0.05, 0.2, 0.4, 0.6, 0.8, 0.95, 0.999] {
+                let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(-a * rel)) else {
+                    continue;
+                };
+                let map = ParallelMap::new(cap);
+                for u in jittered(8, || T::HALF) {
+                    if let Some(s) = map.sample(u) {
+                        total += s.iterations as u64;
+                        largest = largest.max(s.iterations);
+                        n += 1;
+                    }
+                }
+            }
+        }
+        (total as f64 / n as f64, largest)
+    }
+    for (name, (mean, largest), bounds) in [
+        ("f32", grid::<f32>(), (1.1, 2)),
+        ("f64", grid::<f64>(), (1.8, 3)),
+    ] {
+        println!("parallel lune {name}: mean {mean:.3}, largest {largest}");
+        assert!(mean <= bounds.0, "{name}: {mean}");
+        assert!(largest <= bounds.1, "{name}: {largest}");
+    }
+}
