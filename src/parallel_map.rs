@@ -100,8 +100,9 @@ impl<T: Scalar> ParallelMap<T> {
         }
         if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
             // The model of `lune_end_model` in v = φ/φ_u from the lune's
-            // Taylor data (§4, closed forms; each ratio to A_max is formed
-            // before the powers of φ_u, so that a tiny cap cannot overflow):
+            // Taylor data (§4, closed forms; each is divided by A_max before
+            // it is multiplied by powers of φ_u, so that a tiny cap's
+            // A_max ~ α³ cannot overflow them):
             // - the chord at y = 0 is w₀ = 1 − cos(α + β) =
             //   sin²(α + β)/(1 + cos(α + β)) (x_e + a_x = cos(α + β)), and
             //   A'(0) = w₀ sin α;
@@ -123,11 +124,11 @@ impl<T: Scalar> ParallelMap<T> {
             let p2 = p * p;
             let pu = cap.phi_u();
             let pu3 = pu * pu * pu;
-            let half = cap.half_lune();
-            let k = w0 * sa / half * pu;
+            let inv_half = T::ONE / cap.half_lune();
+            let k = w0 * sa * inv_half * pu;
             let d3 = -sa * (sa * p2 / (sa + sb) + w0);
-            let g3 = d3 / half * pu3;
-            let closure = sb * p2 / (T::from_f64(6.0) * half) * pu3;
+            let g3 = d3 * inv_half * pu3;
+            let closure = sb * p2 * T::from_f64(1.0 / 6.0) * inv_half * pu3;
             map.lune_model = lune_end_model(k, g3, closure);
         }
     }
@@ -680,7 +681,7 @@ mod tests {
 
     /// The first guess on a lune against the independent inverse: within
     /// 5e-4 φ_u on lunes with α ≤ 0.6 and |β|/α ≥ 0.2 (measured: 4e-4),
-    /// within 1e-3 φ_u at |β|/α = 0.1 (7e-4; the closure turns quartic as
+    /// within 1e-3 φ_u at |β|/α = 0.1 (8.5e-4; the closure turns quartic as
     /// β → 0) and within 0.02 φ_u up to α = 1.5 (0.014). The
     /// two-coefficient model of `cubic_end_guess` that it replaced was off
     /// by up to 0.035 φ_u (0.03 at |β|/α = 0.1, 2e-3 at 0.9).

@@ -495,18 +495,20 @@ pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
     if !(g3.is_finite() && closure.is_finite()) {
         return [p1, p2, T::ZERO, T::ZERO, T::ZERO];
     }
-    let p3 = three * (p2 - p1) + T::ONE - g3 / T::from_f64(6.0);
+    let p3 = three * (p2 - p1) + T::ONE - g3 * T::from_f64(1.0 / 6.0);
     let p4 = three * (p3 - p2) + p1;
     let p5 = closure - (T::ONE + p1 + p2 + p3 + p4);
     [p1, p2, p3, p4, p5]
 }
 
 /// The first guess v ∈ [0, 1] with g(v) = g for the model of
-/// [`lune_end_model`]: three Newton steps on (1 − v)³ P(v) = 1 − g from the
-/// pure closure's v = 1 − (1 − g)^(1/3) (a fourth changes the guess by
-/// less than 1e-6 of the extent), each clamped to [0, 1] and skipped where
-/// the model is not decreasing. No transcendental function but one cube
-/// root.
+/// [`lune_end_model`]: two Newton steps on (1 − v)³ P(v) = 1 − g from the
+/// pure closure's v = 1 − (1 − g)^(1/3), each clamped to [0, 1] and skipped
+/// where the model is not decreasing. No transcendental function but one
+/// cube root. A third step brings the guess from within 3e-4 to within
+/// 1e-5 of the model's root on thin lunes, but its latency (every later
+/// operation of the sample waits on it) cost more than the evaluations it
+/// saved: f32 lunes 1.001 → 1.000 evaluations per sample, +10 % in time.
 #[inline]
 pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
     let target = T::ONE - g.clamp01();
@@ -514,7 +516,7 @@ pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T
     let four = T::from_f64(4.0);
     let five = T::from_f64(5.0);
     let mut v = T::ONE - target.cbrt();
-    for _ in 0..3 {
+    for _ in 0..2 {
         let w = T::ONE - v;
         let p = T::ONE + v * (p1 + v * (p2 + v * (p3 + v * (p4 + v * p5))));
         let dp = p1 + v * (T::TWO * p2 + v * (three * p3 + v * (four * p4 + v * five * p5)));

@@ -268,7 +268,7 @@ fn radial_ellipse_and_lune_takes_one_evaluation() {
 /// grid of lunes from tiny to α = 1 and from thick to thin, the f32 mean is
 /// at most 1.1 evaluations per sample and no sample takes more than two;
 /// f64, with its extra digits, at most 1.8 and 3 (measured: 1.000 and 1;
-/// 1.52 and 2). The two-coefficient guess before it took 1.46 in f32 here.
+/// 1.64 and 3). The two-coefficient guess before it took 1.46 in f32 here.
 #[test]
 fn parallel_lune_takes_one_evaluation_in_f32() {
     fn grid<T: Scalar>() -> (f64, u32) {
