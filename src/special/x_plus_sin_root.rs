@@ -5,7 +5,21 @@
 //! (MATH.md §4): with y = a_y sin φ the slice below height y has area
 //! ½ a_x a_y (2φ + sin 2φ)/2, the same equation for every ellipse (§6).
 //!
-//! *Method.* The first guess φ₀: up to c = 3π/4 (three quarters of the
+//! *Method (f32-class precision).* No iteration: φ, sin φ and cos φ are
+//! each a polynomial of degree 6, evaluated in f64 and rounded once. Up to
+//! c = 0.6π they are odd or even in c (φ/c, sin φ / c and cos φ in c²,
+//! so that tiny c keep their relative precision); beyond, where the root
+//! closes on π/2 like the cube root of d = π − c, they are smooth in
+//! q = (6d)^(1/3): e/q, cos φ / q and sin φ in q², with e = π − 2φ (the
+//! remainder d taken from the caller, exact near c = π). The fits
+//! (`tools/fit_x_plus_sin_root.py`: least maximum relative error against
+//! the root at 40 digits) are within 8.7e-9 relative, under a tenth of an
+//! f32 ulp. A sample's chain then has no sine, cosine, step or division
+//! before its point, and a cube root only beyond 0.6π (f32 full caps of the
+//! parallel map −26 % in time against the guess, sin/cos pair and Halley
+//! step below, which f32 used before).
+//!
+//! *Method (f64 and wider).* The first guess φ₀: up to c = 3π/4 (three quarters of the
 //! samples of a full cap) the odd polynomial φ₀ = c/4 + c³ Q(c²), Q of
 //! degree 5, fitted for least relative error with the leading term c/4
 //! fixed (relative error ≤ 6.1e-7, absolute ≤ 4.2e-7: no cube root, and
@@ -26,10 +40,11 @@
 //! bound of the root, where the slice's density 4 cos²φ is small enough that
 //! the area fraction is off by less than 1.3e-6 · cos²φ.
 //!
-//! *Error bound.* |φ − φ*| ≤ 1e-15 (f64) where the residual is resolved,
-//! else ≤ 2e-6; the area fraction within a few ulps of c (f32 and f64, tested
-//! against an f64 bisection of the same equation and against mpmath through
-//! the maps).
+//! *Error bound.* f32: φ, sin φ and cos φ within 0.6 ulp (measured 0.57,
+//! 0.54 and 0.52 on 200 000 points against f64 roots computed without the
+//! fits). f64: |φ − φ*| ≤ 1e-15 where the residual is resolved, else
+//! ≤ 2e-6; the area fraction within a few ulps of c (tested against an f64
+//! bisection of the same equation and against mpmath through the maps).
 //!
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
@@ -102,6 +117,108 @@ pub(crate) fn first_guess<T: Scalar>(c: T, d: T) -> T {
     }
 }
 
+/// Where the f32 method switches from c to the remainder: c = 0.6π.
+const C_SPLIT_F32: f64 = 0.6 * core::f64::consts::PI;
+
+/// f32 method, c ≤ 0.6π: φ/c as a polynomial in c² (max relative error 8.72e-09).
+const PHI_LOW: [f64; 7] = [
+    0.25000000216496215,
+    0.005208275607704096,
+    0.0002606657271070559,
+    1.6265114152579724e-5,
+    1.4976171937587336e-6,
+    -1.651709669175924e-8,
+    2.5308117074432396e-8,
+];
+
+/// f32 method, c ≤ 0.6π: sin φ / c in c² (max relative error 2.29e-09).
+const SIN_LOW: [f64; 7] = [
+    0.25000000056915145,
+    0.002604151544326251,
+    0.00010585937812677371,
+    5.866240930650991e-6,
+    4.7052556627284115e-7,
+    -3.3480534220967547e-10,
+    6.8526115821163184e-9,
+];
+
+/// f32 method, c ≤ 0.6π: cos φ in c² (max relative error 8.35e-09).
+const COS_LOW: [f64; 7] = [
+    0.9999999917102391,
+    -0.03124978495137807,
+    -0.001140231568476384,
+    -6.401325043867301e-5,
+    -5.51543429866544e-6,
+    4.9332011528245025e-8,
+    -8.824739302518051e-8,
+];
+
+/// f32 method, c > 0.6π: e/q in w = q², e = π − 2φ, q = (6(π − c))^(1/3) (max relative error 4.87e-09).
+const E_HIGH: [f64; 7] = [
+    1.0000000049003248,
+    0.016666546870205978,
+    0.0007147632869095148,
+    3.8975344885566136e-5,
+    2.982299215365903e-6,
+    1.3381526486039758e-9,
+    3.736214311587042e-8,
+];
+
+/// f32 method, c > 0.6π: cos φ / q in w (max relative error 5.54e-09).
+const COS_HIGH: [f64; 7] = [
+    0.4999999972116944,
+    -0.012499933438822872,
+    -0.0004243677127847888,
+    -2.1631052563065903e-5,
+    -1.6003004721005284e-6,
+    -9.846291921324884e-10,
+    -1.9510797917816344e-8,
+];
+
+/// f32 method, c > 0.6π: sin φ in w (max relative error 6.27e-09).
+const SIN_HIGH: [f64; 7] = [
+    0.9999999936886752,
+    -0.1249998586855651,
+    -0.0015630266961189066,
+    -6.064426915755102e-5,
+    -3.679792181729735e-6,
+    -2.7723480001439023e-8,
+    -3.627217304678215e-8,
+];
+
+/// p(x) = Σ pₖ xᵏ by Horner's rule.
+#[inline(always)]
+fn horner(p: &[f64; 7], x: f64) -> f64 {
+    let mut acc = 0.0;
+    for &k in p.iter().rev() {
+        acc = acc * x + k;
+    }
+    acc
+}
+
+/// The f32 method (see the module documentation): (φ, sin φ, cos φ) from
+/// the fits, in f64, for c ∈ (0, π) with d = π − c.
+#[inline]
+fn direct_in_f64(c: f64, d: f64) -> (f64, f64, f64) {
+    if c <= C_SPLIT_F32 {
+        let u = c * c;
+        (
+            c * horner(&PHI_LOW, u),
+            c * horner(&SIN_LOW, u),
+            horner(&COS_LOW, u),
+        )
+    } else {
+        let q = <f64 as Scalar>::cbrt(6.0 * d);
+        let w = q * q;
+        let e = q * horner(&E_HIGH, w);
+        (
+            core::f64::consts::FRAC_PI_2 - 0.5 * e,
+            horner(&SIN_HIGH, w),
+            q * horner(&COS_HIGH, w),
+        )
+    }
+}
+
 /// Solves 2φ + sin 2φ = `c` for φ ∈ [0, π/2], given also the remainder
 /// `d` = π − c (formed by the caller without cancellation); see the module
 /// documentation.
@@ -112,6 +229,16 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     }
     if !(d > T::ZERO) {
         return HalfAngleRoot::at_right_angle();
+    }
+    if T::EPSILON > T::from_f64(1e-10) {
+        // f32-class precision: the fits, in f64, are below an eighth of its
+        // ulp; no sine, cosine or step.
+        let (phi, sp, cp) = direct_in_f64(c.to_f64(), d.to_f64());
+        return HalfAngleRoot {
+            phi: T::from_f64(phi).clamp_to(T::ZERO, T::FRAC_PI_2),
+            sin: T::from_f64(sp).clamp01(),
+            cos: T::from_f64(cp).clamp01(),
+        };
     }
     let phi0 = first_guess(c, d);
     let (sp, cp) = phi0.sin_cos();
@@ -140,6 +267,7 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::x_plus_sin_root;
     use core::f64::consts::PI;
 
@@ -210,6 +338,83 @@ mod tests {
         }
         assert!(worst_abs < 1.75e-6, "{worst_abs}");
         assert!(worst_rel < 6.2e-7, "{worst_rel}");
+    }
+
+    /// e = π − 2φ from the remainder d = π − c: e − sin e = d, by Newton on
+    /// the series Σ (−1)ᵏ e^(2k+3)/(2k+3)! (no cancellation; d ≤ π/2).
+    fn e_from_remainder(d: f64) -> f64 {
+        let mut e = (6.0 * d).cbrt();
+        for _ in 0..50 {
+            let (mut term, mut f, mut df) = (e * e * e / 6.0, 0.0, 0.0);
+            for k in 0..30 {
+                f += term;
+                df += term * (2 * k + 3) as f64 / e;
+                term *= -e * e / (((2 * k + 4) * (2 * k + 5)) as f64);
+            }
+            e -= (f - d) / df;
+        }
+        e
+    }
+
+    /// The f32 method (fits evaluated in f64, no step) against f64 truths
+    /// independent of the fits (bisection in c up to c = 0.6π, Newton on the
+    /// series in the remainder d above, each from the input the method
+    /// takes there, as the two f32 inputs need not add up to π): φ, sin φ
+    /// and cos φ each within 0.6 ulp of their f32 values (relative: near
+    /// c = 0 and c = π, sin φ and cos φ are tiny), on 200 000 points and at
+    /// powers of ten towards both ends.
+    #[test]
+    fn f32_method_is_within_an_ulp() {
+        let ulps = |got: f32, truth: f64| {
+            let ulp = f32::EPSILON as f64 * truth.abs().max(f32::MIN_POSITIVE as f64);
+            (got as f64 - truth).abs() / ulp
+        };
+        let mut worst = [0.0f64; 3];
+        let mut check = |c: f32, d: f32| {
+            let truth = if (c as f64) <= super::C_SPLIT_F32 {
+                let phi = bisect(c as f64);
+                [phi, phi.sin(), phi.cos()]
+            } else {
+                let e = e_from_remainder(d as f64);
+                [PI / 2.0 - e / 2.0, (e / 2.0).cos(), (e / 2.0).sin()]
+            };
+            let r = x_plus_sin_root(c, d);
+            for (k, got) in [r.phi, r.sin, r.cos].into_iter().enumerate() {
+                worst[k] = worst[k].max(ulps(got, truth[k]));
+            }
+        };
+        for k in 1..200_000 {
+            let g = k as f64 / 200_000.0;
+            check((PI * g) as f32, (PI * (1.0 - g)) as f32);
+        }
+        for e in 1..=30 {
+            let small = 10f64.powi(-e);
+            check(small as f32, (PI - small) as f32);
+            check((PI - small) as f32, small as f32);
+        }
+        std::println!("worst ulps (φ, sin φ, cos φ): {worst:.3?}");
+        assert!(worst.iter().all(|&w| w <= 0.6), "{worst:?}");
+    }
+
+    /// The f32 method is monotone where its branches meet (c = 0.6π): over
+    /// the 20 000 f32 values of c around it, φ and sin φ never decrease
+    /// and cos φ never increases.
+    #[test]
+    fn f32_method_is_monotone_across_the_split() {
+        let mut c = (0.6 * PI) as f32;
+        for _ in 0..10_000 {
+            c = f32::from_bits(c.to_bits() - 1);
+        }
+        let mut prev = x_plus_sin_root(c, (PI - c as f64) as f32);
+        for _ in 0..20_000 {
+            c = f32::from_bits(c.to_bits() + 1);
+            let r = x_plus_sin_root(c, (PI - c as f64) as f32);
+            assert!(
+                r.phi >= prev.phi && r.sin >= prev.sin && r.cos <= prev.cos,
+                "{c}"
+            );
+            prev = r;
+        }
     }
 
     #[test]
