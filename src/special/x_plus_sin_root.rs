@@ -5,8 +5,10 @@
 //! (MATH.md §4): with y = a_y sin φ the slice below height y has area
 //! ½ a_x a_y (2φ + sin 2φ)/2, the same equation for every ellipse (§6).
 //!
-//! *Method (f32-class precision).* No iteration: φ, sin φ and cos φ are
-//! each a polynomial of degree 6, evaluated in f64 and rounded once. Up to
+//! *Method (f32-class precision, on targets with f64 in hardware).* No
+//! iteration: φ, sin φ and cos φ are each a polynomial of degree 6,
+//! evaluated in f64 and rounded once (evaluated in f32 they would be off by
+//! up to 3.4 ulp and not monotone where the branches meet). Up to
 //! c = 0.6π they are odd or even in c (φ/c, sin φ / c and cos φ in c²,
 //! so that tiny c keep their relative precision); beyond, where the root
 //! closes on π/2 like the cube root of d = π − c, they are smooth in
@@ -19,7 +21,8 @@
 //! parallel map −26 % in time against the guess, sin/cos pair and Halley
 //! step below, which f32 used before).
 //!
-//! *Method (f64 and wider).* The first guess φ₀: up to c = 3π/4 (three quarters of the
+//! *Method (f64 and wider; f32 on targets without f64 in hardware).* The
+//! first guess φ₀: up to c = 3π/4 (three quarters of the
 //! samples of a full cap) the odd polynomial φ₀ = c/4 + c³ Q(c²), Q of
 //! degree 5, fitted for least relative error with the leading term c/4
 //! fixed (relative error ≤ 6.1e-7, absolute ≤ 4.2e-7: no cube root, and
@@ -40,9 +43,10 @@
 //! bound of the root, where the slice's density 4 cos²φ is small enough that
 //! the area fraction is off by less than 1.3e-6 · cos²φ.
 //!
-//! *Error bound.* f32: φ, sin φ and cos φ within 0.6 ulp (measured 0.57,
-//! 0.54 and 0.52 on 200 000 points against f64 roots computed without the
-//! fits). f64: |φ − φ*| ≤ 1e-15 where the residual is resolved, else
+//! *Error bound.* f32 by the fits: φ, sin φ and cos φ within 0.6 ulp
+//! (measured 0.57, 0.54 and 0.52 on 200 000 points against f64 roots
+//! computed without the fits); by the guess and step, the area fraction
+//! within 3e-7. f64: |φ − φ*| ≤ 1e-15 where the residual is resolved, else
 //! ≤ 2e-6; the area fraction within a few ulps of c (tested against an f64
 //! bisection of the same equation and against mpmath through the maps).
 //!
@@ -230,8 +234,8 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     if !(d > T::ZERO) {
         return HalfAngleRoot::at_right_angle();
     }
-    if T::EPSILON > T::from_f64(1e-10) {
-        // f32-class precision: the fits, in f64, are below an eighth of its
+    if F32_FITS_IN_F64 && T::EPSILON > T::from_f64(1e-10) {
+        // f32-class precision: the fits, in f64, are below a tenth of its
         // ulp; no sine, cosine or step.
         let (phi, sp, cp) = direct_in_f64(c.to_f64(), d.to_f64());
         return HalfAngleRoot {
@@ -240,6 +244,31 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
             cos: T::from_f64(cp).clamp01(),
         };
     }
+    guess_and_step(c, d)
+}
+
+/// Whether f32 roots come from the fits evaluated in f64: on targets with
+/// f64 arithmetic in hardware. Elsewhere (32-bit Arm and RISC-V
+/// microcontrollers, GPUs) f64 is emulated or slow, and f32 takes the guess
+/// and Halley step of [`guess_and_step`], whose f32 operations are native
+/// (its sine and cosine are libm's, which work in f64 internally too, but
+/// with fewer operations than the three fits).
+const F32_FITS_IN_F64: bool = cfg!(any(
+    target_arch = "x86_64",
+    target_arch = "x86",
+    target_arch = "aarch64",
+    target_arch = "wasm32",
+    target_arch = "wasm64",
+    target_arch = "riscv64",
+    target_arch = "powerpc64",
+    target_arch = "loongarch64",
+    target_arch = "s390x"
+));
+
+/// The root from the first guess, one sin/cos pair and one Halley step
+/// (the f64 method of the module documentation), for c ∈ (0, π), d = π − c.
+#[inline]
+fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     let phi0 = first_guess(c, d);
     let (sp, cp) = phi0.sin_cos();
     let spcp = sp * cp;
@@ -307,9 +336,13 @@ mod tests {
                 "{g} {} {truth}",
                 r.phi
             );
-            let r32 = x_plus_sin_root((PI * g) as f32, (PI * (1.0 - g)) as f32);
-            worst32 = worst32.max((area(r32.phi as f64) - g).abs());
-            assert!((r32.sin as f64 - (r32.phi as f64).sin()).abs() < 2e-7);
+            // f32 by both methods: the fits of this target and the guess
+            // and step of targets without hardware f64.
+            let (c32, d32) = ((PI * g) as f32, (PI * (1.0 - g)) as f32);
+            for r32 in [x_plus_sin_root(c32, d32), super::guess_and_step(c32, d32)] {
+                worst32 = worst32.max((area(r32.phi as f64) - g).abs());
+                assert!((r32.sin as f64 - (r32.phi as f64).sin()).abs() < 2e-7);
+            }
         }
         assert!(worst64 < 4e-16, "{worst64}");
         assert!(worst32 < 3e-7, "{worst32}");
@@ -378,8 +411,8 @@ mod tests {
                 let e = e_from_remainder(d as f64);
                 [PI / 2.0 - e / 2.0, (e / 2.0).cos(), (e / 2.0).sin()]
             };
-            let r = x_plus_sin_root(c, d);
-            for (k, got) in [r.phi, r.sin, r.cos].into_iter().enumerate() {
+            let r = fits(c, d);
+            for (k, got) in r.into_iter().enumerate() {
                 worst[k] = worst[k].max(ulps(got, truth[k]));
             }
         };
@@ -396,6 +429,13 @@ mod tests {
         assert!(worst.iter().all(|&w| w <= 0.6), "{worst:?}");
     }
 
+    /// The f32 method's (φ, sin φ, cos φ), rounded from the fits (as
+    /// `x_plus_sin_root` returns them on targets with f64 in hardware).
+    fn fits(c: f32, d: f32) -> [f32; 3] {
+        let (phi, s, co) = super::direct_in_f64(c as f64, d as f64);
+        [phi as f32, s as f32, co as f32]
+    }
+
     /// The f32 method is monotone where its branches meet (c = 0.6π): over
     /// the 20 000 f32 values of c around it, φ and sin φ never decrease
     /// and cos φ never increases.
@@ -405,14 +445,11 @@ mod tests {
         for _ in 0..10_000 {
             c = f32::from_bits(c.to_bits() - 1);
         }
-        let mut prev = x_plus_sin_root(c, (PI - c as f64) as f32);
+        let mut prev = fits(c, (PI - c as f64) as f32);
         for _ in 0..20_000 {
             c = f32::from_bits(c.to_bits() + 1);
-            let r = x_plus_sin_root(c, (PI - c as f64) as f32);
-            assert!(
-                r.phi >= prev.phi && r.sin >= prev.sin && r.cos <= prev.cos,
-                "{c}"
-            );
+            let r = fits(c, (PI - c as f64) as f32);
+            assert!(r[0] >= prev[0] && r[1] >= prev[1] && r[2] <= prev[2], "{c}");
             prev = r;
         }
     }
