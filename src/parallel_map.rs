@@ -22,7 +22,9 @@ use crate::root_finding::{
     solve_monotone_to_floor, RootOptions,
 };
 use crate::sampler::{Sample, Sampler};
-use crate::special::{asin_minus_x, x_plus_sin_root, x_plus_sin_root_guess};
+use crate::special::{
+    asin_minus_x, x_plus_sin_root, x_plus_sin_root_evaluations, x_plus_sin_root_guess,
+};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
@@ -368,7 +370,7 @@ impl<T: Scalar> ParallelMap<T> {
             Solved {
                 phi: r.phi,
                 sin_cos: Some((r.sin, r.cos)),
-                iterations: 1,
+                iterations: x_plus_sin_root_evaluations::<T>(),
                 converged: true,
             }
         };
@@ -482,7 +484,7 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
             let r = x_plus_sin_root(T::PI * g, T::PI * one_minus_g);
             return Some(Sample {
                 direction: self.ellipse_chord_point(r.sin, r.cos, s, tp),
-                iterations: 1,
+                iterations: x_plus_sin_root_evaluations::<T>(),
                 converged: true,
             });
         }

@@ -234,7 +234,7 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     if !(d > T::ZERO) {
         return HalfAngleRoot::at_right_angle();
     }
-    if F32_FITS_IN_F64 && T::EPSILON > T::from_f64(1e-10) {
+    if uses_fits::<T>() {
         // f32-class precision: the fits, in f64, are below a tenth of its
         // ulp; no sine, cosine or step.
         let (phi, sp, cp) = direct_in_f64(c.to_f64(), d.to_f64());
@@ -245,6 +245,24 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
         };
     }
     guess_and_step(c, d)
+}
+
+/// Evaluations of the equation [`x_plus_sin_root`] makes for T: none where
+/// it takes the fits (f32-class precision on targets with f64 in hardware),
+/// else one (the Halley step's).
+#[inline]
+pub(crate) fn x_plus_sin_root_evaluations<T: Scalar>() -> u32 {
+    if uses_fits::<T>() {
+        0
+    } else {
+        1
+    }
+}
+
+/// Whether [`x_plus_sin_root`] takes the fits for T.
+#[inline]
+fn uses_fits<T: Scalar>() -> bool {
+    F32_FITS_IN_F64 && T::EPSILON > T::from_f64(1e-10)
 }
 
 /// Whether f32 roots come from the fits evaluated in f64: on targets with
