@@ -220,6 +220,32 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
     }
 }
 
+/// Evaluations per sample of one map over a grid of caps (β = rel · α) at
+/// the centres of 8 × 8 cells: (mean, largest).
+fn grid_evaluations<T: Scalar>(map: &str, alphas: &[f64], rels: &[f64]) -> (f64, u32) {
+    let (mut total, mut n, mut largest) = (0u64, 0u64, 0u32);
+    for &a in alphas {
+        for &rel in rels {
+            let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
+                continue;
+            };
+            let sampler: Box<dyn Sampler<T>> = if map == "parallel" {
+                Box::new(ParallelMap::new(cap))
+            } else {
+                Box::new(RadialMap::new(cap))
+            };
+            for u in jittered(8, || T::HALF) {
+                if let Some(s) = sampler.sample(u) {
+                    total += s.iterations as u64;
+                    largest = largest.max(s.iterations);
+                    n += 1;
+                }
+            }
+        }
+    }
+    (total as f64 / n as f64, largest)
+}
+
 /// The radial map's ellipse + lune solves its lune part as Kepler's
 /// equation in the circle point's angle, from a guess good enough for one
 /// Halley step (MATH.md §5, §6): over a grid of such caps, from tiny to
@@ -227,35 +253,21 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
 /// two evaluations, and the mean is at most one.
 #[test]
 fn radial_ellipse_and_lune_takes_one_evaluation() {
-    fn grid<T: Scalar>() -> (f64, u32) {
-        let (mut total, mut n, mut largest) = (0u64, 0u64, 0u32);
-        for a in [
-            1e-4,
-            1e-3,
-            0.01,
-            0.1,
-            0.5,
-            1.0,
-            1.4,
-            core::f64::consts::FRAC_PI_2,
-        ] {
-            for rel in [1e-6, 1e-3, 0.05, 0.3, 0.6, 0.9, 0.999, 0.999_999] {
-                let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
-                    continue;
-                };
-                let map = RadialMap::new(cap);
-                for u in jittered(8, || T::HALF) {
-                    if let Some(s) = map.sample(u) {
-                        total += s.iterations as u64;
-                        largest = largest.max(s.iterations);
-                        n += 1;
-                    }
-                }
-            }
-        }
-        (total as f64 / n as f64, largest)
-    }
-    for (name, (mean, largest)) in [("f32", grid::<f32>()), ("f64", grid::<f64>())] {
+    let alphas = [
+        1e-4,
+        1e-3,
+        0.01,
+        0.1,
+        0.5,
+        1.0,
+        1.4,
+        core::f64::consts::FRAC_PI_2,
+    ];
+    let rels = [1e-6, 1e-3, 0.05, 0.3, 0.6, 0.9, 0.999, 0.999_999];
+    for (name, (mean, largest)) in [
+        ("f32", grid_evaluations::<f32>("radial", &alphas, &rels)),
+        ("f64", grid_evaluations::<f64>("radial", &alphas, &rels)),
+    ] {
         println!("radial ellipse + lune {name}: mean {mean:.3}, largest {largest}");
         assert!(mean <= 1.0, "{name}: {mean}");
         assert!(largest <= 2, "{name}: {largest}");
@@ -271,28 +283,19 @@ fn radial_ellipse_and_lune_takes_one_evaluation() {
 /// 1.64 and 3). The two-coefficient guess before it took 1.46 in f32 here.
 #[test]
 fn parallel_lune_takes_one_evaluation_in_f32() {
-    fn grid<T: Scalar>() -> (f64, u32) {
-        let (mut total, mut n, mut largest) = (0u64, 0u64, 0u32);
-        for a in [1e-4, 1e-3, 0.01, 0.1, 0.3, 0.5, 1.0] {
-            for rel in [0.05, 0.2, 0.4, 0.6, 0.8, 0.95, 0.999] {
-                let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(-a * rel)) else {
-                    continue;
-                };
-                let map = ParallelMap::new(cap);
-                for u in jittered(8, || T::HALF) {
-                    if let Some(s) = map.sample(u) {
-                        total += s.iterations as u64;
-                        largest = largest.max(s.iterations);
-                        n += 1;
-                    }
-                }
-            }
-        }
-        (total as f64 / n as f64, largest)
-    }
+    let alphas = [1e-4, 1e-3, 0.01, 0.1, 0.3, 0.5, 1.0];
+    let rels = [-0.05, -0.2, -0.4, -0.6, -0.8, -0.95, -0.999];
     for (name, (mean, largest), bounds) in [
-        ("f32", grid::<f32>(), (1.1, 2)),
-        ("f64", grid::<f64>(), (1.8, 3)),
+        (
+            "f32",
+            grid_evaluations::<f32>("parallel", &alphas, &rels),
+            (1.1, 2),
+        ),
+        (
+            "f64",
+            grid_evaluations::<f64>("parallel", &alphas, &rels),
+            (1.8, 3),
+        ),
     ] {
         println!("parallel lune {name}: mean {mean:.3}, largest {largest}");
         assert!(mean <= bounds.0, "{name}: {mean}");
