@@ -8,7 +8,9 @@
 //!
 //! Cost per sample (§6): where the partial area is an ellipse slice (every
 //! full cap, and an ellipse + lune above the tangency) the equation is the
-//! same for every cap and one evaluation solves it ([`x_plus_sin_root`]);
+//! same for every cap and [`x_plus_sin_root`] solves it in closed form (f32
+//! on hosts with f64 hardware: three fits) or with one evaluation (guess
+//! and Halley step);
 //! elsewhere Halley steps with the closed-form curvature start from
 //! per-cap first guesses, and a thin lune's partial area is a polynomial
 //! (its Legendre series, fitted at set-up). The point on the chord is built
@@ -353,8 +355,9 @@ impl<T: Scalar> ParallelMap<T> {
     ///
     /// Where the area is an ellipse slice (a full cap, and an ellipse + lune
     /// above the tangency), the equation is 2φ + sin 2φ = c for every cap and
-    /// [`x_plus_sin_root`] solves it with one evaluation (guess and one Halley
-    /// step). Elsewhere the safeguarded Newton (Halley) iteration of §6,
+    /// [`x_plus_sin_root`] solves it: by its fits (f32 where f64 is
+    /// hardware) or with one evaluation (guess and one Halley step).
+    /// Elsewhere the safeguarded Newton (Halley) iteration of §6,
     /// stopped at the area's rounding floor, starts from: on the lower part
     /// of an ellipse + lune, `lower_guess` (the odd quartic with the area's
     /// end slopes, from the ellipse inverse of the whole region); on a lune,

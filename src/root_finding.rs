@@ -482,7 +482,7 @@ pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
 /// - the closure's coefficient C = P(1): p₅ = C − (1 + p₁ + p₂ + p₃ + p₄).
 ///
 /// Non-finite g₃ or C (a degenerate cap) give the two-coefficient model of
-/// [`cubic_end_guess`]. Formed once at set-up.
+/// [`cubic_end_guess`], a non-finite k its p₁ = 0. Formed once at set-up.
 #[inline]
 pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
     let three = T::from_f64(3.0);
@@ -696,5 +696,38 @@ mod tests {
         for q in [f64::NAN, -1.0, 2.0, f64::INFINITY] {
             assert!((0.0..=1.0).contains(&k.guess(q)), "{q}");
         }
+    }
+
+    /// The lune guess stays finite and in [0, 1] for any model and target,
+    /// degenerate ones included, and inverts the model exactly at its ends.
+    #[test]
+    fn lune_end_guess_is_bounded_for_any_input() {
+        let nan = f32::NAN;
+        let models = [
+            lune_end_model(2.0f32, -3.0, 1.1),
+            lune_end_model(nan, nan, nan),
+            lune_end_model(2.0, f32::INFINITY, 1.0),
+            lune_end_model(f32::INFINITY, 1.0, nan),
+            lune_end_model(1e30, -1e30, 1e30),
+        ];
+        for m in models {
+            for g in [
+                nan,
+                -1.0,
+                0.0,
+                1e-30,
+                0.3,
+                0.999_999,
+                1.0,
+                2.0,
+                f32::INFINITY,
+            ] {
+                let v = lune_end_guess(g, m);
+                assert!((0.0..=1.0).contains(&v), "{m:?} {g}: {v}");
+            }
+        }
+        let m = lune_end_model(2.0f64, -3.0, 1.1);
+        assert_eq!(lune_end_guess(0.0, m), 0.0);
+        assert_eq!(lune_end_guess(1.0, m), 1.0);
     }
 }
