@@ -647,7 +647,14 @@ impl<T: Scalar> RadialMap<T> {
         let h = gap * ray.sin;
         let y_c = y_e + h;
         let rho_c = ((T::ONE - y_c) * (T::ONE + y_c)).sqrt_pos();
-        let phi_e = y_e.atan2(((sa - y_e) * (sa + y_e)).sqrt_pos());
+        // φ_e = asin(y_e / sin α): by the polynomial of `asin_minus_x` where
+        // y_e ≤ ½ sin α (no arctangent), else as atan2(y_e, sqrt(sin²α − y_e²)).
+        let ratio = if sa > T::ZERO { y_e / sa } else { T::ZERO };
+        let phi_e = if ratio <= T::HALF {
+            ratio + asin_minus_x(ratio, ((T::ONE - ratio) * (T::ONE + ratio)).sqrt_pos())
+        } else {
+            y_e.atan2(((sa - y_e) * (sa + y_e)).sqrt_pos())
+        };
         let base = self.cap.lune_area_below(phi_e);
         let wedge = integrate_4(T::ZERO, T::ONE, |v| {
             let y = y_c - h * v;
