@@ -16,7 +16,7 @@
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor,
+    cubic_end_guess, odd_quintic_guess, odd_quintic_model, rotate_small, solve_monotone_to_floor,
     RootOptions, TipKnots,
 };
 use crate::sampler::{Sample, Sampler};
@@ -44,10 +44,11 @@ pub struct RadialMap<T> {
     area_quarter: T,
     /// Lune only: dA_r/dθ at θ = 0, the first guess's slope in the θ-chart.
     density_at_0: T,
-    /// Lune only, φ_l > π/4: the θ-chart's first-guess model built from
-    /// the normalised slopes at its ends, A'(0) hi / A(hi) and
-    /// A'(hi) hi / A(hi), hi = π/4.
-    theta_model: [T; 3],
+    /// Lune only, φ_l > π/4: the θ-chart's first-guess model
+    /// ([`odd_quintic_model`]) built from the normalised slopes at its ends,
+    /// A'(0) hi / A(hi) and A'(hi) hi / A(hi), hi = π/4, and the normalised
+    /// third derivative A‴(0) hi³ / A(hi) (closed form).
+    theta_model: [T; 4],
     /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
     /// first-guess model of [`cubic_end_guess`].
     lune_shape: T,
@@ -168,7 +169,7 @@ impl<T: Scalar> RadialMap<T> {
             theta_max_complement: T::FRAC_PI_2,
             area_quarter: T::ZERO,
             density_at_0: T::ZERO,
-            theta_model: [T::ZERO; 3],
+            theta_model: [T::ZERO; 4],
             lune_shape: T::ZERO,
             psi_max: T::ZERO,
             eta_knots: None,
@@ -232,8 +233,21 @@ impl<T: Scalar> RadialMap<T> {
                 let (a, d_quarter, _) = map.lune_part_eval(map.ray(quarter));
                 map.area_quarter = a;
                 if a > T::ZERO {
-                    map.theta_model =
-                        odd_quartic_model(map.density_at_0 * quarter / a, d_quarter * quarter / a);
+                    // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0, with
+                    // (r_C²)'' = 2 x_e (1 − x_e)² and (r_E²)'' = 2 a_x² cos²β:
+                    // x_e (1 − x_e)² − a_x² cos²β = x_e w₀ (1 − x_e + a_x)
+                    // − a_x² cos β P²/(cos α + cos β), w₀ = 1 − x_e − a_x.
+                    let (_, cb) = cap.sin_cos_beta();
+                    let omx = cap.one_minus_xe();
+                    let ax = e.semi_x;
+                    let p2 = cap.tangency_p() * cap.tangency_p();
+                    let d3 = e.centre_x * gap * (omx + ax) - ax * ax * cb * p2 / (ca + cb);
+                    let inv = quarter / a;
+                    map.theta_model = odd_quintic_model(
+                        map.density_at_0 * inv,
+                        d_quarter * inv,
+                        d3 * inv * quarter * quarter,
+                    );
                 }
                 let span = map.k_or_half() - a;
                 if span > T::ZERO {
@@ -524,8 +538,9 @@ impl<T: Scalar> RadialMap<T> {
     /// (see `lune_part_eval`), and the search stops at the area's rounding
     /// floor. First guesses (§6): a lune that ends within the θ-chart closes
     /// like (φ_l − θ)³, and [`cubic_end_guess`] inverts that; otherwise the
-    /// θ-chart's area is odd in θ and [`odd_quartic_guess`] matches its slopes
-    /// at both ends (from A ≈ d₀ θ + c θ² through the chart's end). In the
+    /// θ-chart's area is odd in θ and [`odd_quintic_guess`] matches its
+    /// slopes at both ends and its third derivative at 0 (from
+    /// A ≈ d₀ θ + c θ² through the chart's end). In the
     /// η-chart η is interpolated in the cube root of the remaining area,
     /// through four set-up knots with their slopes ([`TipKnots`]).
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
@@ -554,7 +569,7 @@ impl<T: Scalar> RadialMap<T> {
                 // from A ≈ d₀ θ + c θ² through (hi, top).
                 let start = quadratic_guess(self.density_at_0, top, hi, target);
                 if hi > T::ZERO {
-                    odd_quartic_guess(frac, self.theta_model, start / hi) * hi
+                    odd_quintic_guess(frac, self.theta_model, start / hi) * hi
                 } else {
                     start
                 }
@@ -1054,6 +1069,40 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// The θ-chart model's third derivative, A_r‴(0) (a closed form at
+    /// set-up), against a central second difference of the independent
+    /// A_r'(θ) = ½ (r_C² − r_E²), with r_C = sqrt(1 − x_e² sin²θ) − x_e cos θ
+    /// and r_E = a_x / sqrt(cos²θ + sin²β sin²θ) (the ray's distances to the
+    /// circle and the ellipse).
+    #[test]
+    fn theta_model_has_the_lunes_third_derivative() {
+        for &(a, b) in &[
+            (0.7f64, -0.2),
+            (0.3, -0.1),
+            (0.1, -0.05),
+            (1.2, -0.6),
+            (0.5, -0.45),
+        ] {
+            let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
+            assert!(m.theta_max > core::f64::consts::FRAC_PI_4, "{a} {b}");
+            let (xe, ax, sb) = (a.cos() * b.cos(), a.sin() * b.sin().abs(), b.sin());
+            let density = |t: f64| {
+                let rc = (1.0 - xe * xe * t.sin().powi(2)).sqrt() - xe * t.cos();
+                let re = ax / (t.cos().powi(2) + sb * sb * t.sin().powi(2)).sqrt();
+                0.5 * (rc * rc - re * re)
+            };
+            let h = 1e-3;
+            let truth = (density(h) - 2.0 * density(0.0) + density(-h)) / (h * h);
+            let quarter = core::f64::consts::FRAC_PI_4;
+            let c3 = m.theta_model[1];
+            let model = 6.0 * c3 * m.area_quarter / quarter.powi(3);
+            assert!(
+                (model - truth).abs() <= 1e-5 * truth.abs(),
+                "{a} {b}: {model} {truth}"
+            );
         }
     }
 }

@@ -565,6 +565,45 @@ pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T)
     v
 }
 
+/// The per-cap model of [`odd_quintic_guess`]: [`odd_quartic_model`] with
+/// the area's third derivative too, m(v) = k₀ v + c₃ v³ + c₄ v⁴ + c₅ v⁵ with
+/// c₃ = g₃/6 (g₃ = m‴(0), the normalised third derivative), m(1) = 1 and
+/// m'(1) = k₁: c₅ = k₁ + 3k₀ + c₃ − 4, c₄ = 1 − k₀ − c₃ − c₅. Non-finite g₃
+/// gives the quartic (c₅ = 0). Formed once at set-up.
+#[inline]
+pub(crate) fn odd_quintic_model<T: Scalar>(k0: T, k1: T, g3: T) -> [T; 4] {
+    if !g3.is_finite() {
+        let [k0, c3, c4] = odd_quartic_model(k0, k1);
+        return [k0, c3, c4, T::ZERO];
+    }
+    let c3 = g3 * T::from_f64(1.0 / 6.0);
+    let c5 = k1 + T::from_f64(3.0) * k0 + c3 - T::from_f64(4.0);
+    [k0, c3, T::ONE - k0 - c3 - c5, c5]
+}
+
+/// The first guess v ∈ [0, 1] with m(v) = g for the model of
+/// [`odd_quintic_model`]: as [`odd_quartic_guess`], two Newton steps on the
+/// polynomial from `start`; `start` itself where k₀ ≤ 0 (no model).
+#[inline]
+pub(crate) fn odd_quintic_guess<T: Scalar>(g: T, [k0, c3, c4, c5]: [T; 4], start: T) -> T {
+    if !(k0 > T::ZERO) {
+        return start;
+    }
+    let g = g.clamp01();
+    let mut v = start.clamp01();
+    for _ in 0..2 {
+        let v2 = v * v;
+        let m = v * (k0 + v2 * (c3 + v * (c4 + c5 * v)));
+        let dm = k0
+            + v2 * (T::from_f64(3.0) * c3
+                + v * (T::from_f64(4.0) * c4 + T::from_f64(5.0) * c5 * v));
+        if dm > T::ZERO {
+            v = (v - (m - g) / dm).clamp01();
+        }
+    }
+    v
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
