@@ -544,25 +544,10 @@ pub(crate) fn odd_quartic_model<T: Scalar>(k0: T, k1: T) -> [T; 3] {
 }
 
 /// The first guess v ∈ [0, 1] with m(v) = g for the model of
-/// [`odd_quartic_model`]: two Newton steps on the polynomial from
-/// `start` (a third changed the evaluations per sample of the maps by less
-/// than 0.01 on average); `start` itself where k₀ ≤ 0 (no model).
+/// [`odd_quartic_model`]: [`odd_quintic_guess`] with c₅ = 0.
 #[inline]
 pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T) -> T {
-    if !(k0 > T::ZERO) {
-        return start;
-    }
-    let g = g.clamp01();
-    let mut v = start.clamp01();
-    for _ in 0..2 {
-        let v2 = v * v;
-        let m = v * (k0 + v2 * (c3 + c4 * v));
-        let dm = k0 + v2 * (T::from_f64(3.0) * c3 + T::from_f64(4.0) * c4 * v);
-        if dm > T::ZERO {
-            v = (v - (m - g) / dm).clamp01();
-        }
-    }
-    v
+    odd_quintic_guess(g, [k0, c3, c4, T::ZERO], start)
 }
 
 /// The per-cap model of [`odd_quintic_guess`]: [`odd_quartic_model`] with
@@ -582,8 +567,10 @@ pub(crate) fn odd_quintic_model<T: Scalar>(k0: T, k1: T, g3: T) -> [T; 4] {
 }
 
 /// The first guess v ∈ [0, 1] with m(v) = g for the model of
-/// [`odd_quintic_model`]: as [`odd_quartic_guess`], two Newton steps on the
-/// polynomial from `start`; `start` itself where k₀ ≤ 0 (no model).
+/// [`odd_quintic_model`]: two Newton steps on the polynomial from `start`
+/// (a third changed the evaluations per sample of the maps by less than
+/// 0.01 on average, measured with the quartic); `start` itself where
+/// k₀ ≤ 0 (no model).
 #[inline]
 pub(crate) fn odd_quintic_guess<T: Scalar>(g: T, [k0, c3, c4, c5]: [T; 4], start: T) -> T {
     if !(k0 > T::ZERO) {
