@@ -233,7 +233,7 @@ impl<T: Scalar> RadialMap<T> {
                 let (a, d_quarter, _) = map.lune_part_eval(map.ray(quarter));
                 map.area_quarter = a;
                 if a > T::ZERO {
-                    // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0, with
+                    // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0 (§5, §6), with
                     // (r_C²)'' = 2 x_e (1 − x_e)² and (r_E²)'' = 2 a_x² cos²β:
                     // x_e (1 − x_e)² − a_x² cos²β = x_e w₀ (1 − x_e + a_x)
                     // − a_x² cos β P²/(cos α + cos β), w₀ = 1 − x_e − a_x.

@@ -550,8 +550,8 @@ pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T)
     odd_quintic_guess(g, [k0, c3, c4, T::ZERO], start)
 }
 
-/// The per-cap model of [`odd_quintic_guess`]: [`odd_quartic_model`] with
-/// the area's third derivative too, m(v) = k₀ v + c₃ v³ + c₄ v⁴ + c₅ v⁵ with
+/// The per-cap model of [`odd_quintic_guess`] (MATH.md §6):
+/// [`odd_quartic_model`] with the area's third derivative too, m(v) = k₀ v + c₃ v³ + c₄ v⁴ + c₅ v⁵ with
 /// c₃ = g₃/6 (g₃ = m‴(0), the normalised third derivative), m(1) = 1 and
 /// m'(1) = k₁: c₅ = k₁ + 3k₀ + c₃ − 4, c₄ = 1 − k₀ − c₃ − c₅. Non-finite g₃
 /// gives the quartic (c₅ = 0). Formed once at set-up.
