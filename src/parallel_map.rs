@@ -349,6 +349,16 @@ impl<T: Scalar> ParallelMap<T> {
         odd_quartic_guess(f, self.lower_model, start / pu) * pu
     }
 
+    /// Whether the ellipse slice's closed form ([`x_plus_sin_root`]) fits in
+    /// the root finder's budget: it makes no evaluation where it takes its
+    /// fits and one (a Halley step) elsewhere, so even a budget of 0 ("the
+    /// first guess unrefined") takes it where the fits are used, as they are
+    /// both cheaper and more accurate than the guess.
+    #[inline]
+    fn closed_form_in_budget(&self) -> bool {
+        self.options.max_iterations >= x_plus_sin_root_evaluations::<T>()
+    }
+
     /// The height parameter φ at which the partial area is `target` (a
     /// fraction `g` of F/2), with sin φ and cos φ, the evaluations used and
     /// whether the tolerance was met (§6).
@@ -367,7 +377,7 @@ impl<T: Scalar> ParallelMap<T> {
         let axay = e.semi_x * e.semi_y;
         let half_f = self.cap.projected_solid_angle() * T::HALF;
         let pu = self.cap.phi_u();
-        let refine = self.options.max_iterations > 0;
+        let refine = self.closed_form_in_budget();
         let closed = |c: T, d: T| {
             let r = x_plus_sin_root(c, d);
             Solved {
@@ -480,7 +490,7 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let t = u[1].clamp01();
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
-        if self.cap.visibility() == Visibility::Full && self.options.max_iterations > 0 {
+        if self.cap.visibility() == Visibility::Full && self.closed_form_in_budget() {
             // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π, with
             // the remainder 1 − g = 2 min(t, 1 − t) exact.
             let one_minus_g = T::TWO * t.min(T::ONE - t);
