@@ -16,11 +16,11 @@
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
 use crate::root_finding::{
-    cubic_end_guess, odd_quintic_guess, odd_quintic_model, rotate_small, solve_monotone_to_floor,
-    RootOptions, TipKnots,
+    cubic_end_guess, lune_end_guess, lune_end_model, odd_quintic_guess, odd_quintic_model,
+    rotate_small, solve_monotone_to_floor, RootOptions, TipKnots,
 };
 use crate::sampler::{Sample, Sampler};
-use crate::special::{asin_minus_x, integrate_4, x_minus_sin};
+use crate::special::{asin_minus_x, integrate_4, x_minus_sin, PrimitiveSeries, NODES_12};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
@@ -62,7 +62,23 @@ pub struct RadialMap<T> {
     /// the area is ([`TipKnots`]); `None` for the other cases (a fully
     /// visible cap's map does not write them).
     eta_knots: Option<TipKnots<T>>,
+    /// Lune only, thin enough (f32-class precision): the lune sector as a
+    /// Legendre series in the ray's ellipse-polar angle χ ∈ [0, φ_u]
+    /// (`fit_chi_series`); when present, the search and its first guess use
+    /// it instead of the θ- and η-charts.
+    chi_series: Option<ChiSeries<T>>,
     options: RootOptions,
+}
+
+/// A thin lune's sector A_r as a function of χ (MATH.md §5, §9): the
+/// degree-11 Legendre series of dA_r/dχ on [0, φ_u] and its primitive, the
+/// map x = χ · scale − 1 onto [−1, 1], and the first guess's model
+/// ([`lune_end_model`]) from the series' end data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ChiSeries<T> {
+    series: PrimitiveSeries<T>,
+    scale: T,
+    model: [T; 5],
 }
 
 /// A ray from the ellipse centre: sin θ, cos θ and the distances to the unit
@@ -173,6 +189,7 @@ impl<T: Scalar> RadialMap<T> {
             lune_shape: T::ZERO,
             psi_max: T::ZERO,
             eta_knots: None,
+            chi_series: None,
             options: RootOptions::default(),
         };
         if map.cap.is_partially_visible() {
@@ -225,6 +242,33 @@ impl<T: Scalar> RadialMap<T> {
             let quarter = T::FRAC_PI_2 * T::HALF;
             let half_f = cap.projected_solid_angle() * T::HALF;
             let shape = |k: T| (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
+            if let Some(series) = map.fit_chi_series() {
+                // The lune's area is odd in χ and closes like (φ_u − χ)³; in
+                // x = χ · scale − 1 (φ_u = 2/scale) with f the series'
+                // integrand and W = ∫₋₁¹ f dx = A_max · scale, normalised:
+                // k = A'(0) φ_u / A_max = 2 f(−1)/W, g₃ = A‴(0) φ_u³ / A_max
+                // = 8 f″(−1)/W and the closure C = f″(1)/6 · 8/W (from
+                // A_max − A ≈ (A‴(φ_u)/6)(φ_u − χ)³ = (f″(1) scale²/6)(…)³).
+                let (_, d0) = series.eval(-T::ONE);
+                let (c_lo, c_hi) = series.end_curvatures();
+                let whole = series.integral();
+                let model = if whole > T::ZERO {
+                    let inv = T::ONE / whole;
+                    lune_end_model(
+                        T::TWO * d0 * inv,
+                        T::from_f64(8.0) * c_lo * inv,
+                        T::from_f64(4.0 / 3.0) * c_hi * inv,
+                    )
+                } else {
+                    lune_end_model(T::ZERO, T::ZERO, T::ONE)
+                };
+                map.chi_series = Some(ChiSeries {
+                    series,
+                    scale: T::TWO / cap.phi_u(),
+                    model,
+                });
+                return;
+            }
             if map.theta_max <= quarter && half_f > T::ZERO {
                 // k = A'(0) φ_l / A_max.
                 map.lune_shape = shape(map.density_at_0 * map.theta_max / half_f);
@@ -268,6 +312,95 @@ impl<T: Scalar> RadialMap<T> {
                 }
             }
         }
+    }
+
+    /// Lune only: dA_r/dχ at the ray whose ellipse point has the polar angle
+    /// χ (given by sin χ and cos χ), with tan θ = tan χ / |sin β|: the ray is
+    /// (cos θ, sin θ) = (|sin β| cos χ, sin χ)/n, n = hypot(|sin β| cos χ,
+    /// sin χ), dθ/dχ = |sin β|/n², and dA_r/dθ = ½ g (r_C + r_E) with the
+    /// cancellation-free gap g of `lune_gap` (§5, §9).
+    fn chi_density(&self, sc: T, cc: T) -> T {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let n = (sb * cc).hypot_fast(sc);
+        if !(n > T::ZERO) {
+            return T::ZERO;
+        }
+        let ray = self.ray_sc(sc / n, sb * cc / n);
+        let er = self.ellipse_ray(ray);
+        let gap = self.lune_gap(ray, er);
+        T::HALF * gap * (ray.r_c + er.r_e) * (sb / (n * n))
+    }
+
+    /// A thin lune's sector as a Legendre series in χ ∈ [0, φ_u] (MATH.md
+    /// §5, §9) from dA_r/dχ (`chi_density`) at the 12-point rule's nodes,
+    /// kept where its error estimate is below the precision's rounding level
+    /// (tail ≤ 200ε, as for the parallel map's series in [`Cap`]).
+    ///
+    /// In χ a thin lune's sector is smooth on the whole lune: the ray angle
+    /// θ crowds towards π/2 where |sin β| ≪ sin α (tan θ = tan χ/|sin β|),
+    /// but there dθ/dχ = |sin β|/n² has poles at tan χ = ±i |sin β| near
+    /// the interval, and the series is not kept. Tried only where it can be
+    /// kept: f32-class precision (the f64 tails measured 10⁻¹¹ at best, far
+    /// above 200ε) and |sin β| ≥ 0.62 sin α (in f32 the series was kept on
+    /// none of 200 caps α ∈ (0, 1.55] at β = −0.61α, on 118 at −0.62α and
+    /// on all at −0.65α and beyond; measured tails 10⁻⁴ at −0.5α, 2·10⁻⁶
+    /// at −0.7α for every α).
+    fn fit_chi_series(&self) -> Option<PrimitiveSeries<T>> {
+        let pu = self.cap.phi_u();
+        let sa = self.cap.sin_cos_alpha().0;
+        let sb = self.cap.sin_cos_beta().0.abs();
+        if !(T::EPSILON > T::from_f64(1e-10) && pu > T::ZERO && sb >= T::from_f64(0.62) * sa) {
+            return None;
+        }
+        let half = pu * T::HALF;
+        let at = |x: f64| {
+            let (sc, cc) = (half + half * T::from_f64(x)).sin_cos();
+            self.chi_density(sc, cc)
+        };
+        let at_neg = NODES_12.map(|x| at(-x));
+        let at_pos = NODES_12.map(at);
+        let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
+        (series.tail() <= T::from_f64(200.0) * T::EPSILON).then_some(series)
+    }
+
+    /// Lune with a series in χ (`fit_chi_series`): the ray whose lune sector
+    /// is `target`, by the safeguarded search of §6 on the series (no ray
+    /// and no transcendental function per evaluation), from the first guess
+    /// of [`lune_end_guess`]; then one sin/cos for the root's ray.
+    fn solve_chi(&self, target: T, cs: &ChiSeries<T>) -> (Ray<T>, u32, bool) {
+        let pu = self.cap.phi_u();
+        let total = self.cap.projected_solid_angle() * T::HALF;
+        let frac = if total > T::ZERO {
+            (target / total).clamp01()
+        } else {
+            T::ZERO
+        };
+        let guess = pu * lune_end_guess(frac, cs.model);
+        let root = solve_monotone_to_floor(
+            self.options,
+            |chi| {
+                let (prim, val, slope) = cs.series.eval_curved(chi * cs.scale - T::ONE);
+                (
+                    (prim / cs.scale).max(T::ZERO),
+                    val.max(T::ZERO),
+                    Some(slope * cs.scale),
+                )
+            },
+            target,
+            T::ZERO,
+            pu,
+            guess,
+            self.options.floor(total),
+        );
+        let (sc, cc) = root.x.sin_cos();
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let n = (sb * cc).hypot_fast(sc);
+        let ray = if n > T::ZERO {
+            self.ray_sc(sc / n, sb * cc / n)
+        } else {
+            self.ray_sc(T::ZERO, T::ONE)
+        };
+        (ray, root.iterations, root.converged)
     }
 
     /// The same map with other root-finder settings (an opt-in speed for
@@ -546,6 +679,9 @@ impl<T: Scalar> RadialMap<T> {
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         if self.cap.visibility() == Visibility::EllipseAndLune {
             return self.solve_circle_angle(target);
+        }
+        if let Some(cs) = &self.chi_series {
+            return self.solve_chi(target, cs);
         }
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.k_or_half();
@@ -972,7 +1108,8 @@ mod tests {
                 let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)).unwrap();
                 let m = RadialMap::new(cap);
                 let quarter = T::FRAC_PI_2 * T::HALF;
-                if !(m.theta_max > quarter) {
+                // (A lune with a series in χ has no η-chart.)
+                if !(m.theta_max > quarter) || m.chi_series.is_some() {
                     continue;
                 }
                 let lo = m.theta_max_complement.to_f64();
@@ -1104,5 +1241,71 @@ mod tests {
                 "{a} {b}: {model} {truth}"
             );
         }
+    }
+
+    /// The χ series of a thin f32 lune (`fit_chi_series`) is kept where
+    /// |β| ≥ 0.65 α, and its sector matches the f64 map's, which is formed
+    /// independently of any series (the circle and ellipse pieces of
+    /// `lune_sector` in θ), at the ray of each χ, within 4 f32 ulps of the
+    /// lune part's area (the search's own stopping floor, 4ε of the total;
+    /// measured up to 2.8e-7, at the acceptance edge β = −0.65α).
+    #[test]
+    fn chi_series_matches_the_lune_sector() {
+        let mut worst = 0.0f64;
+        for a in [1e-3, 0.01, 0.1, 0.4, 0.9, 1.3, 1.55] {
+            for rel in [-0.65, -0.8, -0.95, -0.999, -0.99999] {
+                let b = a * rel;
+                let m = RadialMap::new(Cap::<f32>::from_angles(a as f32, b as f32).unwrap());
+                let cs = m.chi_series.unwrap();
+                assert!(RadialMap::new(Cap::<f64>::from_angles(a, b).unwrap())
+                    .chi_series
+                    .is_none());
+                // The f64 map of the same (rounded) angles.
+                let cap64 = Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap();
+                let m64 = RadialMap::new(cap64);
+                let total = cap64.projected_solid_angle() / 2.0;
+                let pu = cap64.phi_u();
+                let sb = cap64.sin_cos_beta().0.abs();
+                for k in 0..=16 {
+                    let chi = pu * k as f64 / 16.0;
+                    let theta = (chi.sin()).atan2(sb * chi.cos());
+                    let truth = m64.partial_area(theta);
+                    let x = (chi as f32) * cs.scale - 1.0;
+                    let got = (cs.series.eval(x).0 / cs.scale) as f64;
+                    let err = (got - truth).abs() / total;
+                    worst = worst.max(err);
+                    assert!(
+                        err <= 4.0 * f32::EPSILON as f64,
+                        "{a} {b} χ={chi}: {got} {truth} ({err:e})"
+                    );
+                }
+            }
+        }
+        assert!(worst > 0.0);
+    }
+
+    /// Thin f32 lunes with the χ series take one evaluation per sample in
+    /// nearly every case (the first guess of `lune_end_guess` from the
+    /// series' end data), and no more than two.
+    #[test]
+    fn chi_series_lunes_take_one_evaluation() {
+        let (mut total, mut n, mut largest) = (0u32, 0u32, 0u32);
+        for a in [1e-3, 0.05, 0.3, 0.8, 1.4] {
+            for rel in [-0.7, -0.9, -0.99] {
+                let m = RadialMap::new(Cap::<f32>::from_angles(a, a * rel).unwrap());
+                assert!(m.chi_series.is_some());
+                for u in crate::stratified::jittered(16, || 0.5) {
+                    let it = m.sample(u).unwrap().iterations;
+                    total += it;
+                    largest = largest.max(it);
+                    n += 1;
+                }
+            }
+        }
+        let mean = total as f64 / n as f64;
+        assert!(
+            mean <= 1.1 && largest <= 2,
+            "mean {mean}, largest {largest}"
+        );
     }
 }

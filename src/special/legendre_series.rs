@@ -206,6 +206,24 @@ impl<T: Scalar> PrimitiveSeries<T> {
         self.b.iter().fold(T::ZERO, |s, &b| s + b)
     }
 
+    /// (f″(−1), f″(1)), the integrand's second derivatives at both ends:
+    /// f = Σ bⱼ P′ⱼ, so f″(±1) = Σ bⱼ P‴ⱼ(±1), with
+    /// P‴ⱼ(1) = (j − 2)(j − 1) j (j + 1)(j + 2)(j + 3)/48 and
+    /// P‴ⱼ(−1) = (−1)^(j+1) P‴ⱼ(1) (from Pⱼ⁽ᵏ⁾(1) = (j + k)!/(2ᵏ k! (j − k)!)).
+    /// For a first guess's end data (MATH.md §6); a few products.
+    pub fn end_curvatures(&self) -> (T, T) {
+        let mut at_lo = T::ZERO;
+        let mut at_hi = T::ZERO;
+        for (j, &b) in self.b.iter().enumerate().skip(3) {
+            let jf = j as f64;
+            let d3 = (jf - 2.0) * (jf - 1.0) * jf * (jf + 1.0) * (jf + 2.0) * (jf + 3.0) / 48.0;
+            let term = b * T::from_f64(d3);
+            at_hi += term;
+            at_lo += if j % 2 == 1 { term } else { -term };
+        }
+        (at_lo, at_hi)
+    }
+
     /// (∫₋₁ˣ f, f(x)) from the series, x clamped to [−1, 1] (see
     /// [`PrimitiveSeries::eval_curved`]).
     #[inline]
@@ -262,6 +280,33 @@ mod tests {
         let neg = core::array::from_fn(|i| f(-NODES_12[i]));
         let pos = core::array::from_fn(|i| f(NODES_12[i]));
         PrimitiveSeries::from_node_values(&neg, &pos)
+    }
+
+    /// The end curvatures against the second derivative of a function the
+    /// 12-point series represents to rounding (a degree-9 polynomial, whose
+    /// interpolant is itself), from its own coefficients.
+    #[test]
+    fn end_curvatures_match_the_functions_second_derivative() {
+        let c = [0.3, -1.2, 0.7, 2.0, -0.4, 0.9, 0.25, -0.6, 0.15, 0.05];
+        let f = |x: f64| c.iter().rev().fold(0.0, |acc, &ck| acc * x + ck);
+        let f2 = |x: f64| {
+            c.iter()
+                .enumerate()
+                .skip(2)
+                .map(|(k, &ck)| ck * (k * (k - 1)) as f64 * x.powi(k as i32 - 2))
+                .sum::<f64>()
+        };
+        let (lo, hi) = series(f).end_curvatures();
+        assert!(
+            (lo - f2(-1.0)).abs() < 1e-11 * f2(-1.0).abs().max(1.0),
+            "{lo} {}",
+            f2(-1.0)
+        );
+        assert!(
+            (hi - f2(1.0)).abs() < 1e-11 * f2(1.0).abs().max(1.0),
+            "{hi} {}",
+            f2(1.0)
+        );
     }
 
     /// The table against the three-term recurrence it replaces: the
