@@ -11,7 +11,9 @@
 //! numerically (§6): the circle sector of an ellipse + lune in the polar
 //! angle ψ of the ray's point on the unit circle, where A_rC = ½(ψ − x_e sin ψ)
 //! is Kepler's equation (one evaluation per sample); the lune sector in the
-//! ray angle θ, or η = π/2 − θ near the vertical.
+//! ray angle θ, or η = π/2 − θ near the vertical, except for a thin lune in
+//! f32-class precision, whose sector is a Legendre series in χ (§9, kept
+//! where it is accurate to rounding: no ray per evaluation).
 
 use crate::cap_geometry::{Cap, LuneMethod, Visibility};
 use crate::frame::Vec3;
