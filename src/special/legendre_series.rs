@@ -237,7 +237,7 @@ impl<T: Scalar> PrimitiveSeries<T> {
     /// n/(n + 1) are constants), with the derivatives of the Pₙ from
     /// P′ₙ₊₁ = P′ₙ₋₁ + (2n + 1) Pₙ and P″ₙ₊₁ = P″ₙ₋₁ + (2n + 1) P′ₙ, for
     /// f = Σ bⱼ P′ⱼ and f′ = Σ bⱼ P″ⱼ.
-    #[inline]
+    #[inline(always)]
     pub fn eval_curved(&self, x: T) -> (T, T, T) {
         let x = x.clamp_to(-T::ONE, T::ONE);
         let [b0, b1, b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12] = self.b;
