@@ -2,7 +2,9 @@
 //! distribution, all measured in one run (the speed half of the report).
 //!
 //! Per-sample cost amortises the per-cap set-up over 16 samples per cap:
-//! ns_per_sample = (set-up + 16 samples) / 16. Each figure is the minimum
+//! ns_per_sample = (set-up + 16 samples) / 16. A path tracer draws one sample
+//! per shading point, so the cost of a cap with a single sample (set-up and
+//! one sample, timed as such) is measured too. Each figure is the minimum
 //! over several rounds of a loop over a fixed set of caps and sample points.
 
 use crate::query::MapKind;
@@ -41,6 +43,10 @@ pub struct Record {
     pub ns_per_sample: f64,
     pub ns_setup: f64,
     pub ratio_to_cone: f64,
+    /// Set-up and one sample of a cap (one sample per cap).
+    pub ns_one_sample: f64,
+    /// `ns_one_sample` over the cone's in the same run.
+    pub ratio_one_sample: f64,
 }
 
 impl Record {
@@ -52,6 +58,8 @@ impl Record {
             "ns_per_sample": self.ns_per_sample,
             "ns_setup": self.ns_setup,
             "ratio_to_cone": self.ratio_to_cone,
+            "ns_one_sample": self.ns_one_sample,
+            "ratio_one_sample": self.ratio_one_sample,
         })
     }
 }
@@ -82,17 +90,38 @@ pub fn caps(dist: Caps, n: usize, seed: u64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Times set-up + 16 samples per cap, and set-up alone, for one sampler.
-/// Monomorphic loops (no boxing) so that the measured work is the sampler's.
+/// Times set-up + 16 samples per cap, set-up alone, and set-up + one sample
+/// per cap, for one sampler: (ns a sample at 16 per cap, ns a set-up, ns a
+/// cap with one sample). Monomorphic loops (no boxing) so that the measured
+/// work is the sampler's.
 fn time_kind<T: Scalar>(
     kind: MapKind,
     caps: &[(T, T)],
     points: &[[T; 2]],
     rounds: usize,
-) -> (f64, f64) {
+) -> (f64, f64, f64) {
     let mut best_total = f64::INFINITY;
     let mut best_setup = f64::INFINITY;
+    let mut best_one = f64::INFINITY;
     for _ in 0..rounds {
+        let start = Instant::now();
+        let mut acc = T::ZERO;
+        for (i, &(a, b)) in caps.iter().enumerate() {
+            let pts = &points[i % points.len()..][..1];
+            acc += match kind {
+                MapKind::Cone => run_samples(&ConeSampler::from_angles(a, b).expect("valid"), pts),
+                MapKind::Parallel => run_samples(
+                    &ParallelMap::new(Cap::from_angles(a, b).expect("valid")),
+                    pts,
+                ),
+                MapKind::Radial => {
+                    run_samples(&RadialMap::new(Cap::from_angles(a, b).expect("valid")), pts)
+                }
+            };
+        }
+        black_box(acc);
+        best_one = best_one.min(start.elapsed().as_secs_f64());
+
         let start = Instant::now();
         let mut acc = T::ZERO;
         for (i, &(a, b)) in caps.iter().enumerate() {
@@ -135,6 +164,7 @@ fn time_kind<T: Scalar>(
     (
         best_total * 1e9 / (n * SAMPLES_PER_CAP as f64),
         best_setup * 1e9 / n,
+        best_one * 1e9 / n,
     )
 }
 
@@ -160,7 +190,7 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
         for precision in ["f32", "f64"] {
             let mut recs = Vec::new();
             for kind in [MapKind::Cone, MapKind::Parallel, MapKind::Radial] {
-                let (per_sample, setup) = if precision == "f32" {
+                let (per_sample, setup, one) = if precision == "f32" {
                     let c32: Vec<(f32, f32)> =
                         c.iter().map(|&(a, b)| (a as f32, b as f32)).collect();
                     let p32: Vec<[f32; 2]> = points64
@@ -172,10 +202,10 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
                     time_kind(kind, &c, &points64, rounds)
                 };
                 progress();
-                recs.push((kind, per_sample, setup));
+                recs.push((kind, per_sample, setup, one));
             }
-            let cone = recs[0].1;
-            for (kind, per_sample, setup) in recs {
+            let (cone, cone_one) = (recs[0].1, recs[0].3);
+            for (kind, per_sample, setup, one) in recs {
                 out.push(Record {
                     sampler: kind,
                     precision,
@@ -183,6 +213,8 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
                     ns_per_sample: per_sample,
                     ns_setup: setup,
                     ratio_to_cone: per_sample / cone,
+                    ns_one_sample: one,
+                    ratio_one_sample: one / cone_one,
                 });
             }
         }
@@ -202,18 +234,20 @@ pub fn run(args: &[String]) -> Result<(), String> {
         );
     } else {
         println!(
-            "{:<9} {:<4} {:<8} {:>12} {:>10} {:>8}",
-            "sampler", "prec", "caps", "ns/sample", "ns setup", "× cone"
+            "{:<9} {:<4} {:<8} {:>12} {:>10} {:>8} {:>12} {:>8}",
+            "sampler", "prec", "caps", "ns/sample", "ns setup", "× cone", "ns 1/cap", "× cone"
         );
         for r in &recs {
             println!(
-                "{:<9} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2}",
+                "{:<9} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2} {:>12.1} {:>8.2}",
                 sampler_name(r.sampler),
                 r.precision,
                 r.caps.name(),
                 r.ns_per_sample,
                 r.ns_setup,
-                r.ratio_to_cone
+                r.ratio_to_cone,
+                r.ns_one_sample,
+                r.ratio_one_sample
             );
         }
     }

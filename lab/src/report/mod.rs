@@ -320,17 +320,19 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     );
 
     // Speed.
-    h.push_str("<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run. Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th></tr>");
+    h.push_str("<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run; and a cap with one sample (set-up and one sample, as a path tracer draws them), timed as such. Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
     for r in records {
         let _ = write!(
             h,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.1}</td><td>{:.2}</td></tr>",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.1}</td><td>{:.2}</td><td>{:.1}</td><td>{:.2}</td></tr>",
             sampler_name(r.sampler),
             r.precision,
             r.caps.name(),
             r.ns_per_sample,
             r.ns_setup,
-            r.ratio_to_cone
+            r.ratio_to_cone,
+            r.ns_one_sample,
+            r.ratio_one_sample
         );
     }
     h.push_str("</table>");
