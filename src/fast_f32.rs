@@ -1,28 +1,142 @@
-//! `FastF32`: f32 with micromath's approximate sine, cosine and arctangent
-//! (feature `micromath`), an opt-in speed-for-accuracy trade for firmware
-//! without an FPU-friendly libm. The robustness of MATH.md §9 assumes exact
-//! trigonometry: with this scalar it holds only to micromath's accuracy.
+//! `FastF32`: f32 whose sine, cosine and arctangent are short polynomials in
+//! plain f32 (feature `micromath`, whose approximations are the fallback
+//! beyond their ranges), an opt-in scalar for firmware whose libm is slow:
+//! libm's f32 trigonometry works in f64 inside, which an FPU without double
+//! precision emulates. The robustness of MATH.md §9 needs relative accuracy
+//! at small angles, and these keep it (a few ulps, below).
 //!
-//! *Method.* sin, cos and atan2 come from `micromath::F32Ext` (polynomial
-//! approximations; measured here: sin and cos within 1.1e-3 absolute, atan2
-//! within 2.8e-3 rad); sqrt, cbrt and hypot stay exact (libm: on a
-//! Cortex-M4F sqrt is one instruction). Everything else is plain f32.
+//! *Method.* micromath's own sin, cos and atan2 (`micromath::F32Ext`,
+//! measured here within 1.1e-3 and 2.8e-3 absolute) are relative-accurate
+//! nowhere near their zeros: its sine was 1.3 % off at x = 10⁻³ and its
+//! arctangent 6 % at a ratio of 10⁻³, and the areas of tiny caps built on
+//! them up to 26 % (MATH.md §9 needs relative accuracy at small angles). So
+//! this scalar evaluates them as short Taylor polynomials in plain f32 —
+//! no f64 anywhere, which is what makes libm's sinf slow on an FPU without
+//! double precision — and keeps micromath only as the fallback outside
+//! their ranges:
+//! - sin and cos for |x| ≤ 5π/4 on d = x − kπ/2 (k = 0, ±1, ±2), |d| ≤ π/4,
+//!   with π/2 and π in two parts (Cody–Waite) so that d keeps its relative
+//!   precision near the zeros: sin d = d(1 − d²/6(1 − d²/20(1 − d²/42(1 −
+//!   d²/72)))), cos d = 1 − d²/2(1 − d²/12(1 − d²/30(1 − d²/56(1 − d²/90))));
+//!   truncation below 2.5e-9 relative at |d| = π/4;
+//! - atan2 (micromath's not used) from r = min/max(|x|, |y|) ≤ 1 and the
+//!   octant, atan r by its
+//!   Taylor polynomial to r²¹ below tan(π/8), else π/4 + atan((r − 1)/(r + 1))
+//!   (truncation below 2e-10).
 //!
-//! *Error bound.* Inherited from micromath: the projected area and the
-//! sample positions are accurate to about 1e-3, not to f32 rounding, and the
-//! crate's guarantees that rest on exact trigonometry (directions strictly
-//! inside the cap, the root finder's few-ulp tolerance) hold only up to that.
-//! The lab measures speed and accuracy against the default libm path; the
-//! default `f32` path is unchanged by this feature.
+//! sqrt, cbrt and hypot stay exact (libm: on a Cortex-M4F sqrt is one
+//! instruction). Everything else is plain f32.
 //!
-//! *Special cases.* As micromath: NaN in gives NaN (the samplers' clamps and
-//! error paths still apply).
+//! *Error bound.* sin and cos within a few f32 ulps relative for |x| ≤ 5π/4
+//! (beyond, micromath's 1.1e-3 absolute), atan2 within a few ulps; measured
+//! in the tests. The crate's samplers use no angle beyond 5π/4. So the
+//! projected area and the samples are accurate to a few times f32 rounding,
+//! below the default libm path's but of its order (the lab charts both).
+//! The default `f32` path is unchanged by this feature.
+//!
+//! *Special cases.* NaN in gives NaN (the samplers' clamps and error paths
+//! still apply); atan2 follows IEEE 754 for zeros and infinities (±0, ±π,
+//! ±π/4, ±3π/4); sin and cos of ±∞ are micromath's.
 
 use crate::Scalar;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 use micromath::F32Ext;
 
-/// An f32 whose sin, cos and atan2 are micromath's approximations.
+/// sin d for |d| ≤ ½ (Taylor to d⁹; see the module documentation).
+#[inline]
+fn sin_small(d: f32) -> f32 {
+    let u = d * d;
+    d * (1.0 - u / 6.0 * (1.0 - u / 20.0 * (1.0 - u / 42.0 * (1.0 - u / 72.0))))
+}
+
+/// cos d for |d| ≤ ½ (Taylor to d¹⁰).
+#[inline]
+fn cos_small(d: f32) -> f32 {
+    let u = d * d;
+    1.0 - u / 2.0 * (1.0 - u / 12.0 * (1.0 - u / 30.0 * (1.0 - u / 56.0 * (1.0 - u / 90.0))))
+}
+
+/// atan t for |t| ≤ tan(π/8) (Taylor to t²¹; truncation below 2e-10
+/// relative).
+#[inline]
+fn atan_small(t: f32) -> f32 {
+    let u = t * t;
+    let mut p = 1.0 / 21.0;
+    for k in [19.0f32, 17.0, 15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0, 1.0] {
+        p = 1.0 / k - u * p;
+    }
+    t * p
+}
+
+/// atan r for 0 ≤ r ≤ 1: [`atan_small`] below tan(π/8), else
+/// π/4 + atan((r − 1)/(r + 1)).
+#[inline]
+fn atan_unit(r: f32) -> f32 {
+    if r <= 0.414_213_57 {
+        atan_small(r)
+    } else {
+        core::f32::consts::FRAC_PI_4 + atan_small((r - 1.0) / (r + 1.0))
+    }
+}
+
+/// π/2 − f32(π/2) and π − f32(π), the remainders (Cody–Waite) that keep
+/// π/2 − x and π − x at their relative precision near the zeros.
+const FRAC_PI_2_LO: f32 = -4.371_139e-8;
+const PI_LO: f32 = -8.742_278e-8;
+
+/// (sin x, cos x) for |x| ≤ 5π/4 from the polynomials on d = x − kπ/2,
+/// |d| ≤ π/4 (k = 0, ±1, ±2); micromath beyond.
+#[inline]
+fn sin_cos_f32(x: f32) -> (f32, f32) {
+    use core::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    let a = libm::fabsf(x);
+    let sign = if x < 0.0 { -1.0 } else { 1.0 };
+    if a <= FRAC_PI_4 {
+        (sin_small(x), cos_small(x))
+    } else if a <= FRAC_PI_2 + FRAC_PI_4 {
+        // d = π/2 − a: sin a = cos d, cos a = sin d.
+        let d = (FRAC_PI_2 - a) + FRAC_PI_2_LO;
+        (sign * cos_small(d), sin_small(d))
+    } else if a <= PI + FRAC_PI_4 {
+        // d = π − a: sin a = sin d, cos a = −cos d.
+        let d = (PI - a) + PI_LO;
+        (sign * sin_small(d), -cos_small(d))
+    } else {
+        F32Ext::sin_cos(x)
+    }
+}
+
+/// atan2(y, x) from atan of the ratio of the smaller to the larger of |y|
+/// and |x| (≤ 1, [`atan_unit`]) and the octant, with IEEE 754's special
+/// cases: two zeros give ±0 or ±π, two infinities ±π/4 or ±3π/4, a NaN NaN.
+#[inline]
+fn atan2_f32(y: f32, x: f32) -> f32 {
+    use core::f32::consts::{FRAC_PI_2, PI};
+    let (ay, ax) = (libm::fabsf(y), libm::fabsf(x));
+    let (lo, hi) = if ay <= ax { (ay, ax) } else { (ax, ay) };
+    let r = if hi == 0.0 {
+        0.0
+    } else if lo.is_infinite() {
+        1.0
+    } else {
+        lo / hi
+    };
+    if r.is_nan() {
+        return y + x;
+    }
+    let t = atan_unit(r);
+    // The angle of (|x|, |y|) in [0, π/2], then the quadrant.
+    let first = if ay <= ax { t } else { FRAC_PI_2 - t };
+    let angle = if x < 0.0 || (x == 0.0 && x.is_sign_negative()) {
+        PI - first
+    } else {
+        first
+    };
+    libm::copysignf(angle, y)
+}
+
+/// An f32 whose sin, cos and atan2 are short f32 polynomials (micromath
+/// beyond their ranges; see the module documentation).
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
 pub struct FastF32(pub f32);
 
@@ -107,20 +221,20 @@ impl Scalar for FastF32 {
     }
     #[inline]
     fn sin(self) -> Self {
-        FastF32(F32Ext::sin(self.0))
+        FastF32(sin_cos_f32(self.0).0)
     }
     #[inline]
     fn cos(self) -> Self {
-        FastF32(F32Ext::cos(self.0))
+        FastF32(sin_cos_f32(self.0).1)
     }
     #[inline]
     fn sin_cos(self) -> (Self, Self) {
-        let (s, c) = F32Ext::sin_cos(self.0);
+        let (s, c) = sin_cos_f32(self.0);
         (FastF32(s), FastF32(c))
     }
     #[inline]
     fn atan2(self, x: Self) -> Self {
-        FastF32(F32Ext::atan2(self.0, x.0))
+        FastF32(atan2_f32(self.0, x.0))
     }
     #[inline]
     fn abs(self) -> Self {
@@ -152,30 +266,109 @@ impl Scalar for FastF32 {
 mod tests {
     use super::FastF32;
     extern crate std;
-    use crate::{Cap, ParallelMap, Sampler, Scalar};
+    use crate::{Cap, ParallelMap, RadialMap, Sampler, Scalar};
 
-    #[test]
-    fn approximate_but_usable() {
-        // Measured errors of micromath's approximations (see the module
-        // documentation): sin/cos ≤ 1.1e-3, atan2 ≤ 2.8e-3 rad (bounds checked with a margin).
-        let (mut es, mut ea) = (0.0f32, 0.0f32);
-        for k in 0..2000 {
-            let x = k as f32 * 0.0031 - 3.1;
-            es = es
-                .max((FastF32(x).sin().0 - x.sin()).abs())
-                .max((FastF32(x).cos().0 - x.cos()).abs());
-            ea = ea.max((FastF32(x).atan2(FastF32(0.7)).0 - x.atan2(0.7)).abs());
+    /// Relative error against f64's libm, in units of f32's ε.
+    fn ulps(got: f32, exact: f64) -> f64 {
+        if exact == 0.0 {
+            return (got as f64).abs() / f32::EPSILON as f64;
         }
-        std::println!("micromath errors: sin/cos {es:e}, atan2 {ea:e}");
-        assert!(es < 1.1e-3 && ea < 5e-3, "sin/cos {es}, atan2 {ea}");
-        let cap = Cap::<FastF32>::from_angles(FastF32(0.3), FastF32(0.5)).unwrap();
-        let exact = Cap::<f32>::from_angles(0.3, 0.5)
-            .unwrap()
-            .projected_solid_angle();
-        assert!((cap.projected_solid_angle().0 / exact - 1.0).abs() < 0.02);
-        let s = ParallelMap::new(cap)
-            .sample([FastF32(0.3), FastF32(0.6)])
-            .unwrap();
-        assert!(s.direction.is_finite());
+        ((got as f64 - exact) / exact).abs() / f32::EPSILON as f64
+    }
+
+    /// sin and cos within a few ulps, relative, on |x| ≤ 5π/4: a uniform
+    /// grid and the neighbourhoods of the zeros (0, ±π/2, ±π) down to 1e-7.
+    #[test]
+    fn sin_cos_are_relative_accurate() {
+        let mut xs: std::vec::Vec<f32> = (0..=4000)
+            .map(|k| (k as f32 / 4000.0 - 0.5) * 2.48 * core::f32::consts::PI)
+            .collect();
+        for centre in [0.0f64, 1.0, -1.0, 2.0, -2.0] {
+            for e in 2..=70 {
+                let d = 10f64.powf(-(e as f64) / 10.0);
+                for sgn in [1.0, -1.0] {
+                    xs.push((centre * core::f64::consts::FRAC_PI_2 + sgn * d) as f32);
+                }
+            }
+        }
+        let (mut ws, mut wc) = (0.0f64, 0.0f64);
+        for &x in &xs {
+            let (s, c) = FastF32(x).sin_cos();
+            let xd = x as f64;
+            ws = ws.max(ulps(s.0, xd.sin()));
+            wc = wc.max(ulps(c.0, xd.cos()));
+            assert_eq!(s, FastF32(x).sin());
+            assert_eq!(c, FastF32(x).cos());
+        }
+        std::println!("FastF32 sin {ws:.2} ulp, cos {wc:.2} ulp");
+        assert!(ws <= 4.0 && wc <= 4.0, "sin {ws} cos {wc} ulps");
+    }
+
+    /// atan2 within a few ulps in every quadrant, at ratios from 1e-7 to
+    /// 1e7, with its signed zeros and special cases.
+    #[test]
+    fn atan2_is_relative_accurate() {
+        let mut worst = 0.0f64;
+        for e in -70..=70 {
+            let r = 10f64.powf(e as f64 / 10.0);
+            for (sy, sx) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                let (y, x) = ((sy * r) as f32, sx as f32 * 0.75);
+                let got = FastF32(y).atan2(FastF32(x)).0;
+                worst = worst.max(ulps(got, (y as f64).atan2(x as f64)));
+            }
+        }
+        std::println!("FastF32 atan2 {worst:.2} ulp");
+        assert!(worst <= 4.0, "atan2 {worst} ulps");
+        let at = |y: f32, x: f32| FastF32(y).atan2(FastF32(x)).0;
+        assert_eq!(at(0.0, 1.0).to_bits(), 0.0f32.to_bits());
+        assert_eq!(at(-0.0, 1.0).to_bits(), (-0.0f32).to_bits());
+        assert_eq!(at(0.0, -1.0), core::f32::consts::PI);
+        assert_eq!(at(-0.0, -1.0), -core::f32::consts::PI);
+        assert_eq!(at(1.0, 0.0), core::f32::consts::FRAC_PI_2);
+        assert_eq!(at(-1.0, -0.0), -core::f32::consts::FRAC_PI_2);
+        assert!(at(f32::NAN, 1.0).is_nan() && at(1.0, f32::NAN).is_nan());
+        assert!(FastF32(f32::NAN).sin().0.is_nan());
+        assert_eq!(at(0.0, 0.0).to_bits(), 0.0f32.to_bits());
+        assert_eq!(at(0.0, -0.0), core::f32::consts::PI);
+        assert_eq!(
+            at(f32::INFINITY, f32::INFINITY),
+            core::f32::consts::FRAC_PI_4
+        );
+        assert_eq!(
+            at(-f32::INFINITY, f32::NEG_INFINITY),
+            -3.0 * core::f32::consts::FRAC_PI_4
+        );
+        assert_eq!(at(1.0, f32::INFINITY), 0.0);
+    }
+
+    /// The projected area of tiny, grazing and thin caps within 1e-6 of the
+    /// f64 one (micromath's own trigonometry was up to 26 % off), and samples
+    /// inside the cap.
+    #[test]
+    fn caps_are_accurate_with_fast_trigonometry() {
+        let mut worst = 0.0f64;
+        for a in [1e-3f32, 0.01, 0.05, 0.2, 0.5, 1.0, 1.5] {
+            for rel in [
+                -0.999f32, -0.9, -0.5, -0.01, 1e-4, 0.01, 0.5, 0.999, 1.5, 3.0,
+            ] {
+                let b = (a * rel).min(1.57);
+                let fast = Cap::<FastF32>::from_angles(FastF32(a), FastF32(b)).unwrap();
+                let exact = Cap::<f64>::from_angles(a as f64, b as f64).unwrap();
+                let f = exact.projected_solid_angle();
+                worst = worst.max((fast.projected_solid_angle().0 as f64 - f).abs() / f);
+                let exact32 = Cap::<f32>::from_angles(a, b).unwrap();
+                for u in crate::stratified::jittered(4, || FastF32(0.5)) {
+                    for d in [
+                        ParallelMap::new(fast).sample(u).unwrap().direction,
+                        RadialMap::new(fast).sample(u).unwrap().direction,
+                    ] {
+                        let d32 = crate::Vec3::new(d.x.0, d.y.0, d.z.0);
+                        assert!(exact32.contains_visible(d32), "{a} {b}: {d32:?}");
+                    }
+                }
+            }
+        }
+        std::println!("FastF32 worst F error {worst:e}");
+        assert!(worst <= 1e-6, "{worst}");
     }
 }

@@ -398,7 +398,7 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
         }
         h.push_str("at equal sample count see section 5.</p>");
     }
-    h.push_str("<h3>Root finder: speed against accuracy</h3><p class=note>Opt-in <code>RootOptions</code>: an iteration budget (0 = the first guess alone) or a looser tolerance, against the exact default; and the opt-in <code>FastF32</code> scalar (micromath's sin, cos, atan2). Mixed caps; error judged by the exact (f64) inverse map at the returned direction.</p><img src=\"tradeoff.svg\"><table><tr><th>map</th><th>scalar</th><th>setting</th><th>ns/sample</th><th>mean error</th><th>worst error</th><th>worst F error</th><th>samples outside cap</th></tr>");
+    h.push_str("<h3>Root finder: speed against accuracy</h3><p class=note>Opt-in <code>RootOptions</code>: an iteration budget (0 = the first guess alone) or a looser tolerance, against the exact default; and the opt-in <code>FastF32</code> scalar (f32-only polynomial sin, cos and atan2, micromath beyond their range). Mixed caps; error judged by the exact (f64) inverse map at the returned direction.</p><img src=\"tradeoff.svg\"><table><tr><th>map</th><th>scalar</th><th>setting</th><th>ns/sample</th><th>mean error</th><th>worst error</th><th>worst F error</th><th>samples outside cap</th></tr>");
     if let Some(rows) = trade.as_array() {
         for r in rows {
             let _ = write!(
