@@ -14,8 +14,9 @@
 //! no f64 anywhere, which is what makes libm's sinf slow on an FPU without
 //! double precision — and keeps micromath only as the fallback outside
 //! their ranges:
-//! - sin and cos for |x| ≤ 5π/4 on d = x − kπ/2 (k = 0, ±1, ±2), |d| ≤ π/4,
-//!   with π/2 and π in two parts (Cody–Waite) so that d keeps its relative
+//! - sin and cos for |x| ≤ 9π/4 (the cone's azimuth goes to 2π) on
+//!   d = |x| − kπ/2 (k = 0..4), |d| ≤ π/4, with each kπ/2 in two parts
+//!   (Cody–Waite) so that d keeps its relative
 //!   precision near the zeros: sin d = d(1 − d²/6(1 − d²/20(1 − d²/42(1 −
 //!   d²/72)))), cos d = 1 − d²/2(1 − d²/12(1 − d²/30(1 − d²/56(1 − d²/90))));
 //!   truncation below 2.5e-9 relative at |d| = π/4;
@@ -27,9 +28,9 @@
 //! sqrt, cbrt and hypot stay exact (libm: on a Cortex-M4F sqrt is one
 //! instruction). Everything else is plain f32.
 //!
-//! *Error bound.* sin and cos within a few f32 ulps relative for |x| ≤ 5π/4
+//! *Error bound.* sin and cos within a few f32 ulps relative for |x| ≤ 9π/4
 //! (beyond, micromath's 1.1e-3 absolute), atan2 within a few ulps; measured
-//! in the tests. The crate's samplers use no angle beyond 5π/4. So the
+//! in the tests. The crate's samplers use no angle beyond 2π. So the
 //! projected area and the samples are accurate to a few times f32 rounding,
 //! below the default libm path's but of its order (the lab charts both).
 //! The default `f32` path is unchanged by this feature.
@@ -79,31 +80,40 @@ fn atan_unit(r: f32) -> f32 {
     }
 }
 
-/// π/2 − f32(π/2) and π − f32(π), the remainders (Cody–Waite) that keep
-/// π/2 − x and π − x at their relative precision near the zeros.
-const FRAC_PI_2_LO: f32 = -4.371_139e-8;
-const PI_LO: f32 = -8.742_278e-8;
+/// kπ/2 for k = 1..4 as (f32(kπ/2), kπ/2 − f32(kπ/2)) (Cody–Waite: a − kπ/2
+/// is then (a − hi) − lo, the first difference exact by Sterbenz's lemma
+/// for |a − kπ/2| ≤ π/4, so that d keeps its relative precision near the
+/// zeros).
+const MULTIPLES_OF_FRAC_PI_2: [(f32, f32); 4] = [
+    (core::f32::consts::FRAC_PI_2, -4.371_139e-8),
+    (core::f32::consts::PI, -8.742_278e-8),
+    (4.712_389, -1.192_488_1e-8),
+    (core::f32::consts::TAU, -1.748_455_5e-7),
+];
 
-/// (sin x, cos x) for |x| ≤ 5π/4 from the polynomials on d = x − kπ/2,
-/// |d| ≤ π/4 (k = 0, ±1, ±2); micromath beyond.
+/// (sin x, cos x) for |x| ≤ 9π/4 from the polynomials on d = |x| − kπ/2,
+/// |d| ≤ π/4 (k = 0..4, the quadrant from k); micromath beyond.
 #[inline]
 fn sin_cos_f32(x: f32) -> (f32, f32) {
-    use core::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
     let a = libm::fabsf(x);
     let sign = if x < 0.0 { -1.0 } else { 1.0 };
-    if a <= FRAC_PI_4 {
-        (sin_small(x), cos_small(x))
-    } else if a <= FRAC_PI_2 + FRAC_PI_4 {
-        // d = π/2 − a: sin a = cos d, cos a = sin d.
-        let d = (FRAC_PI_2 - a) + FRAC_PI_2_LO;
-        (sign * cos_small(d), sin_small(d))
-    } else if a <= PI + FRAC_PI_4 {
-        // d = π − a: sin a = sin d, cos a = −cos d.
-        let d = (PI - a) + PI_LO;
-        (sign * sin_small(d), -cos_small(d))
-    } else {
-        F32Ext::sin_cos(x)
+    if a <= core::f32::consts::FRAC_PI_4 {
+        return (sin_small(x), cos_small(x));
     }
+    // k = round(a / (π/2)), 1 ≤ k ≤ 4 below 9π/4.
+    let k = (a * core::f32::consts::FRAC_2_PI + 0.5) as usize;
+    let Some(&(hi, lo)) = k.checked_sub(1).and_then(|i| MULTIPLES_OF_FRAC_PI_2.get(i)) else {
+        return F32Ext::sin_cos(x);
+    };
+    let d = (a - hi) - lo;
+    let (sd, cd) = (sin_small(d), cos_small(d));
+    let (s, c) = match k % 4 {
+        1 => (cd, -sd),
+        2 => (-sd, -cd),
+        3 => (-cd, sd),
+        _ => (sd, cd),
+    };
+    (sign * s, c)
 }
 
 /// atan2(y, x) from atan of the ratio of the smaller to the larger of |y|
@@ -276,14 +286,14 @@ mod tests {
         ((got as f64 - exact) / exact).abs() / f32::EPSILON as f64
     }
 
-    /// sin and cos within a few ulps, relative, on |x| ≤ 5π/4: a uniform
-    /// grid and the neighbourhoods of the zeros (0, ±π/2, ±π) down to 1e-7.
+    /// sin and cos within a few ulps, relative, on |x| ≤ 9π/4: a uniform
+    /// grid and the neighbourhoods of the zeros (kπ/2, |k| ≤ 4) down to 1e-7.
     #[test]
     fn sin_cos_are_relative_accurate() {
         let mut xs: std::vec::Vec<f32> = (0..=4000)
-            .map(|k| (k as f32 / 4000.0 - 0.5) * 2.48 * core::f32::consts::PI)
+            .map(|k| (k as f32 / 4000.0 - 0.5) * 4.48 * core::f32::consts::PI)
             .collect();
-        for centre in [0.0f64, 1.0, -1.0, 2.0, -2.0] {
+        for centre in [0.0f64, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0, 4.0, -4.0] {
             for e in 2..=70 {
                 let d = 10f64.powf(-(e as f64) / 10.0);
                 for sgn in [1.0, -1.0] {
