@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Instruction counts of the samplers on the emulated Cortex-M4F, relative to
+# cone sampling in the same run: qemu-system-arm with -icount shift=0 (one
+# virtual nanosecond per guest instruction), SysTick as the counter; f32
+# (libm) and FastF32 (feature micromath). See src/bin/icount.rs.
+set -euo pipefail
+cd "$(dirname "$0")"
+rustup target add thumbv7em-none-eabihf >/dev/null
+if ! command -v qemu-system-arm >/dev/null; then
+  apt-get update -qq && apt-get install -y -qq qemu-system-arm >/dev/null
+fi
+cargo build -q --release --bin icount --features micromath
+timeout 300 qemu-system-arm -cpu cortex-m4 -machine mps2-an386 -nographic -icount shift=0 \
+  -semihosting-config enable=on,target=native -kernel target/thumbv7em-none-eabihf/release/icount
