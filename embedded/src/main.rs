@@ -1,5 +1,6 @@
 //! Firmware self-test: samples a fixed set of caps with both projected maps
-//! and the cone in f32 on the (emulated) Cortex-M4F, checks the invariants —
+//! and the cone in f32 (and, with the feature `micromath`, in `FastF32`) on
+//! the (emulated) Cortex-M4F, checks the invariants —
 //! finite unit directions inside the cap, z ≥ 0 for the projected maps, the
 //! inverse round trip, F against values computed on the host — prints a
 //! one-line summary over semihosting and exits with success or failure.
@@ -8,7 +9,7 @@
 
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Vec3, Visibility};
+use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
 
 include!(concat!(env!("OUT_DIR"), "/caps.rs"));
 
@@ -20,22 +21,23 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 }
 
 /// §3 membership in f64 with the fuzz targets' tolerance (16 ε of f32).
-fn in_cap(cap: &Cap<f32>, d: Vec3<f32>, projected: bool) -> bool {
+fn in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) -> bool {
     let (_, ca) = cap.sin_cos_alpha();
     let (sb, cb) = cap.sin_cos_beta();
-    let (x, y, z) = (d.x as f64, d.y as f64, d.z as f64);
+    let (x, y, z) = (d.x.to_f64(), d.y.to_f64(), d.z.to_f64());
     let eps = f32::EPSILON as f64;
     let len2 = x * x + y * y + z * z;
     x.is_finite()
         && y.is_finite()
         && z.is_finite()
         && (len2 - 1.0).abs() <= 16.0 * eps
-        && x * cb as f64 + z * sb as f64 >= ca as f64 - 16.0 * eps
+        && x * cb.to_f64() + z * sb.to_f64() >= ca.to_f64() - 16.0 * eps
         && (!projected || z >= 0.0)
 }
 
-#[entry]
-fn main() -> ! {
+/// The checks of the module documentation for one scalar type: (checks,
+/// failures).
+fn run<T: Scalar>() -> (u32, u32) {
     let (mut checks, mut failures) = (0u32, 0u32);
     let mut check = |ok: bool| {
         checks += 1;
@@ -44,16 +46,18 @@ fn main() -> ! {
         }
     };
     for &(alpha, beta, f_host) in CAPS {
-        let Ok(cap) = Cap::<f32>::from_angles(alpha, beta) else {
+        let Ok(cap) = Cap::<T>::from_angles(T::from_f64(alpha as f64), T::from_f64(beta as f64))
+        else {
             check(false);
             continue;
         };
-        let f = cap.projected_solid_angle();
+        let f = cap.projected_solid_angle().to_f64();
+        let f_host = f_host as f64;
         check(if f_host == 0.0 { f == 0.0 } else { ((f / f_host) - 1.0).abs() <= 1e-5 });
         if cap.visibility() == Visibility::Hidden {
             continue;
         }
-        let maps: [(&dyn Sampler<f32>, bool); 3] = [
+        let maps: [(&dyn Sampler<T>, bool); 3] = [
             (&ParallelMap::new(cap), true),
             (&RadialMap::new(cap), true),
             (&ConeSampler::new(&cap), false),
@@ -61,7 +65,10 @@ fn main() -> ! {
         for (m, projected) in maps {
             for i in 0..4 {
                 for j in 0..4 {
-                    let u = [(i as f32 + 0.5) / 4.0, (j as f32 + 0.5) / 4.0];
+                    let u = [
+                        T::from_f64((i as f64 + 0.5) / 4.0),
+                        T::from_f64((j as f64 + 0.5) / 4.0),
+                    ];
                     let Some(s) = m.sample(u) else {
                         check(false);
                         continue;
@@ -70,12 +77,12 @@ fn main() -> ! {
                     check(s.iterations <= 48);
                     // Round trip, within what an f32 direction resolves on a
                     // cap of radius α (about ε / α).
-                    let tol = 1e-4 + 64.0 * f32::EPSILON / cap.sin_cos_alpha().0;
+                    let tol = 1e-4 + 64.0 * f32::EPSILON as f64 / cap.sin_cos_alpha().0.to_f64();
                     match m.invert(s.direction) {
                         Some([si, ti]) => {
-                            let dt = (ti - u[1]).abs();
+                            let dt = (ti.to_f64() - u[1].to_f64()).abs();
                             let dt = if projected { dt } else { dt.min(1.0 - dt) };
-                            check((si - u[0]).abs() <= tol && dt <= tol);
+                            check((si.to_f64() - u[0].to_f64()).abs() <= tol && dt <= tol);
                         }
                         None => check(false),
                     }
@@ -83,6 +90,18 @@ fn main() -> ! {
             }
         }
     }
+    (checks, failures)
+}
+
+#[entry]
+fn main() -> ! {
+    let (checks, failures) = run::<f32>();
+    // FastF32 (feature `micromath`): the same checks.
+    #[cfg(feature = "micromath")]
+    let (checks, failures) = {
+        let (c, f) = run::<projcap::FastF32>();
+        (checks + c, failures + f)
+    };
     hprintln!("projcap selftest: {} caps, {} checks, {} failures", CAPS.len(), checks, failures);
     debug::exit(if failures == 0 { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
     loop {}
