@@ -18,7 +18,12 @@ fn main() {
         }
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         // Keep inputs inside the f32 domain (all are f32 values already).
-        writeln!(s, "    ({:?}f32, {:?}f32, {:?}f32),", v[0] as f32, v[1] as f32, v[2] as f32).unwrap();
+        writeln!(
+            s,
+            "    ({:?}f32, {:?}f32, {:?}f32),",
+            v[0] as f32, v[1] as f32, v[2] as f32
+        )
+        .unwrap();
     }
     s.push_str("];\n");
     std::fs::write(out.join("caps.rs"), s).unwrap();

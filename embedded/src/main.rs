@@ -53,7 +53,11 @@ fn run<T: Scalar>() -> (u32, u32) {
         };
         let f = cap.projected_solid_angle().to_f64();
         let f_host = f_host as f64;
-        check(if f_host == 0.0 { f == 0.0 } else { ((f / f_host) - 1.0).abs() <= 1e-5 });
+        check(if f_host == 0.0 {
+            f == 0.0
+        } else {
+            ((f / f_host) - 1.0).abs() <= 1e-5
+        });
         if cap.visibility() == Visibility::Hidden {
             continue;
         }
@@ -102,7 +106,16 @@ fn main() -> ! {
         let (c, f) = run::<projcap::FastF32>();
         (checks + c, failures + f)
     };
-    hprintln!("projcap selftest: {} caps, {} checks, {} failures", CAPS.len(), checks, failures);
-    debug::exit(if failures == 0 { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
+    hprintln!(
+        "projcap selftest: {} caps, {} checks, {} failures",
+        CAPS.len(),
+        checks,
+        failures
+    );
+    debug::exit(if failures == 0 {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
     loop {}
 }

@@ -48,9 +48,8 @@ fn run<T: Scalar>(syst: &SYST, partial: bool, kind: u8) -> u32 {
             -a + (core::f64::consts::FRAC_PI_2 + a) * rng.uniform()
         };
         let (a, b) = (black_box(T::from_f64(a)), black_box(T::from_f64(b)));
-        let pts: [[T; 2]; SAMPLES] = core::array::from_fn(|_| {
-            [T::from_f64(rng.uniform()), T::from_f64(rng.uniform())]
-        });
+        let pts: [[T; 2]; SAMPLES] =
+            core::array::from_fn(|_| [T::from_f64(rng.uniform()), T::from_f64(rng.uniform())]);
         let mut sum = |s: &dyn Sampler<T>| {
             for &u in &pts {
                 if let Some(x) = s.sample(black_box(u)) {

@@ -16,7 +16,12 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 
 #[entry]
 fn main() -> ! {
-    let (a, b, s, t) = (black_box(0.3f32), black_box(-0.1f32), black_box(0.25f32), black_box(0.75f32));
+    let (a, b, s, t) = (
+        black_box(0.3f32),
+        black_box(-0.1f32),
+        black_box(0.25f32),
+        black_box(0.75f32),
+    );
     #[allow(unused_mut)]
     let mut acc = 0.0f32;
     // The cone on its own set-up (no cap geometry), the projected maps on a
@@ -24,7 +29,10 @@ fn main() -> ! {
     #[cfg(feature = "cone")]
     {
         use projcap::Sampler;
-        if let Some(x) = projcap::ConeSampler::from_angles(a, b).ok().and_then(|c| c.sample([s, t])) {
+        if let Some(x) = projcap::ConeSampler::from_angles(a, b)
+            .ok()
+            .and_then(|c| c.sample([s, t]))
+        {
             acc += x.direction.z;
         }
     }
