@@ -8,6 +8,7 @@
 //! it.
 
 use crate::frame::{Frame, Vec3};
+use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::special::{integrate_12, segment_area, x_minus_sin, PrimitiveSeries};
 use crate::Scalar;
 
@@ -581,9 +582,9 @@ impl<T: Scalar> Cap<T> {
         // T ≤ S (C − 1)/(C + 1), with C = 4 in f32 and 64 in f64 (measured:
         // larger C lets the closed partial areas of the maps exceed 1e-6 and
         // 1e-13 of F).
-        let c = if T::EPSILON > T::from_f64(1e-10) {
+        let c = if is_f32_class::<T>() {
             T::from_f64(4.0)
-        } else if T::EPSILON > T::from_f64(1e-20) {
+        } else if is_at_most_f64::<T>() {
             T::from_f64(64.0)
         } else {
             // Wider types (double-double, used as a truth by the lab).

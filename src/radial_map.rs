@@ -22,6 +22,7 @@ use crate::root_finding::{
     rotate_small, solve_monotone_to_floor, RootOptions, TipKnots,
 };
 use crate::sampler::{Sample, Sampler};
+use crate::scalar::is_f32_class;
 use crate::special::{asin_minus_x, integrate_4, x_minus_sin, PrimitiveSeries, NODES_12};
 use crate::Scalar;
 
@@ -244,31 +245,8 @@ impl<T: Scalar> RadialMap<T> {
             let quarter = T::FRAC_PI_2 * T::HALF;
             let half_f = cap.projected_solid_angle() * T::HALF;
             let shape = |k: T| (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
-            if let Some(series) = map.fit_chi_series() {
-                // The lune's area is odd in χ and closes like (φ_u − χ)³; in
-                // x = χ · scale − 1 (φ_u = 2/scale) with f the series'
-                // integrand and W = ∫₋₁¹ f dx = A_max · scale, normalised:
-                // k = A'(0) φ_u / A_max = 2 f(−1)/W, g₃ = A‴(0) φ_u³ / A_max
-                // = 8 f″(−1)/W and the closure C = f″(1)/6 · 8/W (from
-                // A_max − A ≈ (A‴(φ_u)/6)(φ_u − χ)³ = (f″(1) scale²/6)(…)³).
-                let (_, d0) = series.eval(-T::ONE);
-                let (c_lo, c_hi) = series.end_curvatures();
-                let whole = series.integral();
-                let model = if whole > T::ZERO {
-                    let inv = T::ONE / whole;
-                    lune_end_model(
-                        T::TWO * d0 * inv,
-                        T::from_f64(8.0) * c_lo * inv,
-                        T::from_f64(4.0 / 3.0) * c_hi * inv,
-                    )
-                } else {
-                    lune_end_model(T::ZERO, T::ZERO, T::ONE)
-                };
-                map.chi_series = Some(ChiSeries {
-                    series,
-                    scale: T::TWO / cap.phi_u(),
-                    model,
-                });
+            map.chi_series = map.fit_chi_series();
+            if map.chi_series.is_some() {
                 return;
             }
             if map.theta_max <= quarter && half_f > T::ZERO {
@@ -322,15 +300,23 @@ impl<T: Scalar> RadialMap<T> {
     /// sin χ), dθ/dχ = |sin β|/n², and dA_r/dθ = ½ g (r_C + r_E) with the
     /// cancellation-free gap g of `lune_gap` (§5, §9).
     fn chi_density(&self, sc: T, cc: T) -> T {
-        let sb = self.cap.sin_cos_beta().0.abs();
-        let n = (sb * cc).hypot_fast(sc);
-        if !(n > T::ZERO) {
+        let Some((ray, n)) = self.ray_at_chi(sc, cc) else {
             return T::ZERO;
-        }
-        let ray = self.ray_sc(sc / n, sb * cc / n);
+        };
+        let sb = self.cap.sin_cos_beta().0.abs();
         let er = self.ellipse_ray(ray);
         let gap = self.lune_gap(ray, er);
         T::HALF * gap * (ray.r_c + er.r_e) * (sb / (n * n))
+    }
+
+    /// The ray through the ellipse point of polar angle χ (given by sin χ
+    /// and cos χ): (cos θ, sin θ) = (|sin β| cos χ, sin χ)/n with
+    /// n = hypot(|sin β| cos χ, sin χ), and n; `None` where n = 0 (§5).
+    #[inline]
+    fn ray_at_chi(&self, sc: T, cc: T) -> Option<(Ray<T>, T)> {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let n = (sb * cc).hypot_fast(sc);
+        (n > T::ZERO).then(|| (self.ray_sc(sc / n, sb * cc / n), n))
     }
 
     /// A thin lune's sector as a Legendre series in χ ∈ [0, φ_u] (MATH.md
@@ -347,11 +333,19 @@ impl<T: Scalar> RadialMap<T> {
     /// none of 200 caps α ∈ (0, 1.55] at β = −0.61α, on 118 at −0.62α and
     /// on all at −0.65α and beyond; measured tails 10⁻⁴ at −0.5α, 2·10⁻⁶
     /// at −0.7α for every α).
-    fn fit_chi_series(&self) -> Option<PrimitiveSeries<T>> {
+    ///
+    /// With it, the first guess's model ([`lune_end_model`]): the lune's
+    /// area is odd in χ and closes like (φ_u − χ)³; in x = χ · scale − 1
+    /// (φ_u = 2/scale), with f the series' integrand and
+    /// W = ∫₋₁¹ f dx = A_max · scale, normalised: k = A'(0) φ_u / A_max =
+    /// 2 f(−1)/W, g₃ = A‴(0) φ_u³ / A_max = 8 f″(−1)/W and the closure
+    /// C = f″(1)/6 · 8/W (from A_max − A ≈ (A‴(φ_u)/6)(φ_u − χ)³ =
+    /// (f″(1) scale²/6)(φ_u − χ)³).
+    fn fit_chi_series(&self) -> Option<ChiSeries<T>> {
         let pu = self.cap.phi_u();
         let sa = self.cap.sin_cos_alpha().0;
         let sb = self.cap.sin_cos_beta().0.abs();
-        if !(T::EPSILON > T::from_f64(1e-10) && pu > T::ZERO && sb >= T::from_f64(0.62) * sa) {
+        if !(is_f32_class::<T>() && pu > T::ZERO && sb >= T::from_f64(0.62) * sa) {
             return None;
         }
         let half = pu * T::HALF;
@@ -362,7 +356,27 @@ impl<T: Scalar> RadialMap<T> {
         let at_neg = NODES_12.map(|x| at(-x));
         let at_pos = NODES_12.map(at);
         let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
-        (series.tail() <= T::from_f64(200.0) * T::EPSILON).then_some(series)
+        if !(series.tail() <= T::from_f64(200.0) * T::EPSILON) {
+            return None;
+        }
+        let (_, d0) = series.eval(-T::ONE);
+        let (c_lo, c_hi) = series.end_curvatures();
+        let whole = series.integral();
+        let model = if whole > T::ZERO {
+            let inv = T::ONE / whole;
+            lune_end_model(
+                T::TWO * d0 * inv,
+                T::from_f64(8.0) * c_lo * inv,
+                T::from_f64(4.0 / 3.0) * c_hi * inv,
+            )
+        } else {
+            lune_end_model(T::ZERO, T::ZERO, T::ONE)
+        };
+        Some(ChiSeries {
+            series,
+            scale: T::TWO / pu,
+            model,
+        })
     }
 
     /// Lune with a series in χ (`fit_chi_series`): the ray whose lune sector
@@ -395,13 +409,9 @@ impl<T: Scalar> RadialMap<T> {
             self.options.floor(total),
         );
         let (sc, cc) = root.x.sin_cos();
-        let sb = self.cap.sin_cos_beta().0.abs();
-        let n = (sb * cc).hypot_fast(sc);
-        let ray = if n > T::ZERO {
-            self.ray_sc(sc / n, sb * cc / n)
-        } else {
-            self.ray_sc(T::ZERO, T::ONE)
-        };
+        let ray = self
+            .ray_at_chi(sc, cc)
+            .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |(ray, _)| ray);
         (ray, root.iterations, root.converged)
     }
 

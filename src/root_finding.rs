@@ -447,26 +447,13 @@ impl<T: Scalar> TipKnots<T> {
 /// exact at both ends, closes like (1 − v)³, starts with slope 3 − a (the
 /// caller matches that to the area's k = A'(0) · extent / A_max with
 /// a = 3 − k, clamped to [−1, 3]) and with zero curvature (b = 3a − 3, the
-/// odd symmetry). Two Newton steps on the polynomial from the cube-root
-/// solution of the pure cubic closure (a third changed the maps'
-/// evaluations per sample by less than 0.01); no transcendental function
-/// but one cube root.
+/// odd symmetry): [`lune_end_guess`] with p₁ = a, p₂ = b and no higher
+/// terms (two Newton steps from the pure closure's root; a third changed
+/// the maps' evaluations per sample by less than 0.01).
 #[inline]
 pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
-    let target = T::ONE - g.clamp01(); // (1 − v)³ P(v) = 1 − g
     let b = T::from_f64(3.0) * (a - T::ONE);
-    let mut v = T::ONE - target.cbrt();
-    for _ in 0..2 {
-        let w = T::ONE - v;
-        let p = T::ONE + v * (a + b * v);
-        let dp = a + T::TWO * b * v;
-        let f = w * w * w * p - target;
-        let df = w * w * (w * dp - T::from_f64(3.0) * p);
-        if df < T::ZERO {
-            v = (v - f / df).clamp_to(T::ZERO, T::ONE);
-        }
-    }
-    v
+    lune_end_guess(g, [a, b, T::ZERO, T::ZERO, T::ZERO])
 }
 
 /// The per-cap model of [`lune_end_guess`] for an area g(v) (normalised,

@@ -348,6 +348,21 @@ mod backend {
     }
 }
 
+/// Whether T has about f32's precision (ε > 1e-10: `f32` and `FastF32`),
+/// the class whose fits, polynomials and series thresholds the crate tunes
+/// for f32 rounding.
+#[inline]
+pub(crate) fn is_f32_class<T: Scalar>() -> bool {
+    T::EPSILON > T::from_f64(1e-10)
+}
+
+/// Whether T has at most f64's precision (ε > 1e-20): wider types (the lab's
+/// double-double truth) take the paths that assume no rounding level.
+#[inline]
+pub(crate) fn is_at_most_f64<T: Scalar>() -> bool {
+    T::EPSILON > T::from_f64(1e-20)
+}
+
 impl_scalar!(
     f32,
     "f32",

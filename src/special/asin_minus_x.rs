@@ -22,7 +22,8 @@
 //! *Special cases.* y ≤ 0 and NaN give 0; y > ½ with x ≤ 0 gives π/2 − y
 //! (x is clamped at 0).
 
-use super::x_minus_sin;
+use super::{horner, x_minus_sin};
+use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::Scalar;
 
 /// (asin y − y)/y³ on u = y² ∈ [0, ¼], degree 5 (f32).
@@ -61,18 +62,14 @@ pub fn asin_minus_x<T: Scalar>(y: T, x: T) -> T {
     }
     // Wider types than f64 (the lab's double-double truth) take the
     // arctangent path: the polynomials are fitted to f64's rounding.
-    if y <= T::HALF && T::EPSILON > T::from_f64(1e-20) {
+    if y <= T::HALF && is_at_most_f64::<T>() {
         let u = y * y;
-        let coeffs: &[f64] = if T::EPSILON > T::from_f64(1e-10) {
+        let coeffs: &[f64] = if is_f32_class::<T>() {
             &COEFFS_5
         } else {
             &COEFFS_12
         };
-        let mut p = T::ZERO;
-        for &c in coeffs.iter().rev() {
-            p = p * u + T::from_f64(c);
-        }
-        return y * u * p;
+        return y * u * horner(coeffs, u);
     }
     x_minus_sin(y.atan2(x.max(T::ZERO)))
 }

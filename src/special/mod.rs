@@ -19,3 +19,17 @@ pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
 pub(crate) use x_plus_sin_root::x_plus_sin_root_evaluations;
 pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};
+
+use crate::Scalar;
+
+/// Σₖ cₖ xᵏ by Horner's rule, the coefficients (fitted or tabulated in f64)
+/// rounded to T: the one polynomial evaluation of the fits and series
+/// guesses of this module.
+#[inline(always)]
+pub(crate) fn horner<T: Scalar>(coeffs: &[f64], x: T) -> T {
+    let mut acc = T::ZERO;
+    for &c in coeffs.iter().rev() {
+        acc = acc * x + T::from_f64(c);
+    }
+    acc
+}

@@ -17,6 +17,7 @@
 //!
 //! *Special cases.* c ≤ 0 gives 0; c ≥ π gives π; NaN gives 0.
 
+use super::horner;
 use crate::Scalar;
 
 /// e/q = Σ Cₖ q²ᵏ.
@@ -53,11 +54,7 @@ pub(crate) fn x_plus_sin_inverse_from_remainder<T: Scalar>(d: T) -> T {
     }
     let q = (T::from_f64(6.0) * d).cbrt();
     let q2 = q * q;
-    let mut p = T::ZERO;
-    for &k in COEFFS.iter().rev() {
-        p = p * q2 + T::from_f64(k);
-    }
-    (T::PI - q * p).clamp_to(T::ZERO, T::PI)
+    (T::PI - q * horner(&COEFFS, q2)).clamp_to(T::ZERO, T::PI)
 }
 
 #[cfg(test)]

@@ -52,7 +52,9 @@
 //!
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
+use super::horner;
 use super::x_plus_sin_inverse::x_plus_sin_inverse_from_remainder;
+use crate::scalar::is_f32_class;
 use crate::Scalar;
 
 /// φ with its sine and cosine (see the module documentation).
@@ -111,11 +113,7 @@ const C_SPLIT: f64 = 0.75 * core::f64::consts::PI;
 pub(crate) fn first_guess<T: Scalar>(c: T, d: T) -> T {
     if c <= T::from_f64(C_SPLIT) {
         let c2 = c * c;
-        let mut q = T::ZERO;
-        for &k in Q_LOW.iter().rev() {
-            q = q * c2 + T::from_f64(k);
-        }
-        c * T::from_f64(0.25) + c * c2 * q
+        c * T::from_f64(0.25) + c * c2 * horner(&Q_LOW, c2)
     } else {
         x_plus_sin_inverse_from_remainder(d) * T::HALF
     }
@@ -190,16 +188,6 @@ const SIN_HIGH: [f64; 7] = [
     -3.627217304678215e-8,
 ];
 
-/// p(x) = Σ pₖ xᵏ by Horner's rule.
-#[inline(always)]
-fn horner(p: &[f64; 7], x: f64) -> f64 {
-    let mut acc = 0.0;
-    for &k in p.iter().rev() {
-        acc = acc * x + k;
-    }
-    acc
-}
-
 /// The f32 method (see the module documentation): (φ, sin φ, cos φ) from
 /// the fits, in f64, for c ∈ (0, π) with d = π − c.
 #[inline]
@@ -262,7 +250,7 @@ pub(crate) fn x_plus_sin_root_evaluations<T: Scalar>() -> u32 {
 /// Whether [`x_plus_sin_root`] takes the fits for T.
 #[inline]
 fn uses_fits<T: Scalar>() -> bool {
-    F32_FITS_IN_F64 && T::EPSILON > T::from_f64(1e-10)
+    F32_FITS_IN_F64 && is_f32_class::<T>()
 }
 
 /// Whether f32 roots come from the fits evaluated in f64: on targets with
