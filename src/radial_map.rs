@@ -1295,29 +1295,4 @@ mod tests {
         }
         assert!(worst > 0.0);
     }
-
-    /// Thin f32 lunes with the χ series take one evaluation per sample in
-    /// nearly every case (the first guess of `lune_end_guess` from the
-    /// series' end data), and no more than two.
-    #[test]
-    fn chi_series_lunes_take_one_evaluation() {
-        let (mut total, mut n, mut largest) = (0u32, 0u32, 0u32);
-        for a in [1e-3, 0.05, 0.3, 0.8, 1.4] {
-            for rel in [-0.7, -0.9, -0.99] {
-                let m = RadialMap::new(Cap::<f32>::from_angles(a, a * rel).unwrap());
-                assert!(m.chi_series.is_some());
-                for u in crate::stratified::jittered(16, || 0.5) {
-                    let it = m.sample(u).unwrap().iterations;
-                    total += it;
-                    largest = largest.max(it);
-                    n += 1;
-                }
-            }
-        }
-        let mean = total as f64 / n as f64;
-        assert!(
-            mean <= 1.1 && largest <= 2,
-            "mean {mean}, largest {largest}"
-        );
-    }
 }

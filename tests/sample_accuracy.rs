@@ -302,3 +302,18 @@ fn parallel_lune_takes_one_evaluation_in_f32() {
         assert!(largest <= bounds.1, "{name}: {largest}");
     }
 }
+
+/// The radial map's thin f32 lunes (|β| ≥ 0.65α) are solved on a Legendre
+/// series in the ellipse-polar angle χ from a first guess with the series'
+/// end data (MATH.md §5, §6, §9): over a grid of them from tiny to α = 1.4,
+/// at most 1.1 evaluations per sample on average and never more than two
+/// (measured 1.000 and 1; the plain cubic-closure guess took 1.18 here).
+#[test]
+fn radial_thin_lune_takes_one_evaluation_in_f32() {
+    let alphas = [1e-3, 0.05, 0.3, 0.8, 1.4];
+    let rels = [-0.7, -0.9, -0.99];
+    let (mean, largest) = grid_evaluations::<f32>("radial", &alphas, &rels);
+    println!("radial thin lune f32: mean {mean:.3}, largest {largest}");
+    assert!(mean <= 1.1, "{mean}");
+    assert!(largest <= 2, "{largest}");
+}
