@@ -43,14 +43,15 @@ use crate::Scalar;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 use micromath::F32Ext;
 
-/// sin d for |d| ≤ ½ (Taylor to d⁹; see the module documentation).
+/// sin d for |d| ≤ π/4 (Taylor to d⁹, truncation below 2.5e-9 relative;
+/// see the module documentation).
 #[inline]
 fn sin_small(d: f32) -> f32 {
     let u = d * d;
     d * (1.0 - u / 6.0 * (1.0 - u / 20.0 * (1.0 - u / 42.0 * (1.0 - u / 72.0))))
 }
 
-/// cos d for |d| ≤ ½ (Taylor to d¹⁰).
+/// cos d for |d| ≤ π/4 (Taylor to d¹⁰, truncation below 2e-10).
 #[inline]
 fn cos_small(d: f32) -> f32 {
     let u = d * d;
@@ -137,7 +138,8 @@ fn atan2_f32(y: f32, x: f32) -> f32 {
     let t = atan_unit(r);
     // The angle of (|x|, |y|) in [0, π/2], then the quadrant.
     let first = if ay <= ax { t } else { FRAC_PI_2 - t };
-    let angle = if x < 0.0 || (x == 0.0 && x.is_sign_negative()) {
+    // x is not NaN here: −0 takes the left half-plane too (IEEE 754).
+    let angle = if x.is_sign_negative() {
         PI - first
     } else {
         first

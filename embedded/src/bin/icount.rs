@@ -26,17 +26,16 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 const CAPS: usize = 64;
 const SAMPLES: usize = 16;
 
-/// SysTick ticks elapsed (a down-counter from its 24-bit reload; each run
-/// below stays far from a wrap).
-fn ticks(syst: &SYST, f: impl FnOnce()) -> u32 {
+/// SysTick ticks elapsed (a down-counter from its 24-bit reload, enabled by
+/// `main`; each run below stays far from a wrap).
+fn ticks(f: impl FnOnce()) -> u32 {
     let start = SYST::get_current();
     f();
     let end = SYST::get_current();
-    let _ = syst;
     start.wrapping_sub(end) & 0x00ff_ffff
 }
 
-fn run<T: Scalar>(syst: &SYST, partial: bool, kind: u8) -> u32 {
+fn run<T: Scalar>(partial: bool, kind: u8) -> u32 {
     let mut rng = SplitMix64(7);
     let mut acc = T::ZERO;
     let mut total = 0u32;
@@ -57,7 +56,7 @@ fn run<T: Scalar>(syst: &SYST, partial: bool, kind: u8) -> u32 {
                 }
             }
         };
-        total += ticks(syst, || match kind {
+        total += ticks(|| match kind {
             0 => {
                 if let Ok(c) = ConeSampler::from_angles(a, b) {
                     sum(&c)
@@ -79,11 +78,11 @@ fn run<T: Scalar>(syst: &SYST, partial: bool, kind: u8) -> u32 {
     total
 }
 
-fn report<T: Scalar>(syst: &SYST, name: &str) {
+fn report<T: Scalar>(name: &str) {
     for partial in [false, true] {
-        let cone = run::<T>(syst, partial, 0).max(1);
-        let par = run::<T>(syst, partial, 1);
-        let rad = run::<T>(syst, partial, 2);
+        let cone = run::<T>(partial, 0).max(1);
+        let par = run::<T>(partial, 1);
+        let rad = run::<T>(partial, 2);
         hprintln!(
             "icount {} {}: cone 1, parallel {}.{:02}, radial {}.{:02} (ticks {} {} {})",
             name,
@@ -109,9 +108,9 @@ fn main() -> ! {
     p.SYST.set_reload(0x00ff_ffff);
     p.SYST.clear_current();
     p.SYST.enable_counter();
-    report::<f32>(&p.SYST, "f32");
+    report::<f32>("f32");
     #[cfg(feature = "micromath")]
-    report::<projcap::FastF32>(&p.SYST, "FastF32");
+    report::<projcap::FastF32>("FastF32");
     debug::exit(debug::EXIT_SUCCESS);
     loop {}
 }
