@@ -9,7 +9,9 @@
 
 use crate::frame::{Frame, Vec3};
 use crate::scalar::{is_at_most_f64, is_f32_class};
-use crate::special::{integrate_12, segment_area, x_minus_sin, PrimitiveSeries};
+use crate::special::{
+    integrate_12, node_sin_cos_12, segment_area, split_nodes, x_minus_sin, PrimitiveSeries,
+};
 use crate::Scalar;
 
 /// Which part of the cap is above the horizon (MATH.md §1).
@@ -624,9 +626,15 @@ impl<T: Scalar> Cap<T> {
             return (T::ZERO, None);
         }
         let half = pu * T::HALF;
-        let at = |x: f64| self.parallel_density(half + half * T::from_f64(x));
-        let at_neg = crate::special::NODES_12.map(|x| at(-x));
-        let at_pos = crate::special::NODES_12.map(at);
+        let (sines, cosines) = node_sin_cos_12(half);
+        let ca = self.trig.cos_a;
+        let mut values = [T::ZERO; 12];
+        for ((v, &sp), &cp) in values.iter_mut().zip(&sines).zip(&cosines) {
+            // cos φ > 0.0145 at every node: ρ² cannot underflow.
+            let rho = (cp * cp + ca * sp * (ca * sp)).sqrt();
+            *v = self.parallel_density_at(sp, cp, rho);
+        }
+        let (at_neg, at_pos) = split_nodes(values);
         let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
         // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
         let half_area = series.integral() * half;
@@ -736,13 +744,16 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn parallel_density(&self, phi: T) -> T {
         let (sp, cp) = phi.sin_cos();
-        let Trig {
-            sin_a,
-            cos_a,
-            sin_b,
-            ..
-        } = self.trig;
-        let rho = cp.hypot_fast(cos_a * sp);
+        let rho = cp.hypot_fast(self.trig.cos_a * sp);
+        self.parallel_density_at(sp, cp, rho)
+    }
+
+    /// [`Cap::parallel_density`] from sin φ, cos φ and
+    /// ρ = hypot(cos φ, cos α sin φ), without a branch on the data where
+    /// ρ is given: the form of the set-up's node loop.
+    #[inline(always)]
+    fn parallel_density_at(&self, sp: T, cp: T, rho: T) -> T {
+        let Trig { sin_a, sin_b, .. } = self.trig;
         let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
         let z_ell = self.lune_boundary_height(sp, cp);
         let sum = rho + x_ell;

@@ -23,7 +23,9 @@ use crate::root_finding::{
 };
 use crate::sampler::{Sample, Sampler};
 use crate::scalar::is_f32_class;
-use crate::special::{asin_minus_x, integrate_4, x_minus_sin, PrimitiveSeries, NODES_12};
+use crate::special::{
+    asin_minus_x, integrate_4, node_sin_cos_12, split_nodes, x_minus_sin, PrimitiveSeries,
+};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
@@ -298,15 +300,31 @@ impl<T: Scalar> RadialMap<T> {
     /// χ (given by sin χ and cos χ), with tan θ = tan χ / |sin β|: the ray is
     /// (cos θ, sin θ) = (|sin β| cos χ, sin χ)/n, n = hypot(|sin β| cos χ,
     /// sin χ), dθ/dχ = |sin β|/n², and dA_r/dθ = ½ g (r_C + r_E) with the
-    /// cancellation-free gap g of `lune_gap` (§5, §9).
+    /// cancellation-free gap g = z_E²/(r_C + r_E + 2 x_e cos θ) of
+    /// `lune_gap` (§5, §9). At a given χ the ellipse end is known without
+    /// `ellipse_ray`: r_E = sin α · n (the point sin α (|sin β| cos χ,
+    /// sin χ) from the centre) and z_E its height from sin χ, cos χ; r_C
+    /// as in `ray_sc`.
+    ///
+    /// For the fit's nodes only (no branch on the data, so that the node
+    /// loop is vector arithmetic): there cos χ > 0.0145 and
+    /// |sin β| ≥ 0.62 sin α, so n > 0.009 sin α, and `fit_chi_series`
+    /// requires sin α ≥ 10⁻¹²: no square below underflows.
+    #[inline(always)]
     fn chi_density(&self, sc: T, cc: T) -> T {
-        let Some((ray, n)) = self.ray_at_chi(sc, cc) else {
-            return T::ZERO;
-        };
+        let sa = self.cap.sin_cos_alpha().0;
         let sb = self.cap.sin_cos_beta().0.abs();
-        let er = self.ellipse_ray(ray);
-        let gap = self.lune_gap(ray, er);
-        T::HALF * gap * (ray.r_c + er.r_e) * (sb / (n * n))
+        let xe = self.cap.ellipse().centre_x;
+        let dx = sb * cc;
+        let n2 = dx * dx + sc * sc;
+        let n = n2.sqrt();
+        let (c, s) = (dx / n, sc / n);
+        let root = (c * c + s * s * self.one_minus_xe2).sqrt();
+        let r_c = self.one_minus_xe2 / (root + xe * c);
+        let sum = r_c + sa * n;
+        let z_e = self.cap.lune_boundary_height(sc, cc);
+        let gap = z_e * z_e / (sum + T::TWO * xe * c);
+        T::HALF * gap * sum * (sb / n2)
     }
 
     /// The ray through the ellipse point of polar angle χ (given by sin χ
@@ -345,16 +363,20 @@ impl<T: Scalar> RadialMap<T> {
         let pu = self.cap.phi_u();
         let sa = self.cap.sin_cos_alpha().0;
         let sb = self.cap.sin_cos_beta().0.abs();
-        if !(is_f32_class::<T>() && pu > T::ZERO && sb >= T::from_f64(0.62) * sa) {
+        if !(is_f32_class::<T>()
+            && pu > T::ZERO
+            && sb >= T::from_f64(0.62) * sa
+            && sa >= T::from_f64(1e-12))
+        {
             return None;
         }
         let half = pu * T::HALF;
-        let at = |x: f64| {
-            let (sc, cc) = (half + half * T::from_f64(x)).sin_cos();
-            self.chi_density(sc, cc)
-        };
-        let at_neg = NODES_12.map(|x| at(-x));
-        let at_pos = NODES_12.map(at);
+        let (sines, cosines) = node_sin_cos_12(half);
+        let mut values = [T::ZERO; 12];
+        for ((v, &sc), &cc) in values.iter_mut().zip(&sines).zip(&cosines) {
+            *v = self.chi_density(sc, cc);
+        }
+        let (at_neg, at_pos) = split_nodes(values);
         let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
         if !(series.tail() <= T::from_f64(200.0) * T::EPSILON) {
             return None;

@@ -13,6 +13,7 @@
 //! *Special cases.* a = b gives 0; a NaN bound or a NaN integrand value gives
 //! NaN (callers pass finite brackets).
 
+use super::sin_cos_quadrant;
 use crate::Scalar;
 
 /// Positive nodes of the 12-point rule on [−1, 1]; the rule is symmetric.
@@ -24,6 +25,36 @@ pub(crate) const NODES_12: [f64; 6] = [
     0.904_117_256_370_474_8,
     0.981_560_634_246_719_2,
 ];
+
+/// sin and cos at the 12 nodes of the rule on [0, 2h] (h ≤ π/4), in the
+/// order of [`split_nodes`]: the angles h (1 − xᵢ) of the negative nodes,
+/// then h (1 + xᵢ) of the positive ones, each one product of h and a
+/// constant, by [`sin_cos_quadrant`] in one loop without a branch on the
+/// data (the form the compiler turns into vector arithmetic). The largest
+/// angle is below 0.991 · π/2, so every cosine is above 0.0145.
+#[inline]
+pub(crate) fn node_sin_cos_12<T: Scalar>(h: T) -> ([T; 12], [T; 12]) {
+    let [l0, l1, l2, l3, l4, l5] = NODES_12.map(|x| h * T::from_f64(1.0 - x));
+    let [u0, u1, u2, u3, u4, u5] = NODES_12.map(|x| h * T::from_f64(1.0 + x));
+    let angles = [l0, l1, l2, l3, l4, l5, u0, u1, u2, u3, u4, u5];
+    let mut s = [T::ZERO; 12];
+    let mut c = [T::ZERO; 12];
+    for ((a, s), c) in angles.iter().zip(s.iter_mut()).zip(c.iter_mut()) {
+        (*s, *c) = sin_cos_quadrant(*a);
+    }
+    (s, c)
+}
+
+/// The values at the 12 nodes in the order of [`node_sin_cos_12`], as the
+/// values at the negative nodes and at the positive ones (each in the order
+/// of increasing |xᵢ|, as [`PrimitiveSeries::from_node_values`] takes them).
+///
+/// [`PrimitiveSeries::from_node_values`]: super::PrimitiveSeries::from_node_values
+#[inline]
+pub(crate) fn split_nodes<T: Scalar>(v: [T; 12]) -> ([T; 6], [T; 6]) {
+    let [a0, a1, a2, a3, a4, a5, b0, b1, b2, b3, b4, b5] = v;
+    ([a0, a1, a2, a3, a4, a5], [b0, b1, b2, b3, b4, b5])
+}
 
 /// Weights of the nodes above (each used twice).
 pub(crate) const WEIGHTS_12: [f64; 6] = [

@@ -5,15 +5,17 @@ mod asin_minus_x;
 mod gauss_legendre;
 mod legendre_series;
 mod segment_area;
+mod sin_cos_quadrant;
 mod x_minus_sin;
 mod x_plus_sin_inverse;
 mod x_plus_sin_root;
 
 pub use asin_minus_x::asin_minus_x;
-pub(crate) use gauss_legendre::NODES_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
+pub(crate) use gauss_legendre::{node_sin_cos_12, split_nodes};
 pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
+pub(crate) use sin_cos_quadrant::sin_cos_quadrant;
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;

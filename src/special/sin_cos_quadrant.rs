@@ -1,0 +1,151 @@
+//! sin x and cos x on the first quadrant, without branches on the data: the
+//! nodes of the set-up's 12-point fits (MATH.md §9), whose angles all lie in
+//! [0, φ_u] ⊂ [0, π/2], evaluated side by side.
+//!
+//! *Method.* For x ≤ π/4 the Taylor series of sin and cos at 0 in d = x;
+//! above, d = π/2 − x (π/2 split into its value in T and the rest, so that
+//! the difference, exact by Sterbenz's lemma for x ≥ π/4, loses nothing) and
+//! the two results swapped. On |d| ≤ π/4 the series are summed by Horner's
+//! rule in d² up to d⁹ and d¹⁰ in f32-class precision (the first omitted
+//! terms are below 2·10⁻⁹ and 1.2·10⁻¹⁰: under 2⁻²⁵ of the result) and up to
+//! d¹⁷ and d¹⁸ in f64 (below 3·10⁻¹⁹, 2⁻⁶¹). The choice is a select, not a
+//! branch, so that a batch of nodes is one straight-line computation. Wider
+//! types (the lab's double-double) take `Scalar::sin_cos`.
+//!
+//! *Error bound.* Measured on 2·10⁶ points of [0, π/2]: in f32 a relative
+//! error below 1.2 ε against the f64 values (exact at this precision); in
+//! f64 within 1.05 ε of libm's `sin_cos` (itself within 1 ulp). The tests
+//! hold both to 1.5 ε.
+//!
+//! *Special cases.* x = +0 gives (+0, 1). The contract is x ∈ [0, π/2]
+//! (the crate's own node angles; the function is not public): outside it
+//! the result is the series' value, meaningless and, for |x| beyond about
+//! 10¹⁹ in f32, not finite; NaN gives NaN.
+
+use super::horner;
+use crate::scalar::{is_at_most_f64, is_f32_class};
+use crate::Scalar;
+
+/// π/2 − `FRAC_PI_2` (f64), to the precision of f64.
+const PIO2_F64_REST: f64 = 6.123_233_995_736_766e-17;
+
+/// (−1)ᵏ/(2k+1)!, k = 0..=4: sin d / d in d², f32-class precision.
+const SIN_F32: [f64; 5] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5_040.0,
+    1.0 / 362_880.0,
+];
+/// (−1)ᵏ/(2k)!, k = 0..=5: cos d in d², f32-class precision.
+const COS_F32: [f64; 6] = [
+    1.0,
+    -0.5,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+];
+/// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d², f64.
+const SIN_F64: [f64; 9] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5_040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+    1.0 / 355_687_428_096_000.0,
+];
+/// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d², f64.
+const COS_F64: [f64; 10] = [
+    1.0,
+    -0.5,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+    -1.0 / 6_402_373_705_728_000.0,
+];
+
+/// (sin x, cos x) for x ∈ [0, π/2] (see the module documentation).
+#[inline(always)]
+pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
+    if !is_at_most_f64::<T>() {
+        return x.sin_cos();
+    }
+    let quarter = T::FRAC_PI_2 * T::HALF;
+    // π/2 − (π/2 in T): the f64 constant's own rest, 6.123…·10⁻¹⁷, added.
+    let pio2_lo =
+        T::from_f64((core::f64::consts::FRAC_PI_2 - T::FRAC_PI_2.to_f64()) + PIO2_F64_REST);
+    let fold = x > quarter;
+    let d = if fold {
+        (T::FRAC_PI_2 - x) + pio2_lo
+    } else {
+        x
+    };
+    let d2 = d * d;
+    let (s, c) = if is_f32_class::<T>() {
+        (d * horner(&SIN_F32, d2), horner(&COS_F32, d2))
+    } else {
+        (d * horner(&SIN_F64, d2), horner(&COS_F64, d2))
+    };
+    if fold {
+        (c, s)
+    } else {
+        (s, c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sin_cos_quadrant;
+
+    /// |got − want| / (ε |want|), the relative error in units of ε.
+    fn rel(got: f64, want: f64, eps: f64) -> f64 {
+        (got - want).abs() / (eps * want.abs().max(f64::MIN_POSITIVE))
+    }
+
+    #[test]
+    fn f32_within_one_and_a_half_eps_on_the_quadrant() {
+        // Truth: f64 libm at the same f32 angle, exact to f32's precision.
+        let n = 200_000;
+        let mut worst = 0.0f64;
+        for i in 0..=n {
+            let x = (core::f64::consts::FRAC_PI_2 as f32) * (i as f32 / n as f32);
+            let (s, c) = sin_cos_quadrant(x);
+            let (ws, wc) = (x as f64).sin_cos();
+            let eps = f32::EPSILON as f64;
+            worst = worst
+                .max(rel(s as f64, ws, eps))
+                .max(rel(c as f64, wc, eps));
+        }
+        assert!(worst <= 1.5, "worst {worst} ε");
+        assert_eq!(sin_cos_quadrant(0.0f32), (0.0, 1.0));
+    }
+
+    #[test]
+    fn f64_within_one_and_a_half_eps_of_libm_on_the_quadrant() {
+        // Truth: libm's sin_cos, an independent evaluation within 1 ulp.
+        let n = 200_000;
+        let mut worst = 0.0f64;
+        for i in 0..=n {
+            let x = core::f64::consts::FRAC_PI_2 * (i as f64 / n as f64);
+            let (s, c) = sin_cos_quadrant(x);
+            let (ws, wc) = x.sin_cos();
+            worst = worst
+                .max(rel(s, ws, f64::EPSILON))
+                .max(rel(c, wc, f64::EPSILON));
+        }
+        assert!(worst <= 1.5, "worst {worst} ε");
+        assert_eq!(sin_cos_quadrant(0.0f64), (0.0, 1.0));
+        // π/2 itself: the cosine is the rest of π/2 in f64, not 0.
+        let (s, c) = sin_cos_quadrant(core::f64::consts::FRAC_PI_2);
+        assert_eq!(s, 1.0);
+        assert!(rel(c, 6.123_233_995_736_766e-17, f64::EPSILON) <= 1.5);
+    }
+}
