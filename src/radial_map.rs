@@ -11,7 +11,9 @@
 //! numerically (§6): the circle sector of an ellipse + lune in the polar
 //! angle ψ of the ray's point on the unit circle, where A_rC = ½(ψ − x_e sin ψ)
 //! is Kepler's equation (one evaluation per sample); the lune sector in the
-//! ray angle θ, or η = π/2 − θ near the vertical, except for a thin lune in
+//! ray angle θ up to π/4 and beyond it in the tip chart's angle Θ,
+//! tan Θ = κ tan θ with κ = (1 − x_e)/sin α (the ray's angle with x scaled
+//! to the lune's extent, measured from the tip), except for a thin lune in
 //! f32-class precision, whose sector is a Legendre series in χ (§9, kept
 //! where it is accurate to rounding: no ray per evaluation).
 
@@ -61,16 +63,29 @@ pub struct RadialMap<T> {
     /// tangency point, where the lune part ends in `solve_circle_angle`'s
     /// variable.
     psi_max: T,
-    /// η-chart, lune only: the first guess of η − lo (lo = π/2 − φ_l, the
-    /// lune's tip) from q = f^(1/3) of the remaining-area fraction
-    /// f(η) = (A_max − A_r)/(A_max − A_r(π/4)), through knots placed where
-    /// the area is ([`TipKnots`]); `None` for the other cases (a fully
-    /// visible cap's map does not write them).
-    eta_knots: Option<TipKnots<T>>,
+    /// Lune only, φ_l > π/4: the tip chart's scale κ = (1 − x_e)/sin α.
+    /// Its angle Θ is the ray's polar angle with x scaled by 1/κ,
+    /// tan Θ = κ tan θ: the lune's x-extent is about 1 − x_e and its
+    /// y-extent sin α, so in Θ a lune of any size and thickness is spread
+    /// out (in θ a small cap's lune crowds within ~α of π/2, in the ellipse
+    /// angle χ a thick one within ~|β|/α of 0).
+    tip_kappa: T,
+    /// sin Θ_l and cos Θ_l at the tip (θ = φ_l):
+    /// tan Θ_l = κ tan φ_l = κ P/(cos α sin²β), from the two products.
+    tip_sin_cos: (T, T),
+    /// The tip chart's width in x = Θ_l − Θ: Θ_l − Θ_q, tan Θ_q = κ
+    /// (θ = π/4).
+    tip_width: T,
+    /// Tip chart, lune only: the first guess of x = Θ_l − Θ from
+    /// q = f^(1/3) of the remaining-area fraction
+    /// f = (A_max − A_r)/(A_max − A_r(π/4)), through knots placed where the
+    /// area is ([`TipKnots`]); `None` for the other cases (a fully visible
+    /// cap's map does not write them).
+    tip_knots: Option<TipKnots<T>>,
     /// Lune only, thin enough (f32-class precision): the lune sector as a
     /// Legendre series in the ray's ellipse-polar angle χ ∈ [0, φ_u]
     /// (`fit_chi_series`); when present, the search and its first guess use
-    /// it instead of the θ- and η-charts.
+    /// it instead of the θ- and tip charts.
     chi_series: Option<ChiSeries<T>>,
     options: RootOptions,
 }
@@ -193,7 +208,10 @@ impl<T: Scalar> RadialMap<T> {
             theta_model: [T::ZERO; 4],
             lune_shape: T::ZERO,
             psi_max: T::ZERO,
-            eta_knots: None,
+            tip_kappa: T::ZERO,
+            tip_sin_cos: (T::ONE, T::ZERO),
+            tip_width: T::ZERO,
+            tip_knots: None,
             chi_series: None,
             options: RootOptions::default(),
         };
@@ -277,20 +295,32 @@ impl<T: Scalar> RadialMap<T> {
                 }
                 let span = map.k_or_half() - a;
                 if span > T::ZERO {
-                    let lo = map.theta_max_complement;
                     let total = map.k_or_half();
-                    // dη/dq = 3q² span / A_r'(θ) (d rest/dη = A_r'(θ)).
+                    let sb = sb.abs();
+                    let (sa, _) = cap.sin_cos_alpha();
+                    let kappa = cap.one_minus_xe() / sa;
+                    map.tip_kappa = kappa;
+                    // The chart starts at θ = π/4, tan Θ_q = κ, where
+                    // dθ/dΘ = κ/n² = (1 + κ²)/(2κ).
+                    // Θ_l − Θ_q as one arctangent: tan(Θ_l − Θ_q) =
+                    // (sin Θ_l − κ cos Θ_l)/(cos Θ_l + κ sin Θ_l).
+                    let num = kappa * cap.tangency_p();
+                    let den = ca * sb * sb;
+                    let h = num.hypot(den);
+                    if h > T::ZERO {
+                        let (sl, cl) = (num / h, den / h);
+                        map.tip_sin_cos = (sl, cl);
+                        map.tip_width = (sl - kappa * cl).atan2(cl + kappa * sl).max(T::ZERO);
+                    }
+                    // dx/dq = 3q² span / A_r'(Θ) (d rest/dx = dA_r/dΘ).
                     let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
-                    map.eta_knots = Some(TipKnots::place(
-                        quarter - lo,
-                        slope(T::ONE, d_quarter),
-                        |x| {
-                            let (se, ce) = (lo + x).sin_cos();
-                            let (a, d, _) = map.lune_part_eval(map.ray_sc(ce, se));
+                    let d_end = d_quarter * (T::ONE + kappa * kappa) / (T::TWO * kappa);
+                    map.tip_knots =
+                        Some(TipKnots::place(map.tip_width, slope(T::ONE, d_end), |x| {
+                            let (a, d, _) = map.tip_eval(x).0;
                             let q = ((total - a) / span).clamp01().cbrt();
                             (q, slope(q, d))
-                        },
-                    ));
+                        }));
                 }
             }
         }
@@ -327,14 +357,50 @@ impl<T: Scalar> RadialMap<T> {
         T::HALF * gap * sum * (sb / n2)
     }
 
+    /// Lune only: `lune_part_eval` at the ray of the tip chart's x = Θ_l − Θ
+    /// (tan Θ = κ tan θ), with dA/dΘ and d²A/dΘ², and the ray (§5, §6).
+    ///
+    /// Θ is turned from the tip, cos Θ = cos Θ_l cos x + sin Θ_l sin x and
+    /// sin Θ = sin Θ_l cos x − cos Θ_l sin x, so that near the tip, where
+    /// Θ_l may be within rounding of π/2, the ray keeps its distance from
+    /// π/2 (as a sum). The ray is (cos θ, sin θ) = (κ cos Θ, sin Θ)/n,
+    /// n = hypot(κ cos Θ, sin Θ); θ' = dθ/dΘ = κ/n² and
+    /// θ'' = −2κ sin Θ cos Θ (1 − κ²)/n⁴ (d(n²)/dΘ = 2 sin Θ cos Θ (1 − κ²)),
+    /// so dA/dΘ = A_θ θ' and d²A/dΘ² = A_θθ θ'² + A_θ θ''.
+    #[inline]
+    fn tip_eval(&self, x: T) -> ((T, T, Option<T>), Ray<T>) {
+        let Some((ray, n, sc, cc)) = self.tip_ray(x) else {
+            let ray = self.ray_sc(T::ZERO, T::ONE);
+            return (self.lune_part_eval(ray), ray);
+        };
+        let k = self.tip_kappa;
+        let inv_n2 = n * n;
+        let inv_n2 = T::ONE / inv_n2;
+        let t1 = k * inv_n2;
+        let t2 = -(T::TWO * k * sc * cc * (T::ONE - k) * (T::ONE + k)) * inv_n2 * inv_n2;
+        let (a, d, dd) = self.lune_part_eval(ray);
+        ((a, d * t1, dd.map(|v| v * t1 * t1 + d * t2)), ray)
+    }
+
+    /// The ray of the tip chart's x (see `tip_eval`), with n, sin Θ and
+    /// cos Θ; `None` where n = 0.
+    #[inline]
+    fn tip_ray(&self, x: T) -> Option<(Ray<T>, T, T, T)> {
+        let (sx, cx) = x.sin_cos();
+        let (sl, cl) = self.tip_sin_cos;
+        let cc = cl * cx + sl * sx;
+        let sc = (sl * cx - cl * sx).max(T::ZERO);
+        self.ray_scaled(sc, self.tip_kappa * cc)
+            .map(|(ray, n)| (ray, n, sc, cc))
+    }
+
     /// The ray through the ellipse point of polar angle χ (given by sin χ
     /// and cos χ): (cos θ, sin θ) = (|sin β| cos χ, sin χ)/n with
     /// n = hypot(|sin β| cos χ, sin χ), and n; `None` where n = 0 (§5).
     #[inline]
     fn ray_at_chi(&self, sc: T, cc: T) -> Option<(Ray<T>, T)> {
         let sb = self.cap.sin_cos_beta().0.abs();
-        let n = (sb * cc).hypot_fast(sc);
-        (n > T::ZERO).then(|| (self.ray_sc(sc / n, sb * cc / n), n))
+        self.ray_scaled(sc, sb * cc)
     }
 
     /// A thin lune's sector as a Legendre series in χ ∈ [0, φ_u] (MATH.md
@@ -460,6 +526,33 @@ impl<T: Scalar> RadialMap<T> {
     fn ray(&self, theta: T) -> Ray<T> {
         let (s, c) = theta.sin_cos();
         self.ray_sc(s, c)
+    }
+
+    /// The ray of direction (c, s)/n, n = hypot(c, s) > 0 (c ≥ 0), and n:
+    /// with R = hypot(c, s sqrt(1 − x_e²)) = n · sqrt(1 − x_e² sin²θ),
+    /// r_C = (1 − x_e²) n/(R + x_e c) and the root R/n, so that the two
+    /// square roots are independent and one division by n remains (the
+    /// critical path of [`RadialMap::ray_sc`] after a normalisation).
+    /// `None` where n = 0.
+    #[inline]
+    fn ray_scaled(&self, s: T, c: T) -> Option<(Ray<T>, T)> {
+        let n2 = c * c + s * s;
+        let r2 = c * c + s * s * self.one_minus_xe2;
+        let safe = T::MIN_POSITIVE / T::EPSILON;
+        if !(r2 >= safe && n2 <= T::MAX) {
+            let n = c.hypot(s);
+            return (n > T::ZERO).then(|| (self.ray_sc(s / n, c / n), n));
+        }
+        let (n, big_r) = (n2.sqrt(), r2.sqrt());
+        let inv = T::ONE / n;
+        let xe = self.cap.ellipse().centre_x;
+        let ray = Ray {
+            sin: s * inv,
+            cos: c * inv,
+            r_c: self.one_minus_xe2 * n / (big_r + xe * c),
+            root: big_r * inv,
+        };
+        Some((ray, n))
     }
 
     /// The ray of direction (cos θ, sin θ) given by its sine and cosine.
@@ -697,18 +790,21 @@ impl<T: Scalar> RadialMap<T> {
     /// The ray θ ∈ [0, φ_l] at which the lune-part area is `target` (§6):
     /// for an ellipse + lune `solve_circle_angle`; for a lune, as follows.
     ///
-    /// The unknown is θ up to π/4 and η = π/2 − θ beyond, so that both the
-    /// sine and the cosine of the ray keep full relative precision: for a
-    /// tiny cap whose ellipse is nearly a segment (|β| ≪ α) nearly all the
-    /// area lies within a few 10⁻⁶ rad of θ = π/2, finer than the spacing of
-    /// f32 numbers near π/2. Steps are Halley's where the curvature is known
+    /// The unknown is θ up to π/4 and beyond it x = Θ_l − Θ, the tip
+    /// chart's angle from the tip (`tip_eval`): a small cap's lune spans
+    /// ~α² in x and ~α in y, so in θ nearly all of its area lies within ~α
+    /// of π/2 (finer than the spacing of f32 numbers near π/2 for the
+    /// tiniest), while in Θ, with x scaled by 1/κ, it spreads over the
+    /// chart; turned from the tip, the ray keeps its distance from π/2 near
+    /// it and its sine and cosine their relative precision. Steps are
+    /// Halley's where the curvature is known
     /// (see `lune_part_eval`), and the search stops at the area's rounding
     /// floor. First guesses (§6): a lune that ends within the θ-chart closes
     /// like (φ_l − θ)³, and [`cubic_end_guess`] inverts that; otherwise the
     /// θ-chart's area is odd in θ and [`odd_quintic_guess`] matches its
     /// slopes at both ends and its third derivative at 0 (from
     /// A ≈ d₀ θ + c θ² through the chart's end). In the
-    /// η-chart η is interpolated in the cube root of the remaining area,
+    /// tip chart x is interpolated in the cube root of the remaining area,
     /// through four set-up knots with their slopes ([`TipKnots`]).
     fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
         if self.cap.visibility() == Visibility::EllipseAndLune {
@@ -764,34 +860,38 @@ impl<T: Scalar> RadialMap<T> {
             };
             (ray, root.iterations, root.converged)
         } else {
-            let lo = self.theta_max_complement;
             let span = total - self.area_quarter;
-            // Area beyond the ray, from the end θ = φ_l (η = lo).
+            // Area beyond the ray, from the tip x = 0.
             let rest = (total - target).max(T::ZERO);
-            // Closes like (η − lo)³: η is smooth in q = f^(1/3).
+            // Closes like x³: x is smooth in q = f^(1/3).
             let q = if span > T::ZERO {
                 (rest / span).clamp01().cbrt()
             } else {
                 T::ZERO
             };
-            let guess = lo + self.eta_knots.as_ref().map_or(T::ZERO, |k| k.guess(q));
-            let ray_eta = |eta: T| {
-                let (s, c) = eta.sin_cos();
-                self.ray_sc(c, s)
-            };
+            let guess = self.tip_knots.as_ref().map_or(T::ZERO, |k| k.guess(q));
+            let mut last = None;
+            // In x the area decreases: the search is on −A (dA/dx = −dA/dΘ).
             let root = solve_monotone_to_floor(
                 self.options,
-                |eta| {
-                    let (a, d, dd) = self.lune_part_eval(ray_eta(eta));
+                |x| {
+                    let ((a, d, dd), ray) = self.tip_eval(x);
+                    last = Some((x, ray));
                     (-a, d, dd.map(|v| -v))
                 },
                 -target,
-                lo,
-                quarter,
+                T::ZERO,
+                self.tip_width,
                 guess,
                 self.options.floor(total),
             );
-            (ray_eta(root.x), root.iterations, root.converged)
+            let ray = match last {
+                Some((x, ray)) if x == root.x => ray,
+                _ => self
+                    .tip_ray(root.x)
+                    .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0),
+            };
+            (ray, root.iterations, root.converged)
         }
     }
 
@@ -1128,58 +1228,61 @@ mod tests {
         }
     }
 
-    /// The η-chart's knots of a lune: in increasing η inside the chart,
-    /// each with the q of its own η (the remaining-area fraction recomputed
-    /// through `partial_area` at θ = π/2 − η: the insertion kept each knot's
-    /// values together), and spread over the area: after four cuts no
-    /// interval between neighbours holds more than half of it (for
-    /// α ≥ 0.01; a smaller cap's area sits so close to the tip that all four
-    /// cuts go to the tip's interval, whose neighbour keeps up to 0.81).
-    fn check_eta_knots<T: Scalar>(tol: f64) -> f64 {
+    /// The tip chart's knots of a lune: in increasing distance x = Θ_l − Θ
+    /// from the tip inside the chart (Θ_q < Θ < Θ_l), each with the q of its
+    /// own Θ (the remaining-area fraction recomputed through `partial_area`
+    /// at the ray's θ = atan2(sin Θ, κ cos Θ): the insertion kept each
+    /// knot's values together), and spread over the area: after four cuts
+    /// no interval between neighbours holds more than half of it, for caps
+    /// from α = 10⁻⁸ to 1.3 (in θ a small cap's area sat within ~α of the
+    /// tip, and all four cuts went to the tip's interval).
+    fn check_tip_knots<T: Scalar>(tol: f64) -> f64 {
         let mut worst_share = 0.0f64;
-        for a in [1e-4, 1e-2, 0.1, 0.3, 0.5, 0.9, 1.3] {
+        for a in [1e-8, 1e-4, 1e-2, 0.1, 0.3, 0.5, 0.9, 1.3] {
             for rel in [-0.015, -0.06, -0.15, -0.5, -0.9] {
                 let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)).unwrap();
                 let m = RadialMap::new(cap);
                 let quarter = T::FRAC_PI_2 * T::HALF;
-                // (A lune with a series in χ has no η-chart.)
+                // (A lune with a series in χ has no χ-chart of knots.)
                 if !(m.theta_max > quarter) || m.chi_series.is_some() {
                     continue;
                 }
-                let lo = m.theta_max_complement.to_f64();
+                let (sl, cl) = m.tip_sin_cos;
+                let pu = sl.to_f64().atan2(cl.to_f64());
+                let kappa = m.tip_kappa.to_f64();
+                let theta_q = pu - m.tip_width.to_f64();
                 let total = m.k_or_half().to_f64();
                 let span = total - m.area_quarter.to_f64();
-                let mut prev = (lo, 0.0f64);
-                for (eta, q) in m
-                    .eta_knots
+                let mut prev = (0.0f64, 0.0f64);
+                for (x, q) in m
+                    .tip_knots
                     .unwrap()
                     .knots()
-                    .map(|(x, q)| (lo + x.to_f64(), q.to_f64()))
+                    .map(|(x, q)| (x.to_f64(), q.to_f64()))
                 {
-                    assert!(eta > prev.0 && eta < quarter.to_f64(), "{a} {rel}: {eta}");
+                    let chi = pu - x;
+                    assert!(x > prev.0 && chi > theta_q, "{a} {rel}: {x}");
                     assert!(q >= prev.1 && q <= 1.0, "{a} {rel}: {q}");
-                    let theta = T::FRAC_PI_2 - T::from_f64(eta);
+                    let theta = T::from_f64(chi.sin().atan2(kappa * chi.cos()));
                     let rest = (total - m.partial_area(theta).to_f64()) / span;
                     let q_again = rest.clamp(0.0, 1.0).cbrt();
-                    assert!((q - q_again).abs() <= tol, "{a} {rel} {eta}: {q} {q_again}");
-                    if a >= 0.01 {
-                        worst_share = worst_share.max(q * q * q - prev.1 * prev.1 * prev.1);
-                    }
-                    prev = (eta, q);
+                    // θ near π/2 resolves the lune (π/2 − θ ~ α) only to ~ε/α.
+                    let tol = tol.max(8.0 * T::EPSILON.to_f64() / a);
+                    assert!((q - q_again).abs() <= tol, "{a} {rel} {chi}: {q} {q_again}");
+                    worst_share = worst_share.max(q * q * q - prev.1 * prev.1 * prev.1);
+                    prev = (x, q);
                 }
-                if a >= 0.01 {
-                    worst_share = worst_share.max(1.0 - prev.1 * prev.1 * prev.1);
-                }
+                worst_share = worst_share.max(1.0 - prev.1 * prev.1 * prev.1);
             }
         }
         worst_share
     }
 
     #[test]
-    fn eta_knots_are_ordered_consistent_and_spread() {
+    fn tip_knots_are_ordered_consistent_and_spread() {
         for (name, share) in [
-            ("f64", check_eta_knots::<f64>(1e-9)),
-            ("f32", check_eta_knots::<f32>(2e-3)),
+            ("f64", check_tip_knots::<f64>(1e-9)),
+            ("f32", check_tip_knots::<f32>(2e-3)),
         ] {
             assert!(
                 share <= 0.5,

@@ -301,8 +301,10 @@ pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(
 }
 
 /// Where [`TipKnots::place`] cuts the interval at the tip (0, x₁): at
-/// x₁/8, so that four cuts reach 8⁻⁴ of the width when a small cap's area
-/// sits within ~α of the tip.
+/// x₁/8, close to the tip, where the cube-root interpolant bends most
+/// (measured on the radial map's lunes, α ∈ [0.01, 0.5], in its tip chart:
+/// evaluations per sample 1.006 / 1.85 in f32 / f64 at x₁/8, 1.023 / 1.85
+/// at x₁/4, 1.062 / 1.80 at the midpoint; f32 decides).
 const TIP_CUT: f64 = 0.125;
 
 /// First guesses for the inverse of an area that closes like the cube of
@@ -327,8 +329,8 @@ impl<T: Scalar> TipKnots<T> {
     /// interval between neighbouring points (the ends included, q = 0 at
     /// the tip and 1 at w) that holds the largest share of the area,
     /// q₂³ − q₁³ (samples are uniform in rest/span = q³), at its midpoint,
-    /// or at x₁/8 for the interval at the tip, where a small cap's area can
-    /// sit within ~α of it. Four evaluations of `knot`, which returns
+    /// or at x₁/8 for the interval at the tip ([`TIP_CUT`]). Four
+    /// evaluations of `knot`, which returns
     /// (q, dx/dq) at x; `end_slope` is dx/dq at w, where q = 1.
     ///
     /// Then each interval's cubic Hermite piece through its ends with their

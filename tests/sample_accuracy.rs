@@ -176,15 +176,17 @@ fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
 
 /// Tiny caps just below the horizon (the lab's stability map found them):
 /// a first guess that lands on a lune's tip, where the density is 0, sends
-/// the search to bisection (a mean of 14 evaluations per sample once), and
-/// η-chart knots that miss where a tiny lune's area is leave the radial map
-/// at 4.5–5.25 (largest 6). Per cap over the 8 × 8 cell centres: mean ≤ 4,
-/// every count ≤ 6.
+/// the search to bisection (a mean of 14 evaluations per sample once); the
+/// radial map's lune solved in the ray angle's complement η, where a small
+/// cap's area crowds within ~α of the tip, took up to 5.25 at α = 10⁻⁴ and
+/// 9–16 per sample at α = 10⁻⁷ to 10⁻⁹ (f64). Per cap over the 8 × 8 cell
+/// centres, α from 10⁻⁸ to 10⁻²: mean ≤ 2.25, every count ≤ 3 (measured,
+/// in the tip chart of `RadialMap`: at most 2.00 and 2).
 #[test]
 fn tiny_caps_below_the_horizon_take_few_evaluations() {
     fn per_cap<T: Scalar>(map: &str) -> (f64, u32, f64, f64) {
         let (mut worst_mean, mut largest, mut at) = (0.0f64, 0u32, (0.0, 0.0));
-        for a in [1e-4, 3e-4, 1e-3, 1e-2] {
+        for a in [1e-8, 1e-6, 1e-4, 3e-4, 1e-3, 1e-2] {
             for rel in [-0.015, -0.06, -0.15, -0.5, -0.9] {
                 let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
                     continue;
@@ -214,8 +216,8 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
             [("f32", per_cap::<f32>(map)), ("f64", per_cap::<f64>(map))]
         {
             println!("{map} {name}: worst mean {mean:.2} at α={a} β={b}, largest {largest}");
-            assert!(mean <= 4.0, "{map} {name}: {mean} at α={a} β={b}");
-            assert!(largest <= 6, "{map} {name}: {largest}");
+            assert!(mean <= 2.25, "{map} {name}: {mean} at α={a} β={b}");
+            assert!(largest <= 3, "{map} {name}: {largest}");
         }
     }
 }
