@@ -214,6 +214,7 @@ impl Scalar for FastF32 {
     const MAX: Self = FastF32(f32::MAX);
     const MAX_ROOT_ITERATIONS: u32 = 48;
     const NAME: &'static str = "f32-micromath";
+    const CHEAP_SIN_COS: bool = true;
 
     #[inline]
     fn from_f64(v: f64) -> Self {

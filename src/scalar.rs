@@ -65,6 +65,13 @@ pub trait Scalar:
     const MAX_ROOT_ITERATIONS: u32;
     /// Name of the precision, `"f32"` or `"f64"`.
     const NAME: &'static str;
+    /// Whether [`Scalar::sin_cos`] is already a short polynomial, cheaper
+    /// than the crate's own first-quadrant series (as `FastF32`'s is): the
+    /// set-up's quadrature nodes (MATH.md §9) then take it. `false` by
+    /// default (libm's functions, with their argument reduction: on hosts
+    /// the nodes' series runs as vector arithmetic, and where libm's f32
+    /// functions emulate f64 it is several times cheaper).
+    const CHEAP_SIN_COS: bool = false;
 
     /// Rounds an `f64` to this precision (used for constants only).
     fn from_f64(v: f64) -> Self;

@@ -10,7 +10,9 @@
 //! terms are below 2·10⁻⁹ and 1.2·10⁻¹⁰: under 2⁻²⁵ of the result) and up to
 //! d¹⁷ and d¹⁸ in f64 (below 3·10⁻¹⁹, 2⁻⁶¹). The choice is a select, not a
 //! branch, so that a batch of nodes is one straight-line computation. Wider
-//! types (the lab's double-double) take `Scalar::sin_cos`.
+//! types (the lab's double-double) and those whose own `sin_cos` is the
+//! cheaper polynomial (`Scalar::CHEAP_SIN_COS`, `FastF32`) take
+//! `Scalar::sin_cos`.
 //!
 //! *Error bound.* Measured on 2·10⁶ points of [0, π/2]: in f32 a relative
 //! error below 1.2 ε against the f64 values (exact at this precision); in
@@ -75,7 +77,7 @@ const COS_F64: [f64; 10] = [
 /// (sin x, cos x) for x ∈ [0, π/2] (see the module documentation).
 #[inline(always)]
 pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
-    if !is_at_most_f64::<T>() {
+    if T::CHEAP_SIN_COS || !is_at_most_f64::<T>() {
         return x.sin_cos();
     }
     let quarter = T::FRAC_PI_2 * T::HALF;
