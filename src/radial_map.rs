@@ -306,7 +306,7 @@ impl<T: Scalar> RadialMap<T> {
                     // (sin Θ_l − κ cos Θ_l)/(cos Θ_l + κ sin Θ_l).
                     let num = kappa * cap.tangency_p();
                     let den = ca * sb * sb;
-                    let h = num.hypot(den);
+                    let h = num.hypot_fast(den);
                     if h > T::ZERO {
                         let (sl, cl) = (num / h, den / h);
                         map.tip_sin_cos = (sl, cl);
