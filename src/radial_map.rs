@@ -1346,6 +1346,53 @@ mod tests {
         }
     }
 
+    /// The tip chart's derivatives in Θ (chain rule through tan Θ = κ tan θ)
+    /// against central differences of its own area in x = Θ_l − Θ, and its
+    /// ray against θ = atan2(sin Θ, κ cos Θ) with Θ = Θ_l − x formed in f64
+    /// from the set-up's tip angle.
+    #[test]
+    fn tip_chart_derivatives_and_rays_match() {
+        for &(a, b) in &[
+            (0.7f64, -0.1),
+            (0.5, -0.2),
+            (1.0, -0.3),
+            (0.05, -0.01),
+            (1e-4, -3e-5),
+            (1e-7, -5e-8),
+        ] {
+            let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
+            assert!(m.tip_knots.is_some(), "{a} {b}");
+            let w = m.tip_width;
+            let (sl, cl) = m.tip_sin_cos;
+            let theta_l = sl.atan2(cl);
+            for k in 1..10 {
+                let x = w * k as f64 / 10.0;
+                let h = 1e-5 * w;
+                let ((area, d, dd), ray) = m.tip_eval(x);
+                let ((ap, dp, _), _) = m.tip_eval(x + h);
+                let ((am, dm, _), _) = m.tip_eval(x - h);
+                // dA/dx = −dA/dΘ, d²A/dx² = d²A/dΘ².
+                let fd = -(ap - am) / (2.0 * h);
+                assert!(
+                    (fd - d).abs() <= 1e-6 * d.abs() + 1e-12 * area,
+                    "{a} {b} {x}: {fd} {d}"
+                );
+                let fdd = (dp - dm) / (-2.0 * h);
+                let dd = dd.unwrap();
+                assert!(
+                    (fdd - dd).abs() <= 1e-4 * fdd.abs().max(d / w) + 1e-12 * area,
+                    "{a} {b} {x}: {fdd} {dd}"
+                );
+                let big_theta = theta_l - x;
+                let theta = big_theta.sin().atan2(m.tip_kappa * big_theta.cos());
+                assert!(
+                    (ray.sin.atan2(ray.cos) - theta).abs() <= 1e-12,
+                    "{a} {b} {x}"
+                );
+            }
+        }
+    }
+
     /// The θ-chart model's third derivative, A_r‴(0) (a closed form at
     /// set-up), against a central second difference of the independent
     /// A_r'(θ) = ½ (r_C² − r_E²), with r_C = sqrt(1 − x_e² sin²θ) − x_e cos θ
