@@ -31,25 +31,9 @@ use crate::Scalar;
 /// π/2 − `FRAC_PI_2` (f64), to the precision of f64.
 const PIO2_F64_REST: f64 = 6.123_233_995_736_766e-17;
 
-/// (−1)ᵏ/(2k+1)!, k = 0..=4: sin d / d in d², f32-class precision.
-const SIN_F32: [f64; 5] = [
-    1.0,
-    -1.0 / 6.0,
-    1.0 / 120.0,
-    -1.0 / 5_040.0,
-    1.0 / 362_880.0,
-];
-/// (−1)ᵏ/(2k)!, k = 0..=5: cos d in d², f32-class precision.
-const COS_F32: [f64; 6] = [
-    1.0,
-    -0.5,
-    1.0 / 24.0,
-    -1.0 / 720.0,
-    1.0 / 40_320.0,
-    -1.0 / 3_628_800.0,
-];
-/// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d², f64.
-const SIN_F64: [f64; 9] = [
+/// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d² (f64; f32-class precision
+/// takes the first five).
+const SIN: [f64; 9] = [
     1.0,
     -1.0 / 6.0,
     1.0 / 120.0,
@@ -60,8 +44,9 @@ const SIN_F64: [f64; 9] = [
     -1.0 / 1_307_674_368_000.0,
     1.0 / 355_687_428_096_000.0,
 ];
-/// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d², f64.
-const COS_F64: [f64; 10] = [
+/// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d² (f64; f32-class precision takes
+/// the first six).
+const COS: [f64; 10] = [
     1.0,
     -0.5,
     1.0 / 24.0,
@@ -91,11 +76,11 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
         x
     };
     let d2 = d * d;
-    let (s, c) = if is_f32_class::<T>() {
-        (d * horner(&SIN_F32, d2), horner(&COS_F32, d2))
-    } else {
-        (d * horner(&SIN_F64, d2), horner(&COS_F64, d2))
-    };
+    let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
+    // The first terms of each series (all of them are in range).
+    let sin_c = SIN.get(..sin_terms).unwrap_or(&SIN);
+    let cos_c = COS.get(..cos_terms).unwrap_or(&COS);
+    let (s, c) = (d * horner(sin_c, d2), horner(cos_c, d2));
     if fold {
         (c, s)
     } else {
