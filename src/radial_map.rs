@@ -374,8 +374,7 @@ impl<T: Scalar> RadialMap<T> {
             return (self.lune_part_eval(ray), ray);
         };
         let k = self.tip_kappa;
-        let inv_n2 = n * n;
-        let inv_n2 = T::ONE / inv_n2;
+        let inv_n2 = T::ONE / (n * n);
         let t1 = k * inv_n2;
         let t2 = -(T::TWO * k * sc * cc * (T::ONE - k) * (T::ONE + k)) * inv_n2 * inv_n2;
         let (a, d, dd) = self.lune_part_eval(ray);
@@ -1243,14 +1242,14 @@ mod tests {
                 let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)).unwrap();
                 let m = RadialMap::new(cap);
                 let quarter = T::FRAC_PI_2 * T::HALF;
-                // (A lune with a series in χ has no χ-chart of knots.)
+                // (A lune with a series in χ has no tip chart.)
                 if !(m.theta_max > quarter) || m.chi_series.is_some() {
                     continue;
                 }
                 let (sl, cl) = m.tip_sin_cos;
-                let pu = sl.to_f64().atan2(cl.to_f64());
+                let tip = sl.to_f64().atan2(cl.to_f64());
                 let kappa = m.tip_kappa.to_f64();
-                let theta_q = pu - m.tip_width.to_f64();
+                let start = tip - m.tip_width.to_f64();
                 let total = m.k_or_half().to_f64();
                 let span = total - m.area_quarter.to_f64();
                 let mut prev = (0.0f64, 0.0f64);
@@ -1260,15 +1259,18 @@ mod tests {
                     .knots()
                     .map(|(x, q)| (x.to_f64(), q.to_f64()))
                 {
-                    let chi = pu - x;
-                    assert!(x > prev.0 && chi > theta_q, "{a} {rel}: {x}");
+                    let big_theta = tip - x;
+                    assert!(x > prev.0 && big_theta > start, "{a} {rel}: {x}");
                     assert!(q >= prev.1 && q <= 1.0, "{a} {rel}: {q}");
-                    let theta = T::from_f64(chi.sin().atan2(kappa * chi.cos()));
+                    let theta = T::from_f64(big_theta.sin().atan2(kappa * big_theta.cos()));
                     let rest = (total - m.partial_area(theta).to_f64()) / span;
                     let q_again = rest.clamp(0.0, 1.0).cbrt();
                     // θ near π/2 resolves the lune (π/2 − θ ~ α) only to ~ε/α.
                     let tol = tol.max(8.0 * T::EPSILON.to_f64() / a);
-                    assert!((q - q_again).abs() <= tol, "{a} {rel} {chi}: {q} {q_again}");
+                    assert!(
+                        (q - q_again).abs() <= tol,
+                        "{a} {rel} {big_theta}: {q} {q_again}"
+                    );
                     worst_share = worst_share.max(q * q * q - prev.1 * prev.1 * prev.1);
                     prev = (x, q);
                 }
