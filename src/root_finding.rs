@@ -191,6 +191,21 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         } else if r > T::ZERO {
             hi = x;
         }
+        // The choice, the step and the acceptance test below are unchanged
+        // when r, G′ and G″ are scaled by one factor: where G′² is not a
+        // normal number they are taken in units of |G′| (a tiny cap's areas
+        // scale like α³, so that G′² underflows in f32 below α ≈ 5·10⁻⁷ and
+        // Halley's step, and with it the one-evaluation acceptance, was
+        // lost there).
+        let (r, slope, curvature) = {
+            let s2 = slope * slope;
+            if (s2 >= T::MIN_POSITIVE && s2 <= T::MAX) || !(slope.abs() > T::ZERO) {
+                (r, slope, curvature)
+            } else {
+                let inv = T::ONE / slope.abs();
+                (r * inv, slope * inv, curvature.map(|c| c * inv))
+            }
+        };
         // Halley's step r/G' / (1 − c), c = r G''/(2G'²), where the
         // correction is small (|c| ≤ ½, i.e. |r G''| ≤ G'²), as the one
         // quotient 2 r G' / (2G'² − r G''); else Newton's r/G'.
@@ -649,6 +664,43 @@ mod tests {
         let r = solve_monotone_curved_with(RootOptions::default(), g, 0.0, 0.0, 1.0, 0.9);
         assert!(r.converged);
         assert!((r.x - 0.25).abs() < 1e-6, "{}", r.x);
+    }
+
+    /// Halley's steps and their one-evaluation acceptance do not depend on
+    /// the function's scale: G = λ (x + x³) with λ = 1 and with λ = 10⁻³⁰
+    /// in f32, whose G′² (10⁻⁶⁰) is far below the smallest normal number,
+    /// take the same evaluations to the same root.
+    #[test]
+    fn tiny_slopes_keep_halleys_steps() {
+        let solve = |lam: f32| {
+            let g = move |x: f32| {
+                (
+                    lam * (x + x * x * x),
+                    lam * (1.0 + 3.0 * x * x),
+                    Some(lam * 6.0 * x),
+                )
+            };
+            let target = lam * 0.6;
+            solve_monotone_to_floor(
+                RootOptions::default(),
+                g,
+                target,
+                0.0,
+                1.0,
+                0.45,
+                4.0 * f32::EPSILON * target,
+            )
+        };
+        let (one, tiny) = (solve(1.0), solve(1e-30));
+        assert!(one.converged && tiny.converged);
+        assert!(one.iterations <= 3, "{}", one.iterations);
+        assert_eq!(one.iterations, tiny.iterations);
+        assert!(
+            (one.x - tiny.x).abs() <= 4.0 * f32::EPSILON,
+            "{} {}",
+            one.x,
+            tiny.x
+        );
     }
 
     #[test]

@@ -179,9 +179,11 @@ fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
 /// the search to bisection (a mean of 14 evaluations per sample once); the
 /// radial map's lune solved in the ray angle's complement η, where a small
 /// cap's area crowds within ~α of the tip, took up to 5.25 at α = 10⁻⁴ and
-/// 9–16 per sample at α = 10⁻⁷ to 10⁻⁹ (f64). Per cap over the 8 × 8 cell
-/// centres, α from 10⁻⁸ to 10⁻²: mean ≤ 2.25, every count ≤ 3 (measured,
-/// in the tip chart of `RadialMap`: at most 2.00 and 2).
+/// 9–16 per sample at α = 10⁻⁷ to 10⁻⁹ (f64); and in f32, where a tiny
+/// cap's G′² (~α⁶) underflowed below α ≈ 5·10⁻⁷, Halley's one-evaluation
+/// acceptance was lost (1.75 and 2.00 at α = 10⁻⁸). Per cap over the 8 × 8
+/// cell centres, α from 10⁻⁸ to 10⁻²: in f32 a mean ≤ 1.25 and every count
+/// ≤ 2, in f64 ≤ 2.25 and ≤ 3 (measured: 1.00 and 1; 2.00 and 2).
 #[test]
 fn tiny_caps_below_the_horizon_take_few_evaluations() {
     fn per_cap<T: Scalar>(map: &str) -> (f64, u32, f64, f64) {
@@ -216,8 +218,9 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
             [("f32", per_cap::<f32>(map)), ("f64", per_cap::<f64>(map))]
         {
             println!("{map} {name}: worst mean {mean:.2} at α={a} β={b}, largest {largest}");
-            assert!(mean <= 2.25, "{map} {name}: {mean} at α={a} β={b}");
-            assert!(largest <= 3, "{map} {name}: {largest}");
+            let (bound, most) = if name == "f32" { (1.25, 2) } else { (2.25, 3) };
+            assert!(mean <= bound, "{map} {name}: {mean} at α={a} β={b}");
+            assert!(largest <= most, "{map} {name}: {largest}");
         }
     }
 }
