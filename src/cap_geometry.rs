@@ -9,9 +9,7 @@
 
 use crate::frame::{Frame, Vec3};
 use crate::scalar::{is_at_most_f64, is_f32_class};
-use crate::special::{
-    integrate_12, node_sin_cos_12, segment_area, split_nodes, x_minus_sin, PrimitiveSeries,
-};
+use crate::special::{integrate_12, segment_area, x_minus_sin, PrimitiveSeries};
 use crate::Scalar;
 
 /// Which part of the cap is above the horizon (MATH.md §1).
@@ -626,16 +624,12 @@ impl<T: Scalar> Cap<T> {
             return (T::ZERO, None);
         }
         let half = pu * T::HALF;
-        let (sines, cosines) = node_sin_cos_12(half);
         let ca = self.trig.cos_a;
-        let mut values = [T::ZERO; 12];
-        for ((v, &sp), &cp) in values.iter_mut().zip(&sines).zip(&cosines) {
+        let series = PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
             // cos φ > 0.0145 at every node: ρ² cannot underflow.
             let rho = (cp * cp + ca * sp * (ca * sp)).sqrt();
-            *v = self.parallel_density_at(sp, cp, rho);
-        }
-        let (at_neg, at_pos) = split_nodes(values);
-        let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
+            self.parallel_density_at(sp, cp, rho)
+        });
         // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
         let half_area = series.integral() * half;
         let kept = if series.tail() <= T::from_f64(200.0) * T::EPSILON {

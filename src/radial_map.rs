@@ -25,9 +25,7 @@ use crate::root_finding::{
 };
 use crate::sampler::{Sample, Sampler};
 use crate::scalar::is_f32_class;
-use crate::special::{
-    asin_minus_x, integrate_4, node_sin_cos_12, split_nodes, x_minus_sin, PrimitiveSeries,
-};
+use crate::special::{asin_minus_x, integrate_4, x_minus_sin, PrimitiveSeries};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
@@ -436,13 +434,7 @@ impl<T: Scalar> RadialMap<T> {
             return None;
         }
         let half = pu * T::HALF;
-        let (sines, cosines) = node_sin_cos_12(half);
-        let mut values = [T::ZERO; 12];
-        for ((v, &sc), &cc) in values.iter_mut().zip(&sines).zip(&cosines) {
-            *v = self.chi_density(sc, cc);
-        }
-        let (at_neg, at_pos) = split_nodes(values);
-        let series = PrimitiveSeries::from_node_values(&at_neg, &at_pos);
+        let series = PrimitiveSeries::from_angle_nodes(half, |sc, cc| self.chi_density(sc, cc));
         if !(series.tail() <= T::from_f64(200.0) * T::EPSILON) {
             return None;
         }

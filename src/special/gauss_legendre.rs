@@ -26,9 +26,9 @@ pub(crate) const NODES_12: [f64; 6] = [
     0.981_560_634_246_719_2,
 ];
 
-/// sin and cos at the 12 nodes of the rule on [0, 2h] (h ≤ π/4), in the
-/// order of [`split_nodes`]: the angles h (1 − xᵢ) of the negative nodes,
-/// then h (1 + xᵢ) of the positive ones, each one product of h and a
+/// sin and cos at the 12 nodes of the rule on [0, 2h] (h ≤ π/4): the
+/// angles h (1 − xᵢ) of the negative nodes, then h (1 + xᵢ) of the positive
+/// ones (each in the order of increasing xᵢ), each one product of h and a
 /// constant, by [`sin_cos_quadrant`] in one loop without a branch on the
 /// data (the form the compiler turns into vector arithmetic). The largest
 /// angle is below 0.991 · π/2, so every cosine is above 0.0145.
@@ -43,17 +43,6 @@ pub(crate) fn node_sin_cos_12<T: Scalar>(h: T) -> ([T; 12], [T; 12]) {
         (*s, *c) = sin_cos_quadrant(*a);
     }
     (s, c)
-}
-
-/// The values at the 12 nodes in the order of [`node_sin_cos_12`], as the
-/// values at the negative nodes and at the positive ones (each in the order
-/// of increasing |xᵢ|, as [`PrimitiveSeries::from_node_values`] takes them).
-///
-/// [`PrimitiveSeries::from_node_values`]: super::PrimitiveSeries::from_node_values
-#[inline]
-pub(crate) fn split_nodes<T: Scalar>(v: [T; 12]) -> ([T; 6], [T; 6]) {
-    let [a0, a1, a2, a3, a4, a5, b0, b1, b2, b3, b4, b5] = v;
-    ([a0, a1, a2, a3, a4, a5], [b0, b1, b2, b3, b4, b5])
 }
 
 /// Weights of the nodes above (each used twice).

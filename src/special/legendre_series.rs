@@ -193,6 +193,23 @@ impl<T: Scalar> PrimitiveSeries<T> {
         }
     }
 
+    /// The series on [0, 2h] (h ≤ π/4, mapped onto [−1, 1]) of an integrand
+    /// given as f(sin φ, cos φ): its values at the 12-point rule's nodes
+    /// φ = h(1 ± xᵢ), whose sines and cosines come from
+    /// [`node_sin_cos_12`](super::node_sin_cos_12), in one loop without a
+    /// branch on the data, so that an `f` of plain arithmetic runs as vector
+    /// arithmetic (the set-up of the thin lunes' series, MATH.md §9).
+    #[inline(always)]
+    pub(crate) fn from_angle_nodes(h: T, f: impl Fn(T, T) -> T) -> Self {
+        let (sines, cosines) = super::node_sin_cos_12(h);
+        let mut v = [T::ZERO; 12];
+        for ((v, &s), &c) in v.iter_mut().zip(&sines).zip(&cosines) {
+            *v = f(s, c);
+        }
+        let [n0, n1, n2, n3, n4, n5, p0, p1, p2, p3, p4, p5] = v;
+        Self::from_node_values(&[n0, n1, n2, n3, n4, n5], &[p0, p1, p2, p3, p4, p5])
+    }
+
     /// (|a₁₀| + |a₁₁|)/|a₀|: the estimate of the relative interpolation
     /// error (NaN or ∞ when a₀ is 0 or a value was not finite).
     pub fn tail(&self) -> T {

@@ -11,8 +11,8 @@ mod x_plus_sin_inverse;
 mod x_plus_sin_root;
 
 pub use asin_minus_x::asin_minus_x;
+pub(crate) use gauss_legendre::node_sin_cos_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
-pub(crate) use gauss_legendre::{node_sin_cos_12, split_nodes};
 pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
 pub(crate) use sin_cos_quadrant::sin_cos_quadrant;
