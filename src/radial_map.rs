@@ -331,8 +331,8 @@ impl<T: Scalar> RadialMap<T> {
     /// cancellation-free gap g = z_E²/(r_C + r_E + 2 x_e cos θ) of
     /// `lune_gap` (§5, §9). At a given χ the ellipse end is known without
     /// `ellipse_ray`: r_E = sin α · n (the point sin α (|sin β| cos χ,
-    /// sin χ) from the centre) and z_E its height from sin χ, cos χ; r_C
-    /// as in `ray_sc`.
+    /// sin χ) from the centre) and z_E its height from sin χ, cos χ; the
+    /// ray and r_C as in `ray_scaled`.
     ///
     /// For the fit's nodes only (no branch on the data, so that the node
     /// loop is vector arithmetic): there cos χ > 0.0145 and
@@ -343,16 +343,11 @@ impl<T: Scalar> RadialMap<T> {
         let sa = self.cap.sin_cos_alpha().0;
         let sb = self.cap.sin_cos_beta().0.abs();
         let xe = self.cap.ellipse().centre_x;
-        let dx = sb * cc;
-        let n2 = dx * dx + sc * sc;
-        let n = n2.sqrt();
-        let (c, s) = (dx / n, sc / n);
-        let root = (c * c + s * s * self.one_minus_xe2).sqrt();
-        let r_c = self.one_minus_xe2 / (root + xe * c);
-        let sum = r_c + sa * n;
+        let (ray, n) = self.ray_scaled_in_range(sc, sb * cc);
+        let sum = ray.r_c + sa * n;
         let z_e = self.cap.lune_boundary_height(sc, cc);
-        let gap = z_e * z_e / (sum + T::TWO * xe * c);
-        T::HALF * gap * sum * (sb / n2)
+        let gap = z_e * z_e / (sum + T::TWO * xe * ray.cos);
+        T::HALF * gap * sum * (sb / (n * n))
     }
 
     /// Lune only: `lune_part_eval` at the ray of the tip chart's x = Θ_l − Θ
@@ -534,7 +529,16 @@ impl<T: Scalar> RadialMap<T> {
             let n = c.hypot(s);
             return (n > T::ZERO).then(|| (self.ray_sc(s / n, c / n), n));
         }
-        let (n, big_r) = (n2.sqrt(), r2.sqrt());
+        Some(self.ray_scaled_in_range(s, c))
+    }
+
+    /// [`RadialMap::ray_scaled`] where n² = c² + s² and
+    /// c² + s² (1 − x_e²) are known to be normal numbers (no branch: the
+    /// form of the set-up's node loop, `chi_density`).
+    #[inline(always)]
+    fn ray_scaled_in_range(&self, s: T, c: T) -> (Ray<T>, T) {
+        let n = (c * c + s * s).sqrt();
+        let big_r = (c * c + s * s * self.one_minus_xe2).sqrt();
         let inv = T::ONE / n;
         let xe = self.cap.ellipse().centre_x;
         let ray = Ray {
@@ -543,7 +547,7 @@ impl<T: Scalar> RadialMap<T> {
             r_c: self.one_minus_xe2 * n / (big_r + xe * c),
             root: big_r * inv,
         };
-        Some((ray, n))
+        (ray, n)
     }
 
     /// The ray of direction (cos θ, sin θ) given by its sine and cosine.
