@@ -44,7 +44,11 @@ use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 use micromath::F32Ext;
 
 /// sin d for |d| ≤ π/4 (Taylor to d⁹, truncation below 2.5e-9 relative;
-/// see the module documentation).
+/// see the module documentation). The same series as the set-up's
+/// `special::sin_cos_quadrant`, kept here with f32 literals: through the
+/// generic `special::horner` (f64 coefficients) this scalar's cone took
+/// 13 246 instead of 5 095 ticks on the Cortex-M4F (`embedded/icount.sh`),
+/// whose f64-to-f32 conversions are library calls.
 #[inline]
 fn sin_small(d: f32) -> f32 {
     let u = d * d;
