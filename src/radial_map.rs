@@ -518,8 +518,8 @@ impl<T: Scalar> RadialMap<T> {
     /// with R = hypot(c, s sqrt(1 − x_e²)) = n · sqrt(1 − x_e² sin²θ),
     /// r_C = (1 − x_e²) n/(R + x_e c) and the root R/n, so that the two
     /// square roots are independent and one division by n remains (the
-    /// critical path of [`RadialMap::ray_sc`] after a normalisation).
-    /// `None` where n = 0.
+    /// critical path of [`RadialMap::ray_sc`] after a normalisation; the
+    /// ray's r_C of MATH.md §5). `None` where n = 0.
     #[inline]
     fn ray_scaled(&self, s: T, c: T) -> Option<(Ray<T>, T)> {
         let n2 = c * c + s * s;
