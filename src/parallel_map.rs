@@ -30,57 +30,98 @@ use crate::special::{
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with
-/// horizontal t-isocurves (MATH.md §4).
+/// horizontal t-isocurves (§4).
+///
+/// The constructor chooses a [`ParallelPlan`] once per cap; `sample`, `pdf`
+/// and `invert` match on it. See also [`crate::RadialMap`], the other
+/// area-preserving map, and [`crate::ConeSampler`], the baseline.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParallelMap<T> {
     cap: Cap<T>,
-    phi_max: T,
-    /// Ellipse + lune: A(φ_u), where the lune part of the partial area ends.
-    area_at_phi_u: T,
-    /// Lune only: the first-guess model of [`lune_end_guess`] (see
-    /// `lune_guess`).
-    lune_model: [T; 5],
-    /// Ellipse + lune below the tangency: the first-guess model built from
-    /// the normalised slopes A'(0) φ_u / A(φ_u) and A'(φ_u) φ_u / A(φ_u)
-    /// (see `lower_guess`).
-    lower_model: [T; 3],
+    plan: Plan<T>,
     options: RootOptions,
 }
 
+/// Which case of §4 a [`ParallelMap`] samples, chosen once by its
+/// constructor ([`ParallelMap::plan`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ParallelPlan {
+    /// Nothing is visible: `sample` returns `None`.
+    Hidden,
+    /// A full cap: every chord is an ellipse slice, inverted in closed form
+    /// (§4, §15).
+    Full,
+    /// Ellipse + lune: an ellipse slice above the tangency, a searched
+    /// circle-minus-ellipse area below it (§4, §6).
+    EllipseAndLune,
+    /// A lune whose area difference is well conditioned (§3, §4).
+    Lune,
+    /// A thin lune: its integrated chord length, by Legendre series or the
+    /// 12-point rule (§9, §12).
+    ThinLune,
+}
+
+/// The set-up's plan with exactly the data each case needs (§4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Plan<T> {
+    /// β ≤ −α, or F underflows.
+    Hidden,
+    /// β ≥ α: the ellipse slice's closed form.
+    Full,
+    /// 0 ≤ β < α.
+    EllipseAndLune {
+        /// A(φ_u), where the lune part of the partial area ends.
+        area_at_phi_u: T,
+        /// The first-guess model below the tangency, from the normalised
+        /// slopes A'(0) φ_u / A(φ_u) and A'(φ_u) φ_u / A(φ_u) (see
+        /// `lower_guess`).
+        lower_model: [T; 3],
+    },
+    /// −α < β < 0.
+    Lune {
+        /// The first-guess model of [`lune_end_guess`] (see `lune_guess`).
+        model: [T; 5],
+        /// How the partial area is evaluated.
+        area: LuneArea,
+    },
+}
+
+/// A lune's partial area (§4, §9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum LuneArea {
+    /// Circle slice minus ellipse slice, closed form.
+    Difference,
+    /// The thin lune's integrated chord ([`Cap::lune_area_density_curvature`]).
+    Thin,
+}
+
 impl<T: Scalar> ParallelMap<T> {
-    /// Set-up for one cap: the φ-extent, and for a partially visible cap
-    /// the first-guess constants (`set_up_partial`).
+    /// Set-up for one cap: the plan, and for a partially visible cap its
+    /// first-guess constants (`set_up_partial`).
     ///
     /// The fully visible case has nothing to compute and is inlined into
     /// the caller, so that the map is built where it is used (copying a
     /// freshly written struct of this size costs more than building it).
     #[inline(always)]
+    #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
-        let phi_max = match cap.visibility() {
-            Visibility::Lune => cap.phi_u(),
-            Visibility::Hidden => T::ZERO,
-            _ => T::FRAC_PI_2,
+        let plan = match cap.visibility() {
+            Visibility::Hidden => Plan::Hidden,
+            Visibility::Full => Plan::Full,
+            _ => Self::set_up_partial(&cap),
         };
-        let mut map = Self {
+        Self {
             cap,
-            phi_max,
-            area_at_phi_u: T::ZERO,
-            lune_model: [T::ZERO; 5],
-            lower_model: [T::ZERO; 3],
+            plan,
             options: RootOptions::default(),
-        };
-        if map.cap.is_partially_visible() {
-            map.set_up_partial();
         }
-        map
     }
 
-    /// The partially visible cap's set-up: A(φ_u) and the end slopes of an
+    /// The partially visible cap's plan: A(φ_u) and the end slopes of an
     /// ellipse + lune, the slope of a lune at y = 0 (§4, closed forms).
     #[inline(never)]
-    fn set_up_partial(&mut self) {
-        let map = self;
-        let cap = &map.cap;
+    fn set_up_partial(cap: &Cap<T>) -> Plan<T> {
         let (sin_phi_u, cos_phi_u) = cap.sin_cos_phi_u();
         if cap.visibility() == Visibility::EllipseAndLune {
             // A(φ_u) from the ellipse side of the table (§4), closed form:
@@ -88,24 +129,35 @@ impl<T: Scalar> ParallelMap<T> {
             let e = cap.ellipse();
             let pu = cap.phi_u();
             let axay = e.semi_x * e.semi_y;
-            map.area_at_phi_u = axay * (pu + sin_phi_u * cos_phi_u) + cap.half_lune();
+            let area_at_phi_u = axay * (pu + sin_phi_u * cos_phi_u) + cap.half_lune();
             // The slopes at both ends (§4): A'(0) = (1 − x_e) sin α + a_x a_y,
             // A'(φ_u) = (x_l − x_e) sin α cos φ_u + a_x a_y cos²φ_u with
             // x_l − x_e = cos α sin²β / cos β (the tangency is on the circle).
             let (sa, ca) = cap.sin_cos_alpha();
             let (sb, cb) = cap.sin_cos_beta();
-            let a1 = map.area_at_phi_u;
+            let a1 = area_at_phi_u;
+            let mut lower_model = [T::ZERO; 3];
             if a1 > T::ZERO && cb > T::ZERO {
                 let cpu = cos_phi_u;
                 let d0 = cap.one_minus_xe() * sa + axay;
                 let d1 = ca * sb * sb / cb * sa * cpu + axay * cpu * cpu;
-                map.lower_model = odd_quartic_model(d0 * pu / a1, d1 * pu / a1);
+                lower_model = odd_quartic_model(d0 * pu / a1, d1 * pu / a1);
             }
+            return Plan::EllipseAndLune {
+                area_at_phi_u,
+                lower_model,
+            };
         }
-        if cap.visibility() == Visibility::Lune && cap.half_lune() > T::ZERO {
+        let area = if cap.lune_method() == LuneMethod::Closed {
+            LuneArea::Difference
+        } else {
+            LuneArea::Thin
+        };
+        let mut model = [T::ZERO; 5];
+        if cap.half_lune() > T::ZERO {
             // The model of `lune_end_model` in v = φ/φ_u from the lune's
-            // Taylor data (§4, closed forms; each is divided by A_max before
-            // it is multiplied by powers of φ_u, so that a tiny cap's
+            // Taylor data (§4, §6, closed forms; each is divided by A_max
+            // before it is multiplied by powers of φ_u, so that a tiny cap's
             // A_max ~ α³ cannot overflow them):
             // - the chord at y = 0 is w₀ = 1 − cos(α + β) =
             //   sin²(α + β)/(1 + cos(α + β)) (x_e + a_x = cos(α + β)), and
@@ -133,7 +185,38 @@ impl<T: Scalar> ParallelMap<T> {
             let d3 = -sa * (sa * p2 / (sa + sb) + w0);
             let g3 = d3 * inv_half * pu3;
             let closure = sb * p2 * T::from_f64(1.0 / 6.0) * inv_half * pu3;
-            map.lune_model = lune_end_model(k, g3, closure);
+            model = lune_end_model(k, g3, closure);
+        }
+        Plan::Lune { model, area }
+    }
+
+    /// Which case of §4 the constructor chose for this cap.
+    #[inline]
+    #[must_use]
+    pub fn plan(&self) -> ParallelPlan {
+        match self.plan {
+            Plan::Hidden => ParallelPlan::Hidden,
+            Plan::Full => ParallelPlan::Full,
+            Plan::EllipseAndLune { .. } => ParallelPlan::EllipseAndLune,
+            Plan::Lune {
+                area: LuneArea::Difference,
+                ..
+            } => ParallelPlan::Lune,
+            Plan::Lune {
+                area: LuneArea::Thin,
+                ..
+            } => ParallelPlan::ThinLune,
+        }
+    }
+
+    /// The largest φ of the sampled region: φ_u for a lune, π/2 where the
+    /// ellipse's top is visible, 0 for a hidden cap (§4).
+    #[inline]
+    fn phi_max(&self) -> T {
+        match self.plan {
+            Plan::Lune { .. } => self.cap.phi_u(),
+            Plan::Hidden => T::ZERO,
+            _ => T::FRAC_PI_2,
         }
     }
 
@@ -206,10 +289,10 @@ impl<T: Scalar> ParallelMap<T> {
             let dd = -sa * (y * sa * cp * cp / rho + rho_minus_xe * sp);
             (self.circle_slice(y, rho), d, dd)
         };
-        match self.cap.visibility() {
-            Visibility::Hidden => (T::ZERO, T::ZERO, None),
-            Visibility::Full => (two_e, d_two_e, Some(dd_two_e)),
-            Visibility::EllipseAndLune => {
+        match self.plan {
+            Plan::Hidden => (T::ZERO, T::ZERO, None),
+            Plan::Full => (two_e, d_two_e, Some(dd_two_e)),
+            Plan::EllipseAndLune { .. } => {
                 if phi <= self.cap.phi_u() {
                     let (c, dc, ddc) = circle();
                     (
@@ -221,8 +304,8 @@ impl<T: Scalar> ParallelMap<T> {
                     (two_e + self.cap.half_lune(), d_two_e, Some(dd_two_e))
                 }
             }
-            Visibility::Lune => match self.cap.lune_method() {
-                LuneMethod::Closed => {
+            Plan::Lune { area, .. } => match area {
+                LuneArea::Difference => {
                     let (c, dc, ddc) = circle();
                     (
                         (c - T::HALF * two_e).max(T::ZERO),
@@ -230,7 +313,7 @@ impl<T: Scalar> ParallelMap<T> {
                         Some(ddc - T::HALF * dd_two_e),
                     )
                 }
-                _ => self.cap.lune_area_density_curvature(phi),
+                LuneArea::Thin => self.cap.lune_area_density_curvature(phi),
             },
         }
     }
@@ -282,7 +365,7 @@ impl<T: Scalar> ParallelMap<T> {
         let (sb, cb) = self.cap.sin_cos_beta();
         let xi = (T::ONE - T::TWO * s) * cp;
         let two_rest = T::TWO * (T::ONE - s) * cp;
-        let zd = if self.cap.visibility() == Visibility::Full {
+        let zd = if self.plan == Plan::Full {
             let one_plus_xi = sp * sp / (T::ONE + cp) + two_rest;
             (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi
         } else {
@@ -333,20 +416,20 @@ impl<T: Scalar> ParallelMap<T> {
     /// First guess on a lune: [`lune_end_guess`] on v = φ/φ_u, with the
     /// model formed at set-up from the lune's slope and third derivative at
     /// y = 0 and its cubic closure at the tip (`set_up_partial`).
-    fn lune_guess(&self, g: T) -> T {
-        lune_end_guess(g, self.lune_model) * self.cap.phi_u()
+    fn lune_guess(&self, model: [T; 5], g: T) -> T {
+        lune_end_guess(g, model) * self.cap.phi_u()
     }
 
     /// First guess below the tangency of an ellipse + lune:
     /// [`odd_quartic_guess`] on v = φ/φ_u with the area's slopes at both ends
     /// (set-up, closed form) and its odd symmetry in φ, for
     /// f = target/A(φ_u), from the ellipse guess `start`.
-    fn lower_guess(&self, f: T, start: T) -> T {
+    fn lower_guess(&self, lower_model: [T; 3], f: T, start: T) -> T {
         let pu = self.cap.phi_u();
         if !(pu > T::ZERO) {
             return start;
         }
-        odd_quartic_guess(f, self.lower_model, start / pu) * pu
+        odd_quartic_guess(f, lower_model, start / pu) * pu
     }
 
     /// Whether the ellipse slice's closed form ([`x_plus_sin_root`]) fits in
@@ -388,13 +471,17 @@ impl<T: Scalar> ParallelMap<T> {
             }
         };
         let remaining = half_f - target;
-        let (lo, hi, guess) = match self.cap.visibility() {
-            Visibility::Full => (
+        let (lo, hi, guess) = match self.plan {
+            // Nothing to solve for (`sample` returns before).
+            Plan::Hidden => (T::ZERO, T::ZERO, T::ZERO),
+            Plan::Full => (
                 T::ZERO,
                 T::FRAC_PI_2,
                 x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)),
             ),
-            Visibility::EllipseAndLune if target >= self.area_at_phi_u && axay > T::ZERO => {
+            Plan::EllipseAndLune { area_at_phi_u, .. }
+                if target >= area_at_phi_u && axay > T::ZERO =>
+            {
                 let c = T::TWO * (target - self.cap.half_lune()) / axay;
                 if refine {
                     let r = closed(c, T::TWO * remaining.max(T::ZERO) / axay);
@@ -411,24 +498,32 @@ impl<T: Scalar> ParallelMap<T> {
                 }
                 (pu, T::FRAC_PI_2, x_plus_sin_root_guess(c, T::PI - c))
             }
-            Visibility::EllipseAndLune => {
+            Plan::EllipseAndLune {
+                area_at_phi_u,
+                lower_model,
+            } => {
                 let start = x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)).min(pu);
-                let f = if self.area_at_phi_u > T::ZERO {
-                    target / self.area_at_phi_u
+                let f = if area_at_phi_u > T::ZERO {
+                    target / area_at_phi_u
                 } else {
                     T::ZERO
                 };
-                (T::ZERO, pu, self.lower_guess(f, start))
+                (T::ZERO, pu, self.lower_guess(lower_model, f, start))
             }
-            _ => (T::ZERO, pu, self.lune_guess(g)),
+            Plan::Lune { model, .. } => (T::ZERO, pu, self.lune_guess(model, g)),
         };
         // The last evaluation's sin φ and cos φ: the root is within one
         // (short) step of it, and a rotation by that step gives its sine and
         // cosine without another evaluation. A thin lune's area is a
         // function of φ alone (§9): its evaluations take no sine or cosine,
         // and the root's pair is formed once, by the caller.
-        let thin_lune = self.cap.visibility() == Visibility::Lune
-            && self.cap.lune_method() != LuneMethod::Closed;
+        let thin_lune = matches!(
+            self.plan,
+            Plan::Lune {
+                area: LuneArea::Thin,
+                ..
+            }
+        );
         let mut last = (T::ZERO, T::ZERO, T::ONE);
         let root = solve_monotone_to_floor(
             self.options,
@@ -483,14 +578,14 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// formed without cancellation (`ellipse_chord_point`, `partial_point`),
     /// so that z keeps full relative precision near the horizon (§4).
     fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
-        if self.cap.visibility() == Visibility::Hidden {
+        if self.plan == Plan::Hidden {
             return None;
         }
         let s = u[0].clamp01();
         let t = u[1].clamp01();
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
-        if self.cap.visibility() == Visibility::Full && self.closed_form_in_budget() {
+        if self.plan == Plan::Full && self.closed_form_in_budget() {
             // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π, with
             // the remainder 1 − g = 2 min(t, 1 − t) exact.
             let one_minus_g = T::TWO * t.min(T::ONE - t);
@@ -508,10 +603,10 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
             Some(sc) => sc,
             None => solved.phi.sin_cos(),
         };
-        let below_tangency = match self.cap.visibility() {
-            Visibility::Lune => true,
-            Visibility::EllipseAndLune => solved.phi < self.cap.phi_u(),
-            _ => false,
+        let below_tangency = match self.plan {
+            Plan::Lune { .. } => true,
+            Plan::EllipseAndLune { .. } => solved.phi < self.cap.phi_u(),
+            Plan::Hidden | Plan::Full => false,
         };
         let direction = if below_tangency {
             self.partial_point(sp, cp, s, tp)
@@ -533,14 +628,14 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// t = ½ + sign(y) A(|y|)/F; s = (x − x_min)/(x_max − x_min), formed as
     /// ((ρ − x_min) − (ρ − x))/w with ρ − x = z²/(ρ + x) (§4).
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
-        if self.cap.visibility() == Visibility::Hidden || !direction.is_finite() {
+        if self.plan == Plan::Hidden || !direction.is_finite() {
             return None;
         }
         let (sa, _) = self.cap.sin_cos_alpha();
         let ay = direction.y.abs().min(sa);
         let phi = ay
             .atan2(((sa - ay) * (sa + ay)).sqrt_pos())
-            .clamp_to(T::ZERO, self.phi_max);
+            .clamp_to(T::ZERO, self.phi_max());
         let f = self.cap.projected_solid_angle();
         let a = self.partial_area(phi) / f;
         let t = if direction.y.is_sign_negative() {
@@ -662,7 +757,10 @@ mod tests {
                 let beta = -alpha * rel;
                 let truth = LuneTruth::new(alpha, beta);
                 let map = ParallelMap::new(Cap::from_angles(alpha, beta).unwrap());
-                let [p1, p2, p3, p4, p5] = map.lune_model;
+                let Plan::Lune { model, .. } = map.plan else {
+                    panic!("not a lune plan: α={alpha} β={beta}");
+                };
+                let [p1, p2, p3, p4, p5] = model;
                 let half = truth.half_area();
                 let pu = truth.phi_u;
                 let k = 3.0 - p1;
@@ -707,6 +805,9 @@ mod tests {
                 let beta = -alpha * rel;
                 let truth = LuneTruth::new(alpha, beta);
                 let map = ParallelMap::new(Cap::from_angles(alpha, beta).unwrap());
+                let Plan::Lune { model, .. } = map.plan else {
+                    panic!("not a lune plan: α={alpha} β={beta}");
+                };
                 let bound = if alpha > 0.6 {
                     0.02
                 } else if rel < 0.2 {
@@ -717,7 +818,7 @@ mod tests {
                 let mut worst = 0.0f64;
                 for i in 1..100 {
                     let g = i as f64 / 100.0;
-                    worst = worst.max((map.lune_guess(g) - truth.inverse(g)).abs() / truth.phi_u);
+                    worst = worst.max((map.lune_guess(model, g) - truth.inverse(g)).abs() / truth.phi_u);
                 }
                 std::println!("α={alpha} β={beta}: {worst:.2e}");
                 assert!(worst <= bound, "α={alpha} β={beta}: {worst:e} > {bound:e}");
