@@ -75,7 +75,7 @@ pub use cone_sampling::ConeSampler;
 pub use fast_f32::FastF32;
 pub use frame::{Frame, Vec3};
 pub use parallel_map::{ParallelMap, ParallelPlan};
-pub use radial_map::RadialMap;
+pub use radial_map::{RadialMap, RadialPlan};
 pub use root_finding::{
     solve_monotone, solve_monotone_curved_with, solve_monotone_with, Root, RootOptions,
 };

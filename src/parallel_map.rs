@@ -818,7 +818,8 @@ mod tests {
                 let mut worst = 0.0f64;
                 for i in 1..100 {
                     let g = i as f64 / 100.0;
-                    worst = worst.max((map.lune_guess(model, g) - truth.inverse(g)).abs() / truth.phi_u);
+                    worst = worst
+                        .max((map.lune_guess(model, g) - truth.inverse(g)).abs() / truth.phi_u);
                 }
                 std::println!("α={alpha} β={beta}: {worst:.2e}");
                 assert!(worst <= bound, "α={alpha} β={beta}: {worst:e} > {bound:e}");

@@ -29,63 +29,133 @@ use crate::special::{asin_minus_x, integrate_4, x_minus_sin, PrimitiveSeries};
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
-/// t-isocurves through the ellipse centre (MATH.md §5).
+/// t-isocurves through the ellipse centre (§5).
+///
+/// The constructor chooses a [`RadialPlan`] once per cap; `sample`, `pdf`
+/// and `invert` match on it. See also [`crate::ParallelMap`], the other
+/// area-preserving map, and [`crate::ConeSampler`], the baseline.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RadialMap<T> {
     cap: Cap<T>,
-    /// 1 − x_e² = sin²α + cos²α sin²β.
+    /// 1 − x_e² = sin²α + cos²α sin²β: every ray's r_C needs it.
     one_minus_xe2: T,
-    /// sqrt(1 − x_e²), per cap.
+    /// sqrt(1 − x_e²).
     sqrt_one_minus_xe2: T,
-    /// Ellipse + lune: area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l)
-    /// (from `circle_angle_eval` at ψ_l).
-    k: T,
-    /// The lune's θ-extent φ_l (partial caps).
+    plan: Plan<T>,
+    options: RootOptions,
+}
+
+/// Which case and chart of §5 a [`RadialMap`] samples, chosen once by its
+/// constructor ([`RadialMap::plan`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum RadialPlan {
+    /// Nothing is visible: `sample` returns `None`.
+    Hidden,
+    /// A full cap: the scaled polar map of the ellipse, closed form (§5).
+    Full,
+    /// Ellipse + lune: the ellipse part in closed form, the lune part by
+    /// Kepler's equation in the circle point's angle ψ (§5, §14).
+    EllipseAndLune,
+    /// A lune ending within θ ≤ π/4, searched in the ray angle θ (§5, §6).
+    LuneTheta,
+    /// A lune beyond θ = π/4: the θ chart up to π/4, the tip chart beyond
+    /// (§13).
+    LuneThetaAndTip,
+    /// A thin lune in f32-class precision: its sector as a Legendre series
+    /// in the ellipse-polar angle χ (§12).
+    LuneChiSeries,
+}
+
+/// The set-up's plan with exactly the data each case needs (§5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Plan<T> {
+    /// β ≤ −α, or F underflows.
+    Hidden,
+    /// β ≥ α.
+    Full,
+    /// 0 ≤ β < α.
+    EllipseAndLune(EllipseLunePlan<T>),
+    /// −α < β < 0.
+    Lune(LunePlan<T>),
+}
+
+/// The last ray of the lune part, through the tangency point: its angle
+/// φ_l, tan φ_l = P/(cos α sin²β), and π/2 − φ_l as its own arctangent (not
+/// as a difference) (§3, §5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TangencyRay<T> {
     theta_max: T,
-    /// π/2 − φ_l, computed as its own arctangent (not as a difference).
     theta_max_complement: T,
-    /// Lune only: area of the lune part up to θ = π/4 (when φ_l > π/4):
-    /// where the root search switches from θ to π/2 − θ.
-    area_quarter: T,
-    /// Lune only: dA_r/dθ at θ = 0, the first guess's slope in the θ-chart.
-    density_at_0: T,
-    /// Lune only, φ_l > π/4: the θ-chart's first-guess model
-    /// ([`odd_quintic_model`]) built from the normalised slopes at its ends,
-    /// A'(0) hi / A(hi) and A'(hi) hi / A(hi), hi = π/4, and the normalised
-    /// third derivative A‴(0) hi³ / A(hi) (closed form).
-    theta_model: [T; 4],
-    /// Lune only, ending in the θ-chart (φ_l ≤ π/4): a = 3 − k of the
-    /// first-guess model of [`cubic_end_guess`].
-    lune_shape: T,
-    /// Ellipse + lune: ψ_l, the polar angle (about the origin) of the
-    /// tangency point, where the lune part ends in `solve_circle_angle`'s
-    /// variable.
+}
+
+/// Ellipse + lune (§5, §14).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct EllipseLunePlan<T> {
+    tangency: TangencyRay<T>,
+    /// ψ_l, the polar angle (about the origin) of the tangency point, where
+    /// the lune part ends in `solve_circle_angle`'s variable.
     psi_max: T,
-    /// Lune only, φ_l > π/4: the tip chart's scale κ = (1 − x_e)/sin α.
-    /// Its angle Θ is the ray's polar angle with x scaled by 1/κ,
-    /// tan Θ = κ tan θ: the lune's x-extent is about 1 − x_e and its
-    /// y-extent sin α, so in Θ a lune of any size and thickness is spread
-    /// out (in θ a small cap's lune crowds within ~α of π/2, in the ellipse
-    /// angle χ a thick one within ~|β|/α of 0).
-    tip_kappa: T,
+    /// The area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l).
+    k: T,
+}
+
+/// Lune only (§5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LunePlan<T> {
+    tangency: TangencyRay<T>,
+    chart: LuneChart<T>,
+}
+
+/// The variable a lune's sector is searched in (§5, §12, §13).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum LuneChart<T> {
+    /// φ_l ≤ π/4: the ray angle θ, the first guess of [`cubic_end_guess`]
+    /// with a = 3 − k.
+    Theta { shape: T },
+    /// φ_l > π/4: θ up to π/4, the tip chart beyond.
+    ThetaAndTip(ThetaAndTip<T>),
+    /// Thin, f32-class precision: the ellipse-polar angle χ.
+    Chi(ChiSeries<T>),
+}
+
+/// A lune beyond θ = π/4 (§5, §13).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ThetaAndTip<T> {
+    /// dA_r/dθ at θ = 0, the first guess's slope in the θ chart.
+    density_at_0: T,
+    /// The lune sector up to θ = π/4, where the search changes chart.
+    area_quarter: T,
+    /// The θ chart's first-guess model ([`odd_quintic_model`]) from the
+    /// normalised slopes at its ends, A'(0) hi / A(hi) and A'(hi) hi / A(hi),
+    /// hi = π/4, and the normalised A‴(0) hi³ / A(hi) (closed form).
+    theta_model: [T; 4],
+    /// The chart beyond π/4; `None` only if no area is left there.
+    tip: Option<TipChart<T>>,
+}
+
+/// The tip chart's angle Θ: the ray's polar angle with x scaled by 1/κ,
+/// κ = (1 − x_e)/sin α, tan Θ = κ tan θ, turned from the tip (§13). The
+/// lune's x-extent is about 1 − x_e and its y-extent sin α, so in Θ a lune
+/// of any size and thickness is spread out.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TipFrame<T> {
+    kappa: T,
     /// sin Θ_l and cos Θ_l at the tip (θ = φ_l):
     /// tan Θ_l = κ tan φ_l = κ P/(cos α sin²β), from the two products.
-    tip_sin_cos: (T, T),
-    /// The tip chart's width in x = Θ_l − Θ: Θ_l − Θ_q, tan Θ_q = κ
-    /// (θ = π/4).
-    tip_width: T,
-    /// Tip chart, lune only: the first guess of x = Θ_l − Θ from
-    /// q = f^(1/3) of the remaining-area fraction
+    sin_cos: (T, T),
+}
+
+/// The tip chart and its first guess (§13).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TipChart<T> {
+    frame: TipFrame<T>,
+    /// The chart's width in x = Θ_l − Θ: Θ_l − Θ_q, tan Θ_q = κ (θ = π/4).
+    width: T,
+    /// The first guess of x from q = f^(1/3) of the remaining-area fraction
     /// f = (A_max − A_r)/(A_max − A_r(π/4)), through knots placed where the
-    /// area is ([`TipKnots`]); `None` for the other cases (a fully visible
-    /// cap's map does not write them).
-    tip_knots: Option<TipKnots<T>>,
-    /// Lune only, thin enough (f32-class precision): the lune sector as a
-    /// Legendre series in the ray's ellipse-polar angle χ ∈ [0, φ_u]
-    /// (`fit_chi_series`); when present, the search and its first guess use
-    /// it instead of the θ- and tip charts.
-    chi_series: Option<ChiSeries<T>>,
-    options: RootOptions,
+    /// area is.
+    knots: TipKnots<T>,
 }
 
 /// A thin lune's sector A_r as a function of χ (MATH.md §5, §9): the
@@ -183,13 +253,14 @@ struct EllipseRay<T> {
 }
 
 impl<T: Scalar> RadialMap<T> {
-    /// Set-up for one cap: 1 − x_e² and, for a partially visible cap, the
-    /// lune part's constants (`set_up_lune_part`).
+    /// Set-up for one cap: 1 − x_e² and the plan, for a partially visible
+    /// cap with the lune part's constants (`set_up_lune_part`).
     ///
     /// The fully visible case is a few products, inlined into the caller so
     /// that the map is built where it is used: copying a freshly written
     /// struct of this size costs more than building it (store forwarding).
     #[inline(always)]
+    #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
         let (sa, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
@@ -198,129 +269,158 @@ impl<T: Scalar> RadialMap<T> {
             cap,
             one_minus_xe2,
             sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
-            k: T::ZERO,
-            theta_max: T::ZERO,
-            theta_max_complement: T::FRAC_PI_2,
-            area_quarter: T::ZERO,
-            density_at_0: T::ZERO,
-            theta_model: [T::ZERO; 4],
-            lune_shape: T::ZERO,
-            psi_max: T::ZERO,
-            tip_kappa: T::ZERO,
-            tip_sin_cos: (T::ONE, T::ZERO),
-            tip_width: T::ZERO,
-            tip_knots: None,
-            chi_series: None,
+            plan: Plan::Hidden,
             options: RootOptions::default(),
         };
-        if map.cap.is_partially_visible() {
-            map.set_up_lune_part();
-        }
+        map.plan = match cap.visibility() {
+            Visibility::Hidden => Plan::Hidden,
+            Visibility::Full => Plan::Full,
+            _ => map.set_up_lune_part(),
+        };
         map
     }
 
-    /// The partially visible cap's set-up: φ_l and its complement; for an
-    /// ellipse + lune ψ_l and the area K of the lune sector; for a lune the
-    /// slopes at the chart ends and the first-guess models of
-    /// `solve_lune_part`.
+    /// Which case and chart of §5 the constructor chose for this cap.
+    #[inline]
+    #[must_use]
+    pub fn plan(&self) -> RadialPlan {
+        match self.plan {
+            Plan::Hidden => RadialPlan::Hidden,
+            Plan::Full => RadialPlan::Full,
+            Plan::EllipseAndLune(_) => RadialPlan::EllipseAndLune,
+            Plan::Lune(l) => match l.chart {
+                LuneChart::Theta { .. } => RadialPlan::LuneTheta,
+                LuneChart::ThetaAndTip(_) => RadialPlan::LuneThetaAndTip,
+                LuneChart::Chi(_) => RadialPlan::LuneChiSeries,
+            },
+        }
+    }
+
+    /// The partially visible cap's plan: φ_l and its complement; for an
+    /// ellipse + lune ψ_l and the area K of the lune sector; for a lune its
+    /// chart, with the slopes at the chart ends and the first-guess models
+    /// of `solve_lune`.
     #[inline(never)]
-    fn set_up_lune_part(&mut self) {
-        let map = self;
-        let cap = &map.cap;
+    fn set_up_lune_part(&self) -> Plan<T> {
+        let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
-        if cap.tangency().is_some() {
-            // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
-            // atan2(cos α sin²β, P).
-            let p = cap.tangency_p();
-            let q = ca * sb * sb;
-            map.theta_max = p.atan2(q);
-            map.theta_max_complement = q.atan2(p);
-            let e = cap.ellipse();
-            let one_minus_xe = cap.one_minus_xe();
-            if cap.visibility() == Visibility::EllipseAndLune {
-                // The lune part is solved in the polar angle ψ of the ray's
-                // point on the unit circle (`solve_circle_angle`), up to the
-                // tangency point's, ψ_l = atan2(P, cos α) (x_l = cos α/cos β,
-                // y_l = P/cos β, hypot(P, cos α) = cos β); K = A(ψ_l).
-                let psi_l = p.atan2(ca);
-                let h = p.hypot(ca);
-                let (sp, cp) = if h > T::ZERO {
-                    (p / h, ca / h)
-                } else {
-                    psi_l.sin_cos()
-                };
-                map.psi_max = psi_l;
-                map.k = map.circle_angle_eval(psi_l, sp, cp).0;
-                return;
-            }
-            // Lune only: A_r'(0) = ½ (r_C − r_E)(r_C + r_E) at θ = 0:
-            // r_C = 1 − x_e, r_E = a_x, r_C − r_E = 1 − cos(α + β) =
-            // sin²(α + β)/(1 + cos(α + β)).
-            let cos_sum = e.centre_x + e.semi_x;
-            let gap = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
-            map.density_at_0 = T::HALF * gap * (one_minus_xe + e.semi_x);
-            let quarter = T::FRAC_PI_2 * T::HALF;
-            let half_f = cap.projected_solid_angle() * T::HALF;
-            let shape = |k: T| (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0));
-            map.chi_series = map.fit_chi_series();
-            if map.chi_series.is_some() {
-                return;
-            }
-            if map.theta_max <= quarter && half_f > T::ZERO {
-                // k = A'(0) φ_l / A_max.
-                map.lune_shape = shape(map.density_at_0 * map.theta_max / half_f);
-            }
-            if map.theta_max > quarter {
-                let (a, d_quarter, _) = map.lune_part_eval(map.ray(quarter));
-                map.area_quarter = a;
-                if a > T::ZERO {
-                    // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0 (§5, §6), with
-                    // (r_C²)'' = 2 x_e (1 − x_e)² and (r_E²)'' = 2 a_x² cos²β:
-                    // x_e (1 − x_e)² − a_x² cos²β = x_e w₀ (1 − x_e + a_x)
-                    // − a_x² cos β P²/(cos α + cos β), w₀ = 1 − x_e − a_x.
-                    let (_, cb) = cap.sin_cos_beta();
-                    let omx = cap.one_minus_xe();
-                    let ax = e.semi_x;
-                    let p2 = cap.tangency_p() * cap.tangency_p();
-                    let d3 = e.centre_x * gap * (omx + ax) - ax * ax * cb * p2 / (ca + cb);
-                    let inv = quarter / a;
-                    map.theta_model = odd_quintic_model(
-                        map.density_at_0 * inv,
-                        d_quarter * inv,
-                        d3 * inv * quarter * quarter,
-                    );
-                }
-                let span = map.k_or_half() - a;
-                if span > T::ZERO {
-                    let total = map.k_or_half();
-                    let sb = sb.abs();
-                    let (sa, _) = cap.sin_cos_alpha();
-                    let kappa = cap.one_minus_xe() / sa;
-                    map.tip_kappa = kappa;
-                    // The chart starts at θ = π/4, tan Θ_q = κ, where
-                    // dθ/dΘ = κ/n² = (1 + κ²)/(2κ).
-                    // Θ_l − Θ_q as one arctangent: tan(Θ_l − Θ_q) =
-                    // (sin Θ_l − κ cos Θ_l)/(cos Θ_l + κ sin Θ_l).
-                    let num = kappa * cap.tangency_p();
-                    let den = ca * sb * sb;
-                    let h = num.hypot_fast(den);
-                    if h > T::ZERO {
-                        let (sl, cl) = (num / h, den / h);
-                        map.tip_sin_cos = (sl, cl);
-                        map.tip_width = (sl - kappa * cl).atan2(cl + kappa * sl).max(T::ZERO);
-                    }
-                    // dx/dq = 3q² span / A_r'(Θ) (d rest/dx = dA_r/dΘ).
-                    let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
-                    let d_end = d_quarter * (T::ONE + kappa * kappa) / (T::TWO * kappa);
-                    map.tip_knots =
-                        Some(TipKnots::place(map.tip_width, slope(T::ONE, d_end), |x| {
-                            let (a, d, _) = map.tip_eval(x).0;
-                            let q = ((total - a) / span).clamp01().cbrt();
-                            (q, slope(q, d))
-                        }));
-                }
-            }
+        // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
+        // atan2(cos α sin²β, P).
+        let p = cap.tangency_p();
+        let q = ca * sb * sb;
+        let tangency = TangencyRay {
+            theta_max: p.atan2(q),
+            theta_max_complement: q.atan2(p),
+        };
+        let e = cap.ellipse();
+        let one_minus_xe = cap.one_minus_xe();
+        if cap.visibility() == Visibility::EllipseAndLune {
+            // The lune part is solved in the polar angle ψ of the ray's
+            // point on the unit circle (`solve_circle_angle`), up to the
+            // tangency point's, ψ_l = atan2(P, cos α) (x_l = cos α/cos β,
+            // y_l = P/cos β, hypot(P, cos α) = cos β); K = A(ψ_l).
+            let psi_l = p.atan2(ca);
+            let h = p.hypot(ca);
+            let (sp, cp) = if h > T::ZERO {
+                (p / h, ca / h)
+            } else {
+                psi_l.sin_cos()
+            };
+            return Plan::EllipseAndLune(EllipseLunePlan {
+                tangency,
+                psi_max: psi_l,
+                k: self.circle_angle_eval(psi_l, sp, cp).0,
+            });
+        }
+        let lune = |chart| Plan::Lune(LunePlan { tangency, chart });
+        if let Some(series) = self.fit_chi_series() {
+            return lune(LuneChart::Chi(series));
+        }
+        // Lune only: A_r'(0) = ½ (r_C − r_E)(r_C + r_E) at θ = 0:
+        // r_C = 1 − x_e, r_E = a_x, r_C − r_E = 1 − cos(α + β) =
+        // sin²(α + β)/(1 + cos(α + β)).
+        let cos_sum = e.centre_x + e.semi_x;
+        let gap = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
+        let density_at_0 = T::HALF * gap * (one_minus_xe + e.semi_x);
+        let quarter = T::FRAC_PI_2 * T::HALF;
+        let half_f = cap.projected_solid_angle() * T::HALF;
+        let theta_max = tangency.theta_max;
+        if theta_max <= quarter {
+            // a = 3 − k, k = A'(0) φ_l / A_max.
+            let shape = if half_f > T::ZERO {
+                let k = density_at_0 * theta_max / half_f;
+                (T::from_f64(3.0) - k).clamp_to(-T::ONE, T::from_f64(3.0))
+            } else {
+                T::ZERO
+            };
+            return lune(LuneChart::Theta { shape });
+        }
+        let (a, d_quarter, _) = self.lune_part_eval(self.ray(quarter));
+        let mut theta_model = [T::ZERO; 4];
+        if a > T::ZERO {
+            // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0 (§5, §6), with
+            // (r_C²)'' = 2 x_e (1 − x_e)² and (r_E²)'' = 2 a_x² cos²β:
+            // x_e (1 − x_e)² − a_x² cos²β = x_e w₀ (1 − x_e + a_x)
+            // − a_x² cos β P²/(cos α + cos β), w₀ = 1 − x_e − a_x.
+            let (_, cb) = cap.sin_cos_beta();
+            let ax = e.semi_x;
+            let p2 = p * p;
+            let d3 = e.centre_x * gap * (one_minus_xe + ax) - ax * ax * cb * p2 / (ca + cb);
+            let inv = quarter / a;
+            theta_model = odd_quintic_model(
+                density_at_0 * inv,
+                d_quarter * inv,
+                d3 * inv * quarter * quarter,
+            );
+        }
+        let span = half_f - a;
+        let tip = (span > T::ZERO).then(|| self.set_up_tip_chart(half_f, span, d_quarter));
+        lune(LuneChart::ThetaAndTip(ThetaAndTip {
+            density_at_0,
+            area_quarter: a,
+            theta_model,
+            tip,
+        }))
+    }
+
+    /// The tip chart of a lune beyond θ = π/4 (§13): κ, the tip's angle,
+    /// the chart's width, and the first guess's knots, given the lune
+    /// part's area `total`, the area `span` beyond π/4 and dA_r/dθ there.
+    fn set_up_tip_chart(&self, total: T, span: T, d_quarter: T) -> TipChart<T> {
+        let cap = &self.cap;
+        let (sa, ca) = cap.sin_cos_alpha();
+        let sb = cap.sin_cos_beta().0.abs();
+        let kappa = cap.one_minus_xe() / sa;
+        // The chart starts at θ = π/4, tan Θ_q = κ, where
+        // dθ/dΘ = κ/n² = (1 + κ²)/(2κ).
+        // Θ_l − Θ_q as one arctangent: tan(Θ_l − Θ_q) =
+        // (sin Θ_l − κ cos Θ_l)/(cos Θ_l + κ sin Θ_l).
+        let num = kappa * cap.tangency_p();
+        let den = ca * sb * sb;
+        let h = num.hypot_fast(den);
+        let mut frame = TipFrame {
+            kappa,
+            sin_cos: (T::ONE, T::ZERO),
+        };
+        let mut width = T::ZERO;
+        if h > T::ZERO {
+            let (sl, cl) = (num / h, den / h);
+            frame.sin_cos = (sl, cl);
+            width = (sl - kappa * cl).atan2(cl + kappa * sl).max(T::ZERO);
+        }
+        // dx/dq = 3q² span / A_r'(Θ) (d rest/dx = dA_r/dΘ).
+        let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
+        let d_end = d_quarter * (T::ONE + kappa * kappa) / (T::TWO * kappa);
+        let knots = TipKnots::place(width, slope(T::ONE, d_end), |x| {
+            let (a, d, _) = self.tip_eval(&frame, x).0;
+            let q = ((total - a) / span).clamp01().cbrt();
+            (q, slope(q, d))
+        });
+        TipChart {
+            frame,
+            width,
+            knots,
         }
     }
 
@@ -361,12 +461,12 @@ impl<T: Scalar> RadialMap<T> {
     /// θ'' = −2κ sin Θ cos Θ (1 − κ²)/n⁴ (d(n²)/dΘ = 2 sin Θ cos Θ (1 − κ²)),
     /// so dA/dΘ = A_θ θ' and d²A/dΘ² = A_θθ θ'² + A_θ θ''.
     #[inline]
-    fn tip_eval(&self, x: T) -> ((T, T, Option<T>), Ray<T>) {
-        let Some((ray, n, sc, cc)) = self.tip_ray(x) else {
+    fn tip_eval(&self, frame: &TipFrame<T>, x: T) -> ((T, T, Option<T>), Ray<T>) {
+        let Some((ray, n, sc, cc)) = self.tip_ray(frame, x) else {
             let ray = self.ray_sc(T::ZERO, T::ONE);
             return (self.lune_part_eval(ray), ray);
         };
-        let k = self.tip_kappa;
+        let k = frame.kappa;
         let inv_n2 = T::ONE / (n * n);
         let t1 = k * inv_n2;
         let t2 = -(T::TWO * k * sc * cc * (T::ONE - k) * (T::ONE + k)) * inv_n2 * inv_n2;
@@ -377,12 +477,12 @@ impl<T: Scalar> RadialMap<T> {
     /// The ray of the tip chart's x (see `tip_eval`), with n, sin Θ and
     /// cos Θ; `None` where n = 0.
     #[inline]
-    fn tip_ray(&self, x: T) -> Option<(Ray<T>, T, T, T)> {
+    fn tip_ray(&self, frame: &TipFrame<T>, x: T) -> Option<(Ray<T>, T, T, T)> {
         let (sx, cx) = x.sin_cos();
-        let (sl, cl) = self.tip_sin_cos;
+        let (sl, cl) = frame.sin_cos;
         let cc = cl * cx + sl * sx;
         let sc = (sl * cx - cl * sx).max(T::ZERO);
-        self.ray_scaled(sc, self.tip_kappa * cc)
+        self.ray_scaled(sc, frame.kappa * cc)
             .map(|(ray, n)| (ray, n, sc, cc))
     }
 
@@ -755,11 +855,11 @@ impl<T: Scalar> RadialMap<T> {
     /// (m/(1 − x_e) where x_e < 10⁻³, almost linear), then one Newton step on
     /// the series to ψ⁷. Halley steps follow, stopped at the area's rounding
     /// floor; the root's sine and cosine are the last evaluation's, rotated.
-    fn solve_circle_angle(&self, target: T) -> (Ray<T>, u32, bool) {
+    fn solve_circle_angle(&self, plan: &EllipseLunePlan<T>, target: T) -> (Ray<T>, u32, bool) {
         let xe = self.cap.ellipse().centre_x;
         let omx = self.cap.one_minus_xe();
         let m = T::TWO * target.max(T::ZERO);
-        let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, self.psi_max);
+        let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, plan.psi_max);
         let mut last = (T::ZERO, T::ZERO, T::ONE);
         let root = solve_monotone_to_floor(
             self.options,
@@ -770,9 +870,9 @@ impl<T: Scalar> RadialMap<T> {
             },
             target,
             T::ZERO,
-            self.psi_max,
+            plan.psi_max,
             guess,
-            self.options.floor(self.k),
+            self.options.floor(plan.k),
         );
         let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| root.x.sin_cos());
         (
@@ -782,8 +882,8 @@ impl<T: Scalar> RadialMap<T> {
         )
     }
 
-    /// The ray θ ∈ [0, φ_l] at which the lune-part area is `target` (§6):
-    /// for an ellipse + lune `solve_circle_angle`; for a lune, as follows.
+    /// The ray θ ∈ [0, φ_l] of a lune at which its sector is `target` (§6),
+    /// as follows.
     ///
     /// The unknown is θ up to π/4 and beyond it x = Θ_l − Θ, the tip
     /// chart's angle from the tip (`tip_eval`): a small cap's lune spans
@@ -801,103 +901,102 @@ impl<T: Scalar> RadialMap<T> {
     /// A ≈ d₀ θ + c θ² through the chart's end). In the
     /// tip chart x is interpolated in the cube root of the remaining area,
     /// through four set-up knots with their slopes ([`TipKnots`]).
-    fn solve_lune_part(&self, target: T) -> (Ray<T>, u32, bool) {
-        if self.cap.visibility() == Visibility::EllipseAndLune {
-            return self.solve_circle_angle(target);
-        }
-        if let Some(cs) = &self.chi_series {
-            return self.solve_chi(target, cs);
-        }
+    fn solve_lune(&self, plan: &LunePlan<T>, target: T) -> (Ray<T>, u32, bool) {
         let quarter = T::FRAC_PI_2 * T::HALF;
-        let total = self.k_or_half();
-        if self.theta_max <= quarter || target <= self.area_quarter {
-            let hi = self.theta_max.min(quarter);
-            let top = if self.theta_max <= quarter {
-                total
-            } else {
-                self.area_quarter
-            };
-            let frac = if top > T::ZERO {
-                (target / top).clamp01()
-            } else {
-                T::ZERO
-            };
-            let lune_end = self.theta_max <= quarter && self.cap.visibility() == Visibility::Lune;
-            let guess = if lune_end {
-                hi * cubic_end_guess(frac, self.lune_shape)
-            } else {
-                // The odd quartic through the chart's end with both slopes,
-                // from A ≈ d₀ θ + c θ² through (hi, top).
-                let start = quadratic_guess(self.density_at_0, top, hi, target);
-                if hi > T::ZERO {
-                    odd_quintic_guess(frac, self.theta_model, start / hi) * hi
+        let total = self.cap.projected_solid_angle() * T::HALF;
+        let theta_max = plan.tangency.theta_max;
+        let (hi, guess) = match plan.chart {
+            LuneChart::Chi(cs) => return self.solve_chi(target, &cs),
+            LuneChart::Theta { shape } => {
+                let frac = if total > T::ZERO {
+                    (target / total).clamp01()
                 } else {
-                    start
+                    T::ZERO
+                };
+                (theta_max, theta_max * cubic_end_guess(frac, shape))
+            }
+            LuneChart::ThetaAndTip(tt) => match tt.tip {
+                Some(tip) if !(target <= tt.area_quarter) => {
+                    return self.solve_tip(&tip, total, tt.area_quarter, target)
                 }
-            };
-            let mut last = None;
-            let root = solve_monotone_to_floor(
-                self.options,
-                |th| {
-                    let ray = self.ray(th);
-                    last = Some((th, ray));
-                    self.lune_part_eval(ray)
-                },
-                target,
-                T::ZERO,
-                hi,
-                guess,
-                self.options.floor(total),
-            );
-            let ray = match last {
-                Some((th, ray)) if th == root.x => ray,
-                _ => self.ray(root.x),
-            };
-            (ray, root.iterations, root.converged)
-        } else {
-            let span = total - self.area_quarter;
-            // Area beyond the ray, from the tip x = 0.
-            let rest = (total - target).max(T::ZERO);
-            // Closes like x³: x is smooth in q = f^(1/3).
-            let q = if span > T::ZERO {
-                (rest / span).clamp01().cbrt()
-            } else {
-                T::ZERO
-            };
-            let guess = self.tip_knots.as_ref().map_or(T::ZERO, |k| k.guess(q));
-            let mut last = None;
-            // In x the area decreases: the search is on −A (dA/dx = −dA/dΘ).
-            let root = solve_monotone_to_floor(
-                self.options,
-                |x| {
-                    let ((a, d, dd), ray) = self.tip_eval(x);
-                    last = Some((x, ray));
-                    (-a, d, dd.map(|v| -v))
-                },
-                -target,
-                T::ZERO,
-                self.tip_width,
-                guess,
-                self.options.floor(total),
-            );
-            let ray = match last {
-                Some((x, ray)) if x == root.x => ray,
-                _ => self
-                    .tip_ray(root.x)
-                    .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0),
-            };
-            (ray, root.iterations, root.converged)
-        }
+                _ => {
+                    let top = tt.area_quarter;
+                    let frac = if top > T::ZERO {
+                        (target / top).clamp01()
+                    } else {
+                        T::ZERO
+                    };
+                    // The odd quartic through the chart's end with both
+                    // slopes, from A ≈ d₀ θ + c θ² through (π/4, top).
+                    let start = quadratic_guess(tt.density_at_0, top, quarter, target);
+                    let guess = odd_quintic_guess(frac, tt.theta_model, start / quarter) * quarter;
+                    (quarter, guess)
+                }
+            },
+        };
+        let mut last = None;
+        let root = solve_monotone_to_floor(
+            self.options,
+            |th| {
+                let ray = self.ray(th);
+                last = Some((th, ray));
+                self.lune_part_eval(ray)
+            },
+            target,
+            T::ZERO,
+            hi,
+            guess,
+            self.options.floor(total),
+        );
+        let ray = match last {
+            Some((th, ray)) if th == root.x => ray,
+            _ => self.ray(root.x),
+        };
+        (ray, root.iterations, root.converged)
     }
 
-    /// Area of the whole lune part: K (ellipse + lune) or F/2 (lune only).
-    #[inline]
-    fn k_or_half(&self) -> T {
-        if self.cap.visibility() == Visibility::EllipseAndLune {
-            self.k
+    /// A lune's ray beyond θ = π/4, searched in the tip chart's
+    /// x = Θ_l − Θ (§13) from the knots' first guess: `total` is the lune
+    /// part's area and `quarter_area` its part up to π/4.
+    fn solve_tip(
+        &self,
+        tip: &TipChart<T>,
+        total: T,
+        quarter_area: T,
+        target: T,
+    ) -> (Ray<T>, u32, bool) {
+        let span = total - quarter_area;
+        // Area beyond the ray, from the tip x = 0.
+        let rest = (total - target).max(T::ZERO);
+        // Closes like x³: x is smooth in q = f^(1/3).
+        let q = if span > T::ZERO {
+            (rest / span).clamp01().cbrt()
         } else {
-            self.cap.projected_solid_angle() * T::HALF
-        }
+            T::ZERO
+        };
+        let guess = tip.knots.guess(q);
+        let mut last = None;
+        // In x the area decreases: the search is on −A (dA/dx = −dA/dΘ).
+        let root = solve_monotone_to_floor(
+            self.options,
+            |x| {
+                let ((a, d, dd), ray) = self.tip_eval(&tip.frame, x);
+                last = Some((x, ray));
+                (-a, d, dd.map(|v| -v))
+            },
+            -target,
+            T::ZERO,
+            tip.width,
+            guess,
+            self.options.floor(total),
+        );
+        let ray = match last {
+            Some((x, ray)) if x == root.x => ray,
+            _ => self
+                .tip_ray(&tip.frame, root.x)
+                .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0),
+        };
+        (ray, root.iterations, root.converged)
     }
 
     /// Lune only: A_r(θ) = A_rC(θ) − A_rE(θ) where that difference is well
@@ -949,18 +1048,18 @@ impl<T: Scalar> RadialMap<T> {
     pub fn partial_area(&self, theta: T) -> T {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
-        match self.cap.visibility() {
-            Visibility::Hidden => T::ZERO,
-            Visibility::Full => T::HALF * axay * self.chi(self.ray(theta)),
-            Visibility::EllipseAndLune => {
-                if theta <= self.theta_max {
+        match self.plan {
+            Plan::Hidden => T::ZERO,
+            Plan::Full => T::HALF * axay * self.chi(self.ray(theta)),
+            Plan::EllipseAndLune(plan) => {
+                if theta <= plan.tangency.theta_max {
                     self.circle_sector(self.ray(theta))
                 } else {
                     let chi = self.chi(self.ray(theta));
-                    self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO)
+                    plan.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO)
                 }
             }
-            Visibility::Lune => self.lune_part_area(self.ray(theta.min(self.theta_max))),
+            Plan::Lune(plan) => self.lune_part_area(self.ray(theta.min(plan.tangency.theta_max))),
         }
     }
 
@@ -1032,9 +1131,9 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 converged,
             })
         };
-        match self.cap.visibility() {
-            Visibility::Hidden => None,
-            Visibility::Full => {
+        match self.plan {
+            Plan::Hidden => None,
+            Plan::Full => {
                 // χ = π g, with sin χ taken from the complement near π.
                 let one_minus_g = T::TWO * t.min(T::ONE - t);
                 let (sin_chi, cos_chi, omc) = if g <= T::HALF {
@@ -1046,10 +1145,10 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 };
                 done(self.ellipse_point(sin_chi, cos_chi, omc, s, tp), 0, true)
             }
-            Visibility::EllipseAndLune => {
+            Plan::EllipseAndLune(plan) => {
                 let target = g * half_f;
-                if target <= self.k || !(axay > T::ZERO) {
-                    let (ray, it, ok) = self.solve_lune_part(target);
+                if target <= plan.k || !(axay > T::ZERO) {
+                    let (ray, it, ok) = self.solve_circle_angle(&plan, target);
                     let rs = s.sqrt();
                     let r = rs * ray.r_c;
                     let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
@@ -1074,9 +1173,9 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                     done(self.ellipse_point(sc, cc, omc, s, tp), 0, true)
                 }
             }
-            Visibility::Lune => {
+            Plan::Lune(plan) => {
                 let target = g * half_f;
-                let (ray, it, ok) = self.solve_lune_part(target);
+                let (ray, it, ok) = self.solve_lune(&plan, target);
                 let er = self.ellipse_ray(ray);
                 let r_e = er.r_e;
                 let span = self.lune_gap(ray, er) * (ray.r_c + r_e); // r_C² − r_E²
@@ -1096,7 +1195,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
     /// s = (r² − r_min²)/(r_max² − r_min²) (§5); inside the ellipse s = r'²
     /// and χ directly; in the lune 1 − s from the direction's z.
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
-        if self.cap.visibility() == Visibility::Hidden || !direction.is_finite() {
+        if self.plan == Plan::Hidden || !direction.is_finite() {
             return None;
         }
         let e = self.cap.ellipse();
@@ -1112,37 +1211,40 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         };
         let theta = ay.atan2(dx);
         let r = dx.hypot(ay);
-        // The ray through the direction, from its sine and cosine (not from θ),
-        // clamped to the lune part's last ray.
-        let ray = if theta > self.theta_max || !(r > T::ZERO) {
-            let (s, c) = self.theta_max_complement.sin_cos();
-            self.ray_sc(c, s)
-        } else {
-            self.ray_sc(ay / r, dx / r)
+        // The ray through the direction, from its sine and cosine (not from
+        // θ), clamped to the lune part's last ray.
+        let lune_ray = |tangency: TangencyRay<T>| {
+            if theta > tangency.theta_max || !(r > T::ZERO) {
+                let (s, c) = tangency.theta_max_complement.sin_cos();
+                self.ray_sc(c, s)
+            } else {
+                self.ray_sc(ay / r, dx / r)
+            }
         };
-        let f = self.cap.projected_solid_angle();
         let ellipse_polar = || {
             let u = dx / e.semi_x;
             let v = ay / e.semi_y;
             (v.atan2(u), u * u + v * v)
         };
-        let (area, s) = match self.cap.visibility() {
-            Visibility::Full => {
+        let (area, s) = match self.plan {
+            Plan::Hidden | Plan::Full => {
                 let (chi, s) = ellipse_polar();
                 (T::HALF * axay * chi, s)
             }
-            Visibility::EllipseAndLune if theta > self.theta_max && axay > T::ZERO => {
+            Plan::EllipseAndLune(plan) if theta > plan.tangency.theta_max && axay > T::ZERO => {
                 let (chi, s) = ellipse_polar();
                 (
-                    self.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO),
+                    plan.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO),
                     s,
                 )
             }
-            Visibility::EllipseAndLune => {
+            Plan::EllipseAndLune(plan) => {
+                let ray = lune_ray(plan.tangency);
                 let q = r / ray.r_c;
                 (self.circle_sector(ray), q * q)
             }
-            _ => {
+            Plan::Lune(plan) => {
+                let ray = lune_ray(plan.tangency);
                 let er = self.ellipse_ray(ray);
                 let r_e = er.r_e;
                 let gap = self.lune_gap(ray, er);
@@ -1158,6 +1260,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 (self.lune_sector(ray, er, gap), s)
             }
         };
+        let f = self.cap.projected_solid_angle();
         let a = area / f;
         let t = if direction.y.is_sign_negative() {
             T::HALF - a
@@ -1171,6 +1274,35 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The plan's parts the tests look into.
+    impl<T: Scalar> RadialMap<T> {
+        fn theta_max(&self) -> T {
+            match self.plan {
+                Plan::EllipseAndLune(p) => p.tangency.theta_max,
+                Plan::Lune(p) => p.tangency.theta_max,
+                _ => T::ZERO,
+            }
+        }
+        fn chi_series(&self) -> Option<ChiSeries<T>> {
+            match self.plan {
+                Plan::Lune(LunePlan {
+                    chart: LuneChart::Chi(cs),
+                    ..
+                }) => Some(cs),
+                _ => None,
+            }
+        }
+        fn theta_and_tip(&self) -> Option<ThetaAndTip<T>> {
+            match self.plan {
+                Plan::Lune(LunePlan {
+                    chart: LuneChart::ThetaAndTip(tt),
+                    ..
+                }) => Some(tt),
+                _ => None,
+            }
+        }
+    }
 
     /// Ellipse + lune: the sector as a function of the circle point's polar
     /// angle ψ against the ray-angle form of §5 (`circle_sector`, an
@@ -1188,7 +1320,7 @@ mod tests {
             let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
             let xe = m.cap.ellipse().centre_x;
             for k in 1..20 {
-                let th = m.theta_max * k as f64 / 20.0;
+                let th = m.theta_max() * k as f64 / 20.0;
                 let ray = m.ray(th);
                 let psi = (ray.r_c * ray.sin).atan2(xe + ray.r_c * ray.cos);
                 let (sp, cp) = psi.sin_cos();
@@ -1239,22 +1371,19 @@ mod tests {
                 let m = RadialMap::new(cap);
                 let quarter = T::FRAC_PI_2 * T::HALF;
                 // (A lune with a series in χ has no tip chart.)
-                if !(m.theta_max > quarter) || m.chi_series.is_some() {
+                if !(m.theta_max() > quarter) || m.chi_series().is_some() {
                     continue;
                 }
-                let (sl, cl) = m.tip_sin_cos;
+                let tt = m.theta_and_tip().unwrap();
+                let chart = tt.tip.unwrap();
+                let (sl, cl) = chart.frame.sin_cos;
                 let tip = sl.to_f64().atan2(cl.to_f64());
-                let kappa = m.tip_kappa.to_f64();
-                let start = tip - m.tip_width.to_f64();
-                let total = m.k_or_half().to_f64();
-                let span = total - m.area_quarter.to_f64();
+                let kappa = chart.frame.kappa.to_f64();
+                let start = tip - chart.width.to_f64();
+                let total = (cap.projected_solid_angle() * T::HALF).to_f64();
+                let span = total - tt.area_quarter.to_f64();
                 let mut prev = (0.0f64, 0.0f64);
-                for (x, q) in m
-                    .tip_knots
-                    .unwrap()
-                    .knots()
-                    .map(|(x, q)| (x.to_f64(), q.to_f64()))
-                {
+                for (x, q) in chart.knots.knots().map(|(x, q)| (x.to_f64(), q.to_f64())) {
                     let big_theta = tip - x;
                     assert!(x > prev.0 && big_theta > start, "{a} {rel}: {x}");
                     assert!(q >= prev.1 && q <= 1.0, "{a} {rel}: {q}");
@@ -1320,8 +1449,8 @@ mod tests {
             (1.2, -1.1999),
         ] {
             let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
-            assert!(m.lune_part_eval(m.ray(0.5 * m.theta_max)).2.is_some());
-            let hi = m.theta_max;
+            assert!(m.lune_part_eval(m.ray(0.5 * m.theta_max())).2.is_some());
+            let hi = m.theta_max();
             for k in 1..10 {
                 let th = hi * k as f64 / 10.0;
                 let h = 1e-5 * hi;
@@ -1359,16 +1488,17 @@ mod tests {
             (1e-7, -5e-8),
         ] {
             let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
-            assert!(m.tip_knots.is_some(), "{a} {b}");
-            let w = m.tip_width;
-            let (sl, cl) = m.tip_sin_cos;
+            let chart = m.theta_and_tip().and_then(|tt| tt.tip);
+            let chart = chart.unwrap_or_else(|| panic!("no tip chart: {a} {b}"));
+            let w = chart.width;
+            let (sl, cl) = chart.frame.sin_cos;
             let theta_l = sl.atan2(cl);
             for k in 1..10 {
                 let x = w * k as f64 / 10.0;
                 let h = 1e-5 * w;
-                let ((area, d, dd), ray) = m.tip_eval(x);
-                let ((ap, dp, _), _) = m.tip_eval(x + h);
-                let ((am, dm, _), _) = m.tip_eval(x - h);
+                let ((area, d, dd), ray) = m.tip_eval(&chart.frame, x);
+                let ((ap, dp, _), _) = m.tip_eval(&chart.frame, x + h);
+                let ((am, dm, _), _) = m.tip_eval(&chart.frame, x - h);
                 // dA/dx = −dA/dΘ, d²A/dx² = d²A/dΘ².
                 let fd = -(ap - am) / (2.0 * h);
                 assert!(
@@ -1382,7 +1512,7 @@ mod tests {
                     "{a} {b} {x}: {fdd} {dd}"
                 );
                 let big_theta = theta_l - x;
-                let theta = big_theta.sin().atan2(m.tip_kappa * big_theta.cos());
+                let theta = big_theta.sin().atan2(chart.frame.kappa * big_theta.cos());
                 assert!(
                     (ray.sin.atan2(ray.cos) - theta).abs() <= 1e-12,
                     "{a} {b} {x}"
@@ -1406,7 +1536,7 @@ mod tests {
             (0.5, -0.45),
         ] {
             let m = RadialMap::new(Cap::from_angles(a, b).unwrap());
-            assert!(m.theta_max > core::f64::consts::FRAC_PI_4, "{a} {b}");
+            assert!(m.theta_max() > core::f64::consts::FRAC_PI_4, "{a} {b}");
             let (xe, ax, sb) = (a.cos() * b.cos(), a.sin() * b.sin().abs(), b.sin());
             let density = |t: f64| {
                 let rc = (1.0 - xe * xe * t.sin().powi(2)).sqrt() - xe * t.cos();
@@ -1416,8 +1546,9 @@ mod tests {
             let h = 1e-3;
             let truth = (density(h) - 2.0 * density(0.0) + density(-h)) / (h * h);
             let quarter = core::f64::consts::FRAC_PI_4;
-            let c3 = m.theta_model[1];
-            let model = 6.0 * c3 * m.area_quarter / quarter.powi(3);
+            let tt = m.theta_and_tip().unwrap();
+            let c3 = tt.theta_model[1];
+            let model = 6.0 * c3 * tt.area_quarter / quarter.powi(3);
             assert!(
                 (model - truth).abs() <= 1e-5 * truth.abs(),
                 "{a} {b}: {model} {truth}"
@@ -1438,9 +1569,9 @@ mod tests {
             for rel in [-0.65, -0.8, -0.95, -0.999, -0.99999] {
                 let b = a * rel;
                 let m = RadialMap::new(Cap::<f32>::from_angles(a as f32, b as f32).unwrap());
-                let cs = m.chi_series.unwrap();
+                let cs = m.chi_series().unwrap();
                 assert!(RadialMap::new(Cap::<f64>::from_angles(a, b).unwrap())
-                    .chi_series
+                    .chi_series()
                     .is_none());
                 // The f64 map of the same (rounded) angles.
                 let cap64 = Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap();
