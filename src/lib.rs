@@ -51,7 +51,10 @@
     clippy::expect_used,
     clippy::indexing_slicing
 )]
-#![cfg_attr(test, allow(clippy::unwrap_used, clippy::indexing_slicing))]
+#![cfg_attr(
+    test,
+    allow(clippy::unwrap_used, clippy::indexing_slicing, clippy::panic)
+)]
 // `!(x > 0)` is how this crate sends NaN down the error or clamp path: the
 // negated comparison is true for NaN, which `x <= 0` is not.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
