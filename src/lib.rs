@@ -59,31 +59,22 @@
 // negated comparison is true for NaN, which `x <= 0` is not.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod cap_geometry;
-pub mod cone_sampling;
 #[cfg(feature = "micromath")]
-pub mod fast_f32;
-pub mod frame;
-pub mod parallel_map;
-pub mod radial_map;
-pub mod root_finding;
-pub mod sampler;
-pub mod scalar;
-pub mod special;
+mod fast_f32;
+mod geometry;
+pub mod internals;
+mod scalar;
+mod solve;
+mod special;
 pub mod stratified;
+mod warp;
 
-pub use cap_geometry::{Cap, CapError, Ellipse, LuneMethod, Visibility};
-pub use cone_sampling::ConeSampler;
 #[cfg(feature = "micromath")]
 pub use fast_f32::FastF32;
-pub use frame::{Frame, Vec3};
-pub use parallel_map::{ParallelMap, ParallelPlan};
-pub use radial_map::{RadialMap, RadialPlan};
-pub use root_finding::{
-    solve_monotone, solve_monotone_curved_with, solve_monotone_with, Root, RootOptions,
-};
-pub use sampler::{Sample, Sampler};
+pub use geometry::{Cap, CapError, Ellipse, Frame, LuneMethod, Vec3, Visibility};
 pub use scalar::Scalar;
+pub use solve::RootOptions;
+pub use warp::{ConeSampler, ParallelMap, ParallelPlan, RadialMap, RadialPlan, Sample, Sampler};
 
 /// The README's code blocks, compiled and run as doc tests.
 #[cfg(doctest)]

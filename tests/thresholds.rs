@@ -3,7 +3,7 @@
 //! above it must differ only by the change of the input.
 
 use approx::assert_relative_eq;
-use projcap::special::x_minus_sin;
+use projcap::internals::x_minus_sin;
 use projcap::{Cap, LuneMethod, ParallelMap, RadialMap, Sampler, Scalar, Visibility};
 
 #[test]

@@ -7,9 +7,10 @@
 //! tangency points and the projected solid angle F. Every sampler reads from
 //! it.
 
-use crate::frame::{Frame, Vec3};
+use super::thin_lune::LuneSeries;
+use super::{Frame, Vec3};
 use crate::scalar::{is_at_most_f64, is_f32_class};
-use crate::special::{integrate_12, segment_area, x_minus_sin, PrimitiveSeries};
+use crate::special::{segment_area, x_minus_sin};
 use crate::Scalar;
 
 /// Which part of the cap is above the horizon (MATH.md §1).
@@ -81,74 +82,46 @@ pub enum LuneMethod {
 /// Sines and cosines of the cap's angles, kept as the caller computed them
 /// (§8), plus the cancellation-free differences the thin cases need.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Trig<T> {
-    sin_a: T,
-    cos_a: T,
+pub(super) struct Trig<T> {
+    pub(super) sin_a: T,
+    pub(super) cos_a: T,
     /// 1 − cos α, from a half-angle or a product (never 1 − cos α).
-    vers_a: T,
-    sin_b: T,
-    cos_b: T,
+    pub(super) vers_a: T,
+    pub(super) sin_b: T,
+    pub(super) cos_b: T,
     /// α + β and its sine.
-    sum: T,
-    sin_sum: T,
+    pub(super) sum: T,
+    pub(super) sin_sum: T,
     /// α − β and its sine.
-    diff: T,
-    sin_diff: T,
-    alpha: T,
+    pub(super) diff: T,
+    pub(super) sin_diff: T,
+    pub(super) alpha: T,
 }
 
 /// A spherical cap of directions seen from a shading point, in the local
 /// frame of MATH.md §1, with its projected geometry precomputed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cap<T> {
-    trig: Trig<T>,
-    visibility: Visibility,
+    pub(super) trig: Trig<T>,
+    pub(super) visibility: Visibility,
     /// 1 − x_e = (1 − cos α) + cos α (1 − cos β).
-    one_minus_xe: T,
-    ellipse: Ellipse<T>,
+    pub(super) one_minus_xe: T,
+    pub(super) ellipse: Ellipse<T>,
     /// (x_l, y_l), zero unless partially visible.
     /// acos u, u = cot α tan|β| (§3): the φ-extent of the lune in the
     /// parallel map and the ellipse-polar angle of the tangency point.
-    phi_u: T,
+    pub(super) phi_u: T,
     /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u.
-    sin_phi_u: T,
-    cos_phi_u: T,
+    pub(super) sin_phi_u: T,
+    pub(super) cos_phi_u: T,
     /// Half-lune area L.
-    half_lune: T,
+    pub(super) half_lune: T,
     /// F.
-    area: T,
-    lune_method: LuneMethod,
+    pub(super) area: T,
+    pub(super) lune_method: LuneMethod,
     /// Lune only, thin (not [`LuneMethod::Closed`]): the chord-length
     /// integrand on [0, φ_u] as a Legendre series, when accurate (§9).
-    lune_series: Option<LuneSeries<T>>,
-}
-
-/// The partial area of a thin lune as a polynomial in φ (MATH.md §9): the
-/// 12-point rule's node values of the integrand, interpolated.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct LuneSeries<T> {
-    series: PrimitiveSeries<T>,
-    /// 2/φ_u: x = φ · 2/φ_u − 1 ∈ [−1, 1].
-    scale: T,
-}
-
-/// cos φ₀ − cos φ from the sines and cosines of both (MATH.md §4, §9: the
-/// height of a chord's ellipse end near the tangency), formed from whichever
-/// pair carries the angles' difference: the cosines where φ₀ > π/4 (angles
-/// near π/2 differ in their cosines), else
-/// (sin φ − sin φ₀)(sin φ + sin φ₀)/(cos φ₀ + cos φ) (near 0, in their
-/// sines). Only the difference of a root's value and a kept one is formed.
-#[inline]
-pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
-    if c0 < s0 {
-        return c0 - cp;
-    }
-    let den = c0 + cp;
-    if den > T::ZERO {
-        (sp - s0) * (sp + s0) / den
-    } else {
-        T::ZERO
-    }
+    pub(super) lune_series: Option<LuneSeries<T>>,
 }
 
 /// The frame with Z = `n` and X along the tangential part `vt` of the
@@ -197,32 +170,6 @@ fn normalize_pair<T: Scalar>(s: T, c: T) -> Option<(T, T)> {
         Some((s, c))
     } else {
         Some((s / n, c / n))
-    }
-}
-
-/// The chord of the projected region at one height (MATH.md §4), in the
-/// variable φ with y = sin α sin φ.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Chord<T> {
-    /// ρ = sqrt(1 − y²) = hypot(cos φ, cos α sin φ).
-    pub rho: T,
-    /// Lower elevation of the visible arc on the circle y = const:
-    /// max(β − γ, 0); x_max = ρ cos(psi_lo).
-    pub psi_lo: T,
-    /// Upper elevation β + γ; x_min = ρ cos(psi_hi).
-    pub psi_hi: T,
-    /// cos φ.
-    pub cos_phi: T,
-}
-
-impl<T: Scalar> Chord<T> {
-    /// Chord length w = x_max − x_min = 2ρ sin((ψ_hi+ψ_lo)/2) sin((ψ_hi−ψ_lo)/2),
-    /// a product, so it keeps full relative precision when the chord is thin.
-    #[inline]
-    pub fn width(&self) -> T {
-        let a = ((self.psi_hi + self.psi_lo) * T::HALF).sin();
-        let b = ((self.psi_hi - self.psi_lo) * T::HALF).sin();
-        (T::TWO * self.rho * a * b).max(T::ZERO)
     }
 }
 
@@ -610,153 +557,6 @@ impl<T: Scalar> Cap<T> {
         }
         // The caller integrates (see `fit_lune_series`).
         (T::ZERO, LuneMethod::Quadrature)
-    }
-
-    /// The half-lune area ∫₀^φ_u w(y(φ)) sin α cos φ dφ by the 12-point
-    /// Gauss–Legendre rule, and the Legendre series of the integrand on
-    /// [0, φ_u] from the same 12 node values, kept where its error estimate
-    /// is below the precision's rounding level (0.01 · tail ≤ 2ε, see
-    /// [`PrimitiveSeries`]); otherwise the maps integrate each partial area
-    /// with the 12-point rule (§9).
-    fn fit_lune_series(&self) -> (T, Option<LuneSeries<T>>) {
-        let pu = self.phi_u;
-        if !(pu > T::ZERO) {
-            return (T::ZERO, None);
-        }
-        let half = pu * T::HALF;
-        let ca = self.trig.cos_a;
-        let series = PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
-            // cos φ > 0.0145 at every node: ρ² cannot underflow.
-            let rho = (cp * cp + ca * sp * (ca * sp)).sqrt();
-            self.parallel_density_at(sp, cp, rho)
-        });
-        // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
-        let half_area = series.integral() * half;
-        let kept = if series.tail() <= T::from_f64(200.0) * T::EPSILON {
-            Some(LuneSeries {
-                series,
-                scale: T::TWO / pu,
-            })
-        } else {
-            None
-        };
-        (half_area, kept)
-    }
-
-    /// Area of the upper half of a lune-only region below y = sin α sin φ,
-    /// ∫₀^φ w(y(φ')) sin α cos φ' dφ', by 12-point Gauss–Legendre (the thin
-    /// lunes of §9: the integrand is the cancellation-free chord length and is
-    /// analytic in φ, so no difference of large areas is ever formed).
-    #[inline]
-    pub(crate) fn lune_area_below(&self, phi: T) -> T {
-        self.lune_area_and_density(phi).0
-    }
-
-    /// The thin lune's partial area below y = sin α sin φ and its
-    /// derivative: from the Legendre series where it was kept, else by the
-    /// 12-point rule and the chord length (§9).
-    #[inline]
-    pub(crate) fn lune_area_and_density(&self, phi: T) -> (T, T) {
-        let (a, d, _) = self.lune_area_density_curvature(phi);
-        (a, d)
-    }
-
-    /// [`Cap::lune_area_and_density`] with d²A/dφ² where the series gives
-    /// it (for Halley's step, §6).
-    #[inline]
-    pub(crate) fn lune_area_density_curvature(&self, phi: T) -> (T, T, Option<T>) {
-        match self.lune_series {
-            Some(LuneSeries { series, scale }) => {
-                let (prim, val, slope) = series.eval_curved(phi * scale - T::ONE);
-                (
-                    (prim / scale).max(T::ZERO),
-                    val.max(T::ZERO),
-                    Some(slope * scale),
-                )
-            }
-            None => (
-                integrate_12(T::ZERO, phi, |p| self.parallel_density(p)),
-                self.parallel_density(phi),
-                None,
-            ),
-        }
-    }
-
-    /// The chord of the projected region at y = sin α sin φ (MATH.md §4).
-    ///
-    /// ρ = hypot(cos φ, cos α sin φ); the half-angle γ of the cap's arc on the
-    /// circle y = const enters only through α − γ, from
-    /// tan(α − γ) = 2 sin α cos α sin²(φ/2) / (cos²α + sin²α cos φ) with
-    /// 2 sin²(φ/2) = sin²φ / (1 + cos φ): exact differences, no cancellation.
-    /// Then β + γ = (α + β) − (α − γ) and β − γ = (α − γ) − (α − β).
-    #[inline]
-    pub(crate) fn chord(&self, phi: T) -> Chord<T> {
-        let (sp, cp) = phi.sin_cos();
-        let Trig {
-            sin_a,
-            cos_a,
-            sum,
-            diff,
-            ..
-        } = self.trig;
-        let rho = cp.hypot_fast(cos_a * sp);
-        let two_sin2_half = sp * sp / (T::ONE + cp);
-        let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);
-        Chord {
-            rho,
-            psi_lo: (a_minus_g - diff).max(T::ZERO),
-            psi_hi: sum - a_minus_g,
-            cos_phi: cp,
-        }
-    }
-
-    /// Lune only: the height z_ell = sin α cos β cos φ − cos α |sin β| of the
-    /// cap's boundary point at y = sin α sin φ (the chord's ellipse end; the
-    /// boundary circle of §3, the chord of §4, the thin lunes of §9),
-    /// without cancellation: near φ = 0 as sin(α + β) − sin α cos β (1 − cos φ)
-    /// with 1 − cos φ = sin²φ/(1 + cos φ) (the kept sin(α + β) carries the
-    /// lune's thickness; the difference loses at most one bit), and nearer the
-    /// tip as sin α cos β (cos φ − cos φ_u) by [`cos_gap`].
-    #[inline]
-    pub(crate) fn lune_boundary_height(&self, sp: T, cp: T) -> T {
-        let scb = self.trig.sin_a * self.trig.cos_b;
-        let drop = scb * sp * sp / (T::ONE + cp);
-        let sin_sum = self.trig.sin_sum;
-        let z = if drop * T::TWO <= sin_sum {
-            sin_sum - drop
-        } else {
-            -scb * cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
-        };
-        z.max(T::ZERO)
-    }
-
-    /// dA/dφ of a lune's partial area in the parallel map:
-    /// w(y(φ)) · sin α cos φ (§4), with the chord w = ρ − x_ell =
-    /// z_ell² / (ρ + x_ell), x_ell = x_e + sin α |sin β| cos φ > 0 and z_ell
-    /// the height of the chord's ellipse end ([`Cap::lune_boundary_height`]):
-    /// no cancellation for thin lunes (§9), one sin/cos.
-    #[inline]
-    pub(crate) fn parallel_density(&self, phi: T) -> T {
-        let (sp, cp) = phi.sin_cos();
-        let rho = cp.hypot_fast(self.trig.cos_a * sp);
-        self.parallel_density_at(sp, cp, rho)
-    }
-
-    /// [`Cap::parallel_density`] from sin φ, cos φ and
-    /// ρ = hypot(cos φ, cos α sin φ), without a branch on the data where
-    /// ρ is given: the form of the set-up's node loop.
-    #[inline(always)]
-    fn parallel_density_at(&self, sp: T, cp: T, rho: T) -> T {
-        let Trig { sin_a, sin_b, .. } = self.trig;
-        let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
-        let z_ell = self.lune_boundary_height(sp, cp);
-        let sum = rho + x_ell;
-        let w = if sum > T::ZERO {
-            z_ell * z_ell / sum
-        } else {
-            T::ZERO
-        };
-        w * sin_a * cp
     }
 
     /// Which part of the cap is visible (§1).

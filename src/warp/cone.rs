@@ -9,9 +9,9 @@
 //! Samples below the horizon are returned (they carry zero weight) so that
 //! stratification is not broken.
 
-use crate::cap_geometry::{Cap, CapError};
-use crate::frame::Vec3;
-use crate::sampler::{Sample, Sampler};
+use crate::geometry::Vec3;
+use crate::geometry::{Cap, CapError};
+use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
 /// Uniform sampling of the cap's solid angle (MATH.md §7).
@@ -40,7 +40,7 @@ impl<T: Scalar> ConeSampler<T> {
     /// [`CapError::NotFinite`], [`CapError::ApertureOutOfRange`],
     /// [`CapError::ElevationOutOfRange`].
     pub fn from_angles(alpha: T, beta: T) -> Result<Self, CapError> {
-        crate::cap_geometry::check_angles(alpha, beta)?;
+        crate::geometry::check_angles(alpha, beta)?;
         let h = (alpha * T::HALF).sin();
         let (sin_b, cos_b) = beta.sin_cos();
         Ok(Self::from_parts(sin_b, cos_b.max(T::ZERO), T::TWO * h * h))

@@ -1,7 +1,15 @@
 //! The shape shared by the three samplers: per-cap set-up once, then
 //! `sample`, `pdf` and `invert` (MATH.md §2).
 
-use crate::frame::{Frame, Vec3};
+mod cone;
+mod parallel;
+mod radial;
+
+pub use cone::ConeSampler;
+pub use parallel::{ParallelMap, ParallelPlan};
+pub use radial::{RadialMap, RadialPlan};
+
+use crate::geometry::{Frame, Vec3};
 use crate::Scalar;
 
 /// One sampled direction.

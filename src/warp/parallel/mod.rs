@@ -17,17 +17,20 @@
 //! from the root's sine and cosine alone (no chord angles), with z free of
 //! cancellation near the horizon.
 
-use crate::cap_geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
-use crate::frame::Vec3;
-use crate::root_finding::{
+use crate::geometry::Vec3;
+use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
+use crate::solve::{
     lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
     solve_monotone_to_floor, RootOptions,
 };
-use crate::sampler::{Sample, Sampler};
 use crate::special::{
     asin_minus_x, x_plus_sin_root, x_plus_sin_root_evaluations, x_plus_sin_root_guess,
 };
+use crate::warp::{Sample, Sampler};
 use crate::Scalar;
+
+mod area;
+mod points;
 
 /// Area-preserving map of the unit square onto the projected cap with
 /// horizontal t-isocurves (§4).
@@ -237,180 +240,6 @@ impl<T: Scalar> ParallelMap<T> {
     /// cap, 0 elsewhere (§2).
     pub fn projected_pdf(&self, direction: Vec3<T>) -> T {
         self.cap.projected_map_projected_pdf(direction)
-    }
-
-    /// A_C(y) = ∫₀^y (sqrt(1 − y'²) − x_e) dy' = y (1 − x_e) + (I(y) − y),
-    /// with I(y) − y = ½[(asin y − y) − y · y²/(1 + ρ)] ([`asin_minus_x`]) (§4, §9:
-    /// both brackets are cancellation-free for tiny caps, x_e ≈ 1).
-    #[inline]
-    fn circle_slice(&self, y: T, rho: T) -> T {
-        let i_minus_y = T::HALF * (asin_minus_x(y, rho) - y * y * y / (T::ONE + rho));
-        y * self.cap.one_minus_xe() + i_minus_y
-    }
-
-    /// Partial area A(y(φ)) of the upper half of the region below height
-    /// y = sin α sin φ (the table of MATH.md §4). Thin lunes integrate the
-    /// chord length instead of subtracting (§9): by the Legendre series of
-    /// the 12-point rule's nodes where that is accurate to rounding, else by
-    /// the rule itself on [0, φ].
-    pub fn partial_area(&self, phi: T) -> T {
-        self.area_and_density(phi).0
-    }
-
-    /// A(φ) and dA/dφ, with the half-ellipse slice
-    /// A_E = ½ a_x a_y (φ + sin φ cos φ) (§4). The derivative comes from the
-    /// same closed forms, d(2E)/dφ = 2 a_x a_y cos²φ and
-    /// dA_C/dφ = (ρ − x_e) sin α cos φ with ρ − x_e = (1 − x_e) − y²/(1 + ρ),
-    /// so that no chord needs evaluating; thin lunes use the chord length
-    /// w sin α cos φ of their integrand.
-    fn area_and_density(&self, phi: T) -> (T, T) {
-        let (sp, cp) = phi.sin_cos();
-        let (a, d, _) = self.area_and_density_sc(phi, sp, cp);
-        (a, d)
-    }
-
-    /// [`Self::area_and_density`] given sin φ and cos φ, with d²A/dφ² where
-    /// it is a closed form (for Halley's step, §6):
-    /// d²(2E)/dφ² = −4 a_x a_y sin φ cos φ and, with dρ/dφ = −y sin α cos φ/ρ,
-    /// d²A_C/dφ² = −sin α [y sin α cos²φ/ρ + (ρ − x_e) sin φ].
-    #[inline]
-    fn area_and_density_sc(&self, phi: T, sp: T, cp: T) -> (T, T, Option<T>) {
-        let (sa, ca) = self.cap.sin_cos_alpha();
-        let e = self.cap.ellipse();
-        let axay = e.semi_x * e.semi_y;
-        let two_e = axay * (phi + sp * cp);
-        let d_two_e = T::TWO * axay * cp * cp;
-        let dd_two_e = T::from_f64(-4.0) * axay * sp * cp;
-        let circle = || {
-            let y = sa * sp;
-            let rho = cp.hypot_fast(ca * sp);
-            let rho_minus_xe = self.cap.one_minus_xe() - y * y / (T::ONE + rho);
-            let d = rho_minus_xe * sa * cp;
-            let dd = -sa * (y * sa * cp * cp / rho + rho_minus_xe * sp);
-            (self.circle_slice(y, rho), d, dd)
-        };
-        match self.plan {
-            Plan::Hidden => (T::ZERO, T::ZERO, None),
-            Plan::Full => (two_e, d_two_e, Some(dd_two_e)),
-            Plan::EllipseAndLune { .. } => {
-                if phi <= self.cap.phi_u() {
-                    let (c, dc, ddc) = circle();
-                    (
-                        c + T::HALF * two_e,
-                        dc + T::HALF * d_two_e,
-                        Some(ddc + T::HALF * dd_two_e),
-                    )
-                } else {
-                    (two_e + self.cap.half_lune(), d_two_e, Some(dd_two_e))
-                }
-            }
-            Plan::Lune { area, .. } => match area {
-                LuneArea::Difference => {
-                    let (c, dc, ddc) = circle();
-                    (
-                        (c - T::HALF * two_e).max(T::ZERO),
-                        dc - T::HALF * d_two_e,
-                        Some(ddc - T::HALF * dd_two_e),
-                    )
-                }
-                LuneArea::Thin => self.cap.lune_area_density_curvature(phi),
-            },
-        }
-    }
-
-    /// Ends of the chord, x_min = ρ cos(β + γ) = x_e − sin α sin β cos φ and
-    /// x_max = ρ cos(β − γ) = x_e + sin α sin β cos φ where β ≥ γ, else ρ (§4,
-    /// ellipse/circle form): products of the kept sines and cosines, so that
-    /// x keeps its relative precision where it is small (caps near the
-    /// zenith).
-    #[inline]
-    fn chord_ends(&self, c: &Chord<T>) -> (T, T) {
-        let (sa, ca) = self.cap.sin_cos_alpha();
-        let (sb, cb) = self.cap.sin_cos_beta();
-        let xe = ca * cb;
-        let half_width = sa * sb * c.cos_phi;
-        let x_max = if c.psi_lo > T::ZERO {
-            xe + half_width
-        } else {
-            c.rho
-        };
-        (xe - half_width, x_max)
-    }
-
-    /// cos φ_u − cos φ, formed from whichever of the two pairs carries the
-    /// angles' difference: cos φ_u − cos φ itself where φ_u > π/4 (both
-    /// angles near π/2 differ in their cosines), else
-    /// (sin φ − sin φ_u)(sin φ + sin φ_u)/(cos φ_u + cos φ) (near 0, in their
-    /// sines). Only the difference of the root's and the kept value is formed.
-    #[inline]
-    fn cos_gap(&self, sp: T, cp: T) -> T {
-        let (spu, cpu) = self.cap.sin_cos_phi_u();
-        cos_gap(spu, cpu, sp, cp)
-    }
-
-    /// A point of a chord whose both ends are on the ellipse (a full cap, or
-    /// an ellipse + lune above the tangency, φ ≥ φ_u) at height
-    /// y = sin α sin φ (given by sin φ and cos φ) and fraction s of the
-    /// chord, through the boundary disk (the plane of the cap's boundary
-    /// circle, §3): with disk coordinates ξ = (1 − 2s) cos φ, η = sin φ,
-    /// x = x_e − sin α sin β ξ and
-    /// z² = z_d² + sin²α (1 − ξ² − η²) = z_d² + 4 sin²α s (1 − s) cos²φ, where
-    /// the disk point's height z_d = cos α sin β + sin α cos β ξ is formed
-    /// from non-negative terms: for a full cap sin(β − α) + sin α cos β (1 + ξ)
-    /// with 1 + ξ = 2 sin²(φ/2) + 2 (1 − s) cos φ; above the tangency of an
-    /// ellipse + lune (cos α sin β = sin α cos β cos φ_u)
-    /// sin α cos β [(cos φ_u − cos φ) + 2 (1 − s) cos φ]. No chord angles.
-    fn ellipse_chord_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
-        let (sa, _) = self.cap.sin_cos_alpha();
-        let (sb, cb) = self.cap.sin_cos_beta();
-        let xi = (T::ONE - T::TWO * s) * cp;
-        let two_rest = T::TWO * (T::ONE - s) * cp;
-        let zd = if self.plan == Plan::Full {
-            let one_plus_xi = sp * sp / (T::ONE + cp) + two_rest;
-            (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi
-        } else {
-            sa * cb * (self.cos_gap(sp, cp).max(T::ZERO) + two_rest)
-        };
-        let z = (zd * zd + T::from_f64(4.0) * sa * sa * s * (T::ONE - s) * cp * cp).sqrt_pos();
-        let e = self.cap.ellipse();
-        Vec3::new(e.centre_x - sa * sb * xi, (sa * sp).copysign(sign), z)
-    }
-
-    /// A point of a chord from the ellipse to the unit circle (an ellipse +
-    /// lune below the tangency, or a lune) at height y = sin α sin φ and
-    /// fraction s: x = x_ell + s (ρ − x_ell), x_ell = x_e − sin α sin β cos φ,
-    /// ρ = hypot(cos φ, cos α sin φ), z² = (ρ − x)(ρ + x) with
-    /// ρ − x = (1 − s)(ρ − x_ell) and ρ + x = (ρ + x_ell) + s (ρ − x_ell).
-    /// The ellipse end is on the cap's boundary, so
-    /// (ρ − x_ell)(ρ + x_ell) = z_ell², its height, z_ell = cos α sin β +
-    /// sin α cos β cos φ: a sum for β ≥ 0, and for a lune
-    /// [`Cap::lune_boundary_height`]. Of ρ ± x_ell the sum of like-signed
-    /// terms is formed directly and the other as z_ell² over it: z keeps its
-    /// relative precision near the horizon (§4, §9), with one square root
-    /// and no chord angles.
-    fn partial_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
-        let (sa, ca) = self.cap.sin_cos_alpha();
-        let (sb, cb) = self.cap.sin_cos_beta();
-        let rho = cp.hypot_fast(ca * sp);
-        let x_ell = self.cap.ellipse().centre_x - sa * sb * cp;
-        let z_ell = if sb >= T::ZERO {
-            ca * sb + sa * cb * cp
-        } else {
-            self.cap.lune_boundary_height(sp, cp)
-        };
-        let z2 = z_ell * z_ell;
-        let (gap, sum) = if x_ell >= T::ZERO {
-            let sum = rho + x_ell;
-            (if sum > T::ZERO { z2 / sum } else { T::ZERO }, sum)
-        } else {
-            let gap = rho - x_ell;
-            (gap, if gap > T::ZERO { z2 / gap } else { T::ZERO })
-        };
-        let x = x_ell + s * gap;
-        let rho_minus_x = (T::ONE - s) * gap;
-        let rho_plus_x = sum + s * gap;
-        let z = (rho_minus_x * rho_plus_x).sqrt_pos();
-        Vec3::new(x.min(rho), (sa * sp).copysign(sign), z)
     }
 
     /// First guess on a lune: [`lune_end_guess`] on v = φ/φ_u, with the

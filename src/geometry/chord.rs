@@ -1,0 +1,81 @@
+//! The chord of the projected region at one height (§4): its ends on the
+//! unit circle and on the ellipse, and the height gap of a chord's ellipse
+//! end near the tangency.
+
+use super::{Cap, Trig};
+use crate::Scalar;
+
+/// cos φ₀ − cos φ from the sines and cosines of both (MATH.md §4, §9: the
+/// height of a chord's ellipse end near the tangency), formed from whichever
+/// pair carries the angles' difference: the cosines where φ₀ > π/4 (angles
+/// near π/2 differ in their cosines), else
+/// (sin φ − sin φ₀)(sin φ + sin φ₀)/(cos φ₀ + cos φ) (near 0, in their
+/// sines). Only the difference of a root's value and a kept one is formed.
+#[inline]
+pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
+    if c0 < s0 {
+        return c0 - cp;
+    }
+    let den = c0 + cp;
+    if den > T::ZERO {
+        (sp - s0) * (sp + s0) / den
+    } else {
+        T::ZERO
+    }
+}
+
+/// The chord of the projected region at one height (MATH.md §4), in the
+/// variable φ with y = sin α sin φ.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Chord<T> {
+    /// ρ = sqrt(1 − y²) = hypot(cos φ, cos α sin φ).
+    pub rho: T,
+    /// Lower elevation of the visible arc on the circle y = const:
+    /// max(β − γ, 0); x_max = ρ cos(psi_lo).
+    pub psi_lo: T,
+    /// Upper elevation β + γ; x_min = ρ cos(psi_hi).
+    pub psi_hi: T,
+    /// cos φ.
+    pub cos_phi: T,
+}
+
+impl<T: Scalar> Chord<T> {
+    /// Chord length w = x_max − x_min = 2ρ sin((ψ_hi+ψ_lo)/2) sin((ψ_hi−ψ_lo)/2),
+    /// a product, so it keeps full relative precision when the chord is thin.
+    #[inline]
+    pub fn width(&self) -> T {
+        let a = ((self.psi_hi + self.psi_lo) * T::HALF).sin();
+        let b = ((self.psi_hi - self.psi_lo) * T::HALF).sin();
+        (T::TWO * self.rho * a * b).max(T::ZERO)
+    }
+}
+
+impl<T: Scalar> Cap<T> {
+    /// The chord of the projected region at y = sin α sin φ (MATH.md §4).
+    ///
+    /// ρ = hypot(cos φ, cos α sin φ); the half-angle γ of the cap's arc on the
+    /// circle y = const enters only through α − γ, from
+    /// tan(α − γ) = 2 sin α cos α sin²(φ/2) / (cos²α + sin²α cos φ) with
+    /// 2 sin²(φ/2) = sin²φ / (1 + cos φ): exact differences, no cancellation.
+    /// Then β + γ = (α + β) − (α − γ) and β − γ = (α − γ) − (α − β).
+    #[inline]
+    pub(crate) fn chord(&self, phi: T) -> Chord<T> {
+        let (sp, cp) = phi.sin_cos();
+        let Trig {
+            sin_a,
+            cos_a,
+            sum,
+            diff,
+            ..
+        } = self.trig;
+        let rho = cp.hypot_fast(cos_a * sp);
+        let two_sin2_half = sp * sp / (T::ONE + cp);
+        let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);
+        Chord {
+            rho,
+            psi_lo: (a_minus_g - diff).max(T::ZERO),
+            psi_hi: sum - a_minus_g,
+            cos_phi: cp,
+        }
+    }
+}

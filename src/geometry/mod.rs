@@ -1,0 +1,14 @@
+//! Geometry: the frame, the cap and its projection onto the tangent plane
+//! (§1, §3, §8), the chords of the projected region (§4) and the thin
+//! lunes' integrated chord length (§9, §12), shared by both maps.
+
+mod cap;
+mod chord;
+mod frame;
+mod thin_lune;
+
+pub(crate) use cap::check_angles;
+use cap::Trig;
+pub use cap::{Cap, CapError, Ellipse, LuneMethod, Visibility};
+pub(crate) use chord::{cos_gap, Chord};
+pub use frame::{Frame, Vec3};

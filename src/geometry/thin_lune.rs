@@ -1,0 +1,140 @@
+//! Thin lunes (§9, §12): the projected region's chord length, integrated
+//! without forming a difference of large areas, as a Legendre series in φ
+//! (y = sin α sin φ) fitted once per cap, or by the 12-point rule. Both
+//! maps read a thin lune's partial areas from here: the parallel map as its
+//! partial area, the radial map for the part of a sector below the ray's
+//! ellipse point.
+
+use super::{cos_gap, Cap, Trig};
+use crate::special::{integrate_12, PrimitiveSeries};
+use crate::Scalar;
+
+/// The partial area of a thin lune as a polynomial in φ (MATH.md §9): the
+/// 12-point rule's node values of the integrand, interpolated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct LuneSeries<T> {
+    pub(super) series: PrimitiveSeries<T>,
+    /// 2/φ_u: x = φ · 2/φ_u − 1 ∈ [−1, 1].
+    pub(super) scale: T,
+}
+
+impl<T: Scalar> Cap<T> {
+    /// The half-lune area ∫₀^φ_u w(y(φ)) sin α cos φ dφ by the 12-point
+    /// Gauss–Legendre rule, and the Legendre series of the integrand on
+    /// [0, φ_u] from the same 12 node values, kept where its error estimate
+    /// is below the precision's rounding level (0.01 · tail ≤ 2ε, see
+    /// [`PrimitiveSeries`]); otherwise the maps integrate each partial area
+    /// with the 12-point rule (§9).
+    pub(super) fn fit_lune_series(&self) -> (T, Option<LuneSeries<T>>) {
+        let pu = self.phi_u;
+        if !(pu > T::ZERO) {
+            return (T::ZERO, None);
+        }
+        let half = pu * T::HALF;
+        let ca = self.trig.cos_a;
+        let series = PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
+            // cos φ > 0.0145 at every node: ρ² cannot underflow.
+            let rho = (cp * cp + ca * sp * (ca * sp)).sqrt();
+            self.parallel_density_at(sp, cp, rho)
+        });
+        // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
+        let half_area = series.integral() * half;
+        let kept = if series.tail() <= T::from_f64(200.0) * T::EPSILON {
+            Some(LuneSeries {
+                series,
+                scale: T::TWO / pu,
+            })
+        } else {
+            None
+        };
+        (half_area, kept)
+    }
+
+    /// Area of the upper half of a lune-only region below y = sin α sin φ,
+    /// ∫₀^φ w(y(φ')) sin α cos φ' dφ', by 12-point Gauss–Legendre (the thin
+    /// lunes of §9: the integrand is the cancellation-free chord length and is
+    /// analytic in φ, so no difference of large areas is ever formed).
+    #[inline]
+    pub(crate) fn lune_area_below(&self, phi: T) -> T {
+        self.lune_area_and_density(phi).0
+    }
+
+    /// The thin lune's partial area below y = sin α sin φ and its
+    /// derivative: from the Legendre series where it was kept, else by the
+    /// 12-point rule and the chord length (§9).
+    #[inline]
+    pub(crate) fn lune_area_and_density(&self, phi: T) -> (T, T) {
+        let (a, d, _) = self.lune_area_density_curvature(phi);
+        (a, d)
+    }
+
+    /// [`Cap::lune_area_and_density`] with d²A/dφ² where the series gives
+    /// it (for Halley's step, §6).
+    #[inline]
+    pub(crate) fn lune_area_density_curvature(&self, phi: T) -> (T, T, Option<T>) {
+        match self.lune_series {
+            Some(LuneSeries { series, scale }) => {
+                let (prim, val, slope) = series.eval_curved(phi * scale - T::ONE);
+                (
+                    (prim / scale).max(T::ZERO),
+                    val.max(T::ZERO),
+                    Some(slope * scale),
+                )
+            }
+            None => (
+                integrate_12(T::ZERO, phi, |p| self.parallel_density(p)),
+                self.parallel_density(phi),
+                None,
+            ),
+        }
+    }
+
+    /// Lune only: the height z_ell = sin α cos β cos φ − cos α |sin β| of the
+    /// cap's boundary point at y = sin α sin φ (the chord's ellipse end; the
+    /// boundary circle of §3, the chord of §4, the thin lunes of §9),
+    /// without cancellation: near φ = 0 as sin(α + β) − sin α cos β (1 − cos φ)
+    /// with 1 − cos φ = sin²φ/(1 + cos φ) (the kept sin(α + β) carries the
+    /// lune's thickness; the difference loses at most one bit), and nearer the
+    /// tip as sin α cos β (cos φ − cos φ_u) by [`cos_gap`].
+    #[inline]
+    pub(crate) fn lune_boundary_height(&self, sp: T, cp: T) -> T {
+        let scb = self.trig.sin_a * self.trig.cos_b;
+        let drop = scb * sp * sp / (T::ONE + cp);
+        let sin_sum = self.trig.sin_sum;
+        let z = if drop * T::TWO <= sin_sum {
+            sin_sum - drop
+        } else {
+            -scb * cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
+        };
+        z.max(T::ZERO)
+    }
+
+    /// dA/dφ of a lune's partial area in the parallel map:
+    /// w(y(φ)) · sin α cos φ (§4), with the chord w = ρ − x_ell =
+    /// z_ell² / (ρ + x_ell), x_ell = x_e + sin α |sin β| cos φ > 0 and z_ell
+    /// the height of the chord's ellipse end ([`Cap::lune_boundary_height`]):
+    /// no cancellation for thin lunes (§9), one sin/cos.
+    #[inline]
+    pub(crate) fn parallel_density(&self, phi: T) -> T {
+        let (sp, cp) = phi.sin_cos();
+        let rho = cp.hypot_fast(self.trig.cos_a * sp);
+        self.parallel_density_at(sp, cp, rho)
+    }
+
+    /// [`Cap::parallel_density`] from sin φ, cos φ and
+    /// ρ = hypot(cos φ, cos α sin φ), without a branch on the data where
+    /// ρ is given: the form of the set-up's node loop.
+    #[inline(always)]
+    fn parallel_density_at(&self, sp: T, cp: T, rho: T) -> T {
+        let Trig { sin_a, sin_b, .. } = self.trig;
+        let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
+        let z_ell = self.lune_boundary_height(sp, cp);
+        let sum = rho + x_ell;
+        let w = if sum > T::ZERO {
+            z_ell * z_ell / sum
+        } else {
+            T::ZERO
+        };
+        w * sin_a * cp
+    }
+}

@@ -1,0 +1,184 @@
+//! First guesses for the bounded search (§6): polynomial models of a
+//! partial area's inverse, from the area's slopes at its ends, its odd
+//! symmetry about y = 0 and its cubic closure at a lune's tip. Each model is
+//! built once per cap (the `*_model` functions) and evaluated per sample
+//! (the `*_guess` functions).
+
+use crate::Scalar;
+
+/// The first guess for an area that closes cubically at its end and is odd
+/// about its start (a lune, whose region is symmetric about y = 0, MATH.md
+/// §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v + b v²) = g, the model that is
+/// exact at both ends, closes like (1 − v)³, starts with slope 3 − a (the
+/// caller matches that to the area's k = A'(0) · extent / A_max with
+/// a = 3 − k, clamped to [−1, 3]) and with zero curvature (b = 3a − 3, the
+/// odd symmetry): [`lune_end_guess`] with p₁ = a, p₂ = b and no higher
+/// terms (two Newton steps from the pure closure's root; a third changed
+/// the maps' evaluations per sample by less than 0.01).
+#[inline]
+pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
+    let b = T::from_f64(3.0) * (a - T::ONE);
+    lune_end_guess(g, [a, b, T::ZERO, T::ZERO, T::ZERO])
+}
+
+/// The per-cap model of [`lune_end_guess`] for an area g(v) (normalised,
+/// v ∈ [0, 1]) that is odd about its start and closes cubically at its end,
+/// 1 − g ≈ C (1 − v)³ (a lune in the parallel map, MATH.md §6):
+/// 1 − g = (1 − v)³ P(v), P(v) = 1 + p₁ v + … + p₅ v⁵, whose coefficients
+/// match the area's Taylor data at both ends. Expanding (1 − v)³ P(v), the
+/// coefficient of vⁿ is pₙ − 3pₙ₋₁ + 3pₙ₋₂ − pₙ₋₃, so
+///
+/// - slope k = g′(0): p₁ = 3 − k (clamped to [−1, 3], as for
+///   [`cubic_end_guess`]);
+/// - no v² term (odd): p₂ = 3p₁ − 3;
+/// - g‴(0) = g₃: p₃ = 3p₂ − 3p₁ + 1 − g₃/6;
+/// - no v⁴ term (odd): p₄ = 3p₃ − 3p₂ + p₁;
+/// - the closure's coefficient C = P(1): p₅ = C − (1 + p₁ + p₂ + p₃ + p₄).
+///
+/// Non-finite g₃ or C (a degenerate cap) give the two-coefficient model of
+/// [`cubic_end_guess`], a non-finite k its p₁ = 0. Formed once at set-up.
+#[inline]
+pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
+    let three = T::from_f64(3.0);
+    let p1 = if k.is_finite() {
+        (three - k).clamp_to(-T::ONE, three)
+    } else {
+        T::ZERO
+    };
+    let p2 = three * p1 - three;
+    if !(g3.is_finite() && closure.is_finite()) {
+        return [p1, p2, T::ZERO, T::ZERO, T::ZERO];
+    }
+    let p3 = three * (p2 - p1) + T::ONE - g3 * T::from_f64(1.0 / 6.0);
+    let p4 = three * (p3 - p2) + p1;
+    let p5 = closure - (T::ONE + p1 + p2 + p3 + p4);
+    [p1, p2, p3, p4, p5]
+}
+
+/// The first guess v ∈ [0, 1] with g(v) = g for the model of
+/// [`lune_end_model`]: two Newton steps on (1 − v)³ P(v) = 1 − g from the
+/// pure closure's v = 1 − (1 − g)^(1/3), each clamped to [0, 1] and skipped
+/// where the model is not decreasing. No transcendental function but one
+/// cube root. A third step brings the guess from within 3e-4 to within
+/// 1e-5 of the model's root on thin lunes, but its latency (every later
+/// operation of the sample waits on it) cost more than the evaluations it
+/// saved: f32 lunes 1.001 → 1.000 evaluations per sample, +10 % in time.
+#[inline]
+pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
+    let target = T::ONE - g.clamp01();
+    let three = T::from_f64(3.0);
+    let four = T::from_f64(4.0);
+    let five = T::from_f64(5.0);
+    let mut v = T::ONE - target.cbrt();
+    for _ in 0..2 {
+        let w = T::ONE - v;
+        let p = T::ONE + v * (p1 + v * (p2 + v * (p3 + v * (p4 + v * p5))));
+        let dp = p1 + v * (T::TWO * p2 + v * (three * p3 + v * (four * p4 + v * five * p5)));
+        let f = w * w * w * p - target;
+        let df = w * w * (w * dp - three * p);
+        if df < T::ZERO {
+            v = (v - f / df).clamp_to(T::ZERO, T::ONE);
+        }
+    }
+    v
+}
+
+/// The per-cap model of [`odd_quartic_guess`] for an area that is odd about
+/// its start (symmetric region, MATH.md §6) with normalised slopes k₀ at
+/// v = 0 and k₁ at v = 1 (slope · extent / total): [k₀, c₃, c₄] of
+/// m(v) = k₀ v + c₃ v³ + c₄ v⁴, c₃ = 4 − 3k₀ − k₁, c₄ = k₁ + 2k₀ − 3 (zero
+/// curvature at 0, m(1) = 1, m'(1) = k₁). Formed once at set-up.
+#[inline]
+pub(crate) fn odd_quartic_model<T: Scalar>(k0: T, k1: T) -> [T; 3] {
+    [
+        k0,
+        T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1,
+        k1 + T::TWO * k0 - T::from_f64(3.0),
+    ]
+}
+
+/// The first guess v ∈ [0, 1] with m(v) = g for the model of
+/// [`odd_quartic_model`]: [`odd_quintic_guess`] with c₅ = 0.
+#[inline]
+pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T) -> T {
+    odd_quintic_guess(g, [k0, c3, c4, T::ZERO], start)
+}
+
+/// The per-cap model of [`odd_quintic_guess`] (MATH.md §6):
+/// [`odd_quartic_model`] with the area's third derivative too, m(v) = k₀ v + c₃ v³ + c₄ v⁴ + c₅ v⁵ with
+/// c₃ = g₃/6 (g₃ = m‴(0), the normalised third derivative), m(1) = 1 and
+/// m'(1) = k₁: c₅ = k₁ + 3k₀ + c₃ − 4, c₄ = 1 − k₀ − c₃ − c₅. Non-finite g₃
+/// gives the quartic (c₅ = 0). Formed once at set-up.
+#[inline]
+pub(crate) fn odd_quintic_model<T: Scalar>(k0: T, k1: T, g3: T) -> [T; 4] {
+    if !g3.is_finite() {
+        let [k0, c3, c4] = odd_quartic_model(k0, k1);
+        return [k0, c3, c4, T::ZERO];
+    }
+    let c3 = g3 * T::from_f64(1.0 / 6.0);
+    let c5 = k1 + T::from_f64(3.0) * k0 + c3 - T::from_f64(4.0);
+    [k0, c3, T::ONE - k0 - c3 - c5, c5]
+}
+
+/// The first guess v ∈ [0, 1] with m(v) = g for the model of
+/// [`odd_quintic_model`]: two Newton steps on the polynomial from `start`
+/// (a third changed the evaluations per sample of the maps by less than
+/// 0.01 on average, measured with the quartic); `start` itself where
+/// k₀ ≤ 0 (no model).
+#[inline]
+pub(crate) fn odd_quintic_guess<T: Scalar>(g: T, [k0, c3, c4, c5]: [T; 4], start: T) -> T {
+    if !(k0 > T::ZERO) {
+        return start;
+    }
+    let g = g.clamp01();
+    let mut v = start.clamp01();
+    for _ in 0..2 {
+        let v2 = v * v;
+        let m = v * (k0 + v2 * (c3 + v * (c4 + c5 * v)));
+        let dm = k0
+            + v2 * (T::from_f64(3.0) * c3
+                + v * (T::from_f64(4.0) * c4 + T::from_f64(5.0) * c5 * v));
+        if dm > T::ZERO {
+            v = (v - (m - g) / dm).clamp01();
+        }
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lune guess stays finite and in [0, 1] for any model and target,
+    /// degenerate ones included, and inverts the model exactly at its ends.
+    #[test]
+    fn lune_end_guess_is_bounded_for_any_input() {
+        let nan = f32::NAN;
+        let models = [
+            lune_end_model(2.0f32, -3.0, 1.1),
+            lune_end_model(nan, nan, nan),
+            lune_end_model(2.0, f32::INFINITY, 1.0),
+            lune_end_model(f32::INFINITY, 1.0, nan),
+            lune_end_model(1e30, -1e30, 1e30),
+        ];
+        for m in models {
+            for g in [
+                nan,
+                -1.0,
+                0.0,
+                1e-30,
+                0.3,
+                0.999_999,
+                1.0,
+                2.0,
+                f32::INFINITY,
+            ] {
+                let v = lune_end_guess(g, m);
+                assert!((0.0..=1.0).contains(&v), "{m:?} {g}: {v}");
+            }
+        }
+        let m = lune_end_model(2.0f64, -3.0, 1.1);
+        assert_eq!(lune_end_guess(0.0, m), 0.0);
+        assert_eq!(lune_end_guess(1.0, m), 1.0);
+    }
+}

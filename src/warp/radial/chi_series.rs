@@ -1,0 +1,147 @@
+//! A thin f32 lune's sector as a Legendre series in the ellipse-polar
+//! angle χ (§12): fitted once per cap, it makes an evaluation a
+//! polynomial.
+
+use super::*;
+
+/// A thin lune's sector A_r as a function of χ (MATH.md §5, §9): the
+/// degree-11 Legendre series of dA_r/dχ on [0, φ_u] and its primitive, the
+/// map x = χ · scale − 1 onto [−1, 1], and the first guess's model
+/// ([`lune_end_model`]) from the series' end data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct ChiSeries<T> {
+    pub(super) series: PrimitiveSeries<T>,
+    pub(super) scale: T,
+    pub(super) model: [T; 5],
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// Lune only: dA_r/dχ at the ray whose ellipse point has the polar angle
+    /// χ (given by sin χ and cos χ), with tan θ = tan χ / |sin β|: the ray is
+    /// (cos θ, sin θ) = (|sin β| cos χ, sin χ)/n, n = hypot(|sin β| cos χ,
+    /// sin χ), dθ/dχ = |sin β|/n², and dA_r/dθ = ½ g (r_C + r_E) with the
+    /// cancellation-free gap g = z_E²/(r_C + r_E + 2 x_e cos θ) of
+    /// `lune_gap` (§5, §9). At a given χ the ellipse end is known without
+    /// `ellipse_ray`: r_E = sin α · n (the point sin α (|sin β| cos χ,
+    /// sin χ) from the centre) and z_E its height from sin χ, cos χ; the
+    /// ray and r_C as in `ray_scaled`.
+    ///
+    /// For the fit's nodes only (no branch on the data, so that the node
+    /// loop is vector arithmetic): there cos χ > 0.0145 and
+    /// |sin β| ≥ 0.62 sin α, so n > 0.009 sin α, and `fit_chi_series`
+    /// requires sin α ≥ 10⁻¹²: no square below underflows.
+    #[inline(always)]
+    pub(super) fn chi_density(&self, sc: T, cc: T) -> T {
+        let sa = self.cap.sin_cos_alpha().0;
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let xe = self.cap.ellipse().centre_x;
+        let (ray, n) = self.ray_scaled_in_range(sc, sb * cc);
+        let sum = ray.r_c + sa * n;
+        let z_e = self.cap.lune_boundary_height(sc, cc);
+        let gap = z_e * z_e / (sum + T::TWO * xe * ray.cos);
+        T::HALF * gap * sum * (sb / (n * n))
+    }
+
+    /// The ray through the ellipse point of polar angle χ (given by sin χ
+    /// and cos χ): (cos θ, sin θ) = (|sin β| cos χ, sin χ)/n with
+    /// n = hypot(|sin β| cos χ, sin χ), and n; `None` where n = 0 (§5).
+    #[inline]
+    pub(super) fn ray_at_chi(&self, sc: T, cc: T) -> Option<(Ray<T>, T)> {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        self.ray_scaled(sc, sb * cc)
+    }
+
+    /// A thin lune's sector as a Legendre series in χ ∈ [0, φ_u] (MATH.md
+    /// §5, §9) from dA_r/dχ (`chi_density`) at the 12-point rule's nodes,
+    /// kept where its error estimate is below the precision's rounding level
+    /// (tail ≤ 200ε, as for the parallel map's series in [`Cap`]).
+    ///
+    /// In χ a thin lune's sector is smooth on the whole lune: the ray angle
+    /// θ crowds towards π/2 where |sin β| ≪ sin α (tan θ = tan χ/|sin β|),
+    /// but there dθ/dχ = |sin β|/n² has poles at tan χ = ±i |sin β| near
+    /// the interval, and the series is not kept. Tried only where it can be
+    /// kept: f32-class precision (the f64 tails measured 10⁻¹¹ at best, far
+    /// above 200ε) and |sin β| ≥ 0.62 sin α (in f32 the series was kept on
+    /// none of 200 caps α ∈ (0, 1.55] at β = −0.61α, on 118 at −0.62α and
+    /// on all at −0.65α and beyond; measured tails 10⁻⁴ at −0.5α, 2·10⁻⁶
+    /// at −0.7α for every α).
+    ///
+    /// With it, the first guess's model ([`lune_end_model`]): the lune's
+    /// area is odd in χ and closes like (φ_u − χ)³; in x = χ · scale − 1
+    /// (φ_u = 2/scale), with f the series' integrand and
+    /// W = ∫₋₁¹ f dx = A_max · scale, normalised: k = A'(0) φ_u / A_max =
+    /// 2 f(−1)/W, g₃ = A‴(0) φ_u³ / A_max = 8 f″(−1)/W and the closure
+    /// C = f″(1)/6 · 8/W (from A_max − A ≈ (A‴(φ_u)/6)(φ_u − χ)³ =
+    /// (f″(1) scale²/6)(φ_u − χ)³).
+    pub(super) fn fit_chi_series(&self) -> Option<ChiSeries<T>> {
+        let pu = self.cap.phi_u();
+        let sa = self.cap.sin_cos_alpha().0;
+        let sb = self.cap.sin_cos_beta().0.abs();
+        if !(is_f32_class::<T>()
+            && pu > T::ZERO
+            && sb >= T::from_f64(0.62) * sa
+            && sa >= T::from_f64(1e-12))
+        {
+            return None;
+        }
+        let half = pu * T::HALF;
+        let series = PrimitiveSeries::from_angle_nodes(half, |sc, cc| self.chi_density(sc, cc));
+        if !(series.tail() <= T::from_f64(200.0) * T::EPSILON) {
+            return None;
+        }
+        let (_, d0) = series.eval(-T::ONE);
+        let (c_lo, c_hi) = series.end_curvatures();
+        let whole = series.integral();
+        let model = if whole > T::ZERO {
+            let inv = T::ONE / whole;
+            lune_end_model(
+                T::TWO * d0 * inv,
+                T::from_f64(8.0) * c_lo * inv,
+                T::from_f64(4.0 / 3.0) * c_hi * inv,
+            )
+        } else {
+            lune_end_model(T::ZERO, T::ZERO, T::ONE)
+        };
+        Some(ChiSeries {
+            series,
+            scale: T::TWO / pu,
+            model,
+        })
+    }
+
+    /// Lune with a series in χ (`fit_chi_series`): the ray whose lune sector
+    /// is `target`, by the safeguarded search of §6 on the series (no ray
+    /// and no transcendental function per evaluation), from the first guess
+    /// of [`lune_end_guess`]; then one sin/cos for the root's ray.
+    pub(super) fn solve_chi(&self, target: T, cs: &ChiSeries<T>) -> (Ray<T>, u32, bool) {
+        let pu = self.cap.phi_u();
+        let total = self.cap.projected_solid_angle() * T::HALF;
+        let frac = if total > T::ZERO {
+            (target / total).clamp01()
+        } else {
+            T::ZERO
+        };
+        let guess = pu * lune_end_guess(frac, cs.model);
+        let root = solve_monotone_to_floor(
+            self.options,
+            |chi| {
+                let (prim, val, slope) = cs.series.eval_curved(chi * cs.scale - T::ONE);
+                (
+                    (prim / cs.scale).max(T::ZERO),
+                    val.max(T::ZERO),
+                    Some(slope * cs.scale),
+                )
+            },
+            target,
+            T::ZERO,
+            pu,
+            guess,
+            self.options.floor(total),
+        );
+        let (sc, cc) = root.x.sin_cos();
+        let ray = self
+            .ray_at_chi(sc, cc)
+            .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |(ray, _)| ray);
+        (ray, root.iterations, root.converged)
+    }
+}

@@ -1,0 +1,136 @@
+//! The lune part of an ellipse + lune, solved in the polar angle ψ of the
+//! ray's point on the unit circle, where the sector is Kepler's equation
+//! ψ − x_e sin ψ = 2A (§5, §14).
+
+use super::*;
+
+/// The first guess of ψ with ψ − e sin ψ = m, e = x_e ∈ [0, 1] given with
+/// 1 − e (MATH.md §5, §6; see `RadialMap::solve_circle_angle`): Cardano's
+/// root of the cubic
+/// (1 − e) ψ + e ψ³/6 = m, then one Newton step on
+/// (1 − e) ψ + e (ψ³/6 − ψ⁵/120 + ψ⁷/5040).
+#[inline]
+pub(super) fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
+    let psi = if e < T::from_f64(1e-3) {
+        m / one_minus_e.max(T::HALF)
+    } else {
+        let p = T::from_f64(6.0) * one_minus_e / e;
+        let q = T::from_f64(6.0) * m / e;
+        let s = (q * q * T::from_f64(0.25) + p * p * p / T::from_f64(27.0)).sqrt_pos();
+        let w = (q * T::HALF + s).cbrt();
+        let third = p / T::from_f64(3.0);
+        let den = w * w + third + third * third / (w * w);
+        if den > T::ZERO && den.is_finite() {
+            q / den
+        } else {
+            T::ZERO
+        }
+    };
+    let x2 = psi * psi;
+    let odd = x2
+        * (T::from_f64(1.0 / 6.0)
+            - x2 * (T::from_f64(1.0 / 120.0) - x2 * T::from_f64(1.0 / 5040.0)));
+    let f = psi * (one_minus_e + e * odd) - m;
+    let df = one_minus_e
+        + e * x2 * (T::HALF - x2 * (T::from_f64(1.0 / 24.0) - x2 * T::from_f64(1.0 / 720.0)));
+    if df > T::ZERO {
+        (psi - f / df).max(T::ZERO)
+    } else {
+        psi
+    }
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// Ellipse + lune: A_rC as a function of the polar angle ψ (about the
+    /// origin) of the ray's point on the unit circle, with its first two
+    /// derivatives, from sin ψ and cos ψ. The sector from the ellipse centre
+    /// is the disk's sector ψ/2 less the triangle ½ x_e sin ψ (§5), so
+    /// A = ½(ψ − x_e sin ψ) = ½[(ψ − sin ψ) + (1 − x_e) sin ψ],
+    /// dA/dψ = ½(1 − x_e cos ψ) = ½[(1 − x_e) + x_e (1 − cos ψ)] and
+    /// d²A/dψ² = ½ x_e sin ψ: sums of non-negative terms, with ψ − sin ψ by
+    /// its series below 1 ([`x_minus_sin`]) and 1 − cos ψ = sin²ψ/(1 + cos ψ).
+    #[inline]
+    pub(super) fn circle_angle_eval(&self, psi: T, sp: T, cp: T) -> (T, T, Option<T>) {
+        let xe = self.cap.ellipse().centre_x;
+        let omx = self.cap.one_minus_xe();
+        let psi_minus_sin = if psi < T::ONE {
+            x_minus_sin(psi)
+        } else {
+            psi - sp
+        };
+        let vers = sp * sp / (T::ONE + cp);
+        (
+            T::HALF * (psi_minus_sin + omx * sp),
+            T::HALF * (omx + xe * vers),
+            Some(T::HALF * xe * sp),
+        )
+    }
+
+    /// The ray from the ellipse centre to the point (cos ψ, sin ψ) of the
+    /// unit circle (§5): r_C = |(cos ψ − x_e, sin ψ)|, with
+    /// cos ψ − x_e = (1 − x_e) − sin²ψ/(1 + cos ψ) (≥ 0 on the lune part,
+    /// θ ≤ φ_l ≤ π/2; clamped), and sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
+    #[inline]
+    pub(super) fn ray_to_circle_point(&self, sp: T, cp: T) -> Ray<T> {
+        let xe = self.cap.ellipse().centre_x;
+        let dx = (self.cap.one_minus_xe() - sp * sp / (T::ONE + cp)).max(T::ZERO);
+        let r_c = dx.hypot_fast(sp);
+        if !(r_c > T::ZERO) {
+            return Ray {
+                sin: T::ZERO,
+                cos: T::ONE,
+                r_c: T::ZERO,
+                root: T::ONE,
+            };
+        }
+        let cos = dx / r_c;
+        Ray {
+            sin: sp / r_c,
+            cos,
+            r_c,
+            root: r_c + xe * cos,
+        }
+    }
+
+    /// Ellipse + lune: the ray of the lune part (θ ≤ φ_l) whose sector A_rC
+    /// is `target`, found in the circle point's polar angle ψ ∈ [0, ψ_l]:
+    /// ψ − x_e sin ψ = 2 · target is Kepler's equation (eccentricity x_e),
+    /// whose area function is smooth and cheap (one sin/cos, no ray per
+    /// evaluation; see `circle_angle_eval`). First guess (§6): the cubic
+    /// (1 − x_e) ψ + x_e ψ³/6 = m of the series, solved by Cardano's formula
+    /// in the cancellation-free form ψ = q/(w² + p/3 + p²/(9w²)),
+    /// w³ = q/2 + sqrt(q²/4 + p³/27), p = 6(1 − x_e)/x_e, q = 6m/x_e
+    /// (m/(1 − x_e) where x_e < 10⁻³, almost linear), then one Newton step on
+    /// the series to ψ⁷. Halley steps follow, stopped at the area's rounding
+    /// floor; the root's sine and cosine are the last evaluation's, rotated.
+    pub(super) fn solve_circle_angle(
+        &self,
+        plan: &EllipseLunePlan<T>,
+        target: T,
+    ) -> (Ray<T>, u32, bool) {
+        let xe = self.cap.ellipse().centre_x;
+        let omx = self.cap.one_minus_xe();
+        let m = T::TWO * target.max(T::ZERO);
+        let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, plan.psi_max);
+        let mut last = (T::ZERO, T::ZERO, T::ONE);
+        let root = solve_monotone_to_floor(
+            self.options,
+            |psi| {
+                let (sp, cp) = psi.sin_cos();
+                last = (psi, sp, cp);
+                self.circle_angle_eval(psi, sp, cp)
+            },
+            target,
+            T::ZERO,
+            plan.psi_max,
+            guess,
+            self.options.floor(plan.k),
+        );
+        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| root.x.sin_cos());
+        (
+            self.ray_to_circle_point(sp, cp),
+            root.iterations,
+            root.converged,
+        )
+    }
+}

@@ -1,0 +1,157 @@
+//! Rays from the ellipse centre (§5): a ray's distances to the unit circle
+//! and to the ellipse, formed without cancellation, and the sectors they
+//! bound in closed form.
+
+use super::*;
+
+/// A ray from the ellipse centre: sin θ, cos θ and the distances to the unit
+/// circle and to the ellipse along it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Ray<T> {
+    pub(super) sin: T,
+    pub(super) cos: T,
+    /// r_C(θ) = (1 − x_e²) / (sqrt(1 − x_e² sin²θ) + x_e cos θ) (§5, the form
+    /// without cancellation for cos θ ≥ 0).
+    pub(super) r_c: T,
+    /// sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
+    pub(super) root: T,
+}
+
+/// Where a ray meets the ellipse: the ellipse-polar angle χ of the point,
+/// tan χ = |sin β| tan θ, its sine and cosine, and the distance r_E (§5).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct EllipseRay<T> {
+    /// tan χ = |sin β| tan θ numerator and denominator: χ = atan2(num, den),
+    /// formed only where an area needs the angle.
+    pub(super) num: T,
+    pub(super) den: T,
+    pub(super) sin_chi: T,
+    pub(super) cos_chi: T,
+    pub(super) r_e: T,
+    /// cos²θ + sin²β sin²θ = (a_x / r_E)².
+    pub(super) h2: T,
+}
+
+impl<T: Scalar> RadialMap<T> {
+    #[inline]
+    pub(super) fn ray(&self, theta: T) -> Ray<T> {
+        let (s, c) = theta.sin_cos();
+        self.ray_sc(s, c)
+    }
+
+    /// The ray of direction (c, s)/n, n = hypot(c, s) > 0 (c ≥ 0), and n:
+    /// with R = hypot(c, s sqrt(1 − x_e²)) = n · sqrt(1 − x_e² sin²θ),
+    /// r_C = (1 − x_e²) n/(R + x_e c) and the root R/n, so that the two
+    /// square roots are independent and one division by n remains (the
+    /// critical path of [`RadialMap::ray_sc`] after a normalisation; the
+    /// ray's r_C of MATH.md §5). `None` where n = 0.
+    #[inline]
+    pub(super) fn ray_scaled(&self, s: T, c: T) -> Option<(Ray<T>, T)> {
+        let n2 = c * c + s * s;
+        let r2 = c * c + s * s * self.one_minus_xe2;
+        let safe = T::MIN_POSITIVE / T::EPSILON;
+        if !(r2 >= safe && n2 <= T::MAX) {
+            let n = c.hypot(s);
+            return (n > T::ZERO).then(|| (self.ray_sc(s / n, c / n), n));
+        }
+        Some(self.ray_scaled_in_range(s, c))
+    }
+
+    /// [`RadialMap::ray_scaled`] where n² = c² + s² and
+    /// c² + s² (1 − x_e²) are known to be normal numbers (no branch: the
+    /// form of the set-up's node loop, `chi_density`).
+    #[inline(always)]
+    pub(super) fn ray_scaled_in_range(&self, s: T, c: T) -> (Ray<T>, T) {
+        let n = (c * c + s * s).sqrt();
+        let big_r = (c * c + s * s * self.one_minus_xe2).sqrt();
+        let inv = T::ONE / n;
+        let xe = self.cap.ellipse().centre_x;
+        let ray = Ray {
+            sin: s * inv,
+            cos: c * inv,
+            r_c: self.one_minus_xe2 * n / (big_r + xe * c),
+            root: big_r * inv,
+        };
+        (ray, n)
+    }
+
+    /// The ray of direction (cos θ, sin θ) given by its sine and cosine.
+    #[inline]
+    pub(super) fn ray_sc(&self, s: T, c: T) -> Ray<T> {
+        let xe = self.cap.ellipse().centre_x;
+        let root = c.hypot_fast(s * self.sqrt_one_minus_xe2);
+        Ray {
+            sin: s,
+            cos: c,
+            r_c: self.one_minus_xe2 / (root + xe * c),
+            root,
+        }
+    }
+
+    /// The ray's meeting with the ellipse: with h = hypot(cos θ, |sin β| sin θ),
+    /// sin χ = |sin β| sin θ / h, cos χ = cos θ / h and r_E = a_x / h (or, where
+    /// a_x = sin α |sin β| is near underflow, sin α / hypot(cos θ / |sin β|,
+    /// sin θ), so that r_E(π/2) = sin α survives).
+    #[inline]
+    pub(super) fn ellipse_ray(&self, ray: Ray<T>) -> EllipseRay<T> {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let sa = self.cap.sin_cos_alpha().0;
+        let num = sb * ray.sin;
+        let h = ray.cos.hypot_fast(num);
+        if !(h > T::ZERO) {
+            return EllipseRay {
+                num,
+                den: ray.cos,
+                sin_chi: T::ZERO,
+                cos_chi: T::ONE,
+                r_e: T::ZERO,
+                h2: T::ZERO,
+            };
+        }
+        let ax = sa * sb;
+        let r_e = if ax >= T::MIN_POSITIVE / T::EPSILON {
+            ax / h
+        } else {
+            self.r_e(ray)
+        };
+        EllipseRay {
+            num,
+            den: ray.cos,
+            sin_chi: num / h,
+            cos_chi: ray.cos / h,
+            r_e,
+            h2: h * h,
+        }
+    }
+
+    /// A_rC(θ) = ½(ψ − x_e sin ψ) = ½[(ψ − sin ψ) + (1 − x_e) sin ψ], ψ the
+    /// polar angle of the ray's hit point on the unit circle (the sector of
+    /// the disk minus the triangle with the origin; equal to the form of §5,
+    /// and free of cancellation for x_e ≈ 1).
+    #[inline]
+    pub(super) fn circle_sector(&self, ray: Ray<T>) -> T {
+        let xe = self.cap.ellipse().centre_x;
+        let sin_psi = ray.r_c * ray.sin;
+        let psi_minus_sin = asin_minus_x(sin_psi, xe + ray.r_c * ray.cos);
+        T::HALF * (psi_minus_sin + self.cap.one_minus_xe() * sin_psi)
+    }
+
+    /// χ(θ) = atan2(|sin β| sin θ, cos θ), so A_rE(θ) = ½ a_x a_y χ (§5).
+    #[inline]
+    pub(super) fn chi(&self, ray: Ray<T>) -> T {
+        (self.cap.sin_cos_beta().0.abs() * ray.sin).atan2(ray.cos)
+    }
+
+    /// r_E(θ) = a_x / sqrt(cos²θ + sin²β sin²θ), written
+    /// sin α / hypot(cos θ / |sin β|, sin θ) so that a tiny |sin β| (whose
+    /// a_x = sin α |sin β| may underflow) still gives r_E(π/2) = sin α.
+    #[inline]
+    pub(super) fn r_e(&self, ray: Ray<T>) -> T {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        if sb > T::ZERO {
+            self.cap.sin_cos_alpha().0 / (ray.cos / sb).hypot(ray.sin)
+        } else {
+            T::ZERO
+        }
+    }
+}

@@ -1,0 +1,98 @@
+//! A lune's sector searched in the ray angle θ (§5, §6): the whole lune
+//! where it ends within θ ≤ π/4, else up to π/4 before the tip chart.
+
+use super::*;
+
+/// The first guess of an area with slope d₀ at 0 and value `top` at `hi`:
+/// the quadratic A ≈ d₀ x + c x², c = (top − d₀ hi)/hi², inverted as
+/// x = 2A/(d₀ + sqrt(d₀² + 4cA)) (no cancellation), clamped to [0, hi]; the
+/// linear guess where that has no root.
+#[inline]
+pub(super) fn quadratic_guess<T: Scalar>(d0: T, top: T, hi: T, target: T) -> T {
+    if !(hi > T::ZERO && top > T::ZERO) {
+        return T::ZERO;
+    }
+    let c = (top - d0 * hi) / (hi * hi);
+    let disc = d0 * d0 + T::from_f64(4.0) * c * target;
+    let den = d0 + disc.sqrt_pos();
+    if disc >= T::ZERO && den > T::ZERO {
+        (T::TWO * target / den).clamp_to(T::ZERO, hi)
+    } else {
+        (target / top).clamp01() * hi
+    }
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// The ray θ ∈ [0, φ_l] of a lune at which its sector is `target` (§6),
+    /// as follows.
+    ///
+    /// The unknown is θ up to π/4 and beyond it x = Θ_l − Θ, the tip
+    /// chart's angle from the tip (`tip_eval`): a small cap's lune spans
+    /// ~α² in x and ~α in y, so in θ nearly all of its area lies within ~α
+    /// of π/2 (finer than the spacing of f32 numbers near π/2 for the
+    /// tiniest), while in Θ, with x scaled by 1/κ, it spreads over the
+    /// chart; turned from the tip, the ray keeps its distance from π/2 near
+    /// it and its sine and cosine their relative precision. Steps are
+    /// Halley's where the curvature is known
+    /// (see `lune_part_eval`), and the search stops at the area's rounding
+    /// floor. First guesses (§6): a lune that ends within the θ-chart closes
+    /// like (φ_l − θ)³, and [`cubic_end_guess`] inverts that; otherwise the
+    /// θ-chart's area is odd in θ and [`odd_quintic_guess`] matches its
+    /// slopes at both ends and its third derivative at 0 (from
+    /// A ≈ d₀ θ + c θ² through the chart's end). In the
+    /// tip chart x is interpolated in the cube root of the remaining area,
+    /// through four set-up knots with their slopes ([`TipKnots`]).
+    pub(super) fn solve_lune(&self, plan: &LunePlan<T>, target: T) -> (Ray<T>, u32, bool) {
+        let quarter = T::FRAC_PI_2 * T::HALF;
+        let total = self.cap.projected_solid_angle() * T::HALF;
+        let theta_max = plan.tangency.theta_max;
+        let (hi, guess) = match plan.chart {
+            LuneChart::Chi(cs) => return self.solve_chi(target, &cs),
+            LuneChart::Theta { shape } => {
+                let frac = if total > T::ZERO {
+                    (target / total).clamp01()
+                } else {
+                    T::ZERO
+                };
+                (theta_max, theta_max * cubic_end_guess(frac, shape))
+            }
+            LuneChart::ThetaAndTip(tt) => match tt.tip {
+                Some(tip) if !(target <= tt.area_quarter) => {
+                    return self.solve_tip(&tip, total, tt.area_quarter, target)
+                }
+                _ => {
+                    let top = tt.area_quarter;
+                    let frac = if top > T::ZERO {
+                        (target / top).clamp01()
+                    } else {
+                        T::ZERO
+                    };
+                    // The odd quartic through the chart's end with both
+                    // slopes, from A ≈ d₀ θ + c θ² through (π/4, top).
+                    let start = quadratic_guess(tt.density_at_0, top, quarter, target);
+                    let guess = odd_quintic_guess(frac, tt.theta_model, start / quarter) * quarter;
+                    (quarter, guess)
+                }
+            },
+        };
+        let mut last = None;
+        let root = solve_monotone_to_floor(
+            self.options,
+            |th| {
+                let ray = self.ray(th);
+                last = Some((th, ray));
+                self.lune_part_eval(ray)
+            },
+            target,
+            T::ZERO,
+            hi,
+            guess,
+            self.options.floor(total),
+        );
+        let ray = match last {
+            Some((th, ray)) if th == root.x => ray,
+            _ => self.ray(root.x),
+        };
+        (ray, root.iterations, root.converged)
+    }
+}

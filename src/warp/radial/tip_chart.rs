@@ -1,0 +1,353 @@
+//! The tip chart of a lune beyond θ = π/4 (§13): the ray's angle Θ with x
+//! scaled by κ = (1 − x_e)/sin α, turned from the tip, and the first guess
+//! through knots placed where the area is.
+
+use super::*;
+
+/// The tip chart's angle Θ: the ray's polar angle with x scaled by 1/κ,
+/// κ = (1 − x_e)/sin α, tan Θ = κ tan θ, turned from the tip (§13). The
+/// lune's x-extent is about 1 − x_e and its y-extent sin α, so in Θ a lune
+/// of any size and thickness is spread out.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct TipFrame<T> {
+    pub(super) kappa: T,
+    /// sin Θ_l and cos Θ_l at the tip (θ = φ_l):
+    /// tan Θ_l = κ tan φ_l = κ P/(cos α sin²β), from the two products.
+    pub(super) sin_cos: (T, T),
+}
+
+/// The tip chart and its first guess (§13).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct TipChart<T> {
+    pub(super) frame: TipFrame<T>,
+    /// The chart's width in x = Θ_l − Θ: Θ_l − Θ_q, tan Θ_q = κ (θ = π/4).
+    pub(super) width: T,
+    /// The first guess of x from q = f^(1/3) of the remaining-area fraction
+    /// f = (A_max − A_r)/(A_max − A_r(π/4)), through knots placed where the
+    /// area is.
+    pub(super) knots: TipKnots<T>,
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// The tip chart of a lune beyond θ = π/4 (§13): κ, the tip's angle,
+    /// the chart's width, and the first guess's knots, given the lune
+    /// part's area `total`, the area `span` beyond π/4 and dA_r/dθ there.
+    pub(super) fn set_up_tip_chart(&self, total: T, span: T, d_quarter: T) -> TipChart<T> {
+        let cap = &self.cap;
+        let (sa, ca) = cap.sin_cos_alpha();
+        let sb = cap.sin_cos_beta().0.abs();
+        let kappa = cap.one_minus_xe() / sa;
+        // The chart starts at θ = π/4, tan Θ_q = κ, where
+        // dθ/dΘ = κ/n² = (1 + κ²)/(2κ).
+        // Θ_l − Θ_q as one arctangent: tan(Θ_l − Θ_q) =
+        // (sin Θ_l − κ cos Θ_l)/(cos Θ_l + κ sin Θ_l).
+        let num = kappa * cap.tangency_p();
+        let den = ca * sb * sb;
+        let h = num.hypot_fast(den);
+        let mut frame = TipFrame {
+            kappa,
+            sin_cos: (T::ONE, T::ZERO),
+        };
+        let mut width = T::ZERO;
+        if h > T::ZERO {
+            let (sl, cl) = (num / h, den / h);
+            frame.sin_cos = (sl, cl);
+            width = (sl - kappa * cl).atan2(cl + kappa * sl).max(T::ZERO);
+        }
+        // dx/dq = 3q² span / A_r'(Θ) (d rest/dx = dA_r/dΘ).
+        let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
+        let d_end = d_quarter * (T::ONE + kappa * kappa) / (T::TWO * kappa);
+        let knots = TipKnots::place(width, slope(T::ONE, d_end), |x| {
+            let (a, d, _) = self.tip_eval(&frame, x).0;
+            let q = ((total - a) / span).clamp01().cbrt();
+            (q, slope(q, d))
+        });
+        TipChart {
+            frame,
+            width,
+            knots,
+        }
+    }
+
+    /// Lune only: `lune_part_eval` at the ray of the tip chart's x = Θ_l − Θ
+    /// (tan Θ = κ tan θ), with dA/dΘ and d²A/dΘ², and the ray (§5, §6).
+    ///
+    /// Θ is turned from the tip, cos Θ = cos Θ_l cos x + sin Θ_l sin x and
+    /// sin Θ = sin Θ_l cos x − cos Θ_l sin x, so that near the tip, where
+    /// Θ_l may be within rounding of π/2, the ray keeps its distance from
+    /// π/2 (as a sum). The ray is (cos θ, sin θ) = (κ cos Θ, sin Θ)/n,
+    /// n = hypot(κ cos Θ, sin Θ); θ' = dθ/dΘ = κ/n² and
+    /// θ'' = −2κ sin Θ cos Θ (1 − κ²)/n⁴ (d(n²)/dΘ = 2 sin Θ cos Θ (1 − κ²)),
+    /// so dA/dΘ = A_θ θ' and d²A/dΘ² = A_θθ θ'² + A_θ θ''.
+    #[inline]
+    pub(super) fn tip_eval(&self, frame: &TipFrame<T>, x: T) -> ((T, T, Option<T>), Ray<T>) {
+        let Some((ray, n, sc, cc)) = self.tip_ray(frame, x) else {
+            let ray = self.ray_sc(T::ZERO, T::ONE);
+            return (self.lune_part_eval(ray), ray);
+        };
+        let k = frame.kappa;
+        let inv_n2 = T::ONE / (n * n);
+        let t1 = k * inv_n2;
+        let t2 = -(T::TWO * k * sc * cc * (T::ONE - k) * (T::ONE + k)) * inv_n2 * inv_n2;
+        let (a, d, dd) = self.lune_part_eval(ray);
+        ((a, d * t1, dd.map(|v| v * t1 * t1 + d * t2)), ray)
+    }
+
+    /// The ray of the tip chart's x (see `tip_eval`), with n, sin Θ and
+    /// cos Θ; `None` where n = 0.
+    #[inline]
+    pub(super) fn tip_ray(&self, frame: &TipFrame<T>, x: T) -> Option<(Ray<T>, T, T, T)> {
+        let (sx, cx) = x.sin_cos();
+        let (sl, cl) = frame.sin_cos;
+        let cc = cl * cx + sl * sx;
+        let sc = (sl * cx - cl * sx).max(T::ZERO);
+        self.ray_scaled(sc, frame.kappa * cc)
+            .map(|(ray, n)| (ray, n, sc, cc))
+    }
+
+    /// A lune's ray beyond θ = π/4, searched in the tip chart's
+    /// x = Θ_l − Θ (§13) from the knots' first guess: `total` is the lune
+    /// part's area and `quarter_area` its part up to π/4.
+    pub(super) fn solve_tip(
+        &self,
+        tip: &TipChart<T>,
+        total: T,
+        quarter_area: T,
+        target: T,
+    ) -> (Ray<T>, u32, bool) {
+        let span = total - quarter_area;
+        // Area beyond the ray, from the tip x = 0.
+        let rest = (total - target).max(T::ZERO);
+        // Closes like x³: x is smooth in q = f^(1/3).
+        let q = if span > T::ZERO {
+            (rest / span).clamp01().cbrt()
+        } else {
+            T::ZERO
+        };
+        let guess = tip.knots.guess(q);
+        let mut last = None;
+        // In x the area decreases: the search is on −A (dA/dx = −dA/dΘ).
+        let root = solve_monotone_to_floor(
+            self.options,
+            |x| {
+                let ((a, d, dd), ray) = self.tip_eval(&tip.frame, x);
+                last = Some((x, ray));
+                (-a, d, dd.map(|v| -v))
+            },
+            -target,
+            T::ZERO,
+            tip.width,
+            guess,
+            self.options.floor(total),
+        );
+        let ray = match last {
+            Some((x, ray)) if x == root.x => ray,
+            _ => self
+                .tip_ray(&tip.frame, root.x)
+                .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0),
+        };
+        (ray, root.iterations, root.converged)
+    }
+}
+
+/// Where [`TipKnots::place`] cuts the interval at the tip (0, x₁): at
+/// x₁/8, close to the tip, where the cube-root interpolant bends most
+/// (measured on the radial map's lunes, α ∈ [0.01, 0.5], in its tip chart:
+/// evaluations per sample 1.006 / 1.85 in f32 / f64 at x₁/8, 1.023 / 1.85
+/// at x₁/4, 1.062 / 1.80 at the midpoint; f32 decides).
+const TIP_CUT: f64 = 0.125;
+
+/// First guesses for the inverse of an area that closes like the cube of
+/// the distance x to a tip (a lune's end, MATH.md §6): with rest(x) the
+/// area between the tip and x and span its value at the far end x = w,
+/// x is a smooth function of q = (rest/span)^(1/3) ∈ [0, 1], interpolated
+/// through four knots (x, q, dx/dq) placed at set-up where the area is
+/// (`place`), by the monotone cubic Hermite interpolant (`guess`), whose
+/// five pieces are stored as polynomials in the local variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct TipKnots<T> {
+    /// Per interval between neighbouring points (the tip, the four knots,
+    /// the end at w): [q₀, 1/(q₂ − q₀), c₀, c₁, c₂, c₃], with
+    /// x = c₀ + τ(c₁ + τ(c₂ + τ c₃)), τ = (q − q₀)/(q₂ − q₀) ∈ [0, 1].
+    pieces: [[T; 6]; 5],
+    /// The width w: q = 1 there.
+    width: T,
+}
+
+impl<T: Scalar> TipKnots<T> {
+    /// Places the knots one at a time where the samples are: each cuts the
+    /// interval between neighbouring points (the ends included, q = 0 at
+    /// the tip and 1 at w) that holds the largest share of the area,
+    /// q₂³ − q₁³ (samples are uniform in rest/span = q³), at its midpoint,
+    /// or at x₁/8 for the interval at the tip ([`TIP_CUT`]). Four
+    /// evaluations of `knot`, which returns
+    /// (q, dx/dq) at x; `end_slope` is dx/dq at w, where q = 1.
+    ///
+    /// Then each interval's cubic Hermite piece through its ends with their
+    /// slopes: at the tip (q = 0) the slope is the secant to the first knot
+    /// (the tip's own slope, (span/C)^(1/3) for rest ≈ C x³, is not formed).
+    /// Slopes are limited to [0, 3 · secant] (monotone on each interval,
+    /// Fritsch–Carlson), so that the guess never leaves its interval (a
+    /// guess clamped onto the tip, where the density is 0, would send the
+    /// search to bisection); a slope that is not finite gives the
+    /// interval's secant, an interval of no width in q its midpoint.
+    #[inline(always)]
+    pub(crate) fn place(width: T, end_slope: T, mut knot: impl FnMut(T) -> (T, T)) -> Self {
+        // pts[..n], in increasing x: the tip, the knots so far, the end.
+        let mut pts = [(T::ZERO, T::ZERO, T::ZERO); 6];
+        if let Some(end) = pts.get_mut(1) {
+            *end = (width, T::ONE, end_slope);
+        }
+        for n in 2..6 {
+            // The interval with the largest share (the first of equals;
+            // NaN shares are never chosen over the tip's).
+            let mut best = (0, T::ZERO, (T::ZERO, width));
+            for (i, (a, b)) in pts.iter().zip(pts.iter().skip(1)).take(n - 1).enumerate() {
+                let share = b.1 * b.1 * b.1 - a.1 * a.1 * a.1;
+                if share > best.1 {
+                    best = (i, share, (a.0, b.0));
+                }
+            }
+            let (i, _, (xa, xb)) = best;
+            let x = if i == 0 {
+                xb * T::from_f64(TIP_CUT)
+            } else {
+                T::HALF * (xa + xb)
+            };
+            let (q, slope) = knot(x);
+            // Shift pts[i + 1..n] up by one and put the knot at i + 1.
+            for j in (i + 2..=n).rev() {
+                if let Some(&p) = pts.get(j - 1) {
+                    if let Some(d) = pts.get_mut(j) {
+                        *d = p;
+                    }
+                }
+            }
+            if let Some(d) = pts.get_mut(i + 1) {
+                *d = (x, q, slope);
+            }
+        }
+        // The tip's slope: the secant to the first knot.
+        if let Some(&(x1, q1, _)) = pts.get(1) {
+            if let Some(tip) = pts.first_mut() {
+                tip.2 = if q1 > T::ZERO { x1 / q1 } else { T::ZERO };
+            }
+        }
+        let mut pieces = [[T::ZERO; 6]; 5];
+        for (piece, (&(x0, q0, m0), &(x2, q2, m2))) in
+            pieces.iter_mut().zip(pts.iter().zip(pts.iter().skip(1)))
+        {
+            let h = q2 - q0;
+            *piece = if h > T::ZERO {
+                let secant = (x2 - x0) / h;
+                let limit = |m: T| {
+                    if m.is_finite() {
+                        m.clamp_to(T::ZERO, T::from_f64(3.0) * secant)
+                    } else {
+                        secant
+                    }
+                };
+                let (d0, d2) = (h * limit(m0), h * limit(m2));
+                let three = T::from_f64(3.0);
+                [
+                    q0,
+                    T::ONE / h,
+                    x0,
+                    d0,
+                    three * (x2 - x0) - T::TWO * d0 - d2,
+                    T::TWO * (x0 - x2) + d0 + d2,
+                ]
+            } else {
+                [q0, T::ZERO, T::HALF * (x0 + x2), T::ZERO, T::ZERO, T::ZERO]
+            };
+        }
+        Self { pieces, width }
+    }
+
+    /// The knots (x, q), in increasing x.
+    #[cfg(test)]
+    pub(crate) fn knots(&self) -> [(T, T); 4] {
+        let mut k = [(T::ZERO, T::ZERO); 4];
+        for (k, p) in k.iter_mut().zip(self.pieces.iter().skip(1)) {
+            *k = (p[2], p[0]);
+        }
+        k
+    }
+
+    /// x at q = (rest/span)^(1/3): the piece of the interval holding q (see
+    /// `place`), clamped to the interval's ends.
+    #[inline]
+    pub(crate) fn guess(&self, q: T) -> T {
+        let mut hi = self.width;
+        let mut piece = [T::ZERO; 6];
+        // The last interval whose start is below q (the first if none).
+        for (k, p) in self.pieces.iter().enumerate() {
+            if k == 0 || q > p[0] {
+                piece = *p;
+                hi = self.pieces.get(k + 1).map_or(self.width, |next| next[2]);
+            }
+        }
+        let [q0, inv_h, c0, c1, c2, c3] = piece;
+        let t = ((q - q0) * inv_h).clamp01();
+        (c0 + t * (c1 + t * (c2 + t * c3))).clamp_to(c0.min(hi), hi.max(c0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tip knots on rest(x) = x³ (1 + 3x + 10x⁴), w = 1 (cubic at the
+    /// tip, then far from it; the true inverse by bisection): the guess
+    /// passes through each knot, never decreases in q, stays in [0, w] (NaN
+    /// and out-of-range q included), lands within 5e-4 of the target's area
+    /// fraction (measured: 2.1e-4) and within 3e-3 of the inverse (2.0e-3,
+    /// in the tip's interval).
+    #[test]
+    fn tip_knots_interpolate_the_inverse_monotonically() {
+        let rest = |x: f64| x * x * x * (1.0 + 3.0 * x + 10.0 * x.powi(4));
+        let d_rest = |x: f64| x * x * (3.0 + 12.0 * x + 70.0 * x.powi(4));
+        let span = rest(1.0);
+        // dx/dq = 3q² span / rest'(x).
+        let knot = |x: f64| {
+            let q = (rest(x) / span).cbrt();
+            (q, 3.0 * q * q * span / d_rest(x))
+        };
+        let k = TipKnots::place(1.0f64, knot(1.0).1, knot);
+        let inverse = |q: f64| {
+            let target = q * q * q * span;
+            let (mut lo, mut hi) = (0.0f64, 1.0f64);
+            for _ in 0..100 {
+                let m = 0.5 * (lo + hi);
+                if rest(m) < target {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        for (x, q) in k.knots() {
+            assert!((k.guess(q) - x).abs() <= 1e-15, "{x} {q}");
+        }
+        let (mut prev, mut worst) = (0.0f64, 0.0f64);
+        for i in 0..=2000 {
+            let q = i as f64 / 2000.0;
+            let g = k.guess(q);
+            assert!(
+                g >= prev && (0.0..=1.0).contains(&g),
+                "{q}: {g} after {prev}"
+            );
+            // What a sample sees: the area fraction at the guess against
+            // the target's (and x against the inverse, loosely: the tip's
+            // interval, with its secant slope, holds almost no area).
+            worst = worst.max((rest(g) / span - q * q * q).abs());
+            assert!((g - inverse(q)).abs() <= 3e-3, "{q}: {g}");
+            prev = g;
+        }
+        assert!(worst <= 5e-4, "worst area fraction error {worst}");
+        for q in [f64::NAN, -1.0, 2.0, f64::INFINITY] {
+            assert!((0.0..=1.0).contains(&k.guess(q)), "{q}");
+        }
+    }
+}
