@@ -1,7 +1,7 @@
 //! Criterion benches: each sampler × visibility case × precision, with the
 //! per-cap set-up and the per-sample cost measured separately (issue
 //! "Performance"). Caps: α uniform in [0.01, 0.5] and β uniform over the
-//! case's range of elevations (MATH.md §1), 256 caps, 16 points per cap.
+//! case's range of elevations (§1), 256 caps, 16 points per cap.
 //!
 //! `cargo bench --bench samplers` (add a filter such as `sample/parallel` to
 //! run a part). The lab's `bench` gives the ratios to cone sampling in one

@@ -2,14 +2,14 @@
 //! plain f32 (feature `micromath`, whose approximations are the fallback
 //! beyond their ranges), an opt-in scalar for firmware whose libm is slow:
 //! libm's f32 trigonometry works in f64 inside, which an FPU without double
-//! precision emulates. The robustness of MATH.md §9 needs relative accuracy
+//! precision emulates. The robustness of §9 needs relative accuracy
 //! at small angles, and these keep it (a few ulps, below).
 //!
 //! *Method.* micromath's own sin, cos and atan2 (`micromath::F32Ext`,
 //! measured here within 1.1e-3 and 2.8e-3 absolute) are relative-accurate
 //! nowhere near their zeros: its sine was 1.3 % off at x = 10⁻³ and its
 //! arctangent 6 % at a ratio of 10⁻³, and the areas of tiny caps built on
-//! them up to 26 % (MATH.md §9 needs relative accuracy at small angles). So
+//! them up to 26 % (§9 needs relative accuracy at small angles). So
 //! this scalar evaluates them as short Taylor polynomials in plain f32 —
 //! no f64 anywhere, which is what makes libm's sinf slow on an FPU without
 //! double precision — and keeps micromath only as the fallback outside

@@ -5,7 +5,7 @@
 //! Spherical Caps* (EGSR 2018), made exact and robust in single precision.
 //!
 //! A shading point sees a spherical light as a cap of directions (aperture α,
-//! elevation β of its centre, MATH.md §1). Projected onto the tangent plane
+//! elevation β of its centre, §1). Projected onto the tangent plane
 //! the visible part is an ellipse, an ellipse plus a lune, or a lune, of area
 //! F, the projected solid angle. The [`ParallelMap`] and the [`RadialMap`] map
 //! the unit square onto that region preserving area, so that
@@ -40,7 +40,7 @@
 //! Everything is `no_std`, allocation-free and generic over [`Scalar`]
 //! (`f32`, `f64`). No input panics, loops without bound or returns NaN: bad
 //! input gives a [`CapError`], sample coordinates are clamped to [0, 1].
-//! Section numbers (§) refer to the project's MATH.md specification.
+//! Section numbers (§) refer to `docs/math.md` in the repository.
 
 #![no_std]
 #![forbid(unsafe_code)]

@@ -2,7 +2,7 @@
 //!
 //! Every type of the crate is generic over [`Scalar`], implemented for `f32`
 //! and `f64`. The trait carries the constants and the elementary functions the
-//! maps of MATH.md §3–§7 need; nothing in the crate computes in a precision
+//! maps of §3–§7 need; nothing in the crate computes in a precision
 //! other than the one chosen by the caller (constants are rounded once from
 //! their `f64` literals, with [`Scalar::from_f64`]).
 //!
@@ -18,7 +18,7 @@ use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 /// A floating-point precision usable by every sampler: `f32` or `f64`.
 ///
 /// The functions follow IEEE/libm semantics (NaN in, NaN out); the samplers
-/// themselves never let a NaN escape (MATH.md §9).
+/// themselves never let a NaN escape (§9).
 pub trait Scalar:
     Copy
     + Debug
@@ -59,7 +59,7 @@ pub trait Scalar:
     /// Largest finite number.
     const MAX: Self;
     /// The compile-time bound on root-finder iterations at this precision
-    /// (MATH.md §6): enough for bisection alone to shrink a bracket to a few
+    /// (§6): enough for bisection alone to shrink a bracket to a few
     /// ulps, so the fallback is only ever taken on inputs that defeat both
     /// Newton and bisection.
     const MAX_ROOT_ITERATIONS: u32;
@@ -67,7 +67,7 @@ pub trait Scalar:
     const NAME: &'static str;
     /// Whether [`Scalar::sin_cos`] is already a short polynomial, cheaper
     /// than the crate's own first-quadrant series (as `FastF32`'s is): the
-    /// set-up's quadrature nodes (MATH.md §9) then take it. `false` by
+    /// set-up's quadrature nodes (§9) then take it. `false` by
     /// default (libm's functions, with their argument reduction: on hosts
     /// the nodes' series runs as vector arithmetic, and where libm's f32
     /// functions emulate f64 it is several times cheaper).
@@ -123,7 +123,7 @@ pub trait Scalar:
     }
 
     /// Clamps to [0, 1]; NaN becomes 0 (the documented clamp of sample
-    /// coordinates, MATH.md §9).
+    /// coordinates, §9).
     #[inline]
     fn clamp01(self) -> Self {
         if self > Self::ZERO {

@@ -1,6 +1,6 @@
 //! Stratified (jittered) point sets of the unit square, without allocation:
 //! the (s, t) a renderer feeds the maps so that stratification survives into
-//! the estimate (MATH.md §2).
+//! the estimate (§2).
 //!
 //! The n × n set places one point in each cell [i/n, (i+1)/n) × [j/n, (j+1)/n)
 //! at a jittered offset supplied by the caller (any source of uniform numbers

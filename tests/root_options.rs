@@ -1,4 +1,4 @@
-//! The opt-in root-finder settings (`RootOptions`, MATH.md §6) of both maps:
+//! The opt-in root-finder settings (`RootOptions`, §6) of both maps:
 //! a budget bounds the evaluations of every sample, the returned directions
 //! stay in the visible cap whatever the budget, and the closed form of the
 //! ellipse slice is kept wherever it costs no evaluation.

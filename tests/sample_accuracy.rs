@@ -253,7 +253,7 @@ fn grid_evaluations<T: Scalar>(map: &str, alphas: &[f64], rels: &[f64]) -> (f64,
 
 /// The radial map's ellipse + lune solves its lune part as Kepler's
 /// equation in the circle point's angle, from a guess good enough for one
-/// Halley step (MATH.md §5, §6): over a grid of such caps, from tiny to
+/// Halley step (§5, §6): over a grid of such caps, from tiny to
 /// hemispherical and from grazing to nearly full, no sample takes more than
 /// two evaluations, and the mean is at most one.
 #[test]
@@ -281,7 +281,7 @@ fn radial_ellipse_and_lune_takes_one_evaluation() {
 
 /// The parallel map's lunes start from a first guess that matches the
 /// area's slope and third derivative at y = 0 and its cubic closure at the
-/// tip (MATH.md §4, §6), close enough for one Halley step in f32: over a
+/// tip (§4, §6), close enough for one Halley step in f32: over a
 /// grid of lunes from tiny to α = 1 and from thick to thin, the f32 mean is
 /// at most 1.1 evaluations per sample and no sample takes more than two;
 /// f64, with its extra digits, at most 1.8 and 3 (measured: 1.000 and 1;
@@ -310,7 +310,7 @@ fn parallel_lune_takes_one_evaluation_in_f32() {
 
 /// The radial map's thin f32 lunes (|β| ≥ 0.65α) are solved on a Legendre
 /// series in the ellipse-polar angle χ from a first guess with the series'
-/// end data (MATH.md §5, §6, §9): over a grid of them from tiny to α = 1.4,
+/// end data (§5, §6, §9): over a grid of them from tiny to α = 1.4,
 /// at most 1.1 evaluations per sample on average and never more than two
 /// (measured 1.000 and 1; the plain cubic-closure guess took 1.18 here).
 #[test]

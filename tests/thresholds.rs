@@ -1,4 +1,4 @@
-//! Both sides of every switching threshold agree (MATH.md §9): where an
+//! Both sides of every switching threshold agree (§9): where an
 //! evaluation changes method at a threshold, the results just below and just
 //! above it must differ only by the change of the input.
 

@@ -22,7 +22,7 @@ enum Job {
 /// Which sampler a query uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MapKind {
-    /// The parallel map (MATH.md §4).
+    /// The parallel map (§4).
     Parallel,
     /// The radial map (§5).
     Radial,

@@ -1,5 +1,5 @@
 //! Cap geometry: the visible spherical cap, its projection onto the tangent
-//! plane, and its projected solid angle (MATH.md §1, §3, §8, §9).
+//! plane, and its projected solid angle (§1, §3, §8, §9).
 //!
 //! A [`Cap`] is built once per shading point and light. It keeps the sines and
 //! cosines of the aperture α and of the elevation β (never re-derived from the
@@ -13,7 +13,7 @@ use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::special::{segment_area, x_minus_sin};
 use crate::Scalar;
 
-/// Which part of the cap is above the horizon (MATH.md §1).
+/// Which part of the cap is above the horizon (§1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Visibility {
     /// β ≤ −α: nothing is visible; the projected area is 0. Also any cap
@@ -29,7 +29,7 @@ pub enum Visibility {
 }
 
 /// Why a cap could not be built. Every constructor returns one of these for
-/// out-of-domain input instead of panicking (MATH.md §9).
+/// out-of-domain input instead of panicking (§9).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CapError {
     /// An input was NaN or infinite (or, for a sphere light, the distance
@@ -47,7 +47,7 @@ pub enum CapError {
     InsideLight,
 }
 
-/// The ellipse onto which the cap's boundary circle projects (MATH.md §3):
+/// The ellipse onto which the cap's boundary circle projects (§3):
 /// centre (`centre_x`, 0), semi-axis `semi_x` along X and `semi_y` along Y.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ellipse<T> {
@@ -59,7 +59,7 @@ pub struct Ellipse<T> {
     pub semi_y: T,
 }
 
-/// How the half-lune area was evaluated (MATH.md §9: thin lunes).
+/// How the half-lune area was evaluated (§9: thin lunes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum LuneMethod {
     /// No lune, or the segment difference of §3 is well conditioned
@@ -99,7 +99,7 @@ pub(super) struct Trig<T> {
 }
 
 /// A spherical cap of directions seen from a shading point, in the local
-/// frame of MATH.md §1, with its projected geometry precomputed.
+/// frame of §1, with its projected geometry precomputed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cap<T> {
     pub(super) trig: Trig<T>,
@@ -143,7 +143,7 @@ fn tangent_frame<T: Scalar>(n: Vec3<T>, vt: Vec3<T>, usable: bool) -> Frame<T> {
     }
 }
 
-/// The domain of (α, β) (MATH.md §9): finite, 0 < α ≤ π/2, |β| ≤ π/2 with
+/// The domain of (α, β) (§9): finite, 0 < α ≤ π/2, |β| ≤ π/2 with
 /// the precision's rounded π/2; the documented error otherwise.
 pub(crate) fn check_angles<T: Scalar>(alpha: T, beta: T) -> Result<(), CapError> {
     if !alpha.is_finite() || !beta.is_finite() {
@@ -174,7 +174,7 @@ fn normalize_pair<T: Scalar>(s: T, c: T) -> Option<(T, T)> {
 }
 
 impl<T: Scalar> Cap<T> {
-    /// The cap of aperture `alpha` and elevation `beta` (radians, MATH.md §1).
+    /// The cap of aperture `alpha` and elevation `beta` (radians, §1).
     ///
     /// Domain: 0 < α ≤ π/2 and −π/2 ≤ β ≤ π/2, with π/2 rounded to the
     /// precision ([`Scalar::FRAC_PI_2`]); the cosines are clamped at 0, so the
@@ -230,7 +230,7 @@ impl<T: Scalar> Cap<T> {
         Ok(Self::from_trig(trig, visibility))
     }
 
-    /// The cap given by sin α, cos α, sin β, cos β (MATH.md §8: callers that
+    /// The cap given by sin α, cos α, sin β, cos β (§8: callers that
     /// have these from vectors keep their precision).
     ///
     /// Each pair is normalised by its `hypot` (a no-op for exact input). The
@@ -317,7 +317,7 @@ impl<T: Scalar> Cap<T> {
 
     /// The cap of a sphere light of centre `centre` and radius `radius` seen
     /// from the shading point `point` with unit normal `normal` (world space),
-    /// and the local frame of MATH.md §1 (§8).
+    /// and the local frame of §1 (§8).
     ///
     /// With v = centre − point, d = |v|, h = n·v, v_t = v − h n:
     /// sin α = r/d, cos α = sqrt((1 − sin α)(1 + sin α)), sin β = h/d,
@@ -445,7 +445,7 @@ impl<T: Scalar> Cap<T> {
         // A visible cap whose F underflows below the smallest normal number
         // (α of ~1e-19 in f32, ~1e-154 in f64, less at grazing elevations)
         // has nothing to sample, and 1/F would overflow: it is reported as
-        // hidden (the documented clamp of MATH.md §9's tiny caps).
+        // hidden (the documented clamp of §9's tiny caps).
         if !(cap.area >= T::MIN_POSITIVE) {
             cap.visibility = Visibility::Hidden;
             cap.area = T::ZERO;

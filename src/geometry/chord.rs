@@ -5,7 +5,7 @@
 use super::{Cap, Trig};
 use crate::Scalar;
 
-/// cos φ₀ − cos φ from the sines and cosines of both (MATH.md §4, §9: the
+/// cos φ₀ − cos φ from the sines and cosines of both (§4, §9: the
 /// height of a chord's ellipse end near the tangency), formed from whichever
 /// pair carries the angles' difference: the cosines where φ₀ > π/4 (angles
 /// near π/2 differ in their cosines), else
@@ -24,7 +24,7 @@ pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
     }
 }
 
-/// The chord of the projected region at one height (MATH.md §4), in the
+/// The chord of the projected region at one height (§4), in the
 /// variable φ with y = sin α sin φ.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Chord<T> {
@@ -51,7 +51,7 @@ impl<T: Scalar> Chord<T> {
 }
 
 impl<T: Scalar> Cap<T> {
-    /// The chord of the projected region at y = sin α sin φ (MATH.md §4).
+    /// The chord of the projected region at y = sin α sin φ (§4).
     ///
     /// ρ = hypot(cos φ, cos α sin φ); the half-angle γ of the cap's arc on the
     /// circle y = const enters only through α − γ, from

@@ -1,4 +1,4 @@
-//! Vectors and the shading frame (MATH.md §1, §8).
+//! Vectors and the shading frame (§1, §8).
 //!
 //! The samplers work in the local frame of a shading point: **Z** is the
 //! surface normal, **X** the direction towards the light's centre projected

@@ -9,7 +9,7 @@ use super::{cos_gap, Cap, Trig};
 use crate::special::{integrate_12, PrimitiveSeries};
 use crate::Scalar;
 
-/// The partial area of a thin lune as a polynomial in φ (MATH.md §9): the
+/// The partial area of a thin lune as a polynomial in φ (§9): the
 /// 12-point rule's node values of the integrand, interpolated.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct LuneSeries<T> {

@@ -7,8 +7,8 @@
 use crate::Scalar;
 
 /// The first guess for an area that closes cubically at its end and is odd
-/// about its start (a lune, whose region is symmetric about y = 0, MATH.md
-/// §6): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v + b v²) = g, the model that is
+/// about its start (a lune, whose region is symmetric about y = 0,
+/// §6, §16): v ∈ [0, 1] with 1 − (1 − v)³ (1 + a v + b v²) = g, the model that is
 /// exact at both ends, closes like (1 − v)³, starts with slope 3 − a (the
 /// caller matches that to the area's k = A'(0) · extent / A_max with
 /// a = 3 − k, clamped to [−1, 3]) and with zero curvature (b = 3a − 3, the
@@ -23,7 +23,7 @@ pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
 
 /// The per-cap model of [`lune_end_guess`] for an area g(v) (normalised,
 /// v ∈ [0, 1]) that is odd about its start and closes cubically at its end,
-/// 1 − g ≈ C (1 − v)³ (a lune in the parallel map, MATH.md §6):
+/// 1 − g ≈ C (1 − v)³ (a lune in the parallel map, §6):
 /// 1 − g = (1 − v)³ P(v), P(v) = 1 + p₁ v + … + p₅ v⁵, whose coefficients
 /// match the area's Taylor data at both ends. Expanding (1 − v)³ P(v), the
 /// coefficient of vⁿ is pₙ − 3pₙ₋₁ + 3pₙ₋₂ − pₙ₋₃, so
@@ -84,7 +84,7 @@ pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T
 }
 
 /// The per-cap model of [`odd_quartic_guess`] for an area that is odd about
-/// its start (symmetric region, MATH.md §6) with normalised slopes k₀ at
+/// its start (symmetric region, §6) with normalised slopes k₀ at
 /// v = 0 and k₁ at v = 1 (slope · extent / total): [k₀, c₃, c₄] of
 /// m(v) = k₀ v + c₃ v³ + c₄ v⁴, c₃ = 4 − 3k₀ − k₁, c₄ = k₁ + 2k₀ − 3 (zero
 /// curvature at 0, m(1) = 1, m'(1) = k₁). Formed once at set-up.
@@ -104,7 +104,7 @@ pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T)
     odd_quintic_guess(g, [k0, c3, c4, T::ZERO], start)
 }
 
-/// The per-cap model of [`odd_quintic_guess`] (MATH.md §6):
+/// The per-cap model of [`odd_quintic_guess`] (§6):
 /// [`odd_quartic_model`] with the area's third derivative too, m(v) = k₀ v + c₃ v³ + c₄ v⁴ + c₅ v⁵ with
 /// c₃ = g₃/6 (g₃ = m‴(0), the normalised third derivative), m(1) = 1 and
 /// m'(1) = k₁: c₅ = k₁ + 3k₀ + c₃ − 4, c₄ = 1 − k₀ − c₃ − c₅. Non-finite g₃

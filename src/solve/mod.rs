@@ -1,4 +1,4 @@
-//! Inverting a monotone partial area (MATH.md §6).
+//! Inverting a monotone partial area (§6).
 //!
 //! *Method.* Safeguarded Newton iteration on G(x) = g for a non-decreasing G
 //! with known derivative G' ≥ 0 on a bracket [lo, hi] with G(lo) ≤ g ≤ G(hi):

@@ -3,7 +3,7 @@
 //!
 //! This is ω − sin ω for the polar angle ω = asin y of a point of the unit
 //! circle at height y: the part of a disk slice or sector that is not a
-//! triangle (MATH.md §4, §5, §9), and where the angle itself is not needed,
+//! triangle (§4, §5, §9), and where the angle itself is not needed,
 //! the only transcendental part of the circle's partial areas.
 //!
 //! *Method.* For y ≤ ½, (asin y − y)/y³ = 1/6 + 3y²/40 + … is analytic in

@@ -4,7 +4,7 @@
 //! polynomials of degree ≤ 23; for an integrand analytic in the Bernstein
 //! ellipse of parameter ϱ around [a, b] the error decays like ϱ⁻²⁴. It is
 //! used only on integrands made analytic by a change of variable (the thin
-//! lunes of MATH.md §9), with a fixed cost of 12 evaluations and no loop
+//! lunes of §9), with a fixed cost of 12 evaluations and no loop
 //! whose length depends on the data.
 //!
 //! *Error bound.* For the integrands of this crate, measured against

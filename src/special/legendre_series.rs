@@ -16,7 +16,7 @@
 //! *Error bound.* For an integrand analytic near [−1, 1] the interpolation
 //! error falls like the coefficients; [`PrimitiveSeries::tail`],
 //! (|a₁₀| + |a₁₁|)/|a₀|, bounds it from above: for the thin lunes of
-//! MATH.md §9 the partial integrals were measured within 0.01 · tail of the
+//! §9 the partial integrals were measured within 0.01 · tail of the
 //! total (adaptive quadrature at 2e-14), so callers accept the series where
 //! 0.01 · tail is below their rounding level.
 //!
@@ -198,7 +198,7 @@ impl<T: Scalar> PrimitiveSeries<T> {
     /// φ = h(1 ± xᵢ), whose sines and cosines come from
     /// [`node_sin_cos_12`](super::node_sin_cos_12), in one loop without a
     /// branch on the data, so that an `f` of plain arithmetic runs as vector
-    /// arithmetic (the set-up of the thin lunes' series, MATH.md §9).
+    /// arithmetic (the set-up of the thin lunes' series, §9).
     #[inline(always)]
     pub(crate) fn from_angle_nodes(h: T, f: impl Fn(T, T) -> T) -> Self {
         let (sines, cosines) = super::node_sin_cos_12(h);
@@ -227,7 +227,7 @@ impl<T: Scalar> PrimitiveSeries<T> {
     /// f = Σ bⱼ P′ⱼ, so f″(±1) = Σ bⱼ P‴ⱼ(±1), with
     /// P‴ⱼ(1) = (j − 2)(j − 1) j (j + 1)(j + 2)(j + 3)/48 and
     /// P‴ⱼ(−1) = (−1)^(j+1) P‴ⱼ(1) (from Pⱼ⁽ᵏ⁾(1) = (j + k)!/(2ᵏ k! (j − k)!)).
-    /// For a first guess's end data (MATH.md §6); a few products.
+    /// For a first guess's end data (§6); a few products.
     pub fn end_curvatures(&self) -> (T, T) {
         let mut at_lo = T::ZERO;
         let mut at_hi = T::ZERO;

@@ -1,5 +1,5 @@
 //! Hazard-prone elementary functions, one a file, each documented in the
-//! manner of libm: *Method*, *Error bound*, *Special cases* (MATH.md §9).
+//! manner of libm: *Method*, *Error bound*, *Special cases* (§9).
 
 mod asin_minus_x;
 mod gauss_legendre;

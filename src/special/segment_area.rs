@@ -1,14 +1,14 @@
 //! Area of a circular segment of the unit disk, from its half-angle.
 //!
 //! seg(c) = acos c − c·sqrt(1 − c²) is the area of the unit disk beyond the
-//! line x = c (MATH.md §3). Taking the half-angle φ = acos c as the argument
+//! line x = c (§3). Taking the half-angle φ = acos c as the argument
 //! (callers compute it from an `atan2` of cancellation-free products, never
 //! from `acos` of a number near 1):
 //!
 //! seg = φ − sin φ cos φ = (2φ − sin 2φ) / 2.
 //!
 //! *Method.* `x_minus_sin(2φ) / 2`, whose series branch keeps full relative
-//! precision for small φ, where seg ≈ (2/3) φ³ (MATH.md §9).
+//! precision for small φ, where seg ≈ (2/3) φ³ (§9).
 //!
 //! *Error bound.* A few ulps relative, inherited from [`x_minus_sin`].
 //!
@@ -19,7 +19,7 @@ use super::x_minus_sin;
 use crate::Scalar;
 
 /// Area of the unit disk beyond the chord at angle `phi` from the centre
-/// (φ = acos of the chord's distance), MATH.md §3.
+/// (φ = acos of the chord's distance), §3.
 #[inline]
 pub fn segment_area<T: Scalar>(phi: T) -> T {
     x_minus_sin(phi + phi) * T::HALF

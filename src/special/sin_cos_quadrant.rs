@@ -1,5 +1,5 @@
 //! sin x and cos x on the first quadrant, without branches on the data: the
-//! nodes of the set-up's 12-point fits (MATH.md §9), whose angles all lie in
+//! nodes of the set-up's 12-point fits (§9), whose angles all lie in
 //! [0, φ_u] ⊂ [0, π/2], evaluated side by side.
 //!
 //! *Method.* For x ≤ π/4 the Taylor series of sin and cos at 0 in d = x;

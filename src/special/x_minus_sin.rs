@@ -1,5 +1,5 @@
-//! `x − sin x` without cancellation: the circular segment of MATH.md §3 for
-//! small half-angles, and the series MATH.md §9 asks for.
+//! `x − sin x` without cancellation: the circular segment of §3 for
+//! small half-angles, and the series §9 asks for.
 //!
 //! *Method.* For |x| < 1 the Taylor series
 //! x − sin x = x³/3! − x⁵/5! + x⁷/7! − …, summed by Horner's rule in x² up to

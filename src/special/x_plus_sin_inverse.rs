@@ -1,6 +1,6 @@
 //! A first guess for the solution of x + sin x = c, x ∈ [0, π].
 //!
-//! This is the partial area of the parallel map for an ellipse (MATH.md §4):
+//! This is the partial area of the parallel map for an ellipse (§4):
 //! with y = a_y sin φ the half-ellipse slice is ½ a_x a_y (φ + sin φ cos φ),
 //! so a target fraction g of the half ellipse is x + sin x = π g with x = 2φ
 //! — the same equation for every ellipse, without a closed-form inverse (§6).

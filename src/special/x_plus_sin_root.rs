@@ -2,7 +2,7 @@
 //! evaluation.
 //!
 //! This is the inverse of the half-ellipse slice of the parallel map
-//! (MATH.md §4): with y = a_y sin φ the slice below height y has area
+//! (§4): with y = a_y sin φ the slice below height y has area
 //! ½ a_x a_y (2φ + sin 2φ)/2, the same equation for every ellipse (§6).
 //!
 //! *Method (f32-class precision, on targets with f64 in hardware).* No

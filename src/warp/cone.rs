@@ -1,5 +1,5 @@
 //! Uniform solid-angle (cone) sampling of the whole cap, the baseline every
-//! comparison is made against (MATH.md §7).
+//! comparison is made against (§7).
 //!
 //! 1 − cos θ_c = s (1 − cos α) with 1 − cos α = 2 sin²(α/2), so that a
 //! sun-sized cap does not collapse to a point; sin θ_c = sqrt(q (2 − q)),
@@ -14,7 +14,7 @@ use crate::geometry::{Cap, CapError};
 use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
-/// Uniform sampling of the cap's solid angle (MATH.md §7).
+/// Uniform sampling of the cap's solid angle (§7).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConeSampler<T> {
     sin_b: T,

@@ -1,5 +1,5 @@
 //! The shape shared by the three samplers: per-cap set-up once, then
-//! `sample`, `pdf` and `invert` (MATH.md §2).
+//! `sample`, `pdf` and `invert` (§2).
 
 mod cone;
 mod parallel;
@@ -15,18 +15,18 @@ use crate::Scalar;
 /// One sampled direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample<T> {
-    /// Unit direction in the local frame of MATH.md §1 (Z = normal).
+    /// Unit direction in the local frame of §1 (Z = normal).
     pub direction: Vec3<T>,
     /// Root-finder iterations this sample used (0 for closed forms).
     pub iterations: u32,
     /// `false` when the root finder's budget ran out and its deterministic
-    /// fallback was returned (MATH.md §6).
+    /// fallback was returned (§6).
     pub converged: bool,
 }
 
 impl<T: Scalar> Sample<T> {
     /// The direction in world space, with the frame returned by the cap's
-    /// constructor (MATH.md §8).
+    /// constructor (§8).
     #[inline]
     pub fn world_direction(&self, frame: &Frame<T>) -> Vec3<T> {
         frame.to_world(self.direction)

@@ -1,6 +1,6 @@
 //! Shared test helpers: the truth tables written by `tests/data/gen_truth.py`
 //! (mpmath, independent of the crate) and f64 reference geometry taken
-//! straight from the MATH.md §3 membership test.
+//! straight from the §3 membership test.
 #![allow(dead_code)]
 
 use projcap::{Scalar, Vec3};

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent high-precision truth for the projcap tests.
 
-This script does not use the crate. It evaluates the closed forms of MATH.md
+This script does not use the crate. It evaluates the closed forms of docs/math.md
 (§3, §4, §5) in mpmath at high precision, where their cancellations are
 harmless, and checks them against direct numerical integration of the §3
 membership test. It writes:
@@ -61,7 +61,7 @@ def grid():
     sun = f32(0.00465)
     for b in (0.004, 0.002, 0.0005, 0.0, -0.0005, -0.002, -0.004, -0.0046, -0.00464):
         caps.add((sun, f32(b)))
-    # MATH.md §11 inputs, rounded to f32
+    # §11 inputs, rounded to f32
     for a, b in [(0.3, 0.5), (0.3, 0.1), (0.3, -0.1), (1.0, 0.0), (0.8, 0.0001), (1.2, -0.9),
                  (1.5, 1.5), (0.02, -0.015)]:
         caps.add((f32(a), f32(b)))
@@ -69,7 +69,7 @@ def grid():
 
 
 class Cap:
-    """Closed-form geometry of MATH.md §3 in mpmath."""
+    """Closed-form geometry of §3 in mpmath."""
 
     def __init__(self, alpha, beta):
         a = mp.mpf(alpha)

@@ -63,7 +63,7 @@ pub fn area_rows() -> Vec<AreaRow> {
         .collect()
 }
 
-/// The regions of the domain where methods fail (MATH.md §9), for the
+/// The regions of the domain where methods fail (§9), for the
 /// per-region table. A cap may belong to several.
 pub fn regions(alpha: f64, beta: f64) -> Vec<&'static str> {
     let mut r = Vec::new();

@@ -15,7 +15,7 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// Partial area A(y(φ)) of the upper half of the region below height
-    /// y = sin α sin φ (the table of MATH.md §4). Thin lunes integrate the
+    /// y = sin α sin φ (the table of §4). Thin lunes integrate the
     /// chord length instead of subtracting (§9): by the Legendre series of
     /// the 12-point rule's nodes where that is accurate to rounding, else by
     /// the rule itself on [0, φ].

@@ -1,4 +1,4 @@
-//! The parallel map (MATH.md §4): t-isocurves are the horizontal lines
+//! The parallel map (§4): t-isocurves are the horizontal lines
 //! y = const, s moves along each line with constant density.
 //!
 //! Heights are parametrised as y = sin α sin φ, φ ∈ [0, φ_max] (φ_max = π/2,
@@ -500,7 +500,7 @@ mod tests {
     use std::vec::Vec;
 
     /// A lune's half area A(φ) = ∫₀^φ w(sin α sin φ') sin α cos φ' dφ' from
-    /// the chord of MATH.md §4 (w = 2ρ sin²((β + γ)/2), cos γ = cos α/ρ,
+    /// the chord of §4 (w = 2ρ sin²((β + γ)/2), cos γ = cos α/ρ,
     /// sin γ = sqrt((sin α − y)(sin α + y))/ρ), independent of the map's
     /// closed forms: the integrand, and A on a fine grid by composite
     /// Simpson (cumulative), inverted by cubic Hermite interpolation.

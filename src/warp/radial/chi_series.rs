@@ -4,7 +4,7 @@
 
 use super::*;
 
-/// A thin lune's sector A_r as a function of χ (MATH.md §5, §9): the
+/// A thin lune's sector A_r as a function of χ (§5, §9): the
 /// degree-11 Legendre series of dA_r/dχ on [0, φ_u] and its primitive, the
 /// map x = χ · scale − 1 onto [−1, 1], and the first guess's model
 /// ([`lune_end_model`]) from the series' end data.
@@ -51,8 +51,8 @@ impl<T: Scalar> RadialMap<T> {
         self.ray_scaled(sc, sb * cc)
     }
 
-    /// A thin lune's sector as a Legendre series in χ ∈ [0, φ_u] (MATH.md
-    /// §5, §9) from dA_r/dχ (`chi_density`) at the 12-point rule's nodes,
+    /// A thin lune's sector as a Legendre series in χ ∈ [0, φ_u] (§5,
+    /// §9, §12) from dA_r/dχ (`chi_density`) at the 12-point rule's nodes,
     /// kept where its error estimate is below the precision's rounding level
     /// (tail ≤ 200ε, as for the parallel map's series in [`Cap`]).
     ///

@@ -5,7 +5,7 @@
 use super::*;
 
 /// The first guess of ψ with ψ − e sin ψ = m, e = x_e ∈ [0, 1] given with
-/// 1 − e (MATH.md §5, §6; see `RadialMap::solve_circle_angle`): Cardano's
+/// 1 − e (§5, §6; see `RadialMap::solve_circle_angle`): Cardano's
 /// root of the cubic
 /// (1 − e) ψ + e ψ³/6 = m, then one Newton step on
 /// (1 − e) ψ + e (ψ³/6 − ψ⁵/120 + ψ⁷/5040).

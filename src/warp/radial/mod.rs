@@ -1,4 +1,4 @@
-//! The radial map (MATH.md §5): t-isocurves are rays from the ellipse centre
+//! The radial map (§5): t-isocurves are rays from the ellipse centre
 //! (x_e, 0); s moves along each ray with linear density, r² = (1 − s) r_min²
 //! + s r_max².
 //!
@@ -297,7 +297,7 @@ impl<T: Scalar> RadialMap<T> {
     }
 
     /// Partial area A_r(θ) of the upper half of the region between the ray
-    /// at angle 0 and the ray at θ (the table of MATH.md §5).
+    /// at angle 0 and the ray at θ (the table of §5).
     pub fn partial_area(&self, theta: T) -> T {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;

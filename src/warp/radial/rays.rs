@@ -44,7 +44,7 @@ impl<T: Scalar> RadialMap<T> {
     /// r_C = (1 − x_e²) n/(R + x_e c) and the root R/n, so that the two
     /// square roots are independent and one division by n remains (the
     /// critical path of [`RadialMap::ray_sc`] after a normalisation; the
-    /// ray's r_C of MATH.md §5). `None` where n = 0.
+    /// ray's r_C of §5). `None` where n = 0.
     #[inline]
     pub(super) fn ray_scaled(&self, s: T, c: T) -> Option<(Ray<T>, T)> {
         let n2 = c * c + s * s;

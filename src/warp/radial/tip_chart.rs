@@ -158,7 +158,7 @@ impl<T: Scalar> RadialMap<T> {
 const TIP_CUT: f64 = 0.125;
 
 /// First guesses for the inverse of an area that closes like the cube of
-/// the distance x to a tip (a lune's end, MATH.md §6): with rest(x) the
+/// the distance x to a tip (a lune's end, §6): with rest(x) the
 /// area between the tip and x and span its value at the far end x = w,
 /// x is a smooth function of q = (rest/span)^(1/3) ∈ [0, 1], interpolated
 /// through four knots (x, q, dx/dq) placed at set-up where the area is
