@@ -32,7 +32,7 @@ fn main() {
     let mut cone = 0.0;
     let parallel_map = ParallelMap::new(cap);
     let radial_map = RadialMap::new(cap);
-    let cone_sampler = ConeSampler::new(&cap);
+    let cone_sampler = ConeSampler::new(cap);
     for i in 0..n {
         for j in 0..n {
             let u = strata(i, j);

@@ -36,6 +36,7 @@ pub fn jittered<T: Scalar, J: FnMut() -> T>(
 /// capacity `CAP`. If n² exceeds `CAP`, n is lowered to ⌊√CAP⌋ (documented
 /// clamp; the set stays stratified).
 #[cfg(feature = "heapless")]
+#[must_use]
 pub fn jittered_set<T: Scalar, J: FnMut() -> T, const CAP: usize>(
     n: usize,
     jitter: J,
@@ -75,6 +76,7 @@ pub struct SplitMix64(pub u64);
 impl SplitMix64 {
     /// The next 64 random bits.
     #[inline]
+    #[must_use]
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
@@ -86,6 +88,7 @@ impl SplitMix64 {
     /// Uniform in [0, 1) with 53 random bits (every value a multiple of
     /// 2⁻⁵³).
     #[inline]
+    #[must_use]
     pub fn uniform(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
@@ -93,6 +96,7 @@ impl SplitMix64 {
     /// Uniform in [0, 1) with 24 random bits (every value a multiple of
     /// 2⁻²⁴, so none rounds up to 1).
     #[inline]
+    #[must_use]
     pub fn uniform_f32(&mut self) -> f32 {
         (self.next_u64() >> 40) as f32 * (1.0 / (1u32 << 24) as f32)
     }

@@ -7,7 +7,7 @@ fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 3] {
     [
         Box::new(ParallelMap::new(cap)),
         Box::new(RadialMap::new(cap)),
-        Box::new(ConeSampler::new(&cap)),
+        Box::new(ConeSampler::new(cap)),
     ]
 }
 
@@ -113,7 +113,7 @@ fn parallel_map_near_the_horizon_on_the_far_side() {
 fn cone_of_an_underflowing_solid_angle_has_a_finite_pdf() {
     // fuzz cone_sampling: Ω = 2π(1 − cos α) underflowed to 0 and 1/Ω = ∞.
     let cap = Cap::<f32>::from_angles(1e-30, 0.3).unwrap();
-    let cone = ConeSampler::new(&cap);
+    let cone = ConeSampler::new(cap);
     let s = cone.sample([0.5, 0.5]).unwrap();
     assert!(s.direction.is_finite());
     assert_eq!(cone.pdf(s.direction), 0.0);

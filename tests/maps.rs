@@ -43,7 +43,7 @@ fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 3] {
     [
         ("parallel", Box::new(ParallelMap::new(cap))),
         ("radial", Box::new(RadialMap::new(cap))),
-        ("cone", Box::new(ConeSampler::new(&cap))),
+        ("cone", Box::new(ConeSampler::new(cap))),
     ]
 }
 
@@ -167,7 +167,7 @@ fn sample_after_invert_is_the_identity_on_the_region() {
             continue;
         }
         // A direction of the visible cap, drawn independently of the maps.
-        let cone = ConeSampler::new(&cap);
+        let cone = ConeSampler::new(cap);
         let d = cone
             .sample([rng.uniform(), rng.uniform()])
             .unwrap()
@@ -359,7 +359,7 @@ fn pdf_integrates_to_one_over_the_visible_cap() {
         (1.2, -0.9),
     ] {
         let cap = Cap::<f64>::from_angles(a, b).unwrap();
-        let cone = ConeSampler::new(&cap);
+        let cone = ConeSampler::new(cap);
         let k = 400;
         for m in [
             &ParallelMap::new(cap) as &dyn Sampler<f64>,
@@ -586,7 +586,7 @@ fn one_projected_sample_gives_the_exact_answer_for_a_diffuse_unoccluded_light() 
         let mut rng = Rng(9);
         let mut cone_min = f64::INFINITY;
         let mut cone_max = 0.0f64;
-        let cone = ConeSampler::new(&cap);
+        let cone = ConeSampler::new(cap);
         for _ in 0..64 {
             let u = [rng.uniform(), rng.uniform()];
             for m in [
@@ -624,7 +624,7 @@ fn hidden_caps_and_bad_sample_coordinates() {
     assert!(ParallelMap::new(hidden)
         .invert(Vec3::new(1.0, 0.0, 0.0))
         .is_none());
-    assert!(ConeSampler::new(&hidden).sample([0.5, 0.5]).is_some());
+    assert!(ConeSampler::new(hidden).sample([0.5, 0.5]).is_some());
     let cap = Cap::<f32>::from_angles(0.3, 0.1).unwrap();
     for (_, m) in maps(cap) {
         // NaN reads as 0, out-of-range values clamp.

@@ -1,10 +1,10 @@
 //! The opt-in root-finder settings (`RootOptions`, §6) of both maps:
 //! a budget bounds the evaluations of every sample, the returned directions
 //! stay in the visible cap whatever the budget, and the closed form of the
-//! ellipse slice is kept wherever it costs no evaluation.
+//! ellipse slice is kept at any budget.
 
 use projcap::stratified::jittered;
-use projcap::{Cap, ParallelMap, RadialMap, RootOptions, Sampler, Scalar};
+use projcap::{Cap, ParallelMap, ParallelPlan, RadialMap, RootOptions, Sampler, Scalar};
 
 /// A grid of caps of all three visible cases.
 fn caps<T: Scalar>() -> Vec<Cap<T>> {
@@ -63,9 +63,12 @@ fn budgets_bound_evaluations_and_stay_inside_f64() {
     budgets_bound_evaluations_and_stay_inside::<f64>();
 }
 
-/// Where the parallel map's full cap is a closed form that makes no
-/// evaluation (the default reports 0 iterations), a budget of 0 must give
-/// the very same sample, not the cruder first guess.
+/// A full cap's parallel map is the ellipse slice's closed form (§15),
+/// which is not a search: its samples report no evaluation in either
+/// precision, and a budget of 0 gives the very same sample, not the
+/// cruder first guess. Every full cap of the grid is compared (and a
+/// closed form that reported an evaluation, or a budget that cut it short,
+/// fails here).
 fn zero_budget_keeps_the_closed_form<T: Scalar>() -> usize {
     let options = RootOptions {
         max_iterations: 0,
@@ -74,12 +77,13 @@ fn zero_budget_keeps_the_closed_form<T: Scalar>() -> usize {
     let mut compared = 0;
     for cap in caps::<T>() {
         let exact = ParallelMap::new(cap);
+        if exact.plan() != ParallelPlan::Full {
+            continue;
+        }
         let budget0 = ParallelMap::new(cap).with_root_options(options);
         for u in jittered(8, || T::HALF) {
             let a = exact.sample(u).expect("visible cap");
-            if a.iterations != 0 {
-                continue;
-            }
+            assert_eq!(a.iterations, 0, "{} at {:?}", T::NAME, cap);
             let b = budget0.sample(u).expect("visible cap");
             assert_eq!(a.direction, b.direction, "{} at {:?}", T::NAME, cap);
             compared += 1;
@@ -91,14 +95,11 @@ fn zero_budget_keeps_the_closed_form<T: Scalar>() -> usize {
 #[test]
 fn zero_budget_keeps_the_closed_form_f32() {
     let n = zero_budget_keeps_the_closed_form::<f32>();
-    // Where f32's fits are in use (targets with f64 in hardware), every full
-    // cap's samples are compared.
-    if cfg!(any(target_arch = "x86_64", target_arch = "aarch64")) {
-        assert!(n > 500, "{n} samples compared");
-    }
+    assert!(n >= 10 * 64, "{n} samples compared");
 }
 
 #[test]
 fn zero_budget_keeps_the_closed_form_f64() {
-    zero_budget_keeps_the_closed_form::<f64>();
+    let n = zero_budget_keeps_the_closed_form::<f64>();
+    assert!(n >= 10 * 64, "{n} samples compared");
 }

@@ -64,7 +64,7 @@ fn run<T: Scalar>() -> (u32, u32) {
         let maps: [(&dyn Sampler<T>, bool); 3] = [
             (&ParallelMap::new(cap), true),
             (&RadialMap::new(cap), true),
-            (&ConeSampler::new(&cap), false),
+            (&ConeSampler::new(cap), false),
         ];
         for (m, projected) in maps {
             for i in 0..4 {

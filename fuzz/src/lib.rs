@@ -204,7 +204,7 @@ pub fn check_map<T: Scalar>(cap: Cap<T>, which: u8, u: [T; 2]) {
     let (name, sampler): (&str, Box<dyn Sampler<T>>) = match which % 3 {
         0 => ("parallel", Box::new(ParallelMap::new(cap))),
         1 => ("radial", Box::new(RadialMap::new(cap))),
-        _ => ("cone", Box::new(ConeSampler::new(&cap))),
+        _ => ("cone", Box::new(ConeSampler::new(cap))),
     };
     let projected = name != "cone";
     let Some(s) = sampler.sample(u) else {
@@ -237,7 +237,7 @@ pub fn check_invert<T: Scalar>(cap: Cap<T>, which: u8, d: Vec3<T>) {
     let sampler: Box<dyn Sampler<T>> = match which % 3 {
         0 => Box::new(ParallelMap::new(cap)),
         1 => Box::new(RadialMap::new(cap)),
-        _ => Box::new(ConeSampler::new(&cap)),
+        _ => Box::new(ConeSampler::new(cap)),
     };
     let pdf = sampler.pdf(d);
     assert!(pdf.is_finite() && pdf >= T::ZERO, "pdf {pdf:?} at {d:?}");

@@ -138,7 +138,7 @@ pub fn sampler_for<T: Scalar>(kind: MapKind, cap: Cap<T>) -> Box<dyn Sampler<T>>
     match kind {
         MapKind::Parallel => Box::new(ParallelMap::new(cap)),
         MapKind::Radial => Box::new(RadialMap::new(cap)),
-        MapKind::Cone => Box::new(ConeSampler::new(&cap)),
+        MapKind::Cone => Box::new(ConeSampler::new(cap)),
     }
 }
 

@@ -47,6 +47,22 @@ pub enum CapError {
     InsideLight,
 }
 
+impl core::fmt::Display for CapError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            CapError::NotFinite => "an input of the cap is NaN or infinite",
+            CapError::ApertureOutOfRange => "the cap's aperture is not in (0, π/2]",
+            CapError::ElevationOutOfRange => "the cap's elevation is not in [−π/2, π/2]",
+            CapError::Degenerate => "a sine/cosine pair or a vector of the cap is zero",
+            CapError::InsideLight => "the shading point is inside the sphere light",
+        })
+    }
+}
+
+/// `CapError` is an error type of `core` (stable since Rust 1.81, the
+/// crate's minimum), so `?` converts it into `Box<dyn Error>` and friends.
+impl core::error::Error for CapError {}
+
 /// The ellipse onto which the cap's boundary circle projects (§3):
 /// centre (`centre_x`, 0), semi-axis `semi_x` along X and `semi_y` along Y.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -561,12 +577,14 @@ impl<T: Scalar> Cap<T> {
 
     /// Which part of the cap is visible (§1).
     #[inline]
+    #[must_use]
     pub fn visibility(&self) -> Visibility {
         self.visibility
     }
 
     /// The ellipse onto which the cap's boundary projects (§3).
     #[inline]
+    #[must_use]
     pub fn ellipse(&self) -> Ellipse<T> {
         self.ellipse
     }
@@ -575,6 +593,7 @@ impl<T: Scalar> Cap<T> {
     /// cap is partially visible (§3): x_l = cos α / cos β,
     /// y_l = sqrt(sin(α − β) sin(α + β)) / cos β. The other is (x_l, −y_l).
     #[inline]
+    #[must_use]
     pub fn tangency(&self) -> Option<(T, T)> {
         match self.visibility {
             Visibility::Lune | Visibility::EllipseAndLune => {
@@ -589,6 +608,7 @@ impl<T: Scalar> Cap<T> {
     /// Partly above and partly below the horizon (|β| < α, §1): a lune, or
     /// an ellipse and a lune.
     #[inline]
+    #[must_use]
     pub fn is_partially_visible(&self) -> bool {
         matches!(
             self.visibility,
@@ -599,6 +619,7 @@ impl<T: Scalar> Cap<T> {
     /// Projected solid angle F of the visible part of the cap (§2, §3): the
     /// area of its projection onto the tangent plane. 0 for a hidden cap.
     #[inline]
+    #[must_use]
     pub fn projected_solid_angle(&self) -> T {
         self.area
     }
@@ -606,42 +627,49 @@ impl<T: Scalar> Cap<T> {
     /// Solid angle of the whole cap, Ω = 2π(1 − cos α), with 1 − cos α
     /// formed without cancellation (2 sin²(α/2) or sin²α/(1 + cos α), §7).
     #[inline]
+    #[must_use]
     pub fn solid_angle(&self) -> T {
         T::TAU * self.trig.vers_a
     }
 
     /// How the lune area was evaluated (for the lab's stability charts).
     #[inline]
+    #[must_use]
     pub fn lune_method(&self) -> LuneMethod {
         self.lune_method
     }
 
     /// sin α and cos α.
     #[inline]
+    #[must_use]
     pub fn sin_cos_alpha(&self) -> (T, T) {
         (self.trig.sin_a, self.trig.cos_a)
     }
 
     /// sin β and cos β.
     #[inline]
+    #[must_use]
     pub fn sin_cos_beta(&self) -> (T, T) {
         (self.trig.sin_b, self.trig.cos_b)
     }
 
     /// 1 − cos α, without cancellation.
     #[inline]
+    #[must_use]
     pub fn one_minus_cos_alpha(&self) -> T {
         self.trig.vers_a
     }
 
     /// The aperture α in radians.
     #[inline]
+    #[must_use]
     pub fn alpha(&self) -> T {
         self.trig.alpha
     }
 
     /// The cap centre c = (cos β, 0, sin β) in the local frame (§1).
     #[inline]
+    #[must_use]
     pub fn centre(&self) -> Vec3<T> {
         Vec3::new(self.trig.cos_b, T::ZERO, self.trig.sin_b)
     }
@@ -652,6 +680,7 @@ impl<T: Scalar> Cap<T> {
     /// cap's radius so that every direction a sampler returns is accepted.
     /// Visibility (z ≥ 0) is not tested here.
     #[inline]
+    #[must_use]
     pub fn contains(&self, omega: Vec3<T>) -> bool {
         let d = omega - self.centre();
         let d2 = d.dot(d);
@@ -663,6 +692,7 @@ impl<T: Scalar> Cap<T> {
     /// `true` when the unit direction ω is in the visible part of the cap:
     /// finite, z ≥ 0, [`Cap::contains`], and the cap not hidden.
     #[inline]
+    #[must_use]
     pub fn contains_visible(&self, omega: Vec3<T>) -> bool {
         self.visibility != Visibility::Hidden
             && omega.is_finite()

@@ -43,6 +43,7 @@ impl<T: Scalar> Chord<T> {
     /// Chord length w = x_max − x_min = 2ρ sin((ψ_hi+ψ_lo)/2) sin((ψ_hi−ψ_lo)/2),
     /// a product, so it keeps full relative precision when the chord is thin.
     #[inline]
+    #[must_use]
     pub fn width(&self) -> T {
         let a = ((self.psi_hi + self.psi_lo) * T::HALF).sin();
         let b = ((self.psi_hi - self.psi_lo) * T::HALF).sin();

@@ -22,18 +22,21 @@ pub struct Vec3<T> {
 impl<T: Scalar> Vec3<T> {
     /// Builds a vector from its components.
     #[inline]
+    #[must_use]
     pub const fn new(x: T, y: T, z: T) -> Self {
         Self { x, y, z }
     }
 
     /// Dot product.
     #[inline]
+    #[must_use]
     pub fn dot(self, o: Self) -> T {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
     /// Cross product `self × o`.
     #[inline]
+    #[must_use]
     pub fn cross(self, o: Self) -> Self {
         Self::new(
             self.y * o.z - self.z * o.y,
@@ -44,12 +47,14 @@ impl<T: Scalar> Vec3<T> {
 
     /// Euclidean length, without overflow for large components.
     #[inline]
+    #[must_use]
     pub fn length(self) -> T {
         self.x.hypot(self.y).hypot(self.z)
     }
 
     /// `true` when every component is finite.
     #[inline]
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
     }
@@ -57,6 +62,7 @@ impl<T: Scalar> Vec3<T> {
     /// The vector scaled to unit length, or `None` when it is zero or has a
     /// non-finite component. Accurate for subnormal and huge components.
     #[inline]
+    #[must_use]
     pub fn normalized(self) -> Option<Self> {
         // Scale by the largest component first: subnormal components keep
         // too few bits for their length, and 1/|v| may overflow.
@@ -117,6 +123,7 @@ impl<T: Scalar> Frame<T> {
     /// The frame whose Z is the unit normal `n` and whose X is the unit
     /// tangent `x` (caller guarantees orthonormality); Y = Z × X.
     #[inline]
+    #[must_use]
     pub fn from_normal_and_tangent(n: Vec3<T>, x: Vec3<T>) -> Self {
         Self {
             x,
@@ -129,6 +136,7 @@ impl<T: Scalar> Frame<T> {
     /// branches on the direction except the sign of n.z (the construction of
     /// Duff et al. 2017, "Building an orthonormal basis, revisited"): used
     /// when the light's centre is at the zenith and X is free (§1).
+    #[must_use]
     pub fn from_normal(n: Vec3<T>) -> Self {
         let sign = T::ONE.copysign(n.z);
         let a = -T::ONE / (sign + n.z);
@@ -140,12 +148,14 @@ impl<T: Scalar> Frame<T> {
 
     /// Local direction → world: `v.x X + v.y Y + v.z Z` (§8).
     #[inline]
+    #[must_use]
     pub fn to_world(&self, v: Vec3<T>) -> Vec3<T> {
         self.x * v.x + self.y * v.y + self.z * v.z
     }
 
     /// World direction → local coordinates.
     #[inline]
+    #[must_use]
     pub fn to_local(&self, v: Vec3<T>) -> Vec3<T> {
         Vec3::new(v.dot(self.x), v.dot(self.y), v.dot(self.z))
     }

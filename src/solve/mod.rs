@@ -64,8 +64,9 @@ pub struct Root<T> {
 pub struct RootOptions {
     /// Most evaluations of G; values above [`Scalar::MAX_ROOT_ITERATIONS`]
     /// are clamped to it, 0 returns the first guess unrefined. A sampler's
-    /// closed forms that make no evaluation (the f32 ellipse slice on hosts
-    /// with f64 hardware, `special::x_plus_sin_root`) are used at any budget.
+    /// closed forms (every full cap, the ellipse parts, the ellipse slice's
+    /// fixed-cost inverse of §15) are not searches: they are used at any
+    /// budget and count as no evaluation (§18).
     pub max_iterations: u32,
     /// Relative tolerance on x, in units of ε (default 4).
     pub tolerance_ulps: u32,

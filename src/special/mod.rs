@@ -19,7 +19,6 @@ pub(crate) use sin_cos_quadrant::sin_cos_quadrant;
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
-pub(crate) use x_plus_sin_root::x_plus_sin_root_evaluations;
 pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};
 
 use crate::Scalar;

@@ -235,18 +235,6 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     guess_and_step(c, d)
 }
 
-/// Evaluations of the equation [`x_plus_sin_root`] makes for T: none where
-/// it takes the fits (f32-class precision on targets with f64 in hardware),
-/// else one (the Halley step's).
-#[inline]
-pub(crate) fn x_plus_sin_root_evaluations<T: Scalar>() -> u32 {
-    if uses_fits::<T>() {
-        0
-    } else {
-        1
-    }
-}
-
 /// Whether [`x_plus_sin_root`] takes the fits for T.
 #[inline]
 fn uses_fits<T: Scalar>() -> bool {

@@ -26,8 +26,11 @@ pub struct ConeSampler<T> {
 }
 
 impl<T: Scalar> ConeSampler<T> {
-    /// The cone sampler of a cap (takes only α and β from it).
-    pub fn new(cap: &Cap<T>) -> Self {
+    /// The cone sampler of a cap (takes only α and β from it), by value
+    /// like [`crate::ParallelMap::new`] and [`crate::RadialMap::new`].
+    #[inline]
+    #[must_use]
+    pub fn new(cap: Cap<T>) -> Self {
         let (sin_b, cos_b) = cap.sin_cos_beta();
         Self::from_parts(sin_b, cos_b, cap.one_minus_cos_alpha())
     }
@@ -57,15 +60,9 @@ impl<T: Scalar> ConeSampler<T> {
 
     /// Ω, the cap's solid angle.
     #[inline]
+    #[must_use]
     pub fn solid_angle(&self) -> T {
         self.solid_angle
-    }
-
-    /// The Monte Carlo weight of a sample for a cosine-weighted integrand:
-    /// Ω · max(cos θ, 0) (§7).
-    #[inline]
-    pub fn weight(&self, direction: Vec3<T>) -> T {
-        self.solid_angle * direction.z.max(T::ZERO)
     }
 
     #[inline]
@@ -119,6 +116,13 @@ impl<T: Scalar> Sampler<T> for ConeSampler<T> {
         } else {
             T::ZERO
         }
+    }
+
+    /// Ω · max(cos θ, 0) (§7): samples below the horizon are kept and carry
+    /// zero, so that stratification is not broken.
+    #[inline]
+    fn weight(&self, direction: Vec3<T>) -> T {
+        self.solid_angle * direction.z.max(T::ZERO)
     }
 
     /// s = (1 − cos θ_c)/(1 − cos α) with 1 − cos θ_c = |ω − c|²/2;

@@ -17,7 +17,10 @@ use crate::Scalar;
 pub struct Sample<T> {
     /// Unit direction in the local frame of §1 (Z = normal).
     pub direction: Vec3<T>,
-    /// Root-finder iterations this sample used (0 for closed forms).
+    /// Evaluations of the partial area the bounded search made for this
+    /// sample (§6, §18): 0 for closed forms (a full cap, an ellipse part,
+    /// the ellipse slice's inverse of §15) and for the cone, in every
+    /// precision.
     pub iterations: u32,
     /// `false` when the root finder's budget ran out and its deterministic
     /// fallback was returned (§6).
@@ -28,6 +31,7 @@ impl<T: Scalar> Sample<T> {
     /// The direction in world space, with the frame returned by the cap's
     /// constructor (§8).
     #[inline]
+    #[must_use]
     pub fn world_direction(&self, frame: &Frame<T>) -> Vec3<T> {
         frame.to_world(self.direction)
     }
@@ -42,15 +46,26 @@ pub trait Sampler<T: Scalar> {
     /// The direction for the point (s, t) of the unit square, or `None` when
     /// there is nothing to sample (a hidden cap for the projected maps: the
     /// documented no-op).
+    #[must_use]
     fn sample(&self, u: [T; 2]) -> Option<Sample<T>>;
 
     /// Density of `direction` (a unit vector, local frame) with respect to
     /// solid angle; 0 outside the sampled domain.
+    #[must_use]
     fn pdf(&self, direction: Vec3<T>) -> T;
+
+    /// The Monte Carlo weight of a direction that `sample` returned, for a
+    /// cosine-weighted integrand: L ≈ (1/N) Σᵢ weight(ωᵢ) Lᵢ(ωᵢ) f(ωᵢ), i.e.
+    /// max(cos θ, 0) / pdf. F for the projected maps (their samples are all
+    /// in the visible cap, §2; 0 for a hidden cap), Ω · max(cos θ, 0) for
+    /// the cone (§7). Not a membership test: see [`Sampler::pdf`].
+    #[must_use]
+    fn weight(&self, direction: Vec3<T>) -> T;
 
     /// The point (s, t) ∈ [0, 1]² that `sample` maps to `direction`, or `None`
     /// for a non-finite direction or an empty domain. Directions outside the
     /// domain give the (s, t) of a nearby boundary point (test membership with
     /// `pdf`).
+    #[must_use]
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]>;
 }

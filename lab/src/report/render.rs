@@ -132,9 +132,9 @@ impl Scene {
             let sampler: Box<dyn Sampler<f32>> = match kind {
                 MapKind::Parallel => Box::new(ParallelMap::new(cap)),
                 MapKind::Radial => Box::new(RadialMap::new(cap)),
-                MapKind::Cone => Box::new(ConeSampler::new(&cap)),
+                MapKind::Cone => Box::new(ConeSampler::new(cap)),
             };
-            let cone = ConeSampler::new(&cap);
+            let cone = ConeSampler::new(cap);
             let mut sum = 0.0f32;
             for i in 0..m {
                 for j in 0..m {

@@ -19,6 +19,7 @@ impl<T: Scalar> ParallelMap<T> {
     /// chord length instead of subtracting (§9): by the Legendre series of
     /// the 12-point rule's nodes where that is accurate to rounding, else by
     /// the rule itself on [0, φ].
+    #[must_use]
     pub fn partial_area(&self, phi: T) -> T {
         self.area_and_density(phi).0
     }

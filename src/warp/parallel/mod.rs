@@ -23,9 +23,7 @@ use crate::solve::{
     lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
     solve_monotone_to_floor, RootOptions,
 };
-use crate::special::{
-    asin_minus_x, x_plus_sin_root, x_plus_sin_root_evaluations, x_plus_sin_root_guess,
-};
+use crate::special::{asin_minus_x, x_plus_sin_root, x_plus_sin_root_guess};
 use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
@@ -225,6 +223,7 @@ impl<T: Scalar> ParallelMap<T> {
 
     /// The same map with other root-finder settings (an opt-in speed for
     /// accuracy trade; the default is exact, §6).
+    #[must_use]
     pub fn with_root_options(mut self, options: RootOptions) -> Self {
         self.options = options;
         self
@@ -232,12 +231,14 @@ impl<T: Scalar> ParallelMap<T> {
 
     /// The cap this map samples.
     #[inline]
+    #[must_use]
     pub fn cap(&self) -> &Cap<T> {
         &self.cap
     }
 
     /// Density with respect to projected solid angle: 1/F inside the visible
     /// cap, 0 elsewhere (§2).
+    #[must_use]
     pub fn projected_pdf(&self, direction: Vec3<T>) -> T {
         self.cap.projected_map_projected_pdf(direction)
     }
@@ -261,24 +262,14 @@ impl<T: Scalar> ParallelMap<T> {
         odd_quartic_guess(f, lower_model, start / pu) * pu
     }
 
-    /// Whether the ellipse slice's closed form ([`x_plus_sin_root`]) fits in
-    /// the root finder's budget: it makes no evaluation where it takes its
-    /// fits and one (a Halley step) elsewhere, so even a budget of 0 ("the
-    /// first guess unrefined") takes it where the fits are used, as they are
-    /// both cheaper and more accurate than the guess.
-    #[inline]
-    fn closed_form_in_budget(&self) -> bool {
-        self.options.max_iterations >= x_plus_sin_root_evaluations::<T>()
-    }
-
     /// The height parameter φ at which the partial area is `target` (a
     /// fraction `g` of F/2), with sin φ and cos φ, the evaluations used and
     /// whether the tolerance was met (§6).
     ///
     /// Where the area is an ellipse slice (a full cap, and an ellipse + lune
     /// above the tangency), the equation is 2φ + sin 2φ = c for every cap and
-    /// [`x_plus_sin_root`] solves it: by its fits (f32 where f64 is
-    /// hardware) or with one evaluation (guess and one Halley step).
+    /// [`x_plus_sin_root`] solves it at a fixed cost (§15): a closed form,
+    /// taken at any budget and counted as no evaluation.
     /// Elsewhere the safeguarded Newton (Halley) iteration of §6,
     /// stopped at the area's rounding floor, starts from: on the lower part
     /// of an ellipse + lune, `lower_guess` (the odd quartic with the area's
@@ -289,43 +280,35 @@ impl<T: Scalar> ParallelMap<T> {
         let axay = e.semi_x * e.semi_y;
         let half_f = self.cap.projected_solid_angle() * T::HALF;
         let pu = self.cap.phi_u();
-        let refine = self.closed_form_in_budget();
         let closed = |c: T, d: T| {
             let r = x_plus_sin_root(c, d);
             Solved {
                 phi: r.phi,
                 sin_cos: Some((r.sin, r.cos)),
-                iterations: x_plus_sin_root_evaluations::<T>(),
+                iterations: 0,
                 converged: true,
             }
         };
         let remaining = half_f - target;
         let (lo, hi, guess) = match self.plan {
-            // Nothing to solve for (`sample` returns before).
-            Plan::Hidden => (T::ZERO, T::ZERO, T::ZERO),
-            Plan::Full => (
-                T::ZERO,
-                T::FRAC_PI_2,
-                x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)),
-            ),
+            // Nothing to search for: `sample` returns before (a full cap is
+            // the ellipse slice's closed form).
+            Plan::Hidden | Plan::Full => (T::ZERO, T::ZERO, T::ZERO),
             Plan::EllipseAndLune { area_at_phi_u, .. }
                 if target >= area_at_phi_u && axay > T::ZERO =>
             {
                 let c = T::TWO * (target - self.cap.half_lune()) / axay;
-                if refine {
-                    let r = closed(c, T::TWO * remaining.max(T::ZERO) / axay);
-                    // The ellipse piece starts at φ_u (rounding can put the
-                    // root a hair below it).
-                    if r.phi >= pu {
-                        return r;
-                    }
-                    return Solved {
-                        phi: pu,
-                        sin_cos: None,
-                        ..r
-                    };
+                let r = closed(c, T::TWO * remaining.max(T::ZERO) / axay);
+                // The ellipse piece starts at φ_u (rounding can put the
+                // root a hair below it).
+                if r.phi >= pu {
+                    return r;
                 }
-                (pu, T::FRAC_PI_2, x_plus_sin_root_guess(c, T::PI - c))
+                return Solved {
+                    phi: pu,
+                    sin_cos: None,
+                    ..r
+                };
             }
             Plan::EllipseAndLune {
                 area_at_phi_u,
@@ -414,14 +397,14 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let t = u[1].clamp01();
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
-        if self.plan == Plan::Full && self.closed_form_in_budget() {
+        if self.plan == Plan::Full {
             // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π, with
             // the remainder 1 − g = 2 min(t, 1 − t) exact.
             let one_minus_g = T::TWO * t.min(T::ONE - t);
             let r = x_plus_sin_root(T::PI * g, T::PI * one_minus_g);
             return Some(Sample {
                 direction: self.ellipse_chord_point(r.sin, r.cos, s, tp),
-                iterations: x_plus_sin_root_evaluations::<T>(),
+                iterations: 0,
                 converged: true,
             });
         }
@@ -452,6 +435,12 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).
     fn pdf(&self, direction: Vec3<T>) -> T {
         self.cap.projected_map_pdf(direction)
+    }
+
+    /// F, the projected solid angle (§2): the same for every sample.
+    #[inline]
+    fn weight(&self, _direction: Vec3<T>) -> T {
+        self.cap.projected_solid_angle()
     }
 
     /// t = ½ + sign(y) A(|y|)/F; s = (x − x_min)/(x_max − x_min), formed as

@@ -279,6 +279,7 @@ impl<T: Scalar> RadialMap<T> {
 
     /// The same map with other root-finder settings (an opt-in speed for
     /// accuracy trade; the default is exact, §6).
+    #[must_use]
     pub fn with_root_options(mut self, options: RootOptions) -> Self {
         self.options = options;
         self
@@ -286,18 +287,21 @@ impl<T: Scalar> RadialMap<T> {
 
     /// The cap this map samples.
     #[inline]
+    #[must_use]
     pub fn cap(&self) -> &Cap<T> {
         &self.cap
     }
 
     /// Density with respect to projected solid angle: 1/F inside the visible
     /// cap, 0 elsewhere (§2).
+    #[must_use]
     pub fn projected_pdf(&self, direction: Vec3<T>) -> T {
         self.cap.projected_map_projected_pdf(direction)
     }
 
     /// Partial area A_r(θ) of the upper half of the region between the ray
     /// at angle 0 and the ray at θ (the table of §5).
+    #[must_use]
     pub fn partial_area(&self, theta: T) -> T {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
@@ -442,6 +446,12 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).
     fn pdf(&self, direction: Vec3<T>) -> T {
         self.cap.projected_map_pdf(direction)
+    }
+
+    /// F, the projected solid angle (§2): the same for every sample.
+    #[inline]
+    fn weight(&self, _direction: Vec3<T>) -> T {
+        self.cap.projected_solid_angle()
     }
 
     /// θ = atan2(y, x − x_e), t = ½ + sign(y) A_r(|θ|)/F,
