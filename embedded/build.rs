@@ -1,5 +1,6 @@
 //! Compiles the host-computed truth into the firmware: a subset of the
-//! mpmath table `tests/data/area_truth.csv` (exact F of f32 inputs), and
+//! mpmath table `tests/data/area_truth.csv` (exact F of f32 inputs, read by
+//! the testkit), and
 //! puts memory.x where the linker finds it.
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -10,18 +11,16 @@ fn main() {
     println!("cargo:rustc-link-search={}", out.display());
     println!("cargo:rerun-if-changed=memory.x");
     println!("cargo:rerun-if-changed=../tests/data/area_truth.csv");
-    let table = std::fs::read_to_string("../tests/data/area_truth.csv").unwrap();
     let mut s = String::from("/// (alpha, beta, F) from the mpmath truth table, every 7th row.\npub const CAPS: &[(f32, f32, f32)] = &[\n");
-    for (i, line) in table.lines().skip(1).enumerate() {
+    for (i, row) in projcap_testkit::area_table().iter().enumerate() {
         if i % 7 != 0 {
             continue;
         }
-        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         // Keep inputs inside the f32 domain (all are f32 values already).
         writeln!(
             s,
             "    ({:?}f32, {:?}f32, {:?}f32),",
-            v[0] as f32, v[1] as f32, v[2] as f32
+            row.alpha as f32, row.beta as f32, row.area as f32
         )
         .unwrap();
     }

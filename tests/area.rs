@@ -3,7 +3,7 @@
 //! integration of the membership test) and, in f64, direct integration of the
 //! §3 membership test.
 
-mod common;
+use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
 use projcap::{Cap, CapError, Scalar, Visibility};
@@ -12,7 +12,7 @@ use projcap::{Cap, CapError, Scalar, Visibility};
 fn worst_area_error<T: Scalar>() -> (f64, f64, f64, usize) {
     let mut worst = (0.0, 0.0, 0.0, 0);
     let mut n = 0;
-    for row in common::area_table() {
+    for row in testkit::area_table() {
         let cap = match Cap::<T>::from_angles(T::from_f64(row.alpha), T::from_f64(row.beta)) {
             Ok(c) => c,
             Err(e) => {
@@ -75,7 +75,7 @@ fn area_matches_integration_of_membership_in_every_case() {
         (0.5, -0.6, Visibility::Hidden),
     ];
     for (a, b, vis) in caps {
-        let truth = common::area_by_membership(a, b);
+        let truth = testkit::area_by_membership(a, b);
         let c64 = Cap::<f64>::from_angles(a, b).unwrap();
         let c32 = Cap::<f32>::from_angles(a as f32, b as f32).unwrap();
         assert_eq!(c64.visibility(), vis);
@@ -88,7 +88,7 @@ fn area_matches_integration_of_membership_in_every_case() {
         }
         assert_relative_eq!(c64.projected_solid_angle(), truth, max_relative = 1e-8);
         // f32 inputs are rounded: compare with the truth for the rounded input.
-        let truth32 = common::area_by_membership(a as f32 as f64, b as f32 as f64);
+        let truth32 = testkit::area_by_membership(a as f32 as f64, b as f32 as f64);
         assert_relative_eq!(
             c32.projected_solid_angle() as f64,
             truth32,

@@ -53,22 +53,20 @@ fn smallest_caps_with_a_normal_area_still_sample() {
     assert!(s.direction.is_finite());
 }
 
-/// The §3 membership test in f64 with a tolerance of 16 ε (as the fuzz
-/// targets): dot with the centre ≥ cos α − 16 ε, unit length, z ≥ 0.
+/// The direction contract of the fuzz targets (the testkit's
+/// `check_direction`: unit length, d · c ≥ cos α − 16 ε, z ≥ 0).
 fn assert_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>) {
     let (_, ca) = cap.sin_cos_alpha();
     let (sb, cb) = cap.sin_cos_beta();
-    let eps = T::EPSILON.to_f64();
-    let (x, y, z) = (d.x.to_f64(), d.y.to_f64(), d.z.to_f64());
-    assert!(
-        ((x * x + y * y + z * z).sqrt() - 1.0).abs() <= 8.0 * eps,
-        "length of {d:?}"
-    );
-    assert!(
-        x * cb.to_f64() + z * sb.to_f64() >= ca.to_f64() - 16.0 * eps,
-        "outside: {d:?}"
-    );
-    assert!(z >= 0.0);
+    let sines = (ca.to_f64(), sb.to_f64(), cb.to_f64());
+    if let Err(e) = projcap_testkit::check_direction(
+        sines,
+        projcap_testkit::to_f64(d),
+        T::EPSILON.to_f64(),
+        true,
+    ) {
+        panic!("{e}");
+    }
 }
 
 #[test]

@@ -3,12 +3,12 @@
 //! continuity. Truth comes from the §3 membership test, finite differences
 //! and numerical integration in f64, never from the code under test.
 
-mod common;
+use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
-use common::{in_cap, to_f64, Rng};
 use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
 use proptest::prelude::*;
+use testkit::{in_cap, to_f64, Rng};
 
 const HALF_PI: f64 = core::f64::consts::FRAC_PI_2;
 
@@ -68,7 +68,7 @@ fn check_sample<T: Scalar>(alpha: f64, beta: f64, s: f64, t: f64) -> Result<(), 
         prop_assert!(sample.iterations <= T::MAX_ROOT_ITERATIONS);
         // Tolerance: a few ulps of the unit vector's components, as an angle.
         let tol = 8.0 * eps;
-        let angle = common::angle_to_centre((a, b), d);
+        let angle = testkit::angle_to_centre(b, d);
         prop_assert!(
             angle <= a + tol,
             "{name}: outside the cap by {} (α={a}, β={b})",
@@ -298,7 +298,7 @@ fn chi_square_of_samples_in_strips_of_known_area() {
         (0.05, -0.04),
     ] {
         let cap = Cap::<f64>::from_angles(a, b).unwrap();
-        let f = common::area_by_membership(a, b);
+        let f = testkit::area_by_membership(a, b);
         // x-range of the region: from the membership test along y = 0 and
         // the ellipse (a conservative range; empty bins are merged below).
         let e = cap.ellipse();
@@ -308,7 +308,7 @@ fn chi_square_of_samples_in_strips_of_known_area() {
             .collect();
         let cum: Vec<f64> = edges
             .iter()
-            .map(|&c| common::area_left_of(a, b, c))
+            .map(|&c| testkit::area_left_of(a, b, c))
             .collect();
         let probs: Vec<f64> = (0..bins).map(|k| (cum[k + 1] - cum[k]) / f).collect();
         for (name, m) in [
@@ -580,7 +580,7 @@ fn one_projected_sample_gives_the_exact_answer_for_a_diffuse_unoccluded_light() 
         (1.2, -0.9),
         (0.00465, -0.002),
     ] {
-        let exact = rho / core::f64::consts::PI * le * common::area_by_membership(a, b);
+        let exact = rho / core::f64::consts::PI * le * testkit::area_by_membership(a, b);
         let cap = Cap::<f64>::from_angles(a, b).unwrap();
         let f = cap.projected_solid_angle();
         let mut rng = Rng(9);

@@ -3,7 +3,7 @@
 //! direction, judged by its two smaller components, is turned into errors in
 //! s and t through the exact inverse map's derivatives.
 
-mod common;
+use projcap_testkit as testkit;
 
 use projcap::stratified::jittered;
 use projcap::{Cap, ParallelMap, RadialMap, Sampler, Scalar};
@@ -25,7 +25,7 @@ fn measure<T: Scalar>(map_name: &str) -> Worst {
         n: 0,
     };
     let mut total_iterations = 0u64;
-    for r in common::sample_table().iter().filter(|r| r.map == map_name) {
+    for r in testkit::sample_table().iter().filter(|r| r.map == map_name) {
         let Ok(cap) = Cap::<T>::from_angles(T::from_f64(r.alpha), T::from_f64(r.beta)) else {
             assert_eq!(
                 T::NAME,
@@ -41,7 +41,7 @@ fn measure<T: Scalar>(map_name: &str) -> Worst {
             RadialMap::new(cap).sample(u)
         }
         .expect("visible cap");
-        let d = common::to_f64(sample.direction);
+        let d = testkit::to_f64(sample.direction);
         assert!(d.iter().all(|v| v.is_finite()));
         assert!(d[2] >= 0.0);
         let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
@@ -115,7 +115,7 @@ fn radial_map_f64_within_1e_12_in_s_and_t() {
 /// (mean, largest, fallback rate) over 50 000 samples of a fixed-seed
 /// generator.
 fn domain_iterations<T: Scalar>(map: &str) -> (f64, u32, f64) {
-    let mut rng = common::Rng(2024);
+    let mut rng = testkit::Rng(2024);
     let (mut total, mut n, mut fallbacks, mut largest) = (0u64, 0u64, 0u64, 0u32);
     while n < 50_000 {
         let a = (core::f64::consts::FRAC_PI_2 * (1.0 - rng.uniform())).max(1e-6);

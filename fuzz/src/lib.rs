@@ -181,21 +181,10 @@ pub fn check_cap<T: Scalar>(cap: &Cap<T>) {
 pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
     let (_, ca) = cap.sin_cos_alpha();
     let (sb, cb) = cap.sin_cos_beta();
-    let (x, y, z) = (d.x.to_f64(), d.y.to_f64(), d.z.to_f64());
-    let eps = T::EPSILON.to_f64();
-    assert!(
-        x.is_finite() && y.is_finite() && z.is_finite(),
-        "direction {d:?}"
-    );
-    let len = (x * x + y * y + z * z).sqrt();
-    assert!((len - 1.0).abs() <= 8.0 * eps, "length {len} of {d:?}");
-    let dot = x * cb.to_f64() + z * sb.to_f64();
-    assert!(
-        dot >= ca.to_f64() - 16.0 * eps,
-        "outside the cap: {dot} < {ca:?} for {d:?}"
-    );
-    if projected {
-        assert!(z >= 0.0, "below the horizon: {d:?}");
+    let sines = (ca.to_f64(), sb.to_f64(), cb.to_f64());
+    let d64 = projcap_testkit::to_f64(d);
+    if let Err(e) = projcap_testkit::check_direction(sines, d64, T::EPSILON.to_f64(), projected) {
+        panic!("{e}");
     }
 }
 

@@ -308,7 +308,7 @@ mod tests {
     #[test]
     fn areas_in_double_double_match_the_mpmath_table() {
         // The truth table holds 20 significant digits: parse them in DD.
-        let text = include_str!("../../tests/data/area_truth.csv");
+        let text = projcap_testkit::truth::AREA_CSV;
         let mut worst = 0.0f64;
         let mut n = 0;
         for line in text.lines().skip(1) {

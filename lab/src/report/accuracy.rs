@@ -4,10 +4,8 @@
 
 use crate::bench::Rng;
 use projcap::{Cap, ParallelMap, RadialMap, Sampler, Scalar, Visibility};
+use projcap_testkit::{area_table as area_rows, in_cap, sample_table, to_f64, AreaRow};
 use serde_json::{json, Value};
-
-const AREA_TRUTH: &str = include_str!("../../../tests/data/area_truth.csv");
-const SAMPLE_TRUTH: &str = include_str!("../../../tests/data/sample_truth.csv");
 
 /// F by the §3 closed forms evaluated as written (acos of x_l and of u, the
 /// segment difference for lunes, sines and cosines re-derived from the
@@ -39,28 +37,6 @@ pub fn naive_area<T: Scalar>(alpha: T, beta: T) -> T {
 /// acos from atan2 and sqrt (Scalar carries no acos: the crate never needs it).
 fn acos<T: Scalar>(c: T) -> T {
     ((T::ONE - c) * (T::ONE + c)).sqrt_pos().atan2(c)
-}
-
-/// A row of the area truth table.
-pub struct AreaRow {
-    pub alpha: f64,
-    pub beta: f64,
-    pub area: f64,
-}
-
-pub fn area_rows() -> Vec<AreaRow> {
-    AREA_TRUTH
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let v: Vec<f64> = l.split(',').filter_map(|x| x.parse().ok()).collect();
-            (v.len() == 3).then(|| AreaRow {
-                alpha: v[0],
-                beta: v[1],
-                area: v[2],
-            })
-        })
-        .collect()
 }
 
 /// The regions of the domain where methods fail (§9), for the
@@ -191,18 +167,8 @@ fn sample_errors<T: Scalar>() -> Value {
         let mut max_it = 0u32;
         let mut sum_it = 0u64;
         let mut n = 0usize;
-        for line in SAMPLE_TRUTH.lines().skip(1) {
-            let mut it = line.split(',');
-            if it.next() != Some(map_name) {
-                continue;
-            }
-            let v: Vec<f64> = it.filter_map(|x| x.parse().ok()).collect();
-            if v.len() != 12 {
-                continue;
-            }
-            let (alpha, beta, s, t) = (v[0], v[1], v[2], v[3]);
-            let dir = [v[4], v[5], v[6]];
-            let big = v[7] as usize;
+        for row in sample_table().iter().filter(|r| r.map == map_name) {
+            let (alpha, beta, s, t) = (row.alpha, row.beta, row.s, row.t);
             let Ok(cap) = Cap::<T>::from_angles(T::from_f64(alpha), T::from_f64(beta)) else {
                 continue;
             };
@@ -214,29 +180,19 @@ fn sample_errors<T: Scalar>() -> Value {
             let Some(smp) = sampler.sample([T::from_f64(s), T::from_f64(t)]) else {
                 continue;
             };
-            let d = [
-                smp.direction.x.to_f64(),
-                smp.direction.y.to_f64(),
-                smp.direction.z.to_f64(),
-            ];
-            let others: Vec<usize> = (0..3).filter(|&i| i != big).collect();
-            let da = d[others[0]] - dir[others[0]];
-            let db = d[others[1]] - dir[others[1]];
-            ds.add((v[8] * da + v[9] * db).abs(), (alpha, beta));
-            dt.add((v[10] * da + v[11] * db).abs(), (alpha, beta));
+            let d = to_f64(smp.direction);
+            let (es, et) = row.st_error(d);
+            ds.add(es, (alpha, beta));
+            dt.add(et, (alpha, beta));
             // cos θ / F with the exact direction and the exact F of these inputs.
-            let f_exact = exact_area_for(T::from_f64(alpha).to_f64(), T::from_f64(beta).to_f64());
-            if let Some(f) = f_exact {
+            let (a32, b32) = (T::from_f64(alpha).to_f64(), T::from_f64(beta).to_f64());
+            if let Some(f) = exact_area_for(a32, b32) {
                 let p = sampler.pdf(smp.direction).to_f64();
-                if dir[2] > 1e-30 {
-                    pdf.add((p / (dir[2] / f) - 1.0).abs(), (alpha, beta));
+                if row.dir[2] > 1e-30 {
+                    pdf.add((p / (row.dir[2] / f) - 1.0).abs(), (alpha, beta));
                 }
             }
-            let (a32, b32) = (T::from_f64(alpha).to_f64(), T::from_f64(beta).to_f64());
-            let c = [b32.cos().max(0.0), 0.0, b32.sin()];
-            let e = [d[0] - c[0], d[1] - c[1], d[2] - c[2]];
-            let ang = 2.0 * ((e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt() / 2.0).asin();
-            if ang > a32 + 8.0 * T::EPSILON.to_f64() || d[2] < 0.0 {
+            if !in_cap(a32, b32, d, 8.0 * T::EPSILON.to_f64()) || d[2] < 0.0 {
                 outside += 1;
             }
             max_it = max_it.max(smp.iterations);
@@ -258,11 +214,7 @@ fn exact_area_for(alpha: f64, beta: f64) -> Option<f64> {
     thread_local! {
         static ROWS: Vec<AreaRow> = area_rows();
     }
-    ROWS.with(|rows| {
-        rows.iter()
-            .find(|r| r.alpha == alpha && r.beta == beta)
-            .map(|r| r.area)
-    })
+    ROWS.with(|rows| projcap_testkit::exact_area_for(rows, alpha, beta))
 }
 
 /// Root-finder statistics for caps drawn uniformly from the whole domain

@@ -122,7 +122,9 @@ fn accuracy<T: Scalar>(
             s.direction.z.to_f64(),
         );
         let (sb, cb) = c64.sin_cos_beta();
-        if d.x * cb + d.z * sb < c64.sin_cos_alpha().1 - 16.0 * f32::EPSILON as f64 || d.z < 0.0 {
+        let sines = (c64.sin_cos_alpha().1, sb, cb);
+        let eps = f32::EPSILON as f64;
+        if projcap_testkit::check_direction(sines, [d.x, d.y, d.z], eps, true).is_err() {
             outside += 1;
         }
         let Some([si, ti]) = exact.invert(d) else {
