@@ -107,16 +107,18 @@ impl<T: Scalar> ParallelMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
-        let plan = match cap.visibility() {
-            Visibility::Hidden => Plan::Hidden,
-            Visibility::Full => Plan::Full,
-            _ => Self::set_up_partial(&cap),
-        };
-        Self {
+        let mut map = Self {
             cap,
-            plan,
+            plan: match cap.visibility() {
+                Visibility::Full => Plan::Full,
+                _ => Plan::Hidden,
+            },
             options: RootOptions::default(),
+        };
+        if cap.is_partially_visible() {
+            map.plan = Self::set_up_partial(&map.cap);
         }
+        map
     }
 
     /// The partially visible cap's plan: A(φ_u) and the end slopes of an

@@ -158,18 +158,22 @@ impl<T: Scalar> RadialMap<T> {
         let (sa, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
         let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
+        // The plan is written in place: a partial cap's is set by
+        // `set_up_lune_part` into the map (returning it by value would copy
+        // the largest variant for every cap).
         let mut map = Self {
             cap,
             one_minus_xe2,
             sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
-            plan: Plan::Hidden,
+            plan: match cap.visibility() {
+                Visibility::Full => Plan::Full,
+                _ => Plan::Hidden,
+            },
             options: RootOptions::default(),
         };
-        map.plan = match cap.visibility() {
-            Visibility::Hidden => Plan::Hidden,
-            Visibility::Full => Plan::Full,
-            _ => map.set_up_lune_part(),
-        };
+        if cap.is_partially_visible() {
+            map.set_up_lune_part();
+        }
         map
     }
 
@@ -194,7 +198,7 @@ impl<T: Scalar> RadialMap<T> {
     /// chart, with the slopes at the chart ends and the first-guess models
     /// of `solve_lune`.
     #[inline(never)]
-    fn set_up_lune_part(&self) -> Plan<T> {
+    fn set_up_lune_part(&mut self) {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
@@ -220,15 +224,19 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 psi_l.sin_cos()
             };
-            return Plan::EllipseAndLune(EllipseLunePlan {
+            self.plan = Plan::EllipseAndLune(EllipseLunePlan {
                 tangency,
                 psi_max: psi_l,
                 k: self.circle_angle_eval(psi_l, sp, cp).0,
             });
+            return;
         }
-        let lune = |chart| Plan::Lune(LunePlan { tangency, chart });
         if let Some(series) = self.fit_chi_series() {
-            return lune(LuneChart::Chi(series));
+            self.plan = Plan::Lune(LunePlan {
+                tangency,
+                chart: LuneChart::Chi(series),
+            });
+            return;
         }
         // Lune only: A_r'(0) = ½ (r_C − r_E)(r_C + r_E) at θ = 0:
         // r_C = 1 − x_e, r_E = a_x, r_C − r_E = 1 − cos(α + β) =
@@ -247,7 +255,11 @@ impl<T: Scalar> RadialMap<T> {
             } else {
                 T::ZERO
             };
-            return lune(LuneChart::Theta { shape });
+            self.plan = Plan::Lune(LunePlan {
+                tangency,
+                chart: LuneChart::Theta { shape },
+            });
+            return;
         }
         let (a, d_quarter, _) = self.lune_part_eval(self.ray(quarter));
         let mut theta_model = [T::ZERO; 4];
@@ -269,12 +281,15 @@ impl<T: Scalar> RadialMap<T> {
         }
         let span = half_f - a;
         let tip = (span > T::ZERO).then(|| self.set_up_tip_chart(half_f, span, d_quarter));
-        lune(LuneChart::ThetaAndTip(ThetaAndTip {
-            density_at_0,
-            area_quarter: a,
-            theta_model,
-            tip,
-        }))
+        self.plan = Plan::Lune(LunePlan {
+            tangency,
+            chart: LuneChart::ThetaAndTip(ThetaAndTip {
+                density_at_0,
+                area_quarter: a,
+                theta_model,
+                tip,
+            }),
+        });
     }
 
     /// The same map with other root-finder settings (an opt-in speed for
