@@ -6,10 +6,9 @@
 //! at small angles, and these keep it (a few ulps, below).
 //!
 //! *Method.* micromath's own sin, cos and atan2 (`micromath::F32Ext`,
-//! measured here within 1.1e-3 and 2.8e-3 absolute) are relative-accurate
-//! nowhere near their zeros: its sine was 1.3 % off at x = 10⁻³ and its
-//! arctangent 6 % at a ratio of 10⁻³, and the areas of tiny caps built on
-//! them up to 26 % (§9 needs relative accuracy at small angles). So
+//! accurate to about 1e-3 absolute) are not relative-accurate near their
+//! zeros, where §9 needs relative accuracy (the small angles of tiny caps).
+//! So
 //! this scalar evaluates them as short Taylor polynomials in plain f32 —
 //! no f64 anywhere, which is what makes libm's sinf slow on an FPU without
 //! double precision — and keeps micromath only as the fallback outside
@@ -45,10 +44,9 @@ use micromath::F32Ext;
 
 /// sin d for |d| ≤ π/4 (Taylor to d⁹, truncation below 2.5e-9 relative;
 /// see the module documentation). The same series as the set-up's
-/// `special::sin_cos_quadrant`, kept here with f32 literals: through the
-/// generic `special::horner` (f64 coefficients) this scalar's cone took
-/// 13 246 instead of 5 095 ticks on the Cortex-M4F (`embedded/icount.sh`),
-/// whose f64-to-f32 conversions are library calls.
+/// `special::sin_cos_quadrant`, kept here with f32 literals: the generic
+/// `special::horner` takes f64 coefficients, and on an FPU without f64 each
+/// conversion to f32 is a library call (figures in the performance log).
 #[inline]
 fn sin_small(d: f32) -> f32 {
     let u = d * d;
@@ -359,8 +357,8 @@ mod tests {
     }
 
     /// The projected area of tiny, grazing and thin caps within 1e-6 of the
-    /// f64 one (micromath's own trigonometry was up to 26 % off), and samples
-    /// inside the cap.
+    /// f64 one (micromath's own trigonometry, relative-inaccurate near zero,
+    /// fails this), and samples inside the cap.
     #[test]
     fn caps_are_accurate_with_fast_trigonometry() {
         let mut worst = 0.0f64;

@@ -59,10 +59,9 @@ pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
 /// [`lune_end_model`]: two Newton steps on (1 − v)³ P(v) = 1 − g from the
 /// pure closure's v = 1 − (1 − g)^(1/3), each clamped to [0, 1] and skipped
 /// where the model is not decreasing. No transcendental function but one
-/// cube root. A third step brings the guess from within 3e-4 to within
-/// 1e-5 of the model's root on thin lunes, but its latency (every later
-/// operation of the sample waits on it) cost more than the evaluations it
-/// saved: f32 lunes 1.001 → 1.000 evaluations per sample, +10 % in time.
+/// cube root. Two steps, not three: a third would sit on every sample's
+/// critical path (every later operation waits on it) to save an evaluation
+/// only rarely (the performance log's "measured and not kept").
 #[inline]
 pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
     let target = T::ONE - g.clamp01();

@@ -17,9 +17,7 @@
 //! (`tools/fit_x_plus_sin_root.py`: least maximum relative error against
 //! the root at 40 digits) are within 8.7e-9 relative, under a tenth of an
 //! f32 ulp. A sample's chain then has no sine, cosine, step or division
-//! before its point, and a cube root only beyond 0.6π (f32 full caps of the
-//! parallel map −26 % in time against the guess, sin/cos pair and Halley
-//! step below, which f32 used before).
+//! before its point, and a cube root only beyond 0.6π.
 //!
 //! *Method (f64 and wider; f32 on targets without f64 in hardware).* The
 //! first guess φ₀: up to c = 3π/4 (three quarters of the

@@ -60,11 +60,10 @@ impl<T: Scalar> RadialMap<T> {
     /// θ crowds towards π/2 where |sin β| ≪ sin α (tan θ = tan χ/|sin β|),
     /// but there dθ/dχ = |sin β|/n² has poles at tan χ = ±i |sin β| near
     /// the interval, and the series is not kept. Tried only where it can be
-    /// kept: f32-class precision (the f64 tails measured 10⁻¹¹ at best, far
-    /// above 200ε) and |sin β| ≥ 0.62 sin α (in f32 the series was kept on
-    /// none of 200 caps α ∈ (0, 1.55] at β = −0.61α, on 118 at −0.62α and
-    /// on all at −0.65α and beyond; measured tails 10⁻⁴ at −0.5α, 2·10⁻⁶
-    /// at −0.7α for every α).
+    /// kept: f32-class precision (an f64 tail cannot reach 200ε: the
+    /// integrand's poles near the interval bound it near 10⁻¹¹) and
+    /// |sin β| ≥ 0.62 sin α, the edge below which the f32 tail test fails
+    /// (the performance log has the survey behind it).
     ///
     /// With it, the first guess's model ([`lune_end_model`]): the lune's
     /// area is odd in χ and closes like (φ_u − χ)³; in x = χ · scale − 1

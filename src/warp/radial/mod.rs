@@ -181,7 +181,7 @@ impl<T: Scalar> RadialMap<T> {
     #[inline]
     #[must_use]
     pub fn plan(&self) -> RadialPlan {
-        match self.plan {
+        match &self.plan {
             Plan::Hidden => RadialPlan::Hidden,
             Plan::Full => RadialPlan::Full,
             Plan::EllipseAndLune(_) => RadialPlan::EllipseAndLune,
@@ -320,7 +320,7 @@ impl<T: Scalar> RadialMap<T> {
     pub fn partial_area(&self, theta: T) -> T {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
-        match self.plan {
+        match &self.plan {
             Plan::Hidden => T::ZERO,
             Plan::Full => T::HALF * axay * self.chi(self.ray(theta)),
             Plan::EllipseAndLune(plan) => {
@@ -403,7 +403,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 converged,
             })
         };
-        match self.plan {
+        match &self.plan {
             Plan::Hidden => None,
             Plan::Full => {
                 // χ = π g, with sin χ taken from the complement near π.
@@ -420,7 +420,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             Plan::EllipseAndLune(plan) => {
                 let target = g * half_f;
                 if target <= plan.k || !(axay > T::ZERO) {
-                    let (ray, it, ok) = self.solve_circle_angle(&plan, target);
+                    let (ray, it, ok) = self.solve_circle_angle(plan, target);
                     let rs = s.sqrt();
                     let r = rs * ray.r_c;
                     let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
@@ -447,7 +447,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             }
             Plan::Lune(plan) => {
                 let target = g * half_f;
-                let (ray, it, ok) = self.solve_lune(&plan, target);
+                let (ray, it, ok) = self.solve_lune(plan, target);
                 let er = self.ellipse_ray(ray);
                 let r_e = er.r_e;
                 let span = self.lune_gap(ray, er) * (ray.r_c + r_e); // r_C² − r_E²
@@ -504,7 +504,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             let v = ay / e.semi_y;
             (v.atan2(u), u * u + v * v)
         };
-        let (area, s) = match self.plan {
+        let (area, s) = match &self.plan {
             Plan::Hidden | Plan::Full => {
                 let (chi, s) = ellipse_polar();
                 (T::HALF * axay * chi, s)
@@ -557,14 +557,14 @@ mod tests {
     /// The plan's parts the tests look into.
     impl<T: Scalar> RadialMap<T> {
         fn theta_max(&self) -> T {
-            match self.plan {
+            match &self.plan {
                 Plan::EllipseAndLune(p) => p.tangency.theta_max,
                 Plan::Lune(p) => p.tangency.theta_max,
                 _ => T::ZERO,
             }
         }
         fn chi_series(&self) -> Option<ChiSeries<T>> {
-            match self.plan {
+            match &self.plan {
                 Plan::Lune(LunePlan {
                     chart: LuneChart::Chi(cs),
                     ..
@@ -573,7 +573,7 @@ mod tests {
             }
         }
         fn theta_and_tip(&self) -> Option<ThetaAndTip<T>> {
-            match self.plan {
+            match &self.plan {
                 Plan::Lune(LunePlan {
                     chart: LuneChart::ThetaAndTip(tt),
                     ..

@@ -46,19 +46,19 @@ impl<T: Scalar> RadialMap<T> {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.cap.projected_solid_angle() * T::HALF;
         let theta_max = plan.tangency.theta_max;
-        let (hi, guess) = match plan.chart {
-            LuneChart::Chi(cs) => return self.solve_chi(target, &cs),
+        let (hi, guess) = match &plan.chart {
+            LuneChart::Chi(cs) => return self.solve_chi(target, cs),
             LuneChart::Theta { shape } => {
                 let frac = if total > T::ZERO {
                     (target / total).clamp01()
                 } else {
                     T::ZERO
                 };
-                (theta_max, theta_max * cubic_end_guess(frac, shape))
+                (theta_max, theta_max * cubic_end_guess(frac, *shape))
             }
-            LuneChart::ThetaAndTip(tt) => match tt.tip {
+            LuneChart::ThetaAndTip(tt) => match &tt.tip {
                 Some(tip) if !(target <= tt.area_quarter) => {
-                    return self.solve_tip(&tip, total, tt.area_quarter, target)
+                    return self.solve_tip(tip, total, tt.area_quarter, target)
                 }
                 _ => {
                     let top = tt.area_quarter;

@@ -151,10 +151,9 @@ impl<T: Scalar> RadialMap<T> {
 }
 
 /// Where [`TipKnots::place`] cuts the interval at the tip (0, x₁): at
-/// x₁/8, close to the tip, where the cube-root interpolant bends most
-/// (measured on the radial map's lunes, α ∈ [0.01, 0.5], in its tip chart:
-/// evaluations per sample 1.006 / 1.85 in f32 / f64 at x₁/8, 1.023 / 1.85
-/// at x₁/4, 1.062 / 1.80 at the midpoint; f32 decides).
+/// x₁/8, close to the tip, where the cube-root interpolant bends most (the
+/// cut that left the fewest f32 evaluations a sample; the performance log
+/// has the comparison).
 const TIP_CUT: f64 = 0.125;
 
 /// First guesses for the inverse of an area that closes like the cube of
