@@ -568,7 +568,7 @@ mod tests {
                 Plan::Lune(LunePlan {
                     chart: LuneChart::Chi(cs),
                     ..
-                }) => Some(cs),
+                }) => Some(*cs),
                 _ => None,
             }
         }
@@ -577,7 +577,7 @@ mod tests {
                 Plan::Lune(LunePlan {
                     chart: LuneChart::ThetaAndTip(tt),
                     ..
-                }) => Some(tt),
+                }) => Some(*tt),
                 _ => None,
             }
         }
