@@ -62,3 +62,22 @@ fn every_cited_section_is_a_heading_of_docs_math() {
     }
     assert!(missing.is_empty(), "unresolved: {missing:?}");
 }
+
+/// Every path a section's "*Code:*" line names exists, so that the step
+/// from a § to its code cannot go stale.
+#[test]
+fn every_code_path_of_docs_math_exists() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let spec = fs::read_to_string(root.join("docs/math.md")).unwrap();
+    let mut checked = 0;
+    for line in spec.lines().filter(|l| l.starts_with("*Code:*")) {
+        for (i, part) in line.split('`').enumerate() {
+            // Odd pieces are inside backticks; paths have a slash.
+            if i % 2 == 1 && part.contains('/') {
+                assert!(root.join(part).exists(), "{part} (in: {line})");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 25, "{checked} paths checked");
+}
