@@ -44,15 +44,37 @@ pub fn x_minus_sin<T: Scalar>(x: T) -> T {
 mod tests {
     use super::x_minus_sin;
 
+    /// x − sin x on both sides of the switch at 1, against mpmath at 40
+    /// digits (the inputs are the f64 values written, converted exactly):
+    /// within 2 ulps in f64 and in f32.
     #[test]
-    fn matches_direct_difference_where_that_is_accurate() {
-        for &x in &[1.0f64, 1.5, 2.0, 3.0, 6.0] {
-            assert_eq!(x_minus_sin(x), x - x.sin());
+    fn matches_mpmath_on_both_branches() {
+        let truth: [(f64, f64); 9] = [
+            (1e-3, 1.666_666_583_333_335_421_543_69e-10),
+            (0.1, 1.665_833_531_718_477_209_182_553e-4),
+            (0.5, 2.057_446_139_579_699_972_671_206e-2),
+            (0.999_999, 0.158_528_555_494_830_083_670_680_1),
+            (1.0, 0.158_529_015_192_103_493_347_497_7),
+            (1.5, 0.502_505_013_395_945_569_058_276_6),
+            (2.0, 1.090_702_573_174_318_304_603_98),
+            (3.0, 2.858_879_991_940_132_777_899_255),
+            (6.0, 6.279_415_498_198_925_872_811_555),
+        ];
+        for (x, t) in truth {
+            let got = x_minus_sin(x);
+            assert!(
+                ((got - t) / t).abs() <= 2.0 * f64::EPSILON,
+                "f64 {x}: {got} against {t}"
+            );
+            let x32 = x as f32;
+            if x32 as f64 == x {
+                let got = x_minus_sin(x32) as f64;
+                assert!(
+                    ((got - t) / t).abs() <= 2.0 * f32::EPSILON as f64,
+                    "f32 {x}: {got} against {t}"
+                );
+            }
         }
-        // Just below the switch, the series agrees with the direct form to the
-        // precision the direct form has there.
-        let x = 0.999_999_f64;
-        assert!((x_minus_sin(x) - (x - x.sin())).abs() < 1e-15);
     }
 
     #[test]
