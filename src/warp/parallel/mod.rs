@@ -392,14 +392,14 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// formed without cancellation (`ellipse_chord_point`, `partial_point`),
     /// so that z keeps full relative precision near the horizon (§4).
     fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
-        if self.plan == Plan::Hidden {
+        if matches!(self.plan, Plan::Hidden) {
             return None;
         }
         let s = u[0].clamp01();
         let t = u[1].clamp01();
         let tp = T::TWO * t - T::ONE;
         let g = tp.abs();
-        if self.plan == Plan::Full {
+        if matches!(self.plan, Plan::Full) {
             // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π, with
             // the remainder 1 − g = 2 min(t, 1 − t) exact.
             let one_minus_g = T::TWO * t.min(T::ONE - t);
@@ -448,7 +448,7 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// t = ½ + sign(y) A(|y|)/F; s = (x − x_min)/(x_max − x_min), formed as
     /// ((ρ − x_min) − (ρ − x))/w with ρ − x = z²/(ρ + x) (§4).
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
-        if self.plan == Plan::Hidden || !direction.is_finite() {
+        if matches!(self.plan, Plan::Hidden) || !direction.is_finite() {
             return None;
         }
         let (sa, _) = self.cap.sin_cos_alpha();

@@ -52,7 +52,7 @@ impl<T: Scalar> ParallelMap<T> {
         let (sb, cb) = self.cap.sin_cos_beta();
         let xi = (T::ONE - T::TWO * s) * cp;
         let two_rest = T::TWO * (T::ONE - s) * cp;
-        let zd = if self.plan == Plan::Full {
+        let zd = if matches!(self.plan, Plan::Full) {
             let one_plus_xi = sp * sp / (T::ONE + cp) + two_rest;
             (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_plus_xi
         } else {

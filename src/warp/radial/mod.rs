@@ -473,7 +473,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
     /// s = (r² − r_min²)/(r_max² − r_min²) (§5); inside the ellipse s = r'²
     /// and χ directly; in the lune 1 − s from the direction's z.
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
-        if self.plan == Plan::Hidden || !direction.is_finite() {
+        if matches!(self.plan, Plan::Hidden) || !direction.is_finite() {
             return None;
         }
         let e = self.cap.ellipse();
