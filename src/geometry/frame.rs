@@ -76,6 +76,34 @@ impl<T: Scalar> Vec3<T> {
     }
 }
 
+/// From a `mint` vector (feature `mint`): glam's, nalgebra's and cgmath's
+/// vectors convert into `mint::Vector3` and so into `Vec3`, field by field.
+#[cfg(feature = "mint")]
+impl<T> From<mint::Vector3<T>> for Vec3<T> {
+    #[inline]
+    fn from(v: mint::Vector3<T>) -> Self {
+        Vec3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
+    }
+}
+
+/// Into a `mint` vector (feature `mint`): the inverse of
+/// `From<mint::Vector3<T>>`.
+#[cfg(feature = "mint")]
+impl<T> From<Vec3<T>> for mint::Vector3<T> {
+    #[inline]
+    fn from(v: Vec3<T>) -> Self {
+        mint::Vector3 {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
+    }
+}
+
 impl<T: Scalar> Add for Vec3<T> {
     type Output = Self;
     #[inline]

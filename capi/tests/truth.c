@@ -1,0 +1,182 @@
+/*
+ * The C ABI against the committed truth (tests/data/sample_truth.csv:
+ * mpmath's exact images of (s, t) under both maps) and the documented error
+ * codes. Usage: truth SAMPLE_TRUTH.csv AREA_TRUTH.csv. Exits non-zero on any
+ * failure and prints one summary line.
+ */
+#include "projcap.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures = 0, checks = 0;
+
+#define CHECK(cond, ...)                                                     \
+    do {                                                                     \
+        checks++;                                                            \
+        if (!(cond)) {                                                       \
+            if (failures < 20) {                                             \
+                fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__);         \
+                fprintf(stderr, __VA_ARGS__);                                \
+                fprintf(stderr, "\n");                                       \
+            }                                                                \
+            failures++;                                                      \
+        }                                                                    \
+    } while (0)
+
+/* Largest absolute difference of two directions' components. */
+static double dist(double ax, double ay, double az, double bx, double by, double bz) {
+    double d = fabs(ax - bx);
+    if (fabs(ay - by) > d) d = fabs(ay - by);
+    if (fabs(az - bz) > d) d = fabs(az - bz);
+    return d;
+}
+
+/* Components of the direction within 1e-5 of the exact image in f32
+ * (measured 3.9e-6) and 1e-12 in f64; the inverse round trip within 1e-4
+ * in f32 (an f32 direction resolves a cap of radius alpha only to about
+ * eps/alpha: 2.6e-5 for the sun-sized caps of the table; measured 2.1e-5)
+ * and 1e-9 in f64 (measured 4e-14). */
+#define TOL_DIR_F 1e-5
+#define TOL_DIR_D 1e-12
+#define TOL_ST_F 1e-4
+#define TOL_ST_D 1e-9
+
+static int rows = 0, f64_skipped = 0;
+static double worst_f = 0, worst_d = 0, worst_st_f = 0, worst_st_d = 0;
+
+static void sample_row(int radial, double alpha, double beta, double s, double t,
+                       double x, double y, double z) {
+    /* f64: the table's inputs are f32 values, and f32's rounded pi/2 is
+     * above f64's: that elevation is outside the f64 domain (the documented
+     * error), and the row is judged in f32 alone. */
+    projcap_cap_d cap_d;
+    int rc = projcap_cap_from_angles_d(alpha, beta, &cap_d);
+    if (rc == PROJCAP_ERROR_ELEVATION && fabs(beta) > 1.5707963267948966) {
+        f64_skipped++;
+        goto single;
+    }
+    CHECK(rc == PROJCAP_OK, "cap_d %g %g", alpha, beta);
+    projcap_vec3d d;
+    double st_d[2];
+    int r;
+    if (radial) {
+        projcap_radial_d m;
+        CHECK(projcap_radial_new_d(&cap_d, &m) == PROJCAP_OK, "radial_new_d");
+        r = projcap_radial_sample_d(&m, s, t, &d);
+        CHECK(r == PROJCAP_OK, "radial_sample_d %d", r);
+        CHECK(projcap_radial_invert_d(&m, d, st_d) == PROJCAP_OK, "radial_invert_d");
+        CHECK(projcap_radial_pdf_d(&m, d) > 0.0, "radial_pdf_d");
+    } else {
+        projcap_parallel_d m;
+        CHECK(projcap_parallel_new_d(&cap_d, &m) == PROJCAP_OK, "parallel_new_d");
+        r = projcap_parallel_sample_d(&m, s, t, &d);
+        CHECK(r == PROJCAP_OK, "parallel_sample_d %d", r);
+        CHECK(projcap_parallel_invert_d(&m, d, st_d) == PROJCAP_OK, "parallel_invert_d");
+        double f = projcap_cap_projected_solid_angle_d(&cap_d);
+        double pdf = projcap_parallel_pdf_d(&m, d);
+        CHECK(fabs(pdf * f / d.z - 1.0) < 1e-9 || d.z < 1e-300, "pdf_d %g", pdf);
+        CHECK(projcap_parallel_weight_d(&m, d) == f, "weight_d");
+    }
+    double e = dist(d.x, d.y, d.z, x, y, z);
+    if (e > worst_d) worst_d = e;
+    CHECK(e <= TOL_DIR_D, "f64 %s alpha=%.17g beta=%.17g s=%g t=%g: off by %g",
+          radial ? "radial" : "parallel", alpha, beta, s, t, e);
+    double est = fmax(fabs(st_d[0] - s), fabs(st_d[1] - t));
+    if (est > worst_st_d) worst_st_d = est;
+single:;
+    /* f32 */
+    projcap_cap_f cap_f;
+    CHECK(projcap_cap_from_angles_f((float)alpha, (float)beta, &cap_f) == PROJCAP_OK, "cap_f");
+    projcap_vec3f v;
+    float st_f[2];
+    if (radial) {
+        projcap_radial_f m;
+        CHECK(projcap_radial_new_f(&cap_f, &m) == PROJCAP_OK, "radial_new_f");
+        CHECK(projcap_radial_sample_f(&m, (float)s, (float)t, &v) == PROJCAP_OK, "radial_sample_f");
+        CHECK(projcap_radial_invert_f(&m, v, st_f) == PROJCAP_OK, "radial_invert_f");
+    } else {
+        projcap_parallel_f m;
+        CHECK(projcap_parallel_new_f(&cap_f, &m) == PROJCAP_OK, "parallel_new_f");
+        CHECK(projcap_parallel_sample_f(&m, (float)s, (float)t, &v) == PROJCAP_OK, "parallel_sample_f");
+        CHECK(projcap_parallel_invert_f(&m, v, st_f) == PROJCAP_OK, "parallel_invert_f");
+    }
+    e = dist(v.x, v.y, v.z, x, y, z);
+    if (e > worst_f) worst_f = e;
+    CHECK(e <= TOL_DIR_F, "f32 %s alpha=%.9g beta=%.9g s=%g t=%g: off by %g",
+          radial ? "radial" : "parallel", alpha, beta, s, t, e);
+    double est_f = fmax(fabs(st_f[0] - (float)s), fabs(st_f[1] - (float)t));
+    if (est_f > worst_st_f) worst_st_f = est_f;
+    rows++;
+}
+
+static void error_codes(void) {
+    projcap_cap_f cap;
+    projcap_frame_f frame;
+    CHECK(projcap_cap_from_angles_f(NAN, 0.1f, &cap) == PROJCAP_ERROR_NOT_FINITE, "NaN alpha");
+    CHECK(projcap_cap_from_angles_f(2.0f, 0.1f, &cap) == PROJCAP_ERROR_APERTURE, "alpha 2");
+    CHECK(projcap_cap_from_angles_f(0.3f, 2.0f, &cap) == PROJCAP_ERROR_ELEVATION, "beta 2");
+    CHECK(projcap_cap_from_angles_f(0.3f, 0.1f, NULL) == PROJCAP_ERROR_NULL, "null out");
+    projcap_vec3f o = {0, 0, 0}, n = {0, 0, 1}, c = {0.5f, 0, 0}, zero = {0, 0, 0};
+    CHECK(projcap_cap_from_sphere_f(o, n, c, 1.0f, &cap, &frame) == PROJCAP_ERROR_INSIDE_LIGHT, "inside");
+    CHECK(projcap_cap_from_sphere_f(o, zero, c, 0.1f, &cap, &frame) == PROJCAP_ERROR_DEGENERATE, "zero normal");
+    CHECK(projcap_cap_from_distant_f(n, c, 0.01f, &cap, &frame) == PROJCAP_OK, "distant");
+    /* A hidden cap: nothing to sample. */
+    projcap_cap_d hidden;
+    CHECK(projcap_cap_from_angles_d(0.1, -0.2, &hidden) == PROJCAP_OK, "hidden cap");
+    projcap_parallel_d pm;
+    CHECK(projcap_parallel_new_d(&hidden, &pm) == PROJCAP_OK, "hidden map");
+    projcap_vec3d d;
+    CHECK(projcap_parallel_sample_d(&pm, 0.5, 0.5, &d) == PROJCAP_NOTHING, "hidden sample");
+    CHECK(projcap_cap_projected_solid_angle_d(&hidden) == 0.0, "hidden F");
+    CHECK(projcap_parallel_sample_d(NULL, 0.5, 0.5, &d) == PROJCAP_ERROR_NULL, "null map");
+    CHECK(projcap_parallel_pdf_d(NULL, d) == 0.0, "null pdf");
+    /* A sphere light: the frame takes a local direction to world space,
+     * towards the light. */
+    projcap_vec3d od = {0, 0, 0}, nd = {0, 0, 1}, cd = {3, 1, 0.5};
+    projcap_cap_d sc;
+    projcap_frame_d fr;
+    CHECK(projcap_cap_from_sphere_d(od, nd, cd, 1.0, &sc, &fr) == PROJCAP_OK, "sphere");
+    projcap_cone_d cone;
+    CHECK(projcap_cone_new_d(&sc, &cone) == PROJCAP_OK, "cone");
+    CHECK(projcap_cone_sample_d(&cone, 0.0, 0.0, &d) == PROJCAP_OK, "cone sample");
+    projcap_vec3d w = projcap_frame_to_world_d(&fr, d);
+    double len = sqrt(cd.x * cd.x + cd.y * cd.y + cd.z * cd.z);
+    double cosang = (w.x * cd.x + w.y * cd.y + w.z * cd.z) / len;
+    /* s = 0 is the cone's centre: the direction to the light's centre. */
+    CHECK(fabs(cosang - 1.0) < 1e-12, "cone centre %g", cosang);
+}
+
+int main(int argc, char **argv) {
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s SAMPLE_TRUTH.csv\n", argv[0]);
+        return 2;
+    }
+    FILE *f = fopen(argv[1], "r");
+    if (!f) {
+        perror(argv[1]);
+        return 2;
+    }
+    char line[1024];
+    if (!fgets(line, sizeof line, f)) return 2; /* header */
+    while (fgets(line, sizeof line, f)) {
+        char map[16];
+        double a, b, s, t, x, y, z;
+        if (sscanf(line, "%15[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf", map, &a, &b, &s, &t, &x, &y, &z) != 8) {
+            CHECK(0, "unreadable row: %s", line);
+            continue;
+        }
+        sample_row(strcmp(map, "radial") == 0, a, b, s, t, x, y, z);
+    }
+    fclose(f);
+    error_codes();
+    CHECK(worst_st_f <= TOL_ST_F && worst_st_d <= TOL_ST_D, "round trip");
+    CHECK(rows > 5000 && f64_skipped <= 180, "%d rows, %d outside f64's domain", rows, f64_skipped);
+    printf("capi: %d truth rows (%d in f32 alone); worst direction error %.2e (f32) %.2e (f64), "
+           "worst round trip %.2e (f32) %.2e (f64)\n",
+           rows, f64_skipped, worst_f, worst_d, worst_st_f, worst_st_d);
+    printf("%d passed, %d failed\n", checks - failures, failures);
+    return failures == 0 ? 0 : 1;
+}
