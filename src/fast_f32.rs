@@ -119,6 +119,51 @@ fn sin_cos_f32(x: f32) -> (f32, f32) {
     (sign * s, c)
 }
 
+/// hypot(x, y) in plain f32: hi · sqrt(1 + (lo/hi)²) with hi = max(|x|, |y|),
+/// lo = min (no overflow or underflow of the squares; within 2 ulps).
+/// libm's hypotf works in f64 inside. Special cases: an infinite argument
+/// gives +∞ (also with NaN), else NaN gives NaN; hypot(0, 0) = 0.
+fn hypot_f32(x: f32, y: f32) -> f32 {
+    let (a, b) = (x.abs(), y.abs());
+    if a.is_infinite() || b.is_infinite() {
+        return f32::INFINITY;
+    }
+    if a.is_nan() || b.is_nan() {
+        return f32::NAN;
+    }
+    let (hi, lo) = if a >= b { (a, b) } else { (b, a) };
+    if hi == 0.0 {
+        return 0.0;
+    }
+    let r = lo / hi;
+    hi * libm::sqrtf(1.0 + r * r)
+}
+
+/// The cube root in plain f32: a seed from the exponent bits (within 6 %),
+/// then two Halley steps y ← y (y³ + 2a)/(2y³ + a), each cubing the
+/// relative error, to within 2 ulps (subnormals are scaled by 2²⁴ first).
+/// libm's cbrtf works in f64 inside. Special cases: ±0, ±∞ and NaN are
+/// returned as they are.
+fn cbrt_f32(x: f32) -> f32 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let a = x.abs();
+    // 2^24 and its cube root 2^8 (exact scalings of a subnormal).
+    let (a, unscale) = if a < f32::MIN_POSITIVE {
+        (a * 16_777_216.0, 1.0 / 256.0)
+    } else {
+        (a, 1.0)
+    };
+    // bits/3 plus a third of the exponent bias, tuned (0x2a5137a0).
+    let mut y = f32::from_bits(a.to_bits() / 3 + 0x2a51_37a0);
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * a) / (2.0 * y3 + a);
+    }
+    (y * unscale).copysign(x)
+}
+
 /// atan2(y, x) from atan of the ratio of the smaller to the larger of |y|
 /// and |x| (≤ 1, [`atan_unit`]) and the octant, with IEEE 754's special
 /// cases: two zeros give ±0 or ±π, two infinities ±π/4 or ±3π/4, a NaN NaN.
@@ -232,7 +277,7 @@ impl Scalar for FastF32 {
     }
     #[inline]
     fn cbrt(self) -> Self {
-        FastF32(libm::cbrtf(self.0))
+        FastF32(cbrt_f32(self.0))
     }
     #[inline]
     fn sin(self) -> Self {
@@ -257,7 +302,7 @@ impl Scalar for FastF32 {
     }
     #[inline]
     fn hypot(self, y: Self) -> Self {
-        FastF32(libm::hypotf(self.0, y.0))
+        FastF32(hypot_f32(self.0, y.0))
     }
     #[inline]
     fn copysign(self, sign: Self) -> Self {
@@ -289,6 +334,38 @@ mod tests {
             return (got as f64).abs() / f32::EPSILON as f64;
         }
         ((got as f64 - exact) / exact).abs() / f32::EPSILON as f64
+    }
+
+    /// The f32-only cube root and hypot against f64's libm: within 2 ulps
+    /// over magnitudes from subnormal to near overflow, and their special
+    /// cases.
+    #[test]
+    fn cbrt_and_hypot_are_accurate() {
+        let mut worst = (0.0f64, 0.0f64);
+        let mut x = 1e-44f32;
+        while x < 3e38 {
+            for v in [x, -x, x * 1.37] {
+                let e = ulps(super::cbrt_f32(v), (v as f64).cbrt());
+                worst.0 = worst.0.max(e);
+                for w in [v * 0.3, v * 1e-3, v * 7.0, 0.0] {
+                    let exact = (v as f64).hypot(w as f64);
+                    // (A subnormal result has fewer bits than ε counts.)
+                    if exact >= f32::MIN_POSITIVE as f64 && exact <= f32::MAX as f64 {
+                        let h = super::hypot_f32(v, w);
+                        worst.1 = worst.1.max(ulps(h, exact));
+                    }
+                }
+            }
+            x *= 1.9;
+        }
+        assert!(worst.0 <= 2.0 && worst.1 <= 2.0, "{worst:?}");
+        assert!(ulps(super::cbrt_f32(-8.0), -2.0) <= 2.0);
+        assert!(super::cbrt_f32(f32::NAN).is_nan());
+        assert_eq!(super::cbrt_f32(f32::NEG_INFINITY), f32::NEG_INFINITY);
+        assert_eq!(super::hypot_f32(f32::INFINITY, f32::NAN), f32::INFINITY);
+        assert!(super::hypot_f32(1.0, f32::NAN).is_nan());
+        assert_eq!(super::hypot_f32(0.0, -0.0), 0.0);
+        assert!(ulps(super::hypot_f32(2e38, 2e38), 2e38f32 as f64 * 2f64.sqrt()) <= 2.0);
     }
 
     /// sin and cos within a few ulps, relative, on |x| ≤ 9π/4: a uniform

@@ -355,6 +355,23 @@ mod backend {
     }
 }
 
+/// Whether the target has f64 arithmetic in hardware (64-bit CPUs and
+/// wasm): there an f64 constant or a conversion costs what an f32 one does.
+/// Elsewhere (32-bit Arm and RISC-V microcontrollers, GPUs) f64 is emulated
+/// or slow, and f32 code keeps to f32 (`special::Table`, the ellipse
+/// slice's fits, §17).
+pub(crate) const F64_IN_HARDWARE: bool = cfg!(any(
+    target_arch = "x86_64",
+    target_arch = "x86",
+    target_arch = "aarch64",
+    target_arch = "wasm32",
+    target_arch = "wasm64",
+    target_arch = "riscv64",
+    target_arch = "powerpc64",
+    target_arch = "loongarch64",
+    target_arch = "s390x"
+));
+
 /// Whether T has about f32's precision (ε > 1e-10: `f32` and `FastF32`),
 /// the class whose fits, polynomials and series thresholds the crate tunes
 /// for f32 rounding.

@@ -22,12 +22,12 @@
 //! *Special cases.* y ≤ 0 and NaN give 0; y > ½ with x ≤ 0 gives π/2 − y
 //! (x is clamped at 0).
 
-use super::{horner, x_minus_sin};
+use super::{x_minus_sin, Table};
 use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::Scalar;
 
 /// (asin y − y)/y³ on u = y² ∈ [0, ¼], degree 5 (f32).
-const COEFFS_5: [f64; 6] = [
+const COEFFS_5: Table<6> = table![
     0.166_666_663_374_309_07,
     0.075_000_945_434_974_23,
     0.044_599_401_528_512_18,
@@ -37,7 +37,7 @@ const COEFFS_5: [f64; 6] = [
 ];
 
 /// The same, degree 12 (f64 and wider).
-const COEFFS_12: [f64; 13] = [
+const COEFFS_12: Table<13> = table![
     0.166_666_666_666_666_68,
     0.074_999_999_999_984_33,
     0.044_642_857_146_355_43,
@@ -64,12 +64,12 @@ pub fn asin_minus_x<T: Scalar>(y: T, x: T) -> T {
     // arctangent path: the polynomials are fitted to f64's rounding.
     if y <= T::HALF && is_at_most_f64::<T>() {
         let u = y * y;
-        let coeffs: &[f64] = if is_f32_class::<T>() {
-            &COEFFS_5
+        let poly = if is_f32_class::<T>() {
+            COEFFS_5.horner(u)
         } else {
-            &COEFFS_12
+            COEFFS_12.horner(u)
         };
-        return y * u * horner(coeffs, u);
+        return y * u * poly;
     }
     x_minus_sin(y.atan2(x.max(T::ZERO)))
 }

@@ -13,17 +13,36 @@
 //! *Special cases.* a = b gives 0; a NaN bound or a NaN integrand value gives
 //! NaN (callers pass finite brackets).
 
-use super::sin_cos_quadrant;
+use super::{sin_cos_quadrant, Table};
 use crate::Scalar;
 
 /// Positive nodes of the 12-point rule on [−1, 1]; the rule is symmetric.
-pub(crate) const NODES_12: [f64; 6] = [
+pub(crate) const NODES_12: Table<6> = table![
     0.125_233_408_511_468_9,
     0.367_831_498_998_180_2,
     0.587_317_954_286_617_5,
     0.769_902_674_194_304_7,
     0.904_117_256_370_474_8,
     0.981_560_634_246_719_2,
+];
+
+/// 1 − xᵢ and 1 + xᵢ of the nodes above, formed in f64 (the node angles
+/// h (1 ∓ xᵢ) of `node_sin_cos_12`).
+const ONE_MINUS_NODES_12: Table<6> = table![
+    1.0 - NODES_12.f64[0],
+    1.0 - NODES_12.f64[1],
+    1.0 - NODES_12.f64[2],
+    1.0 - NODES_12.f64[3],
+    1.0 - NODES_12.f64[4],
+    1.0 - NODES_12.f64[5],
+];
+const ONE_PLUS_NODES_12: Table<6> = table![
+    1.0 + NODES_12.f64[0],
+    1.0 + NODES_12.f64[1],
+    1.0 + NODES_12.f64[2],
+    1.0 + NODES_12.f64[3],
+    1.0 + NODES_12.f64[4],
+    1.0 + NODES_12.f64[5],
 ];
 
 /// sin and cos at the 12 nodes of the rule on [0, 2h] (h ≤ π/4): the
@@ -34,8 +53,8 @@ pub(crate) const NODES_12: [f64; 6] = [
 /// angle is below 0.991 · π/2, so every cosine is above 0.0145.
 #[inline]
 pub(crate) fn node_sin_cos_12<T: Scalar>(h: T) -> ([T; 12], [T; 12]) {
-    let [l0, l1, l2, l3, l4, l5] = NODES_12.map(|x| h * T::from_f64(1.0 - x));
-    let [u0, u1, u2, u3, u4, u5] = NODES_12.map(|x| h * T::from_f64(1.0 + x));
+    let [l0, l1, l2, l3, l4, l5] = ONE_MINUS_NODES_12.map::<T>().map(|c| h * c);
+    let [u0, u1, u2, u3, u4, u5] = ONE_PLUS_NODES_12.map::<T>().map(|c| h * c);
     let angles = [l0, l1, l2, l3, l4, l5, u0, u1, u2, u3, u4, u5];
     let mut s = [T::ZERO; 12];
     let mut c = [T::ZERO; 12];
@@ -46,7 +65,7 @@ pub(crate) fn node_sin_cos_12<T: Scalar>(h: T) -> ([T; 12], [T; 12]) {
 }
 
 /// Weights of the nodes above (each used twice).
-pub(crate) const WEIGHTS_12: [f64; 6] = [
+pub(crate) const WEIGHTS_12: Table<6> = table![
     0.249_147_045_813_402_7,
     0.233_492_536_538_354_6,
     0.203_167_426_723_065_73,
@@ -58,9 +77,9 @@ pub(crate) const WEIGHTS_12: [f64; 6] = [
 /// ∫ₐᵇ f(x) dx by a symmetric rule given by its positive nodes and their
 /// weights on [−1, 1].
 #[inline]
-fn integrate_symmetric<T: Scalar, F: FnMut(T) -> T>(
-    nodes: &[f64],
-    weights: &[f64],
+fn integrate_symmetric<T: Scalar, F: FnMut(T) -> T, const N: usize>(
+    nodes: &Table<N>,
+    weights: &Table<N>,
     a: T,
     b: T,
     mut f: F,
@@ -68,9 +87,9 @@ fn integrate_symmetric<T: Scalar, F: FnMut(T) -> T>(
     let half = (b - a) * T::HALF;
     let mid = a + half;
     let mut sum = T::ZERO;
-    for (&x, &w) in nodes.iter().zip(weights.iter()) {
-        let dx = half * T::from_f64(x);
-        sum += T::from_f64(w) * (f(mid - dx) + f(mid + dx));
+    for i in 0..N {
+        let dx = half * nodes.at::<T>(i);
+        sum += weights.at::<T>(i) * (f(mid - dx) + f(mid + dx));
     }
     sum * half
 }
@@ -82,9 +101,9 @@ pub fn integrate_12<T: Scalar, F: FnMut(T) -> T>(a: T, b: T, f: F) -> T {
 }
 
 /// Nodes of the 4-point rule on [−1, 1] (positive half).
-const NODES_4: [f64; 2] = [0.339_981_043_584_856_3, 0.861_136_311_594_052_6];
+const NODES_4: Table<2> = table![0.339_981_043_584_856_3, 0.861_136_311_594_052_6];
 /// Weights of the 4-point rule.
-const WEIGHTS_4: [f64; 2] = [0.652_145_154_862_546_1, 0.347_854_845_137_453_8];
+const WEIGHTS_4: Table<2> = table![0.652_145_154_862_546_1, 0.347_854_845_137_453_8];
 
 /// ∫ₐᵇ f(x) dx by the 4-point Gauss–Legendre rule (exact for degree ≤ 7),
 /// for short intervals over which f is smooth.

@@ -24,6 +24,7 @@
 //! coefficients, which [`PrimitiveSeries::tail`] reports as NaN (callers
 //! then reject the series).
 
+use super::Table;
 use crate::Scalar;
 
 /// (k + ½) wᵢ Pₖ(xᵢ) for k = 0..11 at the 6 positive nodes xᵢ of the 12-point
@@ -32,8 +33,8 @@ use crate::Scalar;
 /// transform aₖ = Σᵢ of these times fᵢ + f₋ᵢ (k even) or fᵢ − f₋ᵢ (k odd),
 /// as a table instead of a recurrence run at every set-up. Checked against
 /// the recurrence in the tests.
-const TRANSFORM: [[f64; 6]; 12] = [
-    [
+const TRANSFORM: [Table<6>; 12] = [
+    table![
         0.12457352290670134,
         0.1167462682691773,
         0.10158371336153287,
@@ -41,7 +42,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         0.05346966299765953,
         0.023587668193255706,
     ],
-    [
+    table![
         0.04680230065166328,
         0.1288288645796855,
         0.17898581616100084,
@@ -49,7 +50,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         0.1450285350254935,
         0.06945817965651971,
     ],
-    [
+    table![
         -0.29678077817478754,
         -0.17339738474149508,
         0.008844675081166865,
@@ -57,7 +58,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         0.1941328454625474,
         0.11147436671005088,
     ],
-    [
+    table![
         -0.15952627179834408,
         -0.3492228359004435,
         -0.26630156225322177,
@@ -65,7 +66,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         0.18394405305265749,
         0.14726459296691902,
     ],
-    [
+    table![
         0.35570350831598746,
         -0.054937638829706814,
         -0.36384861108283345,
@@ -73,7 +74,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         0.11211139191173693,
         0.17474514130949276,
     ],
-    [
+    table![
         0.2985484312028955,
         0.39456584681068096,
         -0.1353495014160114,
@@ -81,7 +82,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.008247895470202929,
         0.19221786265919977,
     ],
-    [
+    table![
         -0.34715378214889275,
         0.38058509091808257,
         0.26573067079623,
@@ -89,7 +90,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.15110587102212758,
         0.19845118176971444,
     ],
-    [
+    table![
         -0.4421139648302074,
         -0.16119975028982314,
         0.49263298871919053,
@@ -97,7 +98,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.28311122883287293,
         0.19274091629972961,
     ],
-    [
+    table![
         0.2795682318114095,
         -0.5614776561368405,
         0.3107737133375182,
@@ -105,7 +106,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.3710272263176733,
         0.17494820573185432,
     ],
-    [
+    table![
         0.5717002828877977,
         -0.2545070430409226,
         -0.1693419595535896,
@@ -113,7 +114,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.3894144208746051,
         0.1455128013282161,
     ],
-    [
+    table![
         -0.16046254536054033,
         0.42763805622507994,
         -0.5543681498504455,
@@ -121,7 +122,7 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.3268652502223019,
         0.10544099839163491,
     ],
-    [
+    table![
         -0.6711612378327245,
         0.6089769016633284,
         -0.49442267934928236,
@@ -129,6 +130,58 @@ const TRANSFORM: [[f64; 6]; 12] = [
         -0.18937270565563302,
         0.056268555635290936,
     ],
+];
+
+/// 1/(2j − 1) for j = 0..12 (j = 0 unused): the primitive's coefficients
+/// bⱼ = aⱼ₋₁/(2j − 1) − aⱼ₊₁/(2j + 3), as constants.
+const INV_2J_MINUS_1: Table<13> = table![
+    0.0,
+    1.0,
+    1.0 / 3.0,
+    1.0 / 5.0,
+    1.0 / 7.0,
+    1.0 / 9.0,
+    1.0 / 11.0,
+    1.0 / 13.0,
+    1.0 / 15.0,
+    1.0 / 17.0,
+    1.0 / 19.0,
+    1.0 / 21.0,
+    1.0 / 23.0,
+];
+
+/// 1/(2j + 3) for j = 0..12.
+const INV_2J_PLUS_3: Table<13> = table![
+    1.0 / 3.0,
+    1.0 / 5.0,
+    1.0 / 7.0,
+    1.0 / 9.0,
+    1.0 / 11.0,
+    1.0 / 13.0,
+    1.0 / 15.0,
+    1.0 / 17.0,
+    1.0 / 19.0,
+    1.0 / 21.0,
+    1.0 / 23.0,
+    1.0 / 25.0,
+    1.0 / 27.0,
+];
+
+/// P‴ⱼ(1) = (j − 2)(j − 1) j (j + 1)(j + 2)(j + 3)/48 for j = 0..12.
+const THIRD_DERIVATIVE_AT_1: Table<13> = table![
+    0.0,
+    0.0,
+    0.0,
+    1.0 * 2.0 * 3.0 * 4.0 * 5.0 * 6.0 / 48.0,
+    2.0 * 3.0 * 4.0 * 5.0 * 6.0 * 7.0 / 48.0,
+    3.0 * 4.0 * 5.0 * 6.0 * 7.0 * 8.0 / 48.0,
+    4.0 * 5.0 * 6.0 * 7.0 * 8.0 * 9.0 / 48.0,
+    5.0 * 6.0 * 7.0 * 8.0 * 9.0 * 10.0 / 48.0,
+    6.0 * 7.0 * 8.0 * 9.0 * 10.0 * 11.0 / 48.0,
+    7.0 * 8.0 * 9.0 * 10.0 * 11.0 * 12.0 / 48.0,
+    8.0 * 9.0 * 10.0 * 11.0 * 12.0 * 13.0 / 48.0,
+    9.0 * 10.0 * 11.0 * 12.0 * 13.0 * 14.0 / 48.0,
+    10.0 * 11.0 * 12.0 * 13.0 * 14.0 * 15.0 / 48.0,
 ];
 
 /// A degree-11 Legendre series and its primitive (see the module
@@ -170,21 +223,17 @@ impl<T: Scalar> PrimitiveSeries<T> {
         let mut a = [T::ZERO; 12];
         for ((ak, row), k) in a.iter_mut().zip(TRANSFORM.iter()).zip(0..) {
             let f = if k % 2 == 0 { &even } else { &odd };
-            *ak = row
-                .iter()
-                .zip(f.iter())
-                .fold(T::ZERO, |acc, (&c, &v)| acc + T::from_f64(c) * v);
+            *ak = row.dot(f);
         }
         let at = |k: usize| a.get(k).copied().unwrap_or(T::ZERO);
         let mut b = [T::ZERO; 13];
         for (j, bj) in b.iter_mut().enumerate() {
-            let jf = j as f64;
             let from_below = if j == 0 {
                 at(0)
             } else {
-                at(j - 1) * T::from_f64(1.0 / (2.0 * jf - 1.0))
+                at(j - 1) * INV_2J_MINUS_1.at(j)
             };
-            *bj = from_below - at(j + 1) * T::from_f64(1.0 / (2.0 * jf + 3.0));
+            *bj = from_below - at(j + 1) * INV_2J_PLUS_3.at(j);
         }
         let [a0, .., a10, a11] = a;
         Self {
@@ -231,10 +280,14 @@ impl<T: Scalar> PrimitiveSeries<T> {
     pub fn end_curvatures(&self) -> (T, T) {
         let mut at_lo = T::ZERO;
         let mut at_hi = T::ZERO;
-        for (j, &b) in self.b.iter().enumerate().skip(3) {
-            let jf = j as f64;
-            let d3 = (jf - 2.0) * (jf - 1.0) * jf * (jf + 1.0) * (jf + 2.0) * (jf + 3.0) / 48.0;
-            let term = b * T::from_f64(d3);
+        for ((j, &b), &d3) in self
+            .b
+            .iter()
+            .enumerate()
+            .zip(THIRD_DERIVATIVE_AT_1.map::<T>().iter())
+            .skip(3)
+        {
+            let term = b * d3;
             at_hi += term;
             at_lo += if j % 2 == 1 { term } else { -term };
         }
@@ -264,26 +317,30 @@ impl<T: Scalar> PrimitiveSeries<T> {
         let (mut p_prev, mut p) = (T::ONE, x);
         let (mut d_prev, mut d) = (T::ZERO, T::ONE);
         let (mut dd_prev, mut dd) = (T::ZERO, T::ZERO);
-        for (k, bk) in [b2, b3, b4, b5, b6, b7, b8, b9, b10, b11, b12]
-            .into_iter()
-            .enumerate()
-        {
-            // P_{n+1}, P′_{n+1} and P″_{n+1} from n = k + 1.
-            let n = (k + 1) as f64;
-            let next = T::from_f64((2.0 * n + 1.0) / (n + 1.0)) * x * p
-                - T::from_f64(n / (n + 1.0)) * p_prev;
-            let d_next = d_prev + T::from_f64(2.0 * n + 1.0) * p;
-            let dd_next = dd_prev + T::from_f64(2.0 * n + 1.0) * d;
-            p_prev = p;
-            p = next;
-            d_prev = d;
-            d = d_next;
-            dd_prev = dd;
-            dd = dd_next;
-            prim += bk * p;
-            val += bk * d;
-            slope += bk * dd;
+        // P_{n+1}, P′_{n+1} and P″_{n+1} from n, the coefficients written
+        // as constant expressions so that every target folds them (a loop
+        // counter converted to f64 was f64 arithmetic at run time where
+        // the loop was not unrolled: GPUs, opt-level "s").
+        macro_rules! step {
+            ($($bk:ident: $n:literal),*) => {$(
+                let next = T::from_f64((2.0 * $n + 1.0) / ($n + 1.0)) * x * p
+                    - T::from_f64($n / ($n + 1.0)) * p_prev;
+                let d_next = d_prev + T::from_f64(2.0 * $n + 1.0) * p;
+                let dd_next = dd_prev + T::from_f64(2.0 * $n + 1.0) * d;
+                p_prev = p;
+                p = next;
+                d_prev = d;
+                d = d_next;
+                dd_prev = dd;
+                dd = dd_next;
+                prim += $bk * p;
+                val += $bk * d;
+                slope += $bk * dd;
+            )*};
         }
+        step!(b2: 1.0, b3: 2.0, b4: 3.0, b5: 4.0, b6: 5.0, b7: 6.0, b8: 7.0, b9: 8.0,
+            b10: 9.0, b11: 10.0, b12: 11.0);
+        let _ = (p_prev, d_prev, dd_prev);
         (prim, val, slope)
     }
 }
@@ -294,8 +351,8 @@ mod tests {
     use crate::special::gauss_legendre::NODES_12;
 
     fn series(f: impl Fn(f64) -> f64) -> PrimitiveSeries<f64> {
-        let neg = core::array::from_fn(|i| f(-NODES_12[i]));
-        let pos = core::array::from_fn(|i| f(NODES_12[i]));
+        let neg = core::array::from_fn(|i| f(-NODES_12.f64[i]));
+        let pos = core::array::from_fn(|i| f(NODES_12.f64[i]));
         PrimitiveSeries::from_node_values(&neg, &pos)
     }
 
@@ -335,7 +392,7 @@ mod tests {
         let f = |x: f64| (1.3 * x).sin() + 0.2 / (1.5 - x);
         let s = series(f);
         let mut a = [0.0f64; 12];
-        for (&xp, &w) in NODES_12.iter().zip(WEIGHTS_12.iter()) {
+        for (&xp, &w) in NODES_12.f64.iter().zip(WEIGHTS_12.f64.iter()) {
             for x in [xp, -xp] {
                 let (mut p0, mut p1) = (0.0, 1.0);
                 for (k, ak) in a.iter_mut().enumerate() {
@@ -398,8 +455,8 @@ mod tests {
             assert!(err < 1e-15 + 0.01 * tail, "{x} {err}");
         }
         let s32 = {
-            let neg = core::array::from_fn(|i| (-NODES_12[i] as f32).exp());
-            let pos = core::array::from_fn(|i| (NODES_12[i] as f32).exp());
+            let neg = core::array::from_fn(|i| (-NODES_12.f64[i] as f32).exp());
+            let pos = core::array::from_fn(|i| (NODES_12.f64[i] as f32).exp());
             PrimitiveSeries::<f32>::from_node_values(&neg, &pos)
         };
         // f′ = eˣ too.

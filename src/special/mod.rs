@@ -1,6 +1,20 @@
 //! Hazard-prone elementary functions, one a file, each documented in the
 //! manner of libm: *Method*, *Error bound*, *Special cases* (§9).
 
+/// A [`Table`] of constants written once, with their f32 roundings formed
+/// at compile time beside the f64 values.
+macro_rules! table {
+    ($($v:expr),* $(,)?) => {
+        $crate::special::Table {
+            f64: [$($v),*],
+            f32: [$({
+                let v: f64 = $v;
+                v as f32
+            }),*],
+        }
+    };
+}
+
 mod asin_minus_x;
 mod gauss_legendre;
 mod legendre_series;
@@ -21,7 +35,86 @@ pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
 pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};
 
+use crate::scalar::{is_f32_class, F64_IN_HARDWARE};
 use crate::Scalar;
+
+/// Constants (fits, series, quadrature nodes) read in T: from their f32
+/// roundings where T is f32-class on a target without f64 hardware, so that
+/// no f64 value is loaded or converted at run time where f64 is slow (GPUs,
+/// FPUs without double precision: §17), and from the f64 values otherwise.
+/// Rounding an f64 constant to f32 gives the same value either way, so
+/// this changes no result.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Table<const N: usize> {
+    pub(crate) f64: [f64; N],
+    pub(crate) f32: [f32; N],
+}
+
+impl<const N: usize> Table<N> {
+    /// Whether T reads the f32 roundings.
+    #[inline(always)]
+    fn use_f32<T: Scalar>() -> bool {
+        !F64_IN_HARDWARE && is_f32_class::<T>()
+    }
+
+    /// Every entry in T.
+    #[inline(always)]
+    pub(crate) fn map<T: Scalar>(&self) -> [T; N] {
+        if Self::use_f32::<T>() {
+            self.f32.map(|c| T::from_f64(c as f64))
+        } else {
+            self.f64.map(T::from_f64)
+        }
+    }
+
+    /// Entry i in T (0 past the end).
+    #[inline(always)]
+    pub(crate) fn at<T: Scalar>(&self, i: usize) -> T {
+        if Self::use_f32::<T>() {
+            T::from_f64(self.f32.get(i).copied().unwrap_or(0.0) as f64)
+        } else {
+            T::from_f64(self.f64.get(i).copied().unwrap_or(0.0))
+        }
+    }
+
+    /// Σᵢ cᵢ vᵢ.
+    #[inline(always)]
+    pub(crate) fn dot<T: Scalar>(&self, v: &[T; N]) -> T {
+        if Self::use_f32::<T>() {
+            self.f32
+                .iter()
+                .zip(v.iter())
+                .fold(T::ZERO, |acc, (&c, &x)| acc + T::from_f64(c as f64) * x)
+        } else {
+            self.f64
+                .iter()
+                .zip(v.iter())
+                .fold(T::ZERO, |acc, (&c, &x)| acc + T::from_f64(c) * x)
+        }
+    }
+
+    /// Σₖ cₖ xᵏ over all N coefficients by Horner's rule.
+    #[inline(always)]
+    pub(crate) fn horner<T: Scalar>(&self, x: T) -> T {
+        self.horner_first(N, x)
+    }
+
+    /// Σₖ cₖ xᵏ over the first n coefficients by Horner's rule.
+    #[inline(always)]
+    pub(crate) fn horner_first<T: Scalar>(&self, n: usize, x: T) -> T {
+        let mut acc = T::ZERO;
+        if Self::use_f32::<T>() {
+            for &c in self.f32.iter().take(n).rev() {
+                acc = acc * x + T::from_f64(c as f64);
+            }
+        } else {
+            for &c in self.f64.iter().take(n).rev() {
+                acc = acc * x + T::from_f64(c);
+            }
+        }
+        acc
+    }
+}
 
 /// Σₖ cₖ xᵏ by Horner's rule, the coefficients (fitted or tabulated in f64)
 /// rounded to T: the one polynomial evaluation of the fits and series

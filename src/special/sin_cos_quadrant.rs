@@ -24,7 +24,7 @@
 //! the result is the series' value, meaningless and, for |x| beyond about
 //! 10¹⁹ in f32, not finite; NaN gives NaN.
 
-use super::horner;
+use super::Table;
 use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::Scalar;
 
@@ -33,7 +33,7 @@ const PIO2_F64_REST: f64 = 6.123_233_995_736_766e-17;
 
 /// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d² (f64; f32-class precision
 /// takes the first five).
-const SIN: [f64; 9] = [
+const SIN: Table<9> = table![
     1.0,
     -1.0 / 6.0,
     1.0 / 120.0,
@@ -46,7 +46,7 @@ const SIN: [f64; 9] = [
 ];
 /// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d² (f64; f32-class precision takes
 /// the first six).
-const COS: [f64; 10] = [
+const COS: Table<10> = table![
     1.0,
     -0.5,
     1.0 / 24.0,
@@ -77,10 +77,11 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
     };
     let d2 = d * d;
     let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
-    // The first terms of each series (all of them are in range).
-    let sin_c = SIN.get(..sin_terms).unwrap_or(&SIN);
-    let cos_c = COS.get(..cos_terms).unwrap_or(&COS);
-    let (s, c) = (d * horner(sin_c, d2), horner(cos_c, d2));
+    // The first terms of each series.
+    let (s, c) = (
+        d * SIN.horner_first(sin_terms, d2),
+        COS.horner_first(cos_terms, d2),
+    );
     if fold {
         (c, s)
     } else {

@@ -15,11 +15,12 @@
 //! *Special cases.* x = ±0 gives ±0; NaN gives NaN; ±∞ gives NaN (callers
 //! only pass angles in [0, 2π]).
 
+use super::Table;
 use crate::Scalar;
 
 /// The ratios of consecutive series terms, x²/((2k+2)(2k+3)) for
 /// k = 1..=8, as the integers (2k+2)(2k+3).
-const TERM_RATIOS: [f64; 8] = [20.0, 42.0, 72.0, 110.0, 156.0, 210.0, 272.0, 342.0];
+const TERM_RATIOS: Table<8> = table![20.0, 42.0, 72.0, 110.0, 156.0, 210.0, 272.0, 342.0];
 
 /// `x − sin x`, accurate to a few ulps also for small x (see the module
 /// documentation for the method and bounds).
@@ -31,8 +32,8 @@ pub fn x_minus_sin<T: Scalar>(x: T) -> T {
         // reciprocal of a small integer, formed in T (folded to a constant in
         // f32 and f64, exact in wider types).
         let mut acc = T::ONE;
-        for &d in TERM_RATIOS.iter().rev() {
-            acc = T::ONE - x2 * (T::ONE / T::from_f64(d)) * acc;
+        for d in TERM_RATIOS.map::<T>().into_iter().rev() {
+            acc = T::ONE - x2 * (T::ONE / d) * acc;
         }
         x * x2 * (T::ONE / T::from_f64(6.0)) * acc
     } else {

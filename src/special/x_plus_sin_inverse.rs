@@ -17,11 +17,11 @@
 //!
 //! *Special cases.* c ≤ 0 gives 0; c ≥ π gives π; NaN gives 0.
 
-use super::horner;
+use super::Table;
 use crate::Scalar;
 
 /// e/q = Σ Cₖ q²ᵏ.
-const COEFFS: [f64; 8] = [
+const COEFFS: Table<8> = table![
     0.999_999_797_619_785_3,
     0.016_670_472_411_252_094,
     0.000_703_150_971_463_72,
@@ -54,7 +54,7 @@ pub(crate) fn x_plus_sin_inverse_from_remainder<T: Scalar>(d: T) -> T {
     }
     let q = (T::from_f64(6.0) * d).cbrt();
     let q2 = q * q;
-    (T::PI - q * horner(&COEFFS, q2)).clamp_to(T::ZERO, T::PI)
+    (T::PI - q * COEFFS.horner(q2)).clamp_to(T::ZERO, T::PI)
 }
 
 #[cfg(test)]

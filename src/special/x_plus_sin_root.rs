@@ -50,9 +50,10 @@
 //!
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
-use super::horner;
 use super::x_plus_sin_inverse::x_plus_sin_inverse_from_remainder;
+use super::{horner, Table};
 use crate::scalar::is_f32_class;
+use crate::scalar::F64_IN_HARDWARE;
 use crate::Scalar;
 
 /// φ with its sine and cosine (see the module documentation).
@@ -93,7 +94,7 @@ const MAX_STEP: f64 = 2.0e-6;
 /// Q of the first guess φ₀ = c/4 + c³ Q(c²) on c ∈ [0, 3π/4] (reweighted
 /// least squares on the root computed to 30 digits; relative error of φ₀
 /// ≤ 6.1e-7 on a 3000-point check).
-const Q_LOW: [f64; 6] = [
+const Q_LOW: Table<6> = table![
     0.005_206_741_909_045_314,
     0.000_265_591_112_429_527_7,
     1.115_480_570_847_909e-5,
@@ -111,7 +112,7 @@ const C_SPLIT: f64 = 0.75 * core::f64::consts::PI;
 pub(crate) fn first_guess<T: Scalar>(c: T, d: T) -> T {
     if c <= T::from_f64(C_SPLIT) {
         let c2 = c * c;
-        c * T::from_f64(0.25) + c * c2 * horner(&Q_LOW, c2)
+        c * T::from_f64(0.25) + c * c2 * Q_LOW.horner(c2)
     } else {
         x_plus_sin_inverse_from_remainder(d) * T::HALF
     }
@@ -240,22 +241,11 @@ fn uses_fits<T: Scalar>() -> bool {
 }
 
 /// Whether f32 roots come from the fits evaluated in f64: on targets with
-/// f64 arithmetic in hardware. Elsewhere (32-bit Arm and RISC-V
-/// microcontrollers, GPUs) f64 is emulated or slow, and f32 takes the guess
-/// and Halley step of [`guess_and_step`], whose f32 operations are native
-/// (its sine and cosine are libm's, which work in f64 internally too, but
-/// with fewer operations than the three fits).
-const F32_FITS_IN_F64: bool = cfg!(any(
-    target_arch = "x86_64",
-    target_arch = "x86",
-    target_arch = "aarch64",
-    target_arch = "wasm32",
-    target_arch = "wasm64",
-    target_arch = "riscv64",
-    target_arch = "powerpc64",
-    target_arch = "loongarch64",
-    target_arch = "s390x"
-));
+/// f64 arithmetic in hardware ([`F64_IN_HARDWARE`]). Elsewhere (32-bit Arm
+/// and RISC-V microcontrollers, GPUs) f64 is emulated or slow, and f32
+/// takes the guess and Halley step of [`guess_and_step`], whose f32
+/// operations are native.
+const F32_FITS_IN_F64: bool = F64_IN_HARDWARE;
 
 /// The root from the first guess, one sin/cos pair and one Halley step
 /// (the f64 method of the module documentation), for c ∈ (0, π), d = π − c.
