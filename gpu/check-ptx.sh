@@ -7,7 +7,10 @@
 # within a stated bound. Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")"
-cargo --version   # installs the pinned toolchain if missing
+toolchain="$(sed -n 's/^channel = "\(.*\)"/\1/p' rust-toolchain.toml)"
+rustup toolchain list | grep -q "^$toolchain" ||
+  rustup toolchain install "$toolchain" --profile minimal --component rust-src
+cargo --version
 mkdir -p target/ptx
 for prec in f32 f64; do
   # One target directory a precision, and the .s removed first, so that the
