@@ -150,3 +150,23 @@ fn frames_stay_orthonormal_at_subnormal_scales() {
         }
     }
 }
+
+/// fuzz f32_against_f64: near the zenith (β = π/2 in f32) the parallel
+/// map's f32 inverse took the chord's length from two angles near β, and
+/// its s was off by 8.3e-5 from the f64 inverse of the same direction (the
+/// truth here: the same formulas in twice the precision).
+#[test]
+fn zenith_chord_length_keeps_its_digits() {
+    let (a, b) = (9.999_997_6e-5_f32, 1.570_796_f32);
+    let d = Vec3::new(3.139_045_6e-7_f32, 3.745_069_5e-11, 1.0);
+    let s32 = ParallelMap::new(Cap::from_angles(a, b).unwrap())
+        .invert(d)
+        .unwrap();
+    let d64 = Vec3::new(d.x as f64, d.y as f64, d.z as f64);
+    let s64 = ParallelMap::new(Cap::from_angles(a as f64, b as f64).unwrap())
+        .invert(d64)
+        .unwrap();
+    for k in 0..2 {
+        assert!((s32[k] as f64 - s64[k]).abs() <= 1e-6, "{s32:?} {s64:?}");
+    }
+}
