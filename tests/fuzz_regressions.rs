@@ -157,7 +157,8 @@ fn frames_stay_orthonormal_at_subnormal_scales() {
 /// truth here: the same formulas in twice the precision).
 #[test]
 fn zenith_chord_length_keeps_its_digits() {
-    let (a, b) = (9.999_997_6e-5_f32, 1.570_796_f32);
+    // β = 1.570796 (three f32 ulps below π/2), as the fuzzer wrote it.
+    let (a, b) = (9.999_997_6e-5_f32, f32::from_bits(0x3fc9_0fd8));
     let d = Vec3::new(3.139_045_6e-7_f32, 3.745_069_5e-11, 1.0);
     let s32 = ParallelMap::new(Cap::from_angles(a, b).unwrap())
         .invert(d)
