@@ -89,6 +89,25 @@ fn put<T>(out: *mut T, value: T) -> i32 {
     PROJCAP_OK
 }
 
+/// A constructor's (cap, frame) into the caller's storage, or its error
+/// code; nothing is written unless both pointers are non-null.
+fn store_cap_and_frame<C: Copy, F: Copy, S, G: From<F>>(
+    made: Result<(C, F), CapError>,
+    out_cap: *mut S,
+    out_frame: *mut G,
+) -> i32 {
+    if out_cap.is_null() || out_frame.is_null() {
+        return PROJCAP_ERROR_NULL;
+    }
+    match made {
+        Ok((cap, frame)) => match store(out_cap, cap) {
+            PROJCAP_OK => put(out_frame, frame.into()),
+            r => r,
+        },
+        Err(e) => code(e),
+    }
+}
+
 /// Compile-time check that the opaque storage S can hold a T.
 const fn fits<T, S>() -> bool {
     size_of::<T>() <= size_of::<S>() && align_of::<T>() <= align_of::<S>()
@@ -204,19 +223,7 @@ macro_rules! precision {
             out_cap: *mut $cap,
             out_frame: *mut $frame,
         ) -> i32 {
-            if out_cap.is_null() || out_frame.is_null() {
-                return PROJCAP_ERROR_NULL;
-            }
-            match Cap::from_sphere(point.into(), normal.into(), centre.into(), radius) {
-                Ok((cap, frame)) => {
-                    let r = store(out_cap, cap);
-                    if r != PROJCAP_OK {
-                        return r;
-                    }
-                    put(out_frame, frame.into())
-                }
-                Err(e) => code(e),
-            }
+            store_cap_and_frame(Cap::from_sphere(point.into(), normal.into(), centre.into(), radius), out_cap, out_frame)
         }
 
         /// The cap of a distant light (direction towards it, angular radius).
@@ -231,19 +238,7 @@ macro_rules! precision {
             out_cap: *mut $cap,
             out_frame: *mut $frame,
         ) -> i32 {
-            if out_cap.is_null() || out_frame.is_null() {
-                return PROJCAP_ERROR_NULL;
-            }
-            match Cap::from_distant(normal.into(), direction.into(), angular_radius) {
-                Ok((cap, frame)) => {
-                    let r = store(out_cap, cap);
-                    if r != PROJCAP_OK {
-                        return r;
-                    }
-                    put(out_frame, frame.into())
-                }
-                Err(e) => code(e),
-            }
+            store_cap_and_frame(Cap::from_distant(normal.into(), direction.into(), angular_radius), out_cap, out_frame)
         }
 
         /// The projected solid angle F of a cap; 0 for a null pointer.
