@@ -39,19 +39,25 @@ pub(crate) struct Chord<T> {
     pub cos_phi: T,
 }
 
-impl<T: Scalar> Chord<T> {
-    /// Chord length w = x_max − x_min = 2ρ sin((ψ_hi+ψ_lo)/2) sin((ψ_hi−ψ_lo)/2),
-    /// a product, so it keeps full relative precision when the chord is thin.
+impl<T: Scalar> Cap<T> {
+    /// The length w = x_max − x_min of a chord of this cap (§4). Where both
+    /// ends are on the ellipse (β ≥ γ, ψ_lo > 0) it is the product
+    /// 2 sin α sin β cos φ of the kept sines; elsewhere
+    /// 2ρ sin((ψ_hi + ψ_lo)/2) sin((ψ_hi − ψ_lo)/2), which keeps full relative
+    /// precision when the chord is thin. (The angle form on the ellipse
+    /// would take ψ_hi − ψ_lo = 2γ from two angles near β: for a small cap
+    /// near the zenith it kept only a few digits.)
     #[inline]
     #[must_use]
-    pub fn width(&self) -> T {
-        let a = ((self.psi_hi + self.psi_lo) * T::HALF).sin();
-        let b = ((self.psi_hi - self.psi_lo) * T::HALF).sin();
-        (T::TWO * self.rho * a * b).max(T::ZERO)
+    pub(crate) fn chord_width(&self, c: &Chord<T>) -> T {
+        if c.psi_lo > T::ZERO {
+            return T::TWO * self.trig.sin_a * self.trig.sin_b * c.cos_phi;
+        }
+        let a = ((c.psi_hi + c.psi_lo) * T::HALF).sin();
+        let b = ((c.psi_hi - c.psi_lo) * T::HALF).sin();
+        (T::TWO * c.rho * a * b).max(T::ZERO)
     }
-}
 
-impl<T: Scalar> Cap<T> {
     /// The chord of the projected region at y = sin α sin φ (§4).
     ///
     /// ρ = hypot(cos φ, cos α sin φ); the half-angle γ of the cap's arc on the

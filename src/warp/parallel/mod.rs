@@ -466,18 +466,7 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let c = self.cap.chord(phi);
         let x = direction.x;
         let z = direction.z.max(T::ZERO);
-        // The chord's length: where both ends are on the ellipse (β ≥ γ,
-        // ψ_lo > 0) the product 2 sin α sin β cos φ (§4), else the angle
-        // form. (The angle form takes ψ_hi − ψ_lo = 2γ from two angles near
-        // β: for a small cap near the zenith that difference kept only a
-        // few digits, and the f32 inverse's s was off by 8e-5.)
-        let w = if c.psi_lo > T::ZERO {
-            let (sa, _) = self.cap.sin_cos_alpha();
-            let (sb, _) = self.cap.sin_cos_beta();
-            T::TWO * sa * sb * c.cos_phi
-        } else {
-            c.width()
-        };
+        let w = self.cap.chord_width(&c);
         // x − x_min: directly where x is not near ρ, else as
         // (ρ − x_min) − (ρ − x) with ρ − x = z²/(ρ + x) from the accurate z.
         let x_minus_xmin = if x > c.rho * T::HALF {
