@@ -635,3 +635,45 @@ fn hidden_caps_and_bad_sample_coordinates() {
         assert_eq!(m.pdf(Vec3::new(0.0, 0.0, -1.0)), 0.0);
     }
 }
+
+proptest! {
+    /// The cone's own scene constructors (§7, §8) give the sampler and frame
+    /// of the cap route bit for bit, and the solid angle of the sphere seen
+    /// from the point: 2π(1 − sqrt(1 − r²/d²)), from the lengths in f64.
+    #[test]
+    fn cone_from_scene_matches_the_cap_route(
+        p in prop::array::uniform3(-2.0f32..2.0),
+        n in prop::array::uniform3(-1.0f32..1.0),
+        c in prop::array::uniform3(-4.0f32..4.0),
+        r in 0.001f32..1.5,
+        l in prop::array::uniform3(-1.0f32..1.0),
+        a in 0.0001f32..core::f32::consts::FRAC_PI_2,
+        u in prop::array::uniform2(0.0f32..1.0),
+    ) {
+        let v = |x: [f32; 3]| Vec3::new(x[0], x[1], x[2]);
+        let (p, n, c, l) = (v(p), v(n), v(c), v(l));
+        let pairs = [
+            (ConeSampler::from_sphere(p, n, c, r), Cap::from_sphere(p, n, c, r)),
+            (ConeSampler::from_distant(n, l, a), Cap::from_distant(n, l, a)),
+        ];
+        for (own, via_cap) in pairs {
+            match (own, via_cap) {
+                (Ok((cone, f)), Ok((cap, g))) => {
+                    prop_assert_eq!(cone, ConeSampler::new(cap));
+                    prop_assert_eq!(f, g);
+                    let (s0, s1) = (cone.sample(u), ConeSampler::new(cap).sample(u));
+                    prop_assert_eq!(s0.map(|s| s.direction), s1.map(|s| s.direction));
+                }
+                (Err(e), Err(f)) => prop_assert_eq!(e, f),
+                (x, y) => prop_assert!(false, "{:?} against {:?}", x.map(|_| ()), y.map(|_| ())),
+            }
+        }
+        if let Ok((cone, _)) = ConeSampler::from_sphere(p, n, c, r) {
+            let (c64, p64) = (to_f64(c), to_f64(p));
+            let d = (0..3).map(|k| (c64[k] - p64[k]).powi(2)).sum::<f64>().sqrt();
+            let s = r as f64 / d;
+            let omega = core::f64::consts::TAU * s * s / (1.0 + (1.0 - s * s).sqrt());
+            prop_assert!((cone.solid_angle() as f64 / omega - 1.0).abs() < 1e-5);
+        }
+    }
+}

@@ -159,6 +159,99 @@ fn tangent_frame<T: Scalar>(n: Vec3<T>, vt: Vec3<T>, usable: bool) -> Frame<T> {
     }
 }
 
+/// A light seen from a shading point (§8): the sines and cosines of α and
+/// β and the local frame, before any projected geometry. Shared by
+/// [`Cap::from_sphere`] / [`Cap::from_distant`] and the cone sampler's own
+/// constructors, which need no more than this.
+pub(crate) struct Sight<T> {
+    pub(crate) sin_a: T,
+    pub(crate) cos_a: T,
+    /// 1 − cos α, without cancellation.
+    pub(crate) vers_a: T,
+    pub(crate) sin_b: T,
+    pub(crate) cos_b: T,
+    /// sin α − |sin β|, from unscaled lengths where they exist.
+    pub(crate) sa_minus_sb: T,
+    pub(crate) frame: Frame<T>,
+}
+
+impl<T: Scalar> Sight<T> {
+    /// A sphere light; the formulas and errors of [`Cap::from_sphere`].
+    #[inline(always)]
+    pub(crate) fn of_sphere(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+    ) -> Result<Self, CapError> {
+        if !(point.is_finite() && normal.is_finite() && centre.is_finite() && radius.is_finite()) {
+            return Err(CapError::NotFinite);
+        }
+        if !(radius > T::ZERO) {
+            return Err(CapError::ApertureOutOfRange);
+        }
+        let n = normal.normalized().ok_or(CapError::Degenerate)?;
+        let v = centre - point;
+        let d = v.length();
+        if !d.is_finite() {
+            return Err(CapError::NotFinite);
+        }
+        if d <= radius {
+            return Err(CapError::InsideLight);
+        }
+        let h = v.dot(n);
+        let vt = v - n * h;
+        let lt = vt.length();
+        let frame = tangent_frame(n, vt, lt > T::from_f64(16.0) * d * T::EPSILON);
+        let r = radius;
+        // Everything in units of d, so that no product overflows; sin α −
+        // |sin β| = (r − |h|)/d from the unscaled lengths.
+        let sin_a = r / d;
+        let cos_a = ((T::ONE - sin_a) * (T::ONE + sin_a)).sqrt_pos();
+        Ok(Self {
+            sin_a,
+            cos_a,
+            vers_a: sin_a * sin_a / (T::ONE + cos_a),
+            sin_b: (h / d).clamp_to(-T::ONE, T::ONE),
+            cos_b: (lt / d).min(T::ONE),
+            sa_minus_sb: (r - h.abs()) / d,
+            frame,
+        })
+    }
+
+    /// A distant light; the formulas and errors of [`Cap::from_distant`].
+    #[inline(always)]
+    pub(crate) fn of_distant(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+    ) -> Result<Self, CapError> {
+        if !(normal.is_finite() && direction.is_finite() && angular_radius.is_finite()) {
+            return Err(CapError::NotFinite);
+        }
+        if !(angular_radius > T::ZERO && angular_radius <= T::FRAC_PI_2) {
+            return Err(CapError::ApertureOutOfRange);
+        }
+        let n = normal.normalized().ok_or(CapError::Degenerate)?;
+        let l = direction.normalized().ok_or(CapError::Degenerate)?;
+        let h = l.dot(n).clamp_to(-T::ONE, T::ONE);
+        let lt = l - n * h;
+        let cos_b = lt.length().min(T::ONE);
+        let frame = tangent_frame(n, lt, cos_b > T::from_f64(16.0) * T::EPSILON);
+        let (sin_a, cos_a) = angular_radius.sin_cos();
+        let half = (angular_radius * T::HALF).sin();
+        Ok(Self {
+            sin_a,
+            cos_a: cos_a.max(T::ZERO),
+            vers_a: T::TWO * half * half,
+            sin_b: h,
+            cos_b,
+            sa_minus_sb: sin_a - h.abs(),
+            frame,
+        })
+    }
+}
+
 /// The domain of (α, β) (§9): finite, 0 < α ≤ π/2, |β| ≤ π/2 with
 /// the precision's rounded π/2; the documented error otherwise.
 pub(crate) fn check_angles<T: Scalar>(alpha: T, beta: T) -> Result<(), CapError> {
@@ -353,35 +446,9 @@ impl<T: Scalar> Cap<T> {
         centre: Vec3<T>,
         radius: T,
     ) -> Result<(Self, Frame<T>), CapError> {
-        if !(point.is_finite() && normal.is_finite() && centre.is_finite() && radius.is_finite()) {
-            return Err(CapError::NotFinite);
-        }
-        if !(radius > T::ZERO) {
-            return Err(CapError::ApertureOutOfRange);
-        }
-        let n = normal.normalized().ok_or(CapError::Degenerate)?;
-        let v = centre - point;
-        let d = v.length();
-        if !d.is_finite() {
-            return Err(CapError::NotFinite);
-        }
-        if d <= radius {
-            return Err(CapError::InsideLight);
-        }
-        let h = v.dot(n);
-        let vt = v - n * h;
-        let lt = vt.length();
-        let frame = tangent_frame(n, vt, lt > T::from_f64(16.0) * d * T::EPSILON);
-        let r = radius;
-        // Everything in units of d, so that no product overflows; sin α −
-        // |sin β| = (r − |h|)/d from the unscaled lengths.
-        let sin_a = r / d;
-        let cos_a = ((T::ONE - sin_a) * (T::ONE + sin_a)).sqrt_pos();
-        let sin_b = (h / d).clamp_to(-T::ONE, T::ONE);
-        let cos_b = (lt / d).min(T::ONE);
-        let vers_a = sin_a * sin_a / (T::ONE + cos_a);
-        let cap = Self::from_sines(sin_a, cos_a, vers_a, sin_b, cos_b, (r - h.abs()) / d);
-        Ok((cap, frame))
+        let v = Sight::of_sphere(point, normal, centre, radius)?;
+        let cap = Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb);
+        Ok((cap, v.frame))
     }
 
     /// The cap of a distant (sun-like) light of world direction `direction`
@@ -400,31 +467,11 @@ impl<T: Scalar> Cap<T> {
         direction: Vec3<T>,
         angular_radius: T,
     ) -> Result<(Self, Frame<T>), CapError> {
-        if !(normal.is_finite() && direction.is_finite() && angular_radius.is_finite()) {
-            return Err(CapError::NotFinite);
-        }
-        if !(angular_radius > T::ZERO && angular_radius <= T::FRAC_PI_2) {
-            return Err(CapError::ApertureOutOfRange);
-        }
-        let n = normal.normalized().ok_or(CapError::Degenerate)?;
-        let l = direction.normalized().ok_or(CapError::Degenerate)?;
-        let h = l.dot(n).clamp_to(-T::ONE, T::ONE);
-        let lt = l - n * h;
-        let cos_b = lt.length().min(T::ONE);
-        let frame = tangent_frame(n, lt, cos_b > T::from_f64(16.0) * T::EPSILON);
-        let (sin_a, cos_a) = angular_radius.sin_cos();
-        let half = (angular_radius * T::HALF).sin();
-        let mut cap = Self::from_sines(
-            sin_a,
-            cos_a.max(T::ZERO),
-            T::TWO * half * half,
-            h,
-            cos_b,
-            sin_a - h.abs(),
-        );
+        let v = Sight::of_distant(normal, direction, angular_radius)?;
+        let mut cap = Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb);
         // Keep the given angle rather than its atan2 round trip.
         cap.trig.alpha = angular_radius;
-        Ok((cap, frame))
+        Ok((cap, v.frame))
     }
 
     /// Derives the projected geometry (§3) from the trigonometric inputs.

@@ -7,8 +7,8 @@ mod chord;
 mod frame;
 mod thin_lune;
 
-pub(crate) use cap::check_angles;
 use cap::Trig;
+pub(crate) use cap::{check_angles, Sight};
 pub use cap::{Cap, CapError, Ellipse, LuneMethod, Visibility};
 pub(crate) use chord::{cos_gap, Chord};
 pub use frame::{Frame, Vec3};

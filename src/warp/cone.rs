@@ -10,7 +10,7 @@
 //! stratification is not broken.
 
 use crate::geometry::Vec3;
-use crate::geometry::{Cap, CapError};
+use crate::geometry::{Cap, CapError, Frame, Sight};
 use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
@@ -47,6 +47,39 @@ impl<T: Scalar> ConeSampler<T> {
         let h = (alpha * T::HALF).sin();
         let (sin_b, cos_b) = beta.sin_cos();
         Ok(Self::from_parts(sin_b, cos_b.max(T::ZERO), T::TWO * h * h))
+    }
+
+    /// The cone sampler of a sphere light seen from a shading point, and the
+    /// local frame, without the projected geometry a [`Cap`] computes: the
+    /// formulas of [`Cap::from_sphere`] up to sin β, cos β and 1 − cos α
+    /// (§8), so that the baseline pays only for its own set-up. The sampler
+    /// equals `ConeSampler::new(Cap::from_sphere(..)?.0)` bit for bit.
+    ///
+    /// # Errors
+    /// Those of [`Cap::from_sphere`].
+    pub fn from_sphere(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+    ) -> Result<(Self, Frame<T>), CapError> {
+        let v = Sight::of_sphere(point, normal, centre, radius)?;
+        Ok((Self::from_parts(v.sin_b, v.cos_b, v.vers_a), v.frame))
+    }
+
+    /// The cone sampler of a distant light, and the local frame: the
+    /// formulas of [`Cap::from_distant`] up to sin β, cos β and 1 − cos α
+    /// (§8). Equals `ConeSampler::new(Cap::from_distant(..)?.0)` bit for bit.
+    ///
+    /// # Errors
+    /// Those of [`Cap::from_distant`].
+    pub fn from_distant(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+    ) -> Result<(Self, Frame<T>), CapError> {
+        let v = Sight::of_distant(normal, direction, angular_radius)?;
+        Ok((Self::from_parts(v.sin_b, v.cos_b, v.vers_a), v.frame))
     }
 
     fn from_parts(sin_b: T, cos_b: T, vers_a: T) -> Self {

@@ -5,6 +5,7 @@
 mod accuracy;
 mod render;
 mod stability;
+mod study;
 pub mod svg;
 mod tradeoff;
 mod warp;
@@ -91,8 +92,16 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
 
     // 5. Rendering.
-    let (render_json, render_files) = render_section(&out, quick)?;
-    results.insert("render".into(), render_json.clone());
+    let config = study::Config::new(quick);
+    let pb = bar(config.ticks(), "rendering");
+    let study = study::run(&out, &config, || pb.inc(1))?;
+    pb.finish();
+    results.insert("render".into(), study.json.clone());
+
+    // The answer in words, each sentence with its figures.
+    let mut answer = study.answer.clone();
+    answer.push(firmware_answer(&records, &stab, &trade));
+    results.insert("answer".into(), answer.clone().into());
 
     results.insert(
         "run".into(),
@@ -113,8 +122,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
         &stab,
         &stab_files,
         &warp_files,
-        &render_json,
-        &render_files,
+        &study.html,
+        &answer,
         &speed_files,
         &trade,
         quick,
@@ -157,129 +166,53 @@ fn speed_charts(records: &[Record]) -> Vec<(String, String)> {
     files
 }
 
-fn render_section(out: &Path, quick: bool) -> Result<(Value, Vec<String>), String> {
-    let scene = render::Scene::new();
-    let (w, h, ref_m) = if quick {
-        (160, 100, 16)
-    } else {
-        (320, 200, 32)
+/// The firmware sentence of the answer: the f32 map cheaper at one sample
+/// per cap in this run, with its accuracy and the FastF32 trade.
+fn firmware_answer(records: &[Record], stab: &Value, trade: &Value) -> String {
+    let ratio = |kind: MapKind, caps: &str| {
+        records
+            .iter()
+            .find(|r| r.sampler == kind && r.precision == "f32" && r.caps.name() == caps)
+            .map_or(f64::NAN, |r| r.ratio_one_sample)
     };
-    let ms = [1usize, 2, 4, 8];
-    let kinds = [MapKind::Cone, MapKind::Parallel, MapKind::Radial];
-    let pb = bar((1 + ms.len() * kinds.len()) as u64, "rendering");
-    let reference = render::render(&scene, MapKind::Parallel, ref_m, w, h, 1);
-    pb.inc(1);
-    let exposure = 1.6;
-    write(
-        out,
-        "render_reference.png",
-        render::to_png(&reference, exposure),
-    )?;
-    let mut files = vec!["render_reference.png".to_string()];
-    let mut table = Vec::new();
-    let mut series_spp = Vec::new();
-    let mut series_time = Vec::new();
-    for (k, &kind) in kinds.iter().enumerate() {
-        let mut pts_spp = Vec::new();
-        let mut pts_time = Vec::new();
-        for &m in &ms {
-            let img = render::render(&scene, kind, m, w, h, 1000 + m as u64);
-            pb.inc(1);
-            let spp = m * m;
-            let e = render::rmse(&img, &reference);
-            let (unocc, n_unocc) = render::unoccluded_error(&img, &reference);
-            let name = format!("render_{}_{spp}spp.png", sampler_name(kind));
-            write(out, &name, render::to_png(&img, exposure))?;
-            files.push(name);
-            if m == 1 {
-                let en = format!("error_{}_1spp.png", sampler_name(kind));
-                write(out, &en, render::error_png(&img, &reference, 4.0))?;
-                files.push(en);
-            }
-            pts_spp.push((spp as f64, e));
-            pts_time.push((img.seconds, e));
-            table.push(json!({"sampler": sampler_name(kind), "spp": spp, "rmse": e, "seconds": img.seconds,
-                              "unoccluded_max_relative_error": unocc, "unoccluded_pixels": n_unocc}));
-        }
-        let colour = svg::PALETTE[k];
-        series_spp.push(svg::Series {
-            name: sampler_name(kind).into(),
-            points: pts_spp,
-            colour,
-        });
-        series_time.push(svg::Series {
-            name: sampler_name(kind).into(),
-            points: pts_time,
-            colour,
-        });
-    }
-    pb.finish();
-    write(
-        out,
-        "render_rmse_spp.svg",
-        svg::line_chart(
-            "RMSE against samples per pixel (per light)",
-            "spp",
-            "RMSE",
-            &series_spp,
-            true,
-            true,
-        ),
-    )?;
-    write(
-        out,
-        "render_rmse_time.svg",
-        svg::line_chart(
-            "RMSE against render time",
-            "seconds",
-            "RMSE",
-            &series_time,
-            true,
-            true,
-        ),
-    )?;
-    // Equal time: each sampler's RMSE interpolated (log–log) at the time of cone @ 64 spp.
-    let budget = table
-        .iter()
-        .find(|r| r["sampler"] == "cone" && r["spp"] == 64)
-        .and_then(|r| r["seconds"].as_f64())
-        .unwrap_or(1.0);
-    let equal_time: Vec<Value> = series_time
-        .iter()
-        .map(
-            |s| json!({"sampler": s.name, "rmse_at_budget": interpolate_loglog(&s.points, budget)}),
-        )
-        .collect();
-    Ok((
-        json!({"width": w, "height": h, "reference": {"sampler": "parallel", "spp": ref_m * ref_m, "seconds": reference.seconds},
-               "runs": table, "equal_time": {"budget_seconds": budget, "by_sampler": equal_time}}),
-        files,
-    ))
-}
-
-fn interpolate_loglog(points: &[(f64, f64)], x: f64) -> f64 {
-    let mut p: Vec<(f64, f64)> = points
-        .iter()
-        .copied()
-        .filter(|q| q.0 > 0.0 && q.1 > 0.0)
-        .collect();
-    p.sort_by(|a, b| a.0.total_cmp(&b.0));
-    if p.is_empty() {
-        return f64::NAN;
-    }
-    if x <= p[0].0 {
-        return p[0].1;
-    }
-    for w in p.windows(2) {
-        if x <= w[1].0 {
-            let f = (x.ln() - w[0].0.ln()) / (w[1].0.ln() - w[0].0.ln());
-            return (w[0].1.ln() + f * (w[1].1.ln() - w[0].1.ln())).exp();
-        }
-    }
-    // Beyond the last point: extrapolate with the last slope.
-    let (a, b) = (p[p.len() - 2], p[p.len() - 1]);
-    let slope = (b.1.ln() - a.1.ln()) / (b.0.ln() - a.0.ln());
-    (b.1.ln() + slope * (x.ln() - b.0.ln())).exp()
+    let score = |kind: MapKind| (ratio(kind, "mixed") * ratio(kind, "partial")).sqrt();
+    let (best, other) = if score(MapKind::Radial) < score(MapKind::Parallel) {
+        (MapKind::Radial, MapKind::Parallel)
+    } else {
+        (MapKind::Parallel, MapKind::Radial)
+    };
+    let name = sampler_name(best);
+    let ns = |scalar: &str| {
+        trade
+            .as_array()
+            .and_then(|rows| {
+                rows.iter().find(|r| {
+                    r["map"] == name && r["scalar"] == scalar && r["setting"] == "exact (default)"
+                })
+            })
+            .map_or((f64::NAN, f64::NAN), |r| {
+                (
+                    r["ns_per_sample"].as_f64().unwrap_or(f64::NAN),
+                    r["worst_error"].as_f64().unwrap_or(f64::NAN),
+                )
+            })
+    };
+    let ((ns_libm, err_libm), (ns_fast, err_fast)) = (ns("f32"), ns("f32-micromath"));
+    format!(
+        "<b>Firmware (f32, no std): the {name} map in f32.</b> In this run its f32 set-up and one sample cost {:.2}× a cone sample on mixed caps and {:.2}× on partial caps (the {} map: {:.2}× and {:.2}×); \
+         its worst f32 CDF error over the stability grid is {} and its worst error on the trade-off caps {} with the default backend, {} with FastF32 ({:.1} against {:.1} ns a sample on this host, which has f64 hardware). \
+         The instruction counts on a Cortex-M4F, where f64 is software, are in the repository's <code>docs/firmware.md</code> (measured by <code>embedded/icount.sh</code>, not by this run).",
+        ratio(best, "mixed"),
+        ratio(best, "partial"),
+        sampler_name(other),
+        ratio(other, "mixed"),
+        ratio(other, "partial"),
+        e(&stab[format!("f32_cdf_error_{name}")]["worst"]),
+        e(&json!(err_libm)),
+        e(&json!(err_fast)),
+        ns_libm,
+        ns_fast,
+    )
 }
 
 fn e(v: &Value) -> String {
@@ -299,8 +232,8 @@ fn html_page(
     stab: &Value,
     stab_files: &[(String, String)],
     warp_files: &[(String, String)],
-    render: &Value,
-    render_files: &[String],
+    render_html: &str,
+    answer: &[String],
     speed_files: &[(String, String)],
     trade: &Value,
     quick: bool,
@@ -318,6 +251,11 @@ th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}img{{margin
 in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
         if quick { " (quick run)" } else { "" }
     );
+    h.push_str("<h2>The answer</h2><ul>");
+    for sentence in answer {
+        let _ = write!(h, "<li>{sentence}</li>");
+    }
+    h.push_str("</ul><p class=note>Each figure is from this run: the renders of section 4 (shadow rays modelled at 300 ns), the speed and accuracy of sections 1 and 2.</p>");
 
     // Speed.
     h.push_str("<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run; and a cap with one sample (set-up and one sample, as a path tracer draws them), timed as such. Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
@@ -380,24 +318,6 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
         }
     }
     h.push_str("</table>");
-    if let Some(eq) = render["equal_time"]["by_sampler"].as_array() {
-        let _ = write!(
-            h,
-            "<p>Render RMSE at equal time (the time of cone at 64 spp, {:.2} s): ",
-            render["equal_time"]["budget_seconds"]
-                .as_f64()
-                .unwrap_or(0.0)
-        );
-        for r in eq {
-            let _ = write!(
-                h,
-                "{} {}; ",
-                r["sampler"].as_str().unwrap_or(""),
-                e(&r["rmse_at_budget"])
-            );
-        }
-        h.push_str("at equal sample count see section 5.</p>");
-    }
     h.push_str("<h3>Root finder: speed against accuracy</h3><p class=note>Opt-in <code>RootOptions</code>: an iteration budget (0 = the first guess alone) or a looser tolerance, against the exact default; and the opt-in <code>FastF32</code> scalar (f32-only polynomial sin, cos and atan2, micromath beyond their range). Mixed caps; error judged by the exact (f64) inverse map at the returned direction.</p><img src=\"tradeoff.svg\"><table><tr><th>map</th><th>scalar</th><th>setting</th><th>ns/sample</th><th>mean error</th><th>worst error</th><th>worst F error</th><th>samples outside cap</th></tr>");
     if let Some(rows) = trade.as_array() {
         for r in rows {
@@ -449,44 +369,6 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     }
 
     // Rendering.
-    let _ = write!(h, "<h2>4. Rendering</h2><p class=note>Diffuse ground and occluder, a sphere light cut by the ground plane, a sun-sized light (α = 0.00465) 0.004 rad above the horizon; direct lighting only, one primary ray per pixel centre, stratified light samples (spp per light). Reference: parallel map, {} spp.</p>", render["reference"]["spp"]);
-    let _ = write!(
-        h,
-        r#"<p><img src="render_reference.png"> reference</p><table><tr><th>sampler</th>"#
-    );
-    for spp in [1, 4, 16, 64] {
-        let _ = write!(h, "<th>{spp} spp</th>");
-    }
-    h.push_str("</tr>");
-    for s in ["cone", "parallel", "radial"] {
-        let _ = write!(h, "<tr><td>{s}</td>");
-        for spp in [1, 4, 16, 64] {
-            let _ = write!(
-                h,
-                r#"<td><img src="render_{s}_{spp}spp.png" width="240"></td>"#
-            );
-        }
-        h.push_str("</tr>");
-    }
-    h.push_str("</table><table><tr><th>sampler</th><th>spp</th><th>RMSE</th><th>seconds</th><th>max relative error, unoccluded pixels</th></tr>");
-    if let Some(runs) = render["runs"].as_array() {
-        for r in runs {
-            let _ = write!(
-                h,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
-                r["sampler"].as_str().unwrap_or(""),
-                r["spp"],
-                e(&r["rmse"]),
-                r["seconds"].as_f64().unwrap_or(0.0),
-                e(&r["unoccluded_max_relative_error"])
-            );
-        }
-    }
-    h.push_str("</table><p>Error at 1 spp (|image − reference| / mean, ×4): unoccluded pixels are exact with the projected maps, noisy with the cone.</p>");
-    for name in render_files.iter().filter(|f| f.starts_with("error_")) {
-        let _ = write!(h, r#"<img src="{name}" width="320"> "#);
-    }
-    h.push_str(
-        r#"<p><img src="render_rmse_spp.svg"><img src="render_rmse_time.svg"></p></body></html>"#,
-    );
+    h.push_str(render_html);
+    h.push_str("</body></html>");
 }

@@ -8,6 +8,8 @@ pub struct Series {
     pub name: String,
     pub points: Vec<(f64, f64)>,
     pub colour: &'static str,
+    /// Drawn dashed (e.g. the independent-sample twin of a series).
+    pub dashed: bool,
 }
 
 /// Colours for series, in order.
@@ -172,9 +174,14 @@ pub fn line_chart(
             .collect();
         let _ = write!(
             s,
-            r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="1.8"/>"#,
+            r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="1.8"{}/>"#,
             pts.join(" "),
-            se.colour
+            se.colour,
+            if se.dashed {
+                r#" stroke-dasharray="6 4""#
+            } else {
+                ""
+            }
         );
         for p in &pts {
             let (x, y) = p.split_once(',').unwrap_or(("0", "0"));
@@ -187,9 +194,10 @@ pub fn line_chart(
         let ly = mt + 16.0 * k as f64 + 10.0;
         let _ = write!(
             s,
-            r#"<rect x="{}" y="{}" width="12" height="4" fill="{}"/><text x="{}" y="{}">{}</text>"#,
+            r#"<rect x="{}" y="{}" width="{}" height="4" fill="{}"/><text x="{}" y="{}">{}</text>"#,
             w - mr + 10.0,
             ly - 4.0,
+            if se.dashed { 6 } else { 12 },
             se.colour,
             w - mr + 28.0,
             ly,

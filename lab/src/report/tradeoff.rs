@@ -170,6 +170,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
             name: format!("{map} f32"),
             points,
             colour: svg::PALETTE[k],
+            dashed: false,
         });
         // The micromath scalar, exact root-finder settings: its own point.
         let cf: Vec<(FastF32, FastF32)> = capset
@@ -185,6 +186,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
             name: format!("{map} f32-micromath"),
             points: vec![(ns, mean.max(1e-12))],
             colour: svg::PALETTE[k + 3],
+            dashed: false,
         });
         rows.push(json!({"map": map, "scalar": "f32-micromath", "setting": "exact (default)", "max_iterations": 48, "tolerance_ulps": 4,
                          "ns_per_sample": ns, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
