@@ -3,7 +3,9 @@
 //! the (emulated) Cortex-M4F, checks the invariants —
 //! finite unit directions inside the cap, z ≥ 0 for the projected maps, the
 //! inverse round trip, F against values computed on the host — prints a
-//! one-line summary over semihosting and exits with success or failure.
+//! one-line summary over semihosting and exits with success or failure;
+//! and compares its f32 samples with the host's (README, "One output on
+//! every target").
 #![no_std]
 #![no_main]
 
@@ -97,9 +99,101 @@ fn run<T: Scalar>() -> (u32, u32) {
     (checks, failures)
 }
 
+/// How the firmware's f32 samples compare with the host's (built into
+/// HOST_F32 by build.rs) and with f64 (HOST_F64).
+struct AgainstHost {
+    samples: u32,
+    identical: u32,
+    /// Largest |Δ| of a direction component, firmware against host f32.
+    max_diff: f64,
+    /// The same over sin α (the cap's radius): the difference in units of
+    /// the cap's size.
+    max_diff_over_radius: f64,
+    /// Largest |Δ| against f64, firmware and host.
+    firmware_from_f64: f64,
+    host_from_f64: f64,
+    /// Whether both tables were walked in step.
+    aligned: bool,
+}
+
+fn against_host() -> AgainstHost {
+    let mut r = AgainstHost {
+        samples: 0,
+        identical: 0,
+        max_diff: 0.0,
+        max_diff_over_radius: 0.0,
+        firmware_from_f64: 0.0,
+        host_from_f64: 0.0,
+        aligned: true,
+    };
+    let mut k = 0usize;
+    for &(alpha, beta, _) in CAPS {
+        let Ok(cap) = Cap::<f32>::from_angles(alpha, beta) else {
+            continue;
+        };
+        if cap.visibility() == Visibility::Hidden {
+            continue;
+        }
+        let radius = cap.sin_cos_alpha().0 as f64;
+        let maps: [&dyn Sampler<f32>; 3] = [
+            &ParallelMap::new(cap),
+            &RadialMap::new(cap),
+            &ConeSampler::new(cap),
+        ];
+        for m in maps {
+            for p in 0..16 {
+                let u = [((p / 4) as f32 + 0.5) / 4.0, ((p % 4) as f32 + 0.5) / 4.0];
+                let (Some(host), Some(wide)) = (HOST_F32.get(k), HOST_F64.get(k)) else {
+                    r.aligned = false;
+                    return r;
+                };
+                k += 1;
+                let d = m.sample(u).map_or([f32::NAN; 3], |s| {
+                    [s.direction.x, s.direction.y, s.direction.z]
+                });
+                r.samples += 1;
+                let mut same = true;
+                for c in 0..3 {
+                    let h = f32::from_bits(host[c]);
+                    same &= d[c].to_bits() == host[c];
+                    let diff = (d[c] as f64 - h as f64).abs();
+                    let diff = if diff.is_nan() { f64::INFINITY } else { diff };
+                    r.max_diff = r.max_diff.max(diff);
+                    r.max_diff_over_radius = r.max_diff_over_radius.max(diff / radius);
+                    r.firmware_from_f64 = r.firmware_from_f64.max((d[c] as f64 - wide[c]).abs());
+                    r.host_from_f64 = r.host_from_f64.max((h as f64 - wide[c]).abs());
+                }
+                r.identical += same as u32;
+            }
+        }
+    }
+    r.aligned &= k == HOST_F32.len() && k == HOST_F64.len();
+    r
+}
+
+/// The bound README.md states for f32 samples, firmware against host
+/// (absolute, on a direction component; about 4 ulps at 1). The one method
+/// that differs by target (§15's fits, used only where f64 is hardware, §17)
+/// measured 1 ulp.
+const HOST_BOUND: f64 = 5.0e-7;
+
 #[entry]
 fn main() -> ! {
     let (checks, failures) = run::<f32>();
+    let host = against_host();
+    hprintln!(
+        "projcap host vs firmware (f32, default backend): {} samples, {} bit-identical, max |diff| {:e} ({:e} of sin alpha); from f64: firmware {:e}, host {:e}",
+        host.samples,
+        host.identical,
+        host.max_diff,
+        host.max_diff_over_radius,
+        host.firmware_from_f64,
+        host.host_from_f64
+    );
+    let (checks, failures) = (
+        checks + 2,
+        failures + (!host.aligned) as u32 + (!(host.max_diff <= HOST_BOUND)) as u32,
+    );
     // FastF32 (feature `micromath`): the same checks.
     #[cfg(feature = "micromath")]
     let (checks, failures) = {

@@ -30,7 +30,8 @@
 //! *Fallback.* When the budget is spent, the current iterate (always inside
 //! the bracket) is returned and [`Root::converged`] is `false`. The result is a
 //! pure function of the input: same input, same output, on every platform
-//! (with the default libm backend).
+//! with the same arithmetic (with the default libm backend; `scalar.rs`
+//! names the one method that differs by target).
 //!
 //! *Special cases.* A NaN target, a NaN guess or NaN values of G never leave
 //! the bracket: comparisons with NaN fall through to bisection, and a NaN
