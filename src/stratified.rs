@@ -120,6 +120,53 @@ mod tests {
         }
     }
 
+    /// The uniforms are the published SplitMix64 outputs for seed 1234567
+    /// (6457827717110365317, 3203168211198807973, 9817491932198370423)
+    /// scaled: their top 24 bits over 2²⁴ (f32) and top 53 over 2⁵³ (f64).
+    #[test]
+    fn uniforms_are_the_reference_bits_scaled() {
+        let mut r = SplitMix64(1234567);
+        assert_eq!(r.uniform_f32(), 0.350_079_536_437_988_3);
+        assert_eq!(r.uniform_f32(), 0.173_644_065_856_933_6);
+        assert_eq!(r.uniform(), 0.532_207_304_062_419_2);
+    }
+
+    /// A jitter at the cell's upper edge lands on the largest number below
+    /// 1, not on 1 or further below.
+    #[test]
+    fn upper_edge_rounds_to_the_largest_number_below_one() {
+        let p: [f32; 2] = jittered(1, || 1.0f32).next().unwrap();
+        assert_eq!(p, [1.0 - f32::EPSILON / 2.0; 2]);
+        let q: [f64; 2] = jittered(3, || 1.0f64).last().unwrap();
+        assert_eq!(q, [1.0 - f64::EPSILON / 2.0; 2]);
+    }
+
+    /// The fixed-capacity set lowers n to ⌊√CAP⌋ and stays one point per
+    /// cell.
+    #[cfg(feature = "heapless")]
+    #[test]
+    fn jittered_set_clamps_n_and_stays_stratified() {
+        fn cells<const CAP: usize>(n: usize) -> (usize, bool) {
+            let mut k = 0u32;
+            let set = jittered_set::<f64, _, CAP>(n, || {
+                k += 1;
+                f64::from(k % 7) / 7.0
+            });
+            let m = (set.len() as f64).sqrt() as usize;
+            let mut seen = [false; 64];
+            for p in &set {
+                let c = (p[1] * m as f64) as usize * m + (p[0] * m as f64) as usize;
+                seen[c] = true;
+            }
+            (set.len(), seen.iter().filter(|&&b| b).count() == set.len())
+        }
+        assert_eq!(cells::<16>(5), (16, true));
+        assert_eq!(cells::<17>(5), (16, true));
+        assert_eq!(cells::<25>(5), (25, true));
+        assert_eq!(cells::<64>(3), (9, true));
+        assert_eq!(cells::<64>(0), (0, true));
+    }
+
     #[test]
     fn one_point_per_cell() {
         let mut state = 0.37f64;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Mutation testing of the core crate (cargo-mutants), sized for a 2-core
 # machine: the `mutants` profile (the test profile without debug info),
-# two jobs, doctests skipped (each is its own binary; they document, the
+# two jobs, the optional features on (heapless, micromath, mint), doctests skipped (each is its own binary; they document, the
 # tests under tests/ and src/ judge), no shuffle.
 #
 #   bash tools/mutants.sh [--file src/PATH.rs]... [--shard k/n]
@@ -24,7 +24,7 @@ if ! cargo mutants --version 2>/dev/null | grep -q "$version"; then
     cargo install cargo-mutants --locked --version "$version"
 fi
 
-common=(-p projcap --profile mutants -j 2 --no-shuffle --output target/mutants)
+common=(-p projcap --features heapless,micromath,mint --profile mutants -j 2 --no-shuffle --output target/mutants)
 # Justified survivors (docs/mutants.md, "Survivors, justified"): one
 # name per line between the markers, excluded by exact name.
 justified=()

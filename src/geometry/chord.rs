@@ -86,3 +86,34 @@ impl<T: Scalar> Cap<T> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::cos_gap;
+
+    /// cos φ₀ − cos φ in f32 against the product form
+    /// 2 sin((φ + φ₀)/2) sin((φ − φ₀)/2) in f64, near the tangency at small
+    /// and at large angles: each branch is the accurate one on its side of
+    /// π/4, and the other loses most digits there.
+    #[test]
+    fn cos_gap_keeps_its_digits_on_both_sides_of_a_quarter_turn() {
+        for phi0 in [1e-3f64, 0.1, 0.7, 0.9, 1.3, 1.5, 1.569] {
+            for rel in [1e-5f64, 1e-4, 1e-3] {
+                let phi = phi0 * (1.0 + rel);
+                let (p0, p) = (phi0 as f32, phi as f32);
+                let (p0d, pd) = (p0 as f64, p as f64);
+                let truth = 2.0 * ((pd + p0d) / 2.0).sin() * ((pd - p0d) / 2.0).sin();
+                let (s0, c0) = (p0.sin(), p0.cos());
+                let (sp, cp) = (p.sin(), p.cos());
+                let got = cos_gap(s0, c0, sp, cp) as f64;
+                // The inputs' own rounding (an ulp of each sine and cosine)
+                // moves the gap by about ε over the gap's scale.
+                let tol = 8.0 * f32::EPSILON as f64 * (s0.max(c0) as f64);
+                assert!(
+                    (got - truth).abs() <= tol,
+                    "φ₀ {phi0}, rel {rel}: {got:e} against {truth:e}"
+                );
+            }
+        }
+    }
+}
