@@ -126,9 +126,10 @@ mod tests {
     #[test]
     fn uniforms_are_the_reference_bits_scaled() {
         let mut r = SplitMix64(1234567);
-        assert_eq!(r.uniform_f32(), 0.350_079_536_437_988_3);
-        assert_eq!(r.uniform_f32(), 0.173_644_065_856_933_6);
-        assert_eq!(r.uniform(), 0.532_207_304_062_419_2);
+        // 6457827717110365317 >> 40 = 5873360, and so on.
+        assert_eq!(r.uniform_f32(), 5_873_360.0 / 16_777_216.0);
+        assert_eq!(r.uniform_f32(), 2_913_264.0 / 16_777_216.0);
+        assert_eq!(r.uniform(), 4_793_697_232_518_735.0 / 9_007_199_254_740_992.0);
     }
 
     /// A jitter at the cell's upper edge lands on the largest number below
