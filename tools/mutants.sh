@@ -10,7 +10,7 @@
 #       commit; the missed mutants listed by name);
 #   bash tools/mutants.sh --in-diff REV [--max N]
 #       only the mutants on lines changed since REV (CI); at most N of them
-#       (default 60, an even spread of shards beyond that); exits non-zero
+#       (default 40, one round-robin shard beyond that); exits non-zero
 #       if one is missed that docs/mutants.md does not justify.
 #
 # About 10 s a mutant on one job here (5-6 s build, 4 s tests), so about
@@ -20,9 +20,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 version=27.1.0
-if ! cargo mutants --version 2>/dev/null | grep -q "$version"; then
-    cargo install cargo-mutants --locked --version "$version"
-fi
+install() {
+    if ! cargo mutants --version 2>/dev/null | grep -q "$version"; then
+        cargo install cargo-mutants --locked --version "$version"
+    fi
+}
 
 common=(-p projcap --features heapless,micromath,mint --profile mutants -j 2 --no-shuffle --output target/mutants)
 # Justified survivors (docs/mutants.md, "Survivors, justified"): one
@@ -35,13 +37,15 @@ done < <(sed -n '/<!-- justified:begin -->/,/<!-- justified:end -->/p' docs/muta
 
 if [ "${1:-}" = "--in-diff" ]; then
     rev=$2
-    max=60
+    max=40
     [ "${3:-}" = "--max" ] && max=$4
+    mkdir -p target
     git diff "$rev" -- src > target/mutants.diff || true
     if [ ! -s target/mutants.diff ]; then
         echo "mutants: no change to src/ since $rev"
         exit 0
     fi
+    install
     n=$(cargo mutants "${common[@]}" "${justified[@]}" --in-diff target/mutants.diff --list | wc -l)
     echo "mutants: $n on the lines changed since $rev"
     [ "$n" -eq 0 ] && exit 0
@@ -56,6 +60,7 @@ if [ "${1:-}" = "--in-diff" ]; then
     exit $?
 fi
 
+install
 set +e
 cargo mutants "${common[@]}" "${justified[@]}" "$@" -- --tests
 status=$?

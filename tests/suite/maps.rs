@@ -638,8 +638,9 @@ fn hidden_caps_and_bad_sample_coordinates() {
 
 proptest! {
     /// The cone's own scene constructors (§7, §8) give the sampler and frame
-    /// of the cap route bit for bit, and the solid angle of the sphere seen
-    /// from the point: 2π(1 − sqrt(1 − r²/d²)), from the lengths in f64.
+    /// of the cap route bit for bit, and the solid angle of the light seen
+    /// from the point: 2π(1 − sqrt(1 − r²/d²)) from the lengths in f64 for
+    /// a sphere, 4π sin²(α/2) for a distant light.
     #[test]
     fn cone_from_scene_matches_the_cap_route(
         p in prop::array::uniform3(-2.0f32..2.0),
@@ -667,6 +668,13 @@ proptest! {
                 (Err(e), Err(f)) => prop_assert_eq!(e, f),
                 (x, y) => prop_assert!(false, "{:?} against {:?}", x.map(|_| ()), y.map(|_| ())),
             }
+        }
+        if let Ok((cone, _)) = ConeSampler::from_distant(n, l, a) {
+            let half = (a as f64 / 2.0).sin();
+            let omega = core::f64::consts::TAU * 2.0 * half * half;
+            prop_assert!((cone.solid_angle() as f64 / omega - 1.0).abs() < 1e-5);
+            let (cap, _) = Cap::from_distant(n, l, a).unwrap();
+            prop_assert!((cap.solid_angle() as f64 / omega - 1.0).abs() < 1e-5);
         }
         if let Ok((cone, _)) = ConeSampler::from_sphere(p, n, c, r) {
             let (c64, p64) = (to_f64(c), to_f64(p));
