@@ -129,7 +129,10 @@ mod tests {
         // 6457827717110365317 >> 40 = 5873360, and so on.
         assert_eq!(r.uniform_f32(), 5_873_360.0 / 16_777_216.0);
         assert_eq!(r.uniform_f32(), 2_913_264.0 / 16_777_216.0);
-        assert_eq!(r.uniform(), 4_793_697_232_518_735.0 / 9_007_199_254_740_992.0);
+        assert_eq!(
+            r.uniform(),
+            4_793_697_232_518_735.0 / 9_007_199_254_740_992.0
+        );
     }
 
     /// A jitter at the cell's upper edge lands on the largest number below
