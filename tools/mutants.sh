@@ -61,6 +61,7 @@ if [ "${1:-}" = "--in-diff" ]; then
 fi
 
 install
+mkdir -p target
 set +e
 cargo mutants "${common[@]}" "${justified[@]}" "$@" -- --tests
 status=$?
