@@ -60,27 +60,59 @@ impl<const N: usize> Table<N> {
     /// Every entry in T.
     #[inline(always)]
     pub(crate) fn map<T: Scalar>(&self) -> [T; N] {
-        if Self::use_f32::<T>() {
+        self.map_in(Self::use_f32::<T>())
+    }
+
+    /// Entry i in T (0 past the end).
+    #[inline(always)]
+    pub(crate) fn at<T: Scalar>(&self, i: usize) -> T {
+        self.at_in(Self::use_f32::<T>(), i)
+    }
+
+    /// Σᵢ cᵢ vᵢ.
+    #[inline(always)]
+    pub(crate) fn dot<T: Scalar>(&self, v: &[T; N]) -> T {
+        self.dot_in(Self::use_f32::<T>(), v)
+    }
+
+    /// Σₖ cₖ xᵏ over all N coefficients by Horner's rule.
+    #[inline(always)]
+    pub(crate) fn horner<T: Scalar>(&self, x: T) -> T {
+        self.horner_first(N, x)
+    }
+
+    /// Σₖ cₖ xᵏ over the first n coefficients by Horner's rule.
+    #[inline(always)]
+    pub(crate) fn horner_first<T: Scalar>(&self, n: usize, x: T) -> T {
+        self.horner_first_in(Self::use_f32::<T>(), n, x)
+    }
+
+    // The bodies, with the table's choice (f32 roundings or f64 values)
+    // passed in rather than read from the target, so that the host's tests
+    // run both (the f32 one is otherwise compiled only for targets without
+    // f64 hardware). A constant argument folds: the code is the same.
+
+    #[inline(always)]
+    fn map_in<T: Scalar>(&self, f32_table: bool) -> [T; N] {
+        if f32_table {
             self.f32.map(|c| T::from_f64(c as f64))
         } else {
             self.f64.map(T::from_f64)
         }
     }
 
-    /// Entry i in T (0 past the end).
     #[inline(always)]
-    pub(crate) fn at<T: Scalar>(&self, i: usize) -> T {
-        if Self::use_f32::<T>() {
+    fn at_in<T: Scalar>(&self, f32_table: bool, i: usize) -> T {
+        if f32_table {
             T::from_f64(self.f32.get(i).copied().unwrap_or(0.0) as f64)
         } else {
             T::from_f64(self.f64.get(i).copied().unwrap_or(0.0))
         }
     }
 
-    /// Σᵢ cᵢ vᵢ.
     #[inline(always)]
-    pub(crate) fn dot<T: Scalar>(&self, v: &[T; N]) -> T {
-        if Self::use_f32::<T>() {
+    fn dot_in<T: Scalar>(&self, f32_table: bool, v: &[T; N]) -> T {
+        if f32_table {
             self.f32
                 .iter()
                 .zip(v.iter())
@@ -93,17 +125,10 @@ impl<const N: usize> Table<N> {
         }
     }
 
-    /// Σₖ cₖ xᵏ over all N coefficients by Horner's rule.
     #[inline(always)]
-    pub(crate) fn horner<T: Scalar>(&self, x: T) -> T {
-        self.horner_first(N, x)
-    }
-
-    /// Σₖ cₖ xᵏ over the first n coefficients by Horner's rule.
-    #[inline(always)]
-    pub(crate) fn horner_first<T: Scalar>(&self, n: usize, x: T) -> T {
+    fn horner_first_in<T: Scalar>(&self, f32_table: bool, n: usize, x: T) -> T {
         let mut acc = T::ZERO;
-        if Self::use_f32::<T>() {
+        if f32_table {
             for &c in self.f32.iter().take(n).rev() {
                 acc = acc * x + T::from_f64(c as f64);
             }
@@ -126,4 +151,49 @@ pub(crate) fn horner<T: Scalar>(coeffs: &[f64], x: T) -> T {
         acc = acc * x + T::from_f64(c);
     }
     acc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Table;
+
+    /// Coefficients whose f32 roundings are ~1e-8 away from them, so that
+    /// reading the wrong half of the table is seen.
+    const T3: Table<3> = table!(0.1, 1.0 / 3.0, -2.0 / 7.0);
+
+    fn coeffs(f32_table: bool) -> [f64; 3] {
+        let c = [0.1, 1.0 / 3.0, -2.0 / 7.0];
+        if f32_table {
+            c.map(|v: f64| v as f32 as f64)
+        } else {
+            c
+        }
+    }
+
+    /// Both halves of the table against direct sums (powers, not Horner's
+    /// rule) of the same coefficients, in f64; the halves differ.
+    #[test]
+    fn both_halves_match_direct_sums() {
+        let v = [1.25, -0.75, 2.5];
+        for f32_table in [false, true] {
+            let c = coeffs(f32_table);
+            let dot: f64 = c.iter().zip(&v).map(|(a, b)| a * b).sum();
+            assert!((T3.dot_in(f32_table, &v) - dot).abs() <= 1e-16 * 4.0);
+            for x in [0.3f64, -1.7] {
+                for n in 0..=4 {
+                    let direct: f64 = (0..n.min(3)).map(|k| c[k] * x.powi(k as i32)).sum();
+                    let got = T3.horner_first_in(f32_table, n, x);
+                    assert!(
+                        (got - direct).abs() <= 1e-15,
+                        "n {n}, x {x}: {got} against {direct}"
+                    );
+                }
+            }
+            assert_eq!(T3.map_in::<f64>(f32_table), c);
+            assert_eq!(T3.at_in::<f64>(f32_table, 1), c[1]);
+            assert_eq!(T3.at_in::<f64>(f32_table, 3), 0.0);
+        }
+        let (a, b) = (T3.dot_in(false, &v), T3.dot_in(true, &v));
+        assert!((a - b).abs() > 1e-9, "{a} and {b}");
+    }
 }
