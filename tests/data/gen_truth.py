@@ -18,7 +18,7 @@ Every alpha and beta is an f32 value (written exactly), so the same table is
 the truth for both precisions: the exact F of the given, already rounded,
 inputs.
 
-Usage: python3 tests/data/gen_truth.py   (needs mpmath and numpy; ~1 minute)
+Usage: python3 tests/data/gen_truth.py   (needs mpmath and numpy; a few minutes)
 """
 
 import csv
@@ -46,10 +46,14 @@ def grid():
             b = f32(a * fr)
             if abs(b) <= half_pi:
                 caps.add((a, b))
-        # thin lunes: delta/alpha log-spaced, beta = -(alpha - delta) (exact sum in f32)
-        for e in np.logspace(-4, -0.5, 8):
+        # thin lunes: delta/alpha log-spaced, beta = -(alpha - delta) (rounded
+        # to f32; the truth is for the rounded beta), down to 1e-7 and to the
+        # smallest f32 step above -alpha
+        for e in list(np.logspace(-4, -0.5, 8)) + [1e-7, 1e-6, 1e-5]:
             b = f32(-(a - f32(a * e)))
-            caps.add((a, b))
+            if b > -a:
+                caps.add((a, b))
+        caps.add((a, float(np.nextafter(np.float32(-a), np.float32(0), dtype=np.float32))))
         # a few ulps around the case boundaries beta = alpha and beta = 0
         a32 = np.float32(a)
         for k in (1, 4):
@@ -250,6 +254,54 @@ def with_derivatives(st, d):
     return (d[0], d[1], d[2], big, ds_da, ds_db, dt_da, dt_db)
 
 
+def sample_rows(a, b):
+    """The exact images of the (s, t) grid under both maps for one cap, at
+    the working precision: rows of sample_truth.csv."""
+    out = []
+    cap = Cap(a, b)
+    if cap.case == "hidden" or cap.F == 0:
+        return out
+    # skip caps whose lune is so thin that the working digits would not resolve it
+    if cap.F < mp.mpf(10) ** -40:
+        return out
+    svals = [mp.mpf("0.05"), mp.mpf("0.5"), mp.mpf("0.95")]
+    tvals = [mp.mpf("0.03"), mp.mpf("0.3"), mp.mpf("0.5"), mp.mpf("0.62"), mp.mpf("0.9"), mp.mpf("0.995")]
+    for s in svals:
+        for t in tvals:
+            tp = 2 * t - 1
+            sign = 1 if tp >= 0 else -1
+            target = abs(tp) * cap.F / 2
+            # parallel
+            y = bisect(cap.A_par, target, mp.mpf(0), cap.ymax())
+            xmin, xmax = cap.chord(y)
+            x = (1 - s) * xmin + s * xmax
+            z = mp.sqrt(max(1 - x * x - y * y, 0))
+
+            def st_par(xx, yy):
+                lo, hi = cap.chord(abs(yy))
+                a_ = cap.A_par(abs(yy)) / cap.F
+                return (xx - lo) / (hi - lo), (mp.mpf(1) / 2 + a_ if yy >= 0 else mp.mpf(1) / 2 - a_)
+
+            out.append(("parallel", a, b, s, t) + with_derivatives(st_par, [x, sign * y, z]))
+            # radial
+            th = bisect(cap.A_rad, target, mp.mpf(0), cap.thmax())
+            r0, r1 = cap.rlim(th)
+            r = mp.sqrt((1 - s) * r0 ** 2 + s * r1 ** 2)
+            x = cap.xe + r * mp.cos(th)
+            yr = r * mp.sin(th)
+            z = mp.sqrt(max(1 - x * x - yr * yr, 0))
+
+            def st_rad(xx, yy):
+                thh = mp.atan2(abs(yy), xx - cap.xe)
+                q0, q1 = cap.rlim(thh)
+                rr2 = (xx - cap.xe) ** 2 + yy ** 2
+                a_ = cap.A_rad(thh) / cap.F
+                return (rr2 - q0 ** 2) / (q1 ** 2 - q0 ** 2), (mp.mpf(1) / 2 + a_ if yy >= 0 else mp.mpf(1) / 2 - a_)
+
+            out.append(("radial", a, b, s, t) + with_derivatives(st_rad, [x, sign * yr, z]))
+    return out
+
+
 def main():
     caps = grid()
     rows = []
@@ -270,49 +322,37 @@ def main():
 
     mp.mp.dps = 60
     sample_caps = [(a, b) for (a, b) in caps if a in (f32(0.00465), f32(0.1), f32(0.7), f32(1.3), f32(1.5707))]
+    # Thin lunes ((alpha + beta)/alpha below 1e-3) cancel tens of digits in
+    # the closed forms: their rows are computed at 100 digits and checked
+    # against 140 (the exact direction to 1e-40 of its scale; the inverse
+    # map's derivatives, finite differences the tests use only to turn a
+    # direction error into an error in s and t, to 1e-9).
+    def is_thin(a, b):
+        return b < 0 and (a + b) / a < 1e-3
+
     out = []
-    svals = [mp.mpf("0.05"), mp.mpf("0.5"), mp.mpf("0.95")]
-    tvals = [mp.mpf("0.03"), mp.mpf("0.3"), mp.mpf("0.5"), mp.mpf("0.62"), mp.mpf("0.9"), mp.mpf("0.995")]
+    thin = 0
     for a, b in sample_caps:
-        cap = Cap(a, b)
-        if cap.case == "hidden" or cap.F == 0:
+        if not is_thin(a, b):
+            out += sample_rows(a, b)
             continue
-        # skip caps whose lune is so thin that 60 digits would not resolve it
-        if cap.F < mp.mpf(10) ** -40:
-            continue
-        for s in svals:
-            for t in tvals:
-                tp = 2 * t - 1
-                sign = 1 if tp >= 0 else -1
-                target = abs(tp) * cap.F / 2
-                # parallel
-                y = bisect(cap.A_par, target, mp.mpf(0), cap.ymax())
-                xmin, xmax = cap.chord(y)
-                x = (1 - s) * xmin + s * xmax
-                z = mp.sqrt(max(1 - x * x - y * y, 0))
-
-                def st_par(xx, yy):
-                    lo, hi = cap.chord(abs(yy))
-                    a_ = cap.A_par(abs(yy)) / cap.F
-                    return (xx - lo) / (hi - lo), (mp.mpf(1) / 2 + a_ if yy >= 0 else mp.mpf(1) / 2 - a_)
-
-                out.append(("parallel", a, b, s, t) + with_derivatives(st_par, [x, sign * y, z]))
-                # radial
-                th = bisect(cap.A_rad, target, mp.mpf(0), cap.thmax())
-                r0, r1 = cap.rlim(th)
-                r = mp.sqrt((1 - s) * r0 ** 2 + s * r1 ** 2)
-                x = cap.xe + r * mp.cos(th)
-                yr = r * mp.sin(th)
-                z = mp.sqrt(max(1 - x * x - yr * yr, 0))
-
-                def st_rad(xx, yy):
-                    thh = mp.atan2(abs(yy), xx - cap.xe)
-                    q0, q1 = cap.rlim(thh)
-                    rr2 = (xx - cap.xe) ** 2 + yy ** 2
-                    a_ = cap.A_rad(thh) / cap.F
-                    return (rr2 - q0 ** 2) / (q1 ** 2 - q0 ** 2), (mp.mpf(1) / 2 + a_ if yy >= 0 else mp.mpf(1) / 2 - a_)
-
-                out.append(("radial", a, b, s, t) + with_derivatives(st_rad, [x, sign * yr, z]))
+        with mp.workdps(100):
+            thin_rows = sample_rows(a, b)
+        with mp.workdps(140):
+            check = sample_rows(a, b)
+        assert len(thin_rows) == len(check), (a, b)
+        for r0, r1 in zip(thin_rows, check):
+            # row: map, alpha, beta, s, t, x, y, z, big, 4 derivatives
+            for k, (v0, v1) in enumerate(zip(r0[3:], r1[3:])):
+                if isinstance(v0, int):
+                    assert v0 == v1, (a, b, r0[:5])
+                    continue
+                tol = mp.mpf(10) ** (-40 if k < 5 else -9)
+                scale = max(abs(mp.mpf(v1)), mp.mpf(10) ** -20)
+                assert abs(mp.mpf(v0) - mp.mpf(v1)) <= tol * scale, (a, b, r0[:5], k, v0, v1)
+        out += thin_rows
+        thin += 1
+    print(thin, "thin lunes at 100 digits, converged against 140")
     with open(os.path.join(HERE, "sample_truth.csv"), "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["map", "alpha", "beta", "s", "t", "x", "y", "z", "big", "ds_da", "ds_db", "dt_da", "dt_db"])

@@ -17,6 +17,10 @@ struct Worst {
 }
 
 fn measure<T: Scalar>(map_name: &str) -> Worst {
+    measure_rows::<T>(map_name, |_| true)
+}
+
+fn measure_rows<T: Scalar>(map_name: &str, keep: impl Fn(&testkit::SampleRow) -> bool) -> Worst {
     let mut w = Worst {
         ds: (0.0, 0.0, 0.0),
         dt: (0.0, 0.0, 0.0),
@@ -25,7 +29,10 @@ fn measure<T: Scalar>(map_name: &str) -> Worst {
         n: 0,
     };
     let mut total_iterations = 0u64;
-    for r in testkit::sample_table().iter().filter(|r| r.map == map_name) {
+    for r in testkit::sample_table()
+        .iter()
+        .filter(|r| r.map == map_name && keep(r))
+    {
         let Ok(cap) = Cap::<T>::from_angles(T::from_f64(r.alpha), T::from_f64(r.beta)) else {
             assert_eq!(
                 T::NAME,
@@ -108,6 +115,38 @@ fn radial_map_f32_within_1e_5_in_s_and_t() {
 #[test]
 fn radial_map_f64_within_1e_12_in_s_and_t() {
     check::<f64>("radial", 1e-12);
+}
+
+/// The thinnest lunes of the truth, (α + β)/α from 1e-5 down to one f32
+/// step above −α (about 7e-8), with truth at 100 digits checked against
+/// 140 (`tests/data/gen_truth.py`): the f64 claim of 1e-12 and the f32
+/// bound hold there too, for both maps; and the table does reach them.
+#[test]
+fn thinnest_lunes_hold_both_claims() {
+    let thin = |r: &testkit::SampleRow| r.beta < 0.0 && (r.alpha + r.beta) / r.alpha < 1e-5;
+    let thinnest = testkit::sample_table()
+        .iter()
+        .filter(|r| thin(r))
+        .map(|r| (r.alpha + r.beta) / r.alpha)
+        .fold(1.0f64, f64::min);
+    assert!(thinnest < 1e-7, "thinnest lune of the table: {thinnest:e}");
+    for map in ["parallel", "radial"] {
+        let w = measure_rows::<f64>(map, thin);
+        assert!(w.n >= 200, "{map}: {} thin samples", w.n);
+        assert!(
+            w.ds.0 <= 1e-12 && w.dt.0 <= 1e-12,
+            "{map} f64: {:e} {:e}",
+            w.ds.0,
+            w.dt.0
+        );
+        let w = measure_rows::<f32>(map, thin);
+        assert!(
+            w.ds.0 <= 1e-5 && w.dt.0 <= 1e-5,
+            "{map} f32: {:e} {:e}",
+            w.ds.0,
+            w.dt.0
+        );
+    }
 }
 
 /// Root-finder evaluations per sample, caps uniform over the domain

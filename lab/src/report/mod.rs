@@ -277,7 +277,7 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     for (name, _) in speed_files {
         let _ = write!(h, r#"<img src="{name}">"#);
     }
-    h.push_str("<h3>Accuracy (the other axis)</h3><p class=note>Against the mpmath truth of <code>tests/data</code>: exact F of 349 caps (f32-representable inputs covering thin lunes, sun-sized caps at the horizon, β within ulps of α and 0, α up to π/2) and exact images of 5292 (s, t) points under both maps. “naive”: the closed forms of §3 evaluated as written, like a direct transcription of the paper.</p>");
+    let _ = write!(h, "<h3>Accuracy (the other axis)</h3><p class=note>Against the mpmath truth of <code>tests/data</code>: exact F of {} caps (f32-representable inputs covering thin lunes down to one f32 step above −α, sun-sized caps at the horizon, β within ulps of α and 0, α up to π/2) and exact images of {} (s, t) points under both maps. “naive”: the closed forms of §3 evaluated as written, like a direct transcription of the paper.</p>", projcap_testkit::area_table().len(), projcap_testkit::sample_table().len());
     h.push_str("<table><tr><th>F relative error</th><th>f32 ours worst</th><th>f32 naive worst</th><th>f64 ours worst</th><th>f64 naive worst</th></tr>");
     if let Some(regions) = acc["area"]["f32"]["ours"].as_object() {
         for region in regions.keys() {
