@@ -42,9 +42,10 @@ pub(crate) struct Chord<T> {
 impl<T: Scalar> Cap<T> {
     /// The length w = x_max − x_min of a chord of this cap (§4). Where both
     /// ends are on the ellipse (β ≥ γ, ψ_lo > 0) it is the product
-    /// 2 sin α sin β cos φ of the kept sines; elsewhere
-    /// 2ρ sin((ψ_hi + ψ_lo)/2) sin((ψ_hi − ψ_lo)/2), which keeps full relative
-    /// precision when the chord is thin. (The angle form on the ellipse
+    /// 2 sin α sin β cos φ of the kept sines; elsewhere (ψ_lo = 0)
+    /// 2ρ sin²(ψ_hi/2), the product form 2ρ sin((ψ_hi + ψ_lo)/2)
+    /// sin((ψ_hi − ψ_lo)/2) of 2ρ(cos ψ_lo − cos ψ_hi)/2, which keeps full
+    /// relative precision when the chord is thin. (The angle form on the ellipse
     /// would take ψ_hi − ψ_lo = 2γ from two angles near β: for a small cap
     /// near the zenith it kept only a few digits.)
     #[inline]
@@ -53,9 +54,10 @@ impl<T: Scalar> Cap<T> {
         if c.psi_lo > T::ZERO {
             return T::TWO * self.trig.sin_a * self.trig.sin_b * c.cos_phi;
         }
-        let a = ((c.psi_hi + c.psi_lo) * T::HALF).sin();
-        let b = ((c.psi_hi - c.psi_lo) * T::HALF).sin();
-        (T::TWO * c.rho * a * b).max(T::ZERO)
+        // Here ψ_lo = 0 (it is max(β − γ, 0)): the product form's two
+        // half-angle sines are one.
+        let h = (c.psi_hi * T::HALF).sin();
+        (T::TWO * c.rho * h * h).max(T::ZERO)
     }
 
     /// The chord of the projected region at y = sin α sin φ (§4).

@@ -685,3 +685,44 @@ proptest! {
         }
     }
 }
+
+/// The cone's own set-up from angles (§7): Ω = 4π sin²(α/2) in f64, and its
+/// density 1/Ω a hair inside the rim (θ = 0.999 α from the centre) and 0 a
+/// hair outside (1.001 α) and opposite the centre; both precisions.
+#[test]
+fn cone_from_angles_has_the_caps_solid_angle_and_membership() {
+    fn check<T: Scalar>(tol: f64) {
+        for (a, b) in [(0.001f64, 0.3), (0.1, -0.05), (0.7, 0.2), (1.5, 1.0)] {
+            let cone = ConeSampler::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            let (a, b) = (T::from_f64(a).to_f64(), T::from_f64(b).to_f64());
+            let omega = 4.0 * core::f64::consts::PI * (a / 2.0).sin().powi(2);
+            assert!(
+                (cone.solid_angle().to_f64() / omega - 1.0).abs() <= tol,
+                "{} α {a}",
+                T::NAME
+            );
+            // Directions at angle θ from c = (cos β, 0, sin β), towards e₁ and e₂.
+            let at = |th: f64, phi: f64| {
+                let (c, e1) = ([b.cos(), 0.0, b.sin()], [-b.sin(), 0.0, b.cos()]);
+                let w = [
+                    th.cos() * c[0] + th.sin() * phi.cos() * e1[0],
+                    th.sin() * phi.sin(),
+                    th.cos() * c[2] + th.sin() * phi.cos() * e1[2],
+                ];
+                Vec3::new(T::from_f64(w[0]), T::from_f64(w[1]), T::from_f64(w[2]))
+            };
+            for phi in [0.0, 1.0, 2.5, 4.0] {
+                let inside = cone.pdf(at(0.999 * a, phi)).to_f64();
+                assert!(
+                    (inside * omega - 1.0).abs() <= tol,
+                    "{} α {a}: {inside}",
+                    T::NAME
+                );
+                assert_eq!(cone.pdf(at(1.001 * a, phi)), T::ZERO, "{} α {a}", T::NAME);
+                assert_eq!(cone.pdf(at(core::f64::consts::PI, phi)), T::ZERO);
+            }
+        }
+    }
+    check::<f32>(1e-5);
+    check::<f64>(1e-12);
+}
