@@ -686,9 +686,10 @@ proptest! {
     }
 }
 
-/// The cone's own set-up from angles (§7): Ω = 4π sin²(α/2) in f64, and its
-/// density 1/Ω a hair inside the rim (θ = 0.999 α from the centre) and 0 a
-/// hair outside (1.001 α) and opposite the centre; both precisions.
+/// The cone's own set-up from angles (§7): Ω = 4π sin²(α/2) in f64, its
+/// weight Ω·max(z, 0), and its density: 1/Ω a hair inside the rim
+/// (θ = 0.999 α from the centre), 0 a hair outside (1.001 α) and opposite
+/// the centre, positive at every sample on the rim; both precisions.
 #[test]
 fn cone_from_angles_has_the_caps_solid_angle_and_membership() {
     fn check<T: Scalar>(tol: f64) {
@@ -711,6 +712,31 @@ fn cone_from_angles_has_the_caps_solid_angle_and_membership() {
                 ];
                 Vec3::new(T::from_f64(w[0]), T::from_f64(w[1]), T::from_f64(w[2]))
             };
+            // The weight Ω·max(cos θ, 0) (§7) of directions above and below
+            // the horizon, against Ω and z in f64.
+            for (th, phi) in [(0.5, 0.0), (0.9, 2.0), (0.3, 3.5)] {
+                let d = at(th * a, phi);
+                let want = omega * d.z.to_f64().max(0.0);
+                let got = cone.weight(d).to_f64();
+                assert!(
+                    (got - want).abs() <= tol * omega,
+                    "{} weight {got} against {want}",
+                    T::NAME
+                );
+            }
+            // Every sample has a positive density, on the rim (s = 1) too;
+            // t = 0 inverts to 0, not to its twin 1 ([0, 1) is the range).
+            for k in 0..64 {
+                let u = [T::ONE, T::from_f64(k as f64 / 64.0)];
+                let smp = cone.sample(u).unwrap();
+                assert!(
+                    cone.pdf(smp.direction) > T::ZERO,
+                    "{} α {a}: rim sample at t {k}/64",
+                    T::NAME
+                );
+            }
+            let d0 = cone.sample([T::HALF, T::ZERO]).unwrap().direction;
+            assert_eq!(cone.invert(d0).unwrap()[1], T::ZERO);
             for phi in [0.0, 1.0, 2.5, 4.0] {
                 let inside = cone.pdf(at(0.999 * a, phi)).to_f64();
                 assert!(
