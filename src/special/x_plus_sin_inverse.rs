@@ -59,7 +59,26 @@ pub(crate) fn x_plus_sin_inverse_from_remainder<T: Scalar>(d: T) -> T {
 
 #[cfg(test)]
 mod tests {
-    use super::x_plus_sin_inverse;
+    use super::{x_plus_sin_inverse, x_plus_sin_inverse_from_remainder};
+
+    /// The documented ends: d ≤ 0 gives π, d ≥ π or NaN gives 0 (exactly,
+    /// not the series' 3.6e-6 near them); c ≤ 0 or NaN gives 0.
+    #[test]
+    fn ends_are_exact() {
+        for d in [core::f64::consts::PI, 4.0, f64::NAN] {
+            assert_eq!(x_plus_sin_inverse_from_remainder(d), 0.0, "d = {d}");
+        }
+        for d in [0.0, -1.0] {
+            assert_eq!(x_plus_sin_inverse_from_remainder(d), core::f64::consts::PI);
+        }
+        assert_eq!(
+            x_plus_sin_inverse_from_remainder(core::f32::consts::PI),
+            0.0f32
+        );
+        for c in [0.0, -1.0, f64::NAN] {
+            assert_eq!(x_plus_sin_inverse(c), 0.0, "c = {c}");
+        }
+    }
 
     #[test]
     fn within_the_stated_bound() {
