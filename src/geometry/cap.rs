@@ -447,8 +447,7 @@ impl<T: Scalar> Cap<T> {
         radius: T,
     ) -> Result<(Self, Frame<T>), CapError> {
         let v = Sight::of_sphere(point, normal, centre, radius)?;
-        let cap = Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb);
-        Ok((cap, v.frame))
+        Ok((Self::from_sight(&v), v.frame))
     }
 
     /// The cap of a distant (sun-like) light of world direction `direction`
@@ -468,10 +467,17 @@ impl<T: Scalar> Cap<T> {
         angular_radius: T,
     ) -> Result<(Self, Frame<T>), CapError> {
         let v = Sight::of_distant(normal, direction, angular_radius)?;
-        let mut cap = Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb);
+        let mut cap = Self::from_sight(&v);
         // Keep the given angle rather than its atan2 round trip.
         cap.trig.alpha = angular_radius;
         Ok((cap, v.frame))
+    }
+
+    /// The cap of a light seen from a shading point (§8): its sines and
+    /// cosines as [`Sight`] formed them.
+    #[inline(always)]
+    fn from_sight(v: &Sight<T>) -> Self {
+        Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb)
     }
 
     /// Derives the projected geometry (§3) from the trigonometric inputs.

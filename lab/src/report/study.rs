@@ -811,11 +811,10 @@ pub fn run(out: &Path, config: &Config, mut tick: impl FnMut()) -> Result<Output
             }
         }
         html.push_str("</table><p>");
-        for (s, f) in charts
+        for (_, f) in charts
             .iter()
             .filter(|(s, f)| s == scene.name && f.contains("convergence"))
         {
-            let _ = s;
             let _ = write!(html, r#"<img src="{f}" width="430">"#);
         }
         html.push_str("</p><table><tr><th>RMSE at equal time (the cone's time for 64 spp)</th>");
