@@ -567,6 +567,86 @@ fn world_constructors_agree_with_angles() {
     assert!(frame.x.dot(z).abs() < 1e-15);
 }
 
+/// Each world-space input of the scene constructors (§8, §9) is judged on
+/// its own: one non-finite vector or length gives `NotFinite` whatever the
+/// others are; a radius of ±0 and an angular radius of 0, below 0 or past
+/// π/2 give `ApertureOutOfRange`. The cone's constructors agree.
+#[test]
+fn scene_constructors_judge_each_input() {
+    use projcap::CapError::{ApertureOutOfRange, NotFinite};
+    let (p, n, c) = (
+        Vec3::new(0.0f32, 0.0, 0.0),
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec3::new(3.0, 0.0, 1.0),
+    );
+    let bad = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY];
+    for x in bad {
+        let v = Vec3::new(x, 0.0, 1.0);
+        let sphere = [(v, n, c, 0.5), (p, v, c, 0.5), (p, n, v, 0.5), (p, n, c, x)];
+        for (p, n, c, r) in sphere {
+            assert_eq!(Cap::from_sphere(p, n, c, r).unwrap_err(), NotFinite);
+            assert_eq!(ConeSampler::from_sphere(p, n, c, r).unwrap_err(), NotFinite);
+        }
+        for (n, l, a) in [(v, c, 0.3), (n, v, 0.3), (n, c, x)] {
+            assert_eq!(Cap::from_distant(n, l, a).unwrap_err(), NotFinite);
+            assert_eq!(ConeSampler::from_distant(n, l, a).unwrap_err(), NotFinite);
+        }
+    }
+    for r in [0.0, -0.0, -0.5] {
+        assert_eq!(
+            Cap::from_sphere(p, n, c, r).unwrap_err(),
+            ApertureOutOfRange
+        );
+        assert_eq!(
+            ConeSampler::from_sphere(p, n, c, r).unwrap_err(),
+            ApertureOutOfRange
+        );
+    }
+    for a in [0.0, -0.0, -0.3, 1.5708, 2.0] {
+        assert_eq!(Cap::from_distant(n, c, a).unwrap_err(), ApertureOutOfRange);
+        assert_eq!(
+            ConeSampler::from_distant(n, c, a).unwrap_err(),
+            ApertureOutOfRange
+        );
+    }
+    // The limits themselves are in the domain.
+    assert!(Cap::from_distant(n, c, core::f32::consts::FRAC_PI_2).is_ok());
+    assert!(Cap::from_sphere(p, n, c, f32::MIN_POSITIVE).is_ok());
+}
+
+/// A small sphere light a hair off the zenith (§8): its centre 1e-13 to
+/// the side of the normal at distance 1e-3, so that the tangent towards it
+/// is far above rounding (16·d·ε) and must be used. Samples on the rim of
+/// every sampler stay within α of the true centre direction (f64, 1e-12):
+/// a frame turned away from the centre would put them 2e-10 out.
+#[test]
+fn a_light_a_hair_off_the_zenith_keeps_its_azimuth() {
+    let (p, n) = (Vec3::new(0.0f64, 0.0, 0.0), Vec3::new(0.0, 0.0, 1.0));
+    let (d, r, off) = (1e-3, 6e-4, 1e-13);
+    for (ox, oy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+        let c = Vec3::new(ox * off, oy * off, d);
+        let (cap, frame) = Cap::from_sphere(p, n, c, r).unwrap();
+        let (cone, cone_frame) = ConeSampler::from_sphere(p, n, c, r).unwrap();
+        let to_c = c.normalized().unwrap();
+        let alpha = (r / c.length()).asin();
+        let samplers: [(BoxedSampler, _); 3] = [
+            (Box::new(ParallelMap::new(cap)), frame),
+            (Box::new(RadialMap::new(cap)), frame),
+            (Box::new(cone), cone_frame),
+        ];
+        for (m, f) in &samplers {
+            for k in 0..16 {
+                let t = k as f64 / 16.0;
+                for s in [1.0, 0.999] {
+                    let w = m.sample([s, t]).unwrap().world_direction(f);
+                    let angle = 2.0 * ((w - to_c).length() / 2.0).asin();
+                    assert!(angle <= alpha + 1e-12, "{angle} > {alpha} at ({s}, {t})");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn one_projected_sample_gives_the_exact_answer_for_a_diffuse_unoccluded_light() {
     // Outgoing radiance of a diffuse receiver (albedo ρ) lit by a light of
