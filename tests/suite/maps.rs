@@ -602,7 +602,8 @@ fn scene_constructors_judge_each_input() {
             ApertureOutOfRange
         );
     }
-    for a in [0.0, -0.0, -0.3, 1.5708, 2.0] {
+    let past_half_pi = f32::from_bits(core::f32::consts::FRAC_PI_2.to_bits() + 1);
+    for a in [0.0, -0.0, -0.3, past_half_pi, 2.0] {
         assert_eq!(Cap::from_distant(n, c, a).unwrap_err(), ApertureOutOfRange);
         assert_eq!(
             ConeSampler::from_distant(n, c, a).unwrap_err(),
