@@ -75,18 +75,50 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
     } else {
         x
     };
-    let d2 = d * d;
-    let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
-    // The first terms of each series.
-    let (s, c) = (
-        d * SIN.horner_first(sin_terms, d2),
-        COS.horner_first(cos_terms, d2),
-    );
+    let (s, c) = series(d);
     if fold {
         (c, s)
     } else {
         (s, c)
     }
+}
+
+/// (sin x, cos x) for x = g·π/2, g ∈ [0, 1] given with its complement
+/// 1 − g (both exact, so that x near π/2 keeps its relative digits in the
+/// cosine): g quarter turns. The half angle of the radial map's closed form
+/// (§5), χ/2 = π g / 2.
+///
+/// *Method.* The series of the module documentation in d = g·π/2 for
+/// g ≤ 1/2, else in d = (1 − g)·π/2 with the results swapped (a select,
+/// not a branch); d ≤ π/4 either way. *Error bound:* that of
+/// [`sin_cos_quadrant`] plus the half-ulp rounding of d. *Special cases:*
+/// g = 0 gives (0, 1); g = 1 with 1 − g = 0 gives (1, 0).
+#[inline(always)]
+pub(crate) fn sin_cos_quarter_turns<T: Scalar>(g: T, one_minus_g: T) -> (T, T) {
+    let fold = g > T::HALF;
+    let d = T::FRAC_PI_2 * if fold { one_minus_g } else { g };
+    let (s, c) = if T::CHEAP_SIN_COS || !is_at_most_f64::<T>() {
+        d.sin_cos()
+    } else {
+        series(d)
+    };
+    if fold {
+        (c, s)
+    } else {
+        (s, c)
+    }
+}
+
+/// The Taylor series of (sin d, cos d) for |d| ≤ π/4, to the precision of
+/// T (f32 class or f64; see the module documentation).
+#[inline(always)]
+fn series<T: Scalar>(d: T) -> (T, T) {
+    let d2 = d * d;
+    let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
+    (
+        d * SIN.horner_first(sin_terms, d2),
+        COS.horner_first(cos_terms, d2),
+    )
 }
 
 #[cfg(test)]

@@ -366,6 +366,36 @@ impl<T: Scalar> ParallelMap<T> {
             converged: root.converged,
         }
     }
+
+    /// A sample of a partially visible cap (§4, §6): φ from the root finder
+    /// on the partial area, then the point on its chord. Called by `sample`
+    /// with s clamped and t' = 2t − 1.
+    #[inline(never)]
+    fn sample_partial(&self, s: T, tp: T) -> Option<Sample<T>> {
+        let g = tp.abs();
+        let target = g * (self.cap.projected_solid_angle() * T::HALF);
+        let solved = self.solve_phi(target, g);
+        let (iterations, converged) = (solved.iterations, solved.converged);
+        let (sp, cp) = match solved.sin_cos {
+            Some(sc) => sc,
+            None => solved.phi.sin_cos(),
+        };
+        let below_tangency = match self.plan {
+            Plan::Lune { .. } => true,
+            Plan::EllipseAndLune { .. } => solved.phi < self.cap.phi_u(),
+            Plan::Hidden | Plan::Full => false,
+        };
+        let direction = if below_tangency {
+            self.partial_point(sp, cp, s, tp)
+        } else {
+            self.ellipse_chord_point(sp, cp, s, tp)
+        };
+        Some(Sample {
+            direction,
+            iterations,
+            converged,
+        })
+    }
 }
 
 /// The solution of `solve_phi`.
@@ -391,47 +421,30 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// from z² = (ρ − x)(ρ + x) where one is on the unit circle, each factor
     /// formed without cancellation (`ellipse_chord_point`, `partial_point`),
     /// so that z keeps full relative precision near the horizon (§4).
+    ///
+    /// Inlined with the fully visible cap's closed form; a partially visible
+    /// cap's root finder is one call away (`sample_partial`).
+    #[inline]
     fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
-        if matches!(self.plan, Plan::Hidden) {
-            return None;
-        }
         let s = u[0].clamp01();
         let t = u[1].clamp01();
         let tp = T::TWO * t - T::ONE;
-        let g = tp.abs();
-        if matches!(self.plan, Plan::Full) {
-            // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π, with
-            // the remainder 1 − g = 2 min(t, 1 − t) exact.
-            let one_minus_g = T::TWO * t.min(T::ONE - t);
-            let r = x_plus_sin_root(T::PI * g, T::PI * one_minus_g);
-            return Some(Sample {
-                direction: self.ellipse_chord_point(r.sin, r.cos, s, tp),
-                iterations: 0,
-                converged: true,
-            });
+        match self.plan {
+            Plan::Hidden => None,
+            Plan::Full => {
+                // The whole map is the ellipse slice's: g = (2φ + sin 2φ)/π,
+                // with the remainder 1 − g = 2 min(t, 1 − t) exact.
+                let g = tp.abs();
+                let one_minus_g = T::TWO * t.min(T::ONE - t);
+                let r = x_plus_sin_root(T::PI * g, T::PI * one_minus_g);
+                Some(Sample {
+                    direction: self.ellipse_chord_point(r.sin, r.cos, s, tp),
+                    iterations: 0,
+                    converged: true,
+                })
+            }
+            _ => self.sample_partial(s, tp),
         }
-        let target = g * (self.cap.projected_solid_angle() * T::HALF);
-        let solved = self.solve_phi(target, g);
-        let (iterations, converged) = (solved.iterations, solved.converged);
-        let (sp, cp) = match solved.sin_cos {
-            Some(sc) => sc,
-            None => solved.phi.sin_cos(),
-        };
-        let below_tangency = match self.plan {
-            Plan::Lune { .. } => true,
-            Plan::EllipseAndLune { .. } => solved.phi < self.cap.phi_u(),
-            Plan::Hidden | Plan::Full => false,
-        };
-        let direction = if below_tangency {
-            self.partial_point(sp, cp, s, tp)
-        } else {
-            self.ellipse_chord_point(sp, cp, s, tp)
-        };
-        Some(Sample {
-            direction,
-            iterations,
-            converged,
-        })
     }
 
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).

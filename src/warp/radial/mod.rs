@@ -24,7 +24,9 @@ use crate::solve::{
     cubic_end_guess, lune_end_guess, lune_end_model, odd_quintic_guess, odd_quintic_model,
     rotate_small, solve_monotone_to_floor, RootOptions,
 };
-use crate::special::{asin_minus_x, integrate_4, x_minus_sin, PrimitiveSeries};
+use crate::special::{
+    asin_minus_x, integrate_4, sin_cos_quarter_turns, x_minus_sin, PrimitiveSeries,
+};
 use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
@@ -335,30 +337,54 @@ impl<T: Scalar> RadialMap<T> {
         }
     }
 
-    /// A point inside the ellipse at ellipse-polar (χ, r' = sqrt(s)) for a cap
-    /// with β ≥ 0, with z² = z_d² + sin²α (1 − s) where z_d = cos α sin β −
-    /// sin α cos β r' cos χ is the height of the point of the boundary disk
-    /// (the plane of the cap's boundary circle) above it; z_d is formed from
-    /// non-negative terms: for a full cap z_d = sin(β − α) + sin α cos β
-    /// (1 − r' cos χ), else for cos χ > 0 z_d = sin α cos β [(cos φ_u − cos χ)
-    /// + cos χ (1 − r')].
-    fn ellipse_point(
-        &self,
-        sin_chi: T,
-        cos_chi: T,
-        one_minus_cos_chi: T,
-        s: T,
-        sign: T,
-    ) -> Vec3<T> {
+    /// The fully visible cap's closed form (§5): the scaled polar map of the
+    /// unit disk, χ = π|t'|, r' = sqrt(s), from the half angle χ/2 = π|t'|/2
+    /// (one polynomial pair, no branch): sin χ = 2 sin(χ/2) cos(χ/2),
+    /// cos χ = (cos − sin)(cos + sin) of χ/2 and 1 − cos χ = 2 sin²(χ/2),
+    /// none with cancellation. z² = z_d² + sin²α (1 − s), where z_d is the
+    /// height above the horizon of the point of the boundary disk (the plane
+    /// of the cap's boundary circle) under the sample, the sum of two
+    /// non-negative terms: z_d = sin(β − α) + sin α cos β (1 − r' cos χ),
+    /// with 1 − r' cos χ = (1 − r') + r' (1 − cos χ) and
+    /// 1 − r' = (1 − s)/(1 + r').
+    #[inline(always)]
+    fn full_point(&self, s: T, t: T, tp: T) -> Vec3<T> {
+        let g = tp.abs();
+        // 1 − |t'| = 2 min(t, 1 − t), exact: cos(χ/2) keeps its digits near π.
+        let one_minus_g = T::TWO * t.min(T::ONE - t);
+        let (sh, ch) = sin_cos_quarter_turns(g, one_minus_g);
+        let sin_chi = T::TWO * sh * ch;
+        let cos_chi = (ch - sh) * (ch + sh);
+        let one_minus_cos_chi = T::TWO * sh * sh;
+        let e = self.cap.ellipse();
+        let (sa, _) = self.cap.sin_cos_alpha();
+        let (_, cb) = self.cap.sin_cos_beta();
+        let rp = s.sqrt();
+        let one_minus_s = T::ONE - s;
+        let one_minus_rc = one_minus_s / (T::ONE + rp) + rp * one_minus_cos_chi;
+        let zd = (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_minus_rc;
+        let z = (zd * zd + sa * sa * one_minus_s).sqrt_pos();
+        Vec3::new(
+            e.centre_x + e.semi_x * rp * cos_chi,
+            (e.semi_y * rp * sin_chi).copysign(tp),
+            z,
+        )
+    }
+
+    /// A point of the ellipse part of an ellipse + lune (§5) in
+    /// ellipse-polar coordinates (χ, r'), χ ≥ 0, r' = sqrt(s); `sign` gives
+    /// y its side. z² = z_d² + sin²α (1 − s), where z_d is the height of
+    /// the point of the boundary disk (the plane of the cap's boundary
+    /// circle) under the sample, formed from non-negative terms: for
+    /// cos χ ≤ 0, z_d = cos α sin β − sin α cos β r' cos χ; for cos χ > 0,
+    /// z_d = sin α cos β [(cos φ_u − cos χ) + cos χ (1 − r')].
+    fn ellipse_point(&self, sin_chi: T, cos_chi: T, s: T, sign: T) -> Vec3<T> {
         let e = self.cap.ellipse();
         let (sa, ca) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
         let rp = s.sqrt();
         let one_minus_rp = (T::ONE - s) / (T::ONE + rp);
-        let zd = if self.cap.visibility() == Visibility::Full {
-            let one_minus_rc = one_minus_rp + rp * one_minus_cos_chi;
-            (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_minus_rc
-        } else if cos_chi <= T::ZERO {
+        let zd = if cos_chi <= T::ZERO {
             ca * sb - sa * cb * rp * cos_chi
         } else {
             let pu = self.cap.phi_u();
@@ -374,24 +400,12 @@ impl<T: Scalar> RadialMap<T> {
         )
     }
 
-    /// A point on the ray at distance r = sqrt(r_min² + s (r_max² − r_min²))
-    /// from the ellipse centre, where r_max = r_C, given r_C − r (computed by
-    /// the caller without cancellation): z² = (r_C − r)(r_C + r + 2 x_e cos θ),
-    /// from |p(r_C)| = 1.
-    fn ray_point(&self, ray: Ray<T>, r: T, rc_minus_r: T, sign: T) -> Vec3<T> {
-        let xe = self.cap.ellipse().centre_x;
-        let z = (rc_minus_r.max(T::ZERO) * (ray.r_c + r + T::TWO * xe * ray.cos)).sqrt_pos();
-        Vec3::new(xe + r * ray.cos, (r * ray.sin).copysign(sign), z)
-    }
-}
-
-impl<T: Scalar> Sampler<T> for RadialMap<T> {
-    /// t' = 2t − 1; θ = sign(t') A_r⁻¹(|t'| F/2); r² = (1 − s) r_min² + s r_max²
-    /// (§5). Full cap: θ' = π t', r' = sqrt(s), closed form.
-    fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
-        let s = u[0].clamp01();
-        let t = u[1].clamp01();
-        let tp = T::TWO * t - T::ONE;
+    /// A sample of a partially visible cap (§5, §6): the ellipse part of an
+    /// ellipse + lune in closed form, its circle sector by Kepler's equation,
+    /// a lune by its chart's root finder. Called by `sample` with s, t
+    /// clamped and t' = 2t − 1.
+    #[inline(never)]
+    fn sample_partial(&self, s: T, t: T, tp: T) -> Option<Sample<T>> {
         let g = tp.abs();
         let half_f = self.cap.projected_solid_angle() * T::HALF;
         let e = self.cap.ellipse();
@@ -405,18 +419,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         };
         match &self.plan {
             Plan::Hidden => None,
-            Plan::Full => {
-                // χ = π g, with sin χ taken from the complement near π.
-                let one_minus_g = T::TWO * t.min(T::ONE - t);
-                let (sin_chi, cos_chi, omc) = if g <= T::HALF {
-                    let (sc, cc) = (T::PI * g).sin_cos();
-                    (sc, cc, sc * sc / (T::ONE + cc))
-                } else {
-                    let (sc, cc) = (T::PI * one_minus_g).sin_cos();
-                    (sc, -cc, T::ONE + cc)
-                };
-                done(self.ellipse_point(sin_chi, cos_chi, omc, s, tp), 0, true)
-            }
+            Plan::Full => done(self.full_point(s, t, tp), 0, true),
             Plan::EllipseAndLune(plan) => {
                 let target = g * half_f;
                 if target <= plan.k || !(axay > T::ZERO) {
@@ -436,13 +439,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                         .clamp_to(T::ZERO, T::PI - pu);
                     // χ = π − ζ.
                     let (sz, cz) = zeta.sin_cos();
-                    let (sc, cc) = (sz, -cz);
-                    let omc = if cc >= T::ZERO {
-                        sc * sc / (T::ONE + cc)
-                    } else {
-                        T::ONE + cz
-                    };
-                    done(self.ellipse_point(sc, cc, omc, s, tp), 0, true)
+                    done(self.ellipse_point(sz, -cz, s, tp), 0, true)
                 }
             }
             Plan::Lune(plan) => {
@@ -455,6 +452,40 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 let rc_minus_r = (T::ONE - s) * span / (ray.r_c + r);
                 done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
             }
+        }
+    }
+
+    /// A point on the ray at distance r = sqrt(r_min² + s (r_max² − r_min²))
+    /// from the ellipse centre, where r_max = r_C, given r_C − r (computed by
+    /// the caller without cancellation): z² = (r_C − r)(r_C + r + 2 x_e cos θ),
+    /// from |p(r_C)| = 1.
+    fn ray_point(&self, ray: Ray<T>, r: T, rc_minus_r: T, sign: T) -> Vec3<T> {
+        let xe = self.cap.ellipse().centre_x;
+        let z = (rc_minus_r.max(T::ZERO) * (ray.r_c + r + T::TWO * xe * ray.cos)).sqrt_pos();
+        Vec3::new(xe + r * ray.cos, (r * ray.sin).copysign(sign), z)
+    }
+}
+
+impl<T: Scalar> Sampler<T> for RadialMap<T> {
+    /// t' = 2t − 1; θ = sign(t') A_r⁻¹(|t'| F/2); r² = (1 − s) r_min² + s r_max²
+    /// (§5). Full cap: θ' = π t', r' = sqrt(s), closed form.
+    ///
+    /// Inlined with the fully visible cap's closed form; a partially visible
+    /// cap's plans are one call away (`sample_partial`), so that a caller's
+    /// loop over full caps holds no more than their few products.
+    #[inline]
+    fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
+        let s = u[0].clamp01();
+        let t = u[1].clamp01();
+        let tp = T::TWO * t - T::ONE;
+        match &self.plan {
+            Plan::Hidden => None,
+            Plan::Full => Some(Sample {
+                direction: self.full_point(s, t, tp),
+                iterations: 0,
+                converged: true,
+            }),
+            _ => self.sample_partial(s, t, tp),
         }
     }
 
