@@ -75,7 +75,13 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
     } else {
         x
     };
-    let (s, c) = series(d);
+    let d2 = d * d;
+    let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
+    // The first terms of each series.
+    let (s, c) = (
+        d * SIN.horner_first(sin_terms, d2),
+        COS.horner_first(cos_terms, d2),
+    );
     if fold {
         (c, s)
     } else {

@@ -370,7 +370,6 @@ impl<T: Scalar> ParallelMap<T> {
     /// A sample of a partially visible cap (§4, §6): φ from the root finder
     /// on the partial area, then the point on its chord. Called by `sample`
     /// with s clamped and t' = 2t − 1.
-    #[inline(never)]
     fn sample_partial(&self, s: T, tp: T) -> Option<Sample<T>> {
         let g = tp.abs();
         let target = g * (self.cap.projected_solid_angle() * T::HALF);

@@ -404,7 +404,6 @@ impl<T: Scalar> RadialMap<T> {
     /// ellipse + lune in closed form, its circle sector by Kepler's equation,
     /// a lune by its chart's root finder. Called by `sample` with s, t
     /// clamped and t' = 2t − 1.
-    #[inline(never)]
     fn sample_partial(&self, s: T, t: T, tp: T) -> Option<Sample<T>> {
         let g = tp.abs();
         let half_f = self.cap.projected_solid_angle() * T::HALF;
