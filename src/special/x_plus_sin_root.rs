@@ -187,6 +187,32 @@ const SIN_HIGH: [f64; 7] = [
     -3.627217304678215e-8,
 ];
 
+/// x^(1/3) for a positive normal f64 x (here 6d, d ∈ [1e-45, 0.4π]: an
+/// f32 remainder, so an f64 normal number).
+///
+/// *Method.* y ≈ x^(−1/3) from a third of x's bit pattern subtracted from
+/// a constant (0x553E_F0FF_289D_D796; within 3.5 % of the root over every
+/// binade), then four division-free Newton steps y ← y (4 − x y³)/3 (each
+/// squares the relative error, times two: 3.5 % → 2.4e-3 → 1.1e-5 →
+/// 2.6e-10 → rounding) and x^(1/3) = x y². libm's `cbrt` is correctly
+/// rounded and costs about four times as many instructions; a sample needs
+/// only far less than the fits' 8.7e-9.
+///
+/// *Error bound.* 4 ulp (8.9e-16 relative, measured on 80 000 points of
+/// the domain against libm's `cbrt`; tested to 2e-15).
+///
+/// *Special cases.* None on the domain. Zero, negative, subnormal or
+/// non-finite x give a meaningless finite value or NaN: the caller never
+/// passes them (d > 0 and finite is checked before).
+#[inline(always)]
+fn cube_root_of_positive(x: f64) -> f64 {
+    let mut y = f64::from_bits(0x553E_F0FF_289D_D796 - x.to_bits() / 3);
+    for _ in 0..4 {
+        y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
+    }
+    x * y * y
+}
+
 /// The f32 method (see the module documentation): (φ, sin φ, cos φ) from
 /// the fits, in f64, for c ∈ (0, π) with d = π − c.
 #[inline]
@@ -199,7 +225,7 @@ fn direct_in_f64(c: f64, d: f64) -> (f64, f64, f64) {
             horner(&COS_LOW, u),
         )
     } else {
-        let q = <f64 as Scalar>::cbrt(6.0 * d);
+        let q = cube_root_of_positive(6.0 * d);
         let w = q * q;
         let e = q * horner(&E_HIGH, w);
         (
@@ -279,8 +305,28 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 #[cfg(test)]
 mod tests {
     extern crate std;
-    use super::x_plus_sin_root;
+    use super::{cube_root_of_positive, x_plus_sin_root};
     use core::f64::consts::PI;
+
+    /// The cube root of the f32 fits' argument 6d, d ∈ [1e-45, 0.4π],
+    /// within 2e-15 relative of libm's correctly rounded `cbrt` (an
+    /// independent evaluation): on a log-uniform and a uniform grid, and at
+    /// the ends.
+    #[test]
+    fn cube_root_within_a_few_ulps_of_libm() {
+        let top = 6.0 * 0.4 * PI;
+        let n = 40_000;
+        let mut worst = 0.0f64;
+        for i in 0..=n {
+            let f = i as f64 / n as f64;
+            let lo = 6.0 * f32::from_bits(1) as f64;
+            for x in [lo * (top / lo).powf(f), top * f.max(1e-9)] {
+                let want = libm::cbrt(x);
+                worst = worst.max((cube_root_of_positive(x) / want - 1.0).abs());
+            }
+        }
+        assert!(worst <= 2e-15, "worst relative error {worst:e}");
+    }
 
     /// Bisection of 2φ + sin 2φ = c in f64 (independent of the guess).
     fn bisect(c: f64) -> f64 {
