@@ -103,3 +103,52 @@ fn zero_budget_keeps_the_closed_form_f64() {
     let n = zero_budget_keeps_the_closed_form::<f64>();
     assert!(n >= 10 * 64, "{n} samples compared");
 }
+
+/// The exact mode's cost (§6: first guesses within about one evaluation of
+/// the root): on a grid of partially visible caps and of t that includes
+/// both ends, where a lune's area closes like the cube of the distance to
+/// its tip, every sample of either map takes at most `max` evaluations and
+/// `mean` on average. Both precisions. A poorer first guess, or a search
+/// that bisects towards a tip, shows here as evaluations (t = 0 and 1 took
+/// up to 96 in f64 before the ends were given their closed form).
+fn iterations_are_bounded<T: Scalar>(max: u32, mean: f64) {
+    let (mut worst, mut sum, mut n) = ([0u32; 2], [0.0f64; 2], 0usize);
+    for i in 0..24 {
+        let a = 0.02 + 1.5 * (i as f64 / 23.0).powi(2);
+        for j in 0..48 {
+            let b = -a + 2.0 * a * (j as f64 / 47.0).powi(3);
+            let Ok(cap) = Cap::from_angles(T::from_f64(a), T::from_f64(b)) else {
+                continue;
+            };
+            let (par, rad) = (ParallelMap::new(cap), RadialMap::new(cap));
+            for k in 0..=64 {
+                let u = [T::from_f64(0.5), T::from_f64(k as f64 / 64.0)];
+                let its = [par.sample(u), rad.sample(u)].map(|s| s.map_or(0, |s| s.iterations));
+                for m in 0..2 {
+                    worst[m] = worst[m].max(its[m]);
+                    sum[m] += its[m] as f64;
+                }
+                n += 1;
+            }
+        }
+    }
+    for m in 0..2 {
+        let avg = sum[m] / n as f64;
+        assert!(
+            worst[m] <= max && avg <= mean,
+            "{} map: at most {} evaluations (bound {max}), {avg:.3} on average (bound {mean})",
+            ["parallel", "radial"][m],
+            worst[m]
+        );
+    }
+}
+
+#[test]
+fn iterations_are_bounded_f32() {
+    iterations_are_bounded::<f32>(3, 1.2);
+}
+
+#[test]
+fn iterations_are_bounded_f64() {
+    iterations_are_bounded::<f64>(4, 2.0);
+}

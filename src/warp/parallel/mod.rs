@@ -324,6 +324,17 @@ impl<T: Scalar> ParallelMap<T> {
                 };
                 (T::ZERO, pu, self.lower_guess(lower_model, f, start))
             }
+            // The lune's end (t = 0 or 1, target = F/2): φ_u, where the
+            // area's slope vanishes and a search would only bisect towards
+            // it (up to 54 evaluations in f64).
+            Plan::Lune { .. } if !(remaining > T::ZERO) => {
+                return Solved {
+                    phi: pu,
+                    sin_cos: Some(self.cap.sin_cos_phi_u()),
+                    iterations: 0,
+                    converged: true,
+                };
+            }
             Plan::Lune { model, .. } => (T::ZERO, pu, self.lune_guess(model, g)),
         };
         // The last evaluation's sin φ and cos φ: the root is within one

@@ -120,6 +120,16 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             T::ZERO
         };
+        // The lune's end (t = 0 or 1, target = total): χ = φ_u, the tip,
+        // where the area's slope vanishes and a search would only bisect
+        // towards it (9 evaluations in f32).
+        if !(total - target > T::ZERO) {
+            let (sp, cp) = self.cap.sin_cos_phi_u();
+            let ray = self
+                .ray_at_chi(sp, cp)
+                .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |(ray, _)| ray);
+            return (ray, 0, true);
+        }
         let guess = pu * lune_end_guess(frac, cs.model);
         let root = solve_monotone_to_floor(
             self.options,

@@ -75,6 +75,13 @@ impl<T: Scalar> RadialMap<T> {
                 }
             },
         };
+        let floor = self.options.floor(total);
+        // The lune's end (t = 0 or 1, target = total): its tip, where the
+        // area's slope vanishes and a search would only bisect towards it
+        // (up to 50 evaluations in f64).
+        if !(total - target > T::ZERO) {
+            return (self.ray(hi), 0, true);
+        }
         let mut last = None;
         let root = solve_monotone_to_floor(
             self.options,
@@ -87,12 +94,54 @@ impl<T: Scalar> RadialMap<T> {
             T::ZERO,
             hi,
             guess,
-            self.options.floor(total),
+            floor,
         );
         let ray = match last {
             Some((th, ray)) if th == root.x => ray,
             _ => self.ray(root.x),
         };
         (ray, root.iterations, root.converged)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::quadratic_guess;
+
+    /// The quadratic model's inverse against the quadratic formula in its
+    /// textbook form (f64, an independent expression): A = d₀ x + c x²,
+    /// c = (top − d₀ hi)/hi², solved for x ∈ [0, hi]; the linear guess
+    /// beyond the model's reach; zero for an empty chart.
+    #[test]
+    fn quadratic_guess_inverts_the_quadratic() {
+        let mut worst = 0.0f64;
+        for i in 0..40 {
+            for j in 0..40 {
+                let hi = 0.1 + 0.7 * i as f64 / 39.0;
+                let d0 = 0.05 + 3.0 * j as f64 / 39.0;
+                let top = 0.6 * hi;
+                let c = (top - d0 * hi) / (hi * hi);
+                for k in 0..=20 {
+                    let target = top * k as f64 / 20.0;
+                    let want = if c.abs() < 1e-12 {
+                        target / d0
+                    } else {
+                        (-d0 + (d0 * d0 + 4.0 * c * target).sqrt()) / (2.0 * c)
+                    };
+                    let got = quadratic_guess(d0, top, hi, target);
+                    worst = worst.max((got - want.clamp(0.0, hi)).abs() / hi);
+                }
+            }
+        }
+        assert!(worst < 1e-12, "worst {worst:e} of the chart");
+        // Beyond the chart's area (no root): the linear guess, clamped.
+        assert_eq!(quadratic_guess(2.0f64, 0.5, 0.5, 0.75), 0.5);
+        let x = quadratic_guess(2.0f64, 0.5, 0.5, 0.6);
+        assert!((0.0..=0.5).contains(&x));
+        // An empty or degenerate chart.
+        assert_eq!(quadratic_guess(1.0f64, 0.0, 0.5, 0.1), 0.0);
+        assert_eq!(quadratic_guess(1.0f64, 0.5, 0.0, 0.1), 0.0);
+        assert_eq!(quadratic_guess(1.0f64, 0.5, -1.0, 0.1), 0.0);
     }
 }

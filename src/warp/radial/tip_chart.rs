@@ -124,6 +124,17 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             T::ZERO
         };
+        let floor = self.options.floor(total);
+        // The tip itself (t = 0 or 1, target = total): x = 0 is the root,
+        // and a search would bisect towards it to the smallest normal
+        // number (the tolerance is relative to x: up to 96 evaluations in
+        // f64).
+        if !(rest > T::ZERO) {
+            let ray = self
+                .tip_ray(&tip.frame, T::ZERO)
+                .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0);
+            return (ray, 0, true);
+        }
         let guess = tip.knots.guess(q);
         let mut last = None;
         // In x the area decreases: the search is on −A (dA/dx = −dA/dΘ).
@@ -138,7 +149,7 @@ impl<T: Scalar> RadialMap<T> {
             T::ZERO,
             tip.width,
             guess,
-            self.options.floor(total),
+            floor,
         );
         let ray = match last {
             Some((x, ray)) if x == root.x => ray,
