@@ -25,7 +25,8 @@ use crate::solve::{
     rotate_small, solve_monotone_to_floor, RootOptions,
 };
 use crate::special::{
-    asin_minus_x, integrate_4, sin_cos_quarter_turns, x_minus_sin, PrimitiveSeries,
+    asin_minus_x, integrate_4, sin_cos_quadrant, sin_cos_quarter_turns, x_minus_sin,
+    PrimitiveSeries,
 };
 use crate::warp::{Sample, Sampler};
 use crate::Scalar;
@@ -372,13 +373,18 @@ impl<T: Scalar> RadialMap<T> {
     }
 
     /// A point of the ellipse part of an ellipse + lune (§5) in
-    /// ellipse-polar coordinates (χ, r'), χ ≥ 0, r' = sqrt(s); `sign` gives
-    /// y its side. z² = z_d² + sin²α (1 − s), where z_d is the height of
-    /// the point of the boundary disk (the plane of the cap's boundary
-    /// circle) under the sample, formed from non-negative terms: for
-    /// cos χ ≤ 0, z_d = cos α sin β − sin α cos β r' cos χ; for cos χ > 0,
-    /// z_d = sin α cos β [(cos φ_u − cos χ) + cos χ (1 − r')].
-    fn ellipse_point(&self, sin_chi: T, cos_chi: T, s: T, sign: T) -> Vec3<T> {
+    /// ellipse-polar coordinates (χ, r'), χ = π − ζ ∈ [φ_u, π], r' = sqrt(s),
+    /// given ζ and its sine and cosine; `sign` gives y its side.
+    /// z² = z_d² + sin²α (1 − s), where z_d is the height of the point of the
+    /// boundary disk (the plane of the cap's boundary circle) under the
+    /// sample, formed from non-negative terms: for cos χ ≤ 0,
+    /// z_d = cos α sin β − sin α cos β r' cos χ; for cos χ > 0,
+    /// z_d = sin α cos β [(cos φ_u − cos χ) + cos χ (1 − r')], with
+    /// cos φ_u − cos χ = 2 sin((χ + φ_u)/2) sin((χ − φ_u)/2): both half
+    /// angles in [0, π/2] there, one polynomial pair each
+    /// ([`sin_cos_quadrant`]), and χ − φ_u = (π − φ_u) − ζ.
+    fn ellipse_point(&self, zeta: T, sin_zeta: T, cos_zeta: T, s: T, sign: T) -> Vec3<T> {
+        let (sin_chi, cos_chi) = (sin_zeta, -cos_zeta);
         let e = self.cap.ellipse();
         let (sa, ca) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
@@ -388,8 +394,10 @@ impl<T: Scalar> RadialMap<T> {
             ca * sb - sa * cb * rp * cos_chi
         } else {
             let pu = self.cap.phi_u();
-            let chi = sin_chi.atan2(cos_chi);
-            let gap = T::TWO * ((chi + pu) * T::HALF).sin() * ((chi - pu) * T::HALF).sin();
+            let chi_minus_pu = ((T::PI - pu) - zeta).max(T::ZERO);
+            let (sin_mid, _) = sin_cos_quadrant(pu + chi_minus_pu * T::HALF);
+            let (sin_half_gap, _) = sin_cos_quadrant(chi_minus_pu * T::HALF);
+            let gap = T::TWO * sin_mid * sin_half_gap;
             sa * cb * (gap.max(T::ZERO) + cos_chi * one_minus_rp)
         };
         let z = (zd * zd + sa * sa * (T::ONE - s)).sqrt_pos();
@@ -438,7 +446,7 @@ impl<T: Scalar> RadialMap<T> {
                         .clamp_to(T::ZERO, T::PI - pu);
                     // χ = π − ζ.
                     let (sz, cz) = zeta.sin_cos();
-                    done(self.ellipse_point(sz, -cz, s, tp), 0, true)
+                    done(self.ellipse_point(zeta, sz, cz, s, tp), 0, true)
                 }
             }
             Plan::Lune(plan) => {
