@@ -147,7 +147,8 @@ impl<T: Scalar> RadialMap<T> {
             guess,
             self.options.floor(total),
         );
-        let (sc, cc) = root.x.sin_cos();
+        // χ ∈ [0, φ_u] ⊂ [0, π/2]: one polynomial pair.
+        let (sc, cc) = sin_cos_quadrant(root.x);
         let ray = self
             .ray_at_chi(sc, cc)
             .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |(ray, _)| ray);

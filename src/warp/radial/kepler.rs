@@ -116,7 +116,8 @@ impl<T: Scalar> RadialMap<T> {
         let root = solve_monotone_to_floor(
             self.options,
             |psi| {
-                let (sp, cp) = psi.sin_cos();
+                // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair.
+                let (sp, cp) = sin_cos_quadrant(psi);
                 last = (psi, sp, cp);
                 self.circle_angle_eval(psi, sp, cp)
             },
@@ -126,7 +127,7 @@ impl<T: Scalar> RadialMap<T> {
             guess,
             self.options.floor(plan.k),
         );
-        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| root.x.sin_cos());
+        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant(root.x));
         (
             self.ray_to_circle_point(sp, cp),
             root.iterations,

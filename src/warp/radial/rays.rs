@@ -39,6 +39,15 @@ impl<T: Scalar> RadialMap<T> {
         self.ray_sc(s, c)
     }
 
+    /// [`RadialMap::ray`] for θ ∈ [0, π/2] (the θ chart's angles, up to
+    /// π/4): its sine and cosine by one polynomial pair, without a branch
+    /// ([`sin_cos_quadrant`]).
+    #[inline]
+    pub(super) fn ray_in_quadrant(&self, theta: T) -> Ray<T> {
+        let (s, c) = sin_cos_quadrant(theta);
+        self.ray_sc(s, c)
+    }
+
     /// The ray of direction (c, s)/n, n = hypot(c, s) > 0 (c ≥ 0), and n:
     /// with R = hypot(c, s sqrt(1 − x_e²)) = n · sqrt(1 − x_e² sin²θ),
     /// r_C = (1 − x_e²) n/(R + x_e c) and the root R/n, so that the two

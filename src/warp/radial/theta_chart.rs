@@ -80,13 +80,13 @@ impl<T: Scalar> RadialMap<T> {
         // area's slope vanishes and a search would only bisect towards it
         // (up to 50 evaluations in f64).
         if !(total - target > T::ZERO) {
-            return (self.ray(hi), 0, true);
+            return (self.ray_in_quadrant(hi), 0, true);
         }
         let mut last = None;
         let root = solve_monotone_to_floor(
             self.options,
             |th| {
-                let ray = self.ray(th);
+                let ray = self.ray_in_quadrant(th);
                 last = Some((th, ray));
                 self.lune_part_eval(ray)
             },
@@ -98,7 +98,7 @@ impl<T: Scalar> RadialMap<T> {
         );
         let ray = match last {
             Some((th, ray)) if th == root.x => ray,
-            _ => self.ray(root.x),
+            _ => self.ray_in_quadrant(root.x),
         };
         (ray, root.iterations, root.converged)
     }
