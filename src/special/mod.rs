@@ -29,7 +29,7 @@ pub(crate) use gauss_legendre::node_sin_cos_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
 pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
-pub(crate) use sin_cos_quadrant::{sin_cos_quadrant, sin_cos_quarter_turns};
+pub(crate) use sin_cos_quadrant::{sin_cos_quadrant, sin_cos_quadrant_f32, sin_cos_quarter_turns};
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;

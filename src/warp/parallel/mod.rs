@@ -23,7 +23,7 @@ use crate::solve::{
     lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
     solve_monotone_to_floor, RootOptions,
 };
-use crate::special::{asin_minus_x, sin_cos_quadrant, x_plus_sin_root, x_plus_sin_root_guess};
+use crate::special::{asin_minus_x, sin_cos_quadrant_f32, x_plus_sin_root, x_plus_sin_root_guess};
 use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
@@ -356,8 +356,8 @@ impl<T: Scalar> ParallelMap<T> {
                 if thin_lune {
                     return self.cap.lune_area_density_curvature(phi);
                 }
-                // φ ∈ [0, φ_u] ⊂ [0, π/2]: one polynomial pair.
-                let (sp, cp) = sin_cos_quadrant(phi);
+                // φ ∈ [0, φ_u] ⊂ [0, π/2]: one polynomial pair in f32.
+                let (sp, cp) = sin_cos_quadrant_f32(phi);
                 last = (phi, sp, cp);
                 self.area_and_density_sc(phi, sp, cp)
             },
@@ -389,7 +389,7 @@ impl<T: Scalar> ParallelMap<T> {
         let (iterations, converged) = (solved.iterations, solved.converged);
         let (sp, cp) = match solved.sin_cos {
             Some(sc) => sc,
-            None => sin_cos_quadrant(solved.phi),
+            None => sin_cos_quadrant_f32(solved.phi),
         };
         let below_tangency = match self.plan {
             Plan::Lune { .. } => true,

@@ -116,8 +116,8 @@ impl<T: Scalar> RadialMap<T> {
         let root = solve_monotone_to_floor(
             self.options,
             |psi| {
-                // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair.
-                let (sp, cp) = sin_cos_quadrant(psi);
+                // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair in f32.
+                let (sp, cp) = sin_cos_quadrant_f32(psi);
                 last = (psi, sp, cp);
                 self.circle_angle_eval(psi, sp, cp)
             },
@@ -127,7 +127,7 @@ impl<T: Scalar> RadialMap<T> {
             guess,
             self.options.floor(plan.k),
         );
-        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant(root.x));
+        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant_f32(root.x));
         (
             self.ray_to_circle_point(sp, cp),
             root.iterations,

@@ -25,7 +25,7 @@ use crate::solve::{
     rotate_small, solve_monotone_to_floor, RootOptions,
 };
 use crate::special::{
-    asin_minus_x, integrate_4, sin_cos_quadrant, sin_cos_quarter_turns, x_minus_sin,
+    asin_minus_x, integrate_4, sin_cos_quadrant_f32, sin_cos_quarter_turns, x_minus_sin,
     PrimitiveSeries,
 };
 use crate::warp::{Sample, Sampler};
@@ -381,8 +381,8 @@ impl<T: Scalar> RadialMap<T> {
     /// z_d = cos α sin β − sin α cos β r' cos χ; for cos χ > 0,
     /// z_d = sin α cos β [(cos φ_u − cos χ) + cos χ (1 − r')], with
     /// cos φ_u − cos χ = 2 sin((χ + φ_u)/2) sin((χ − φ_u)/2): both half
-    /// angles in [0, π/2] there, one polynomial pair each
-    /// ([`sin_cos_quadrant`]), and χ − φ_u = (π − φ_u) − ζ.
+    /// angles in [0, π/2] there, one polynomial pair each in f32
+    /// ([`sin_cos_quadrant_f32`]), and χ − φ_u = (π − φ_u) − ζ.
     fn ellipse_point(&self, zeta: T, sin_zeta: T, cos_zeta: T, s: T, sign: T) -> Vec3<T> {
         let (sin_chi, cos_chi) = (sin_zeta, -cos_zeta);
         let e = self.cap.ellipse();
@@ -395,8 +395,8 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             let pu = self.cap.phi_u();
             let chi_minus_pu = ((T::PI - pu) - zeta).max(T::ZERO);
-            let (sin_mid, _) = sin_cos_quadrant(pu + chi_minus_pu * T::HALF);
-            let (sin_half_gap, _) = sin_cos_quadrant(chi_minus_pu * T::HALF);
+            let (sin_mid, _) = sin_cos_quadrant_f32(pu + chi_minus_pu * T::HALF);
+            let (sin_half_gap, _) = sin_cos_quadrant_f32(chi_minus_pu * T::HALF);
             let gap = T::TWO * sin_mid * sin_half_gap;
             sa * cb * (gap.max(T::ZERO) + cos_chi * one_minus_rp)
         };
