@@ -138,3 +138,47 @@ impl<T: Scalar> Cap<T> {
         w * sin_a * cp
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::Cap;
+
+    /// The series' three outputs agree with one another (§9): the area's
+    /// derivative is the density and the curvature the density's
+    /// derivative, by central differences of the other output, on thin
+    /// lunes where the series is kept (f64, so that the differences resolve
+    /// the curvature), at interior angles of [0, φ_u].
+    #[test]
+    fn lune_series_outputs_are_consistent() {
+        let mut checked = 0;
+        for (a, ratio) in [(0.05f64, 1e-3), (0.3, 1e-4), (1.0, 1e-3), (1.5, 1e-2)] {
+            let cap = Cap::<f64>::from_angles(a, -a * (1.0 - ratio)).unwrap();
+            if cap.lune_series.is_none() {
+                continue;
+            }
+            let pu = cap.phi_u;
+            for k in 1..10 {
+                let phi = pu * k as f64 / 10.0;
+                let h = pu * 1e-4;
+                let (a0, d0, c0) = cap.lune_area_density_curvature(phi);
+                let (am, dm, _) = cap.lune_area_density_curvature(phi - h);
+                let (ap, dp, _) = cap.lune_area_density_curvature(phi + h);
+                let c0 = c0.expect("the series gives the curvature");
+                let scale = d0.abs().max(1e-300);
+                assert!(
+                    ((ap - am) / (2.0 * h) - d0).abs() <= 1e-6 * scale,
+                    "density at {phi}"
+                );
+                let curv_scale = (d0 / pu).abs();
+                assert!(
+                    ((dp - dm) / (2.0 * h) - c0).abs() <= 1e-5 * curv_scale,
+                    "curvature at {phi}: {} against {c0}",
+                    (dp - dm) / (2.0 * h)
+                );
+                assert!(a0 >= 0.0);
+                checked += 1;
+            }
+        }
+        assert!(checked >= 18, "only {checked} points had a series");
+    }
+}
