@@ -163,7 +163,7 @@ mod tests {
                 let (a0, d0, c0) = cap.lune_area_density_curvature(phi);
                 let (am, dm, _) = cap.lune_area_density_curvature(phi - h);
                 let (ap, dp, _) = cap.lune_area_density_curvature(phi + h);
-                let c0 = c0.expect("the series gives the curvature");
+                let c0 = c0.unwrap();
                 let scale = d0.abs().max(1e-300);
                 assert!(
                     ((ap - am) / (2.0 * h) - d0).abs() <= 1e-6 * scale,
