@@ -139,6 +139,12 @@ mod tests {
         assert_eq!(quadratic_guess(2.0f64, 0.5, 0.5, 0.75), 0.5);
         let x = quadratic_guess(2.0f64, 0.5, 0.5, 0.6);
         assert!((0.0..=0.5).contains(&x));
+        // No root of the model (a target past the chart's area, c < 0):
+        // the linear guess, here the chart's end, where the quadratic's
+        // formula would give 2A/d₀ = 0.8.
+        assert_eq!(quadratic_guess(0.5f64, 0.1, 1.0, 0.2), 1.0);
+        // A zero slope at 0 and a zero target: 0, not 0/0.
+        assert_eq!(quadratic_guess(0.0f64, 0.5, 1.0, 0.0), 0.0);
         // An empty or degenerate chart.
         assert_eq!(quadratic_guess(1.0f64, 0.0, 0.5, 0.1), 0.0);
         assert_eq!(quadratic_guess(1.0f64, 0.5, 0.0, 0.1), 0.0);
