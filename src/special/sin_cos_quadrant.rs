@@ -1,28 +1,30 @@
 //! sin x and cos x on the first quadrant, without branches on the data: the
 //! nodes of the set-up's 12-point fits (§9), whose angles all lie in
-//! [0, φ_u] ⊂ [0, π/2], evaluated side by side.
+//! [0, φ_u] ⊂ [0, π/2], evaluated side by side, and the root finders'
+//! evaluations in f32 (§6).
 //!
-//! *Method.* For x ≤ π/4 the Taylor series of sin and cos at 0 in d = x;
-//! above, d = π/2 − x (π/2 split into its value in T and the rest, so that
-//! the difference, exact by Sterbenz's lemma for x ≥ π/4, loses nothing) and
-//! the two results swapped. On |d| ≤ π/4 the series are summed by Horner's
-//! rule in d² up to d⁹ and d¹⁰ in f32-class precision (the first omitted
-//! terms are below 2·10⁻⁹ and 1.2·10⁻¹⁰: under 2⁻²⁵ of the result) and up to
-//! d¹⁷ and d¹⁸ in f64 (below 3·10⁻¹⁹, 2⁻⁶¹). The choice is a select, not a
-//! branch, so that a batch of nodes is one straight-line computation. Wider
-//! types (the lab's double-double) and those whose own `sin_cos` is the
-//! cheaper polynomial (`Scalar::CHEAP_SIN_COS`, `FastF32`) take
-//! `Scalar::sin_cos`.
+//! *Method.* For x ≤ π/4 polynomials in d = x; above, d = π/2 − x (π/2
+//! split into its value in T and the rest, so that the difference, exact by
+//! Sterbenz's lemma for x ≥ π/4, loses nothing) and the two results
+//! swapped. On |d| ≤ π/4, in d² by Horner's rule: in f32-class precision
+//! the minimax polynomials of degrees 7 and 8 (`tools/fit_sin_cos_f32.py`:
+//! least maximum relative error, the leading 1 kept, coefficients exact in
+//! f32; fit errors 3.8·10⁻⁹ and 6.4·10⁻¹¹, under 2⁻²⁵), in f64 the Taylor
+//! series up to d¹⁷ and d¹⁸ (first omitted terms below 3·10⁻¹⁹, 2⁻⁶¹). The
+//! choice is a select, not a branch, so that a batch of nodes is one
+//! straight-line computation. Wider types (the lab's double-double) and
+//! those whose own `sin_cos` is the cheaper polynomial
+//! (`Scalar::CHEAP_SIN_COS`, `FastF32`) take `Scalar::sin_cos`.
 //!
-//! *Error bound.* Measured on 2·10⁶ points of [0, π/2]: in f32 a relative
-//! error below 1.2 ε against the f64 values (exact at this precision); in
-//! f64 within 1.05 ε of libm's `sin_cos` (itself within 1 ulp). The tests
-//! hold both to 1.5 ε.
+//! *Error bound.* Measured on 400 001 points of [0, π/2]: in f32 a
+//! relative error below 0.86 ε (sin) and 1.19 ε (cos) against the f64
+//! values (exact at this precision); in f64 within 1.05 ε of libm's
+//! `sin_cos` (itself within 1 ulp). The tests hold both to 1.5 ε.
 //!
 //! *Special cases.* x = +0 gives (+0, 1). The contract is x ∈ [0, π/2]
-//! (the crate's own node angles; the function is not public): outside it
-//! the result is the series' value, meaningless and, for |x| beyond about
-//! 10¹⁹ in f32, not finite; NaN gives NaN.
+//! (the crate's own angles; the function is not public): outside it
+//! the result is the polynomials' value, meaningless and, for |x| beyond
+//! about 10¹⁹ in f32, not finite; NaN gives NaN.
 
 use super::Table;
 use crate::scalar::{is_at_most_f64, is_f32_class};
@@ -31,8 +33,7 @@ use crate::Scalar;
 /// π/2 − `FRAC_PI_2` (f64), to the precision of f64.
 const PIO2_F64_REST: f64 = 6.123_233_995_736_766e-17;
 
-/// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d² (f64; f32-class precision
-/// takes the first five).
+/// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d² (f64).
 const SIN: Table<9> = table![
     1.0,
     -1.0 / 6.0,
@@ -44,8 +45,7 @@ const SIN: Table<9> = table![
     -1.0 / 1_307_674_368_000.0,
     1.0 / 355_687_428_096_000.0,
 ];
-/// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d² (f64; f32-class precision takes
-/// the first six).
+/// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d² (f64).
 const COS: Table<10> = table![
     1.0,
     -0.5,
@@ -57,6 +57,24 @@ const COS: Table<10> = table![
     -1.0 / 87_178_291_200.0,
     1.0 / 20_922_789_888_000.0,
     -1.0 / 6_402_373_705_728_000.0,
+];
+
+/// f32-class precision: sin d / d in d², the minimax fit of degree 6 on
+/// [0, π/4] (relative error 3.8·10⁻⁹; `tools/fit_sin_cos_f32.py`).
+const SIN_F32: Table<4> = table![
+    1.0,
+    -0.166_666_552_424_430_85,
+    0.008_332_161_232_829_094,
+    -0.000_195_152_955_711_819_23,
+];
+/// f32-class precision: cos d in d², the minimax fit of degree 8 on
+/// [0, π/4] (relative error 6.4·10⁻¹¹; `tools/fit_sin_cos_f32.py`).
+const COS_F32: Table<5> = table![
+    1.0,
+    -0.5,
+    0.041_666_619_479_656_22,
+    -0.001_388_668_199_069_798,
+    2.438_357_114_442_624e-5,
 ];
 
 /// (sin x, cos x) for x ∈ [0, π/2] (see the module documentation).
@@ -76,12 +94,11 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
         x
     };
     let d2 = d * d;
-    let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
-    // The first terms of each series.
-    let (s, c) = (
-        d * SIN.horner_first(sin_terms, d2),
-        COS.horner_first(cos_terms, d2),
-    );
+    let (s, c) = if is_f32_class::<T>() {
+        (d * SIN_F32.horner(d2), COS_F32.horner(d2))
+    } else {
+        (d * SIN.horner(d2), COS.horner(d2))
+    };
     if fold {
         (c, s)
     } else {
@@ -130,20 +147,22 @@ pub(crate) fn sin_cos_quarter_turns<T: Scalar>(g: T, one_minus_g: T) -> (T, T) {
     }
 }
 
-/// The Taylor series of (sin d, cos d) for |d| ≤ π/4, to the precision of
-/// T (f32 class or f64; see the module documentation).
+/// (sin d, cos d) for |d| ≤ π/4 to the precision of T: the minimax pair
+/// in f32-class precision, the Taylor series in f64 (see the module
+/// documentation).
 #[inline(always)]
 fn series<T: Scalar>(d: T) -> (T, T) {
     let d2 = d * d;
-    let (sin_terms, cos_terms) = if is_f32_class::<T>() { (5, 6) } else { (9, 10) };
-    (
-        d * SIN.horner_first(sin_terms, d2),
-        COS.horner_first(cos_terms, d2),
-    )
+    if is_f32_class::<T>() {
+        (d * SIN_F32.horner(d2), COS_F32.horner(d2))
+    } else {
+        (d * SIN.horner(d2), COS.horner(d2))
+    }
 }
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::sin_cos_quadrant;
 
     /// |got − want| / (ε |want|), the relative error in units of ε.
@@ -167,6 +186,42 @@ mod tests {
         }
         assert!(worst <= 1.5, "worst {worst} ε");
         assert_eq!(sin_cos_quadrant(0.0f32), (0.0, 1.0));
+    }
+
+    /// g quarter turns from g and 1 − g: against libm's f64 sin_cos of
+    /// g·π/2 (an independent evaluation; for f32 exact at its precision),
+    /// both precisions, on a grid of g that includes the ends and values
+    /// within a few ulps of 0 and 1 (where the complement carries the
+    /// digits).
+    #[test]
+    fn quarter_turns_within_two_eps() {
+        fn check<T: crate::Scalar>(eps: f64) -> f64 {
+            let n = 100_000;
+            let mut worst = 0.0f64;
+            let mut gs: std::vec::Vec<f64> = (0..=n).map(|i| i as f64 / n as f64).collect();
+            gs.extend([1e-30, 3e-8, 1.0 - 6e-8, 1.0 - 1.2e-7, 0.5]);
+            for g in gs {
+                let (gt, ct) = (T::from_f64(g), T::from_f64(1.0 - g));
+                let (s, c) = super::sin_cos_quarter_turns(gt, ct);
+                // Truth at the rounded inputs: the angle of the one the
+                // function folds on.
+                let (ws, wc) = if g > 0.5 {
+                    let (a, b) = (core::f64::consts::FRAC_PI_2 * ct.to_f64()).sin_cos();
+                    (b, a)
+                } else {
+                    (core::f64::consts::FRAC_PI_2 * gt.to_f64()).sin_cos()
+                };
+                worst = worst
+                    .max(rel(s.to_f64(), ws, eps))
+                    .max(rel(c.to_f64(), wc, eps));
+            }
+            assert_eq!(super::sin_cos_quarter_turns(T::ZERO, T::ONE), (T::ZERO, T::ONE));
+            assert_eq!(super::sin_cos_quarter_turns(T::ONE, T::ZERO), (T::ONE, T::ZERO));
+            worst
+        }
+        let w32 = check::<f32>(f32::EPSILON as f64);
+        let w64 = check::<f64>(f64::EPSILON);
+        assert!(w32 <= 2.0 && w64 <= 2.0, "worst {w32} ε (f32), {w64} ε (f64)");
     }
 
     #[test]
