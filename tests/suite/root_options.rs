@@ -145,10 +145,10 @@ fn iterations_are_bounded<T: Scalar>(max: u32, mean: f64) {
 
 #[test]
 fn iterations_are_bounded_f32() {
-    iterations_are_bounded::<f32>(3, 1.2);
+    iterations_are_bounded::<f32>(3, 1.05);
 }
 
 #[test]
 fn iterations_are_bounded_f64() {
-    iterations_are_bounded::<f64>(4, 2.0);
+    iterations_are_bounded::<f64>(3, 1.75);
 }
