@@ -215,13 +215,22 @@ mod tests {
                     .max(rel(s.to_f64(), ws, eps))
                     .max(rel(c.to_f64(), wc, eps));
             }
-            assert_eq!(super::sin_cos_quarter_turns(T::ZERO, T::ONE), (T::ZERO, T::ONE));
-            assert_eq!(super::sin_cos_quarter_turns(T::ONE, T::ZERO), (T::ONE, T::ZERO));
+            assert_eq!(
+                super::sin_cos_quarter_turns(T::ZERO, T::ONE),
+                (T::ZERO, T::ONE)
+            );
+            assert_eq!(
+                super::sin_cos_quarter_turns(T::ONE, T::ZERO),
+                (T::ONE, T::ZERO)
+            );
             worst
         }
         let w32 = check::<f32>(f32::EPSILON as f64);
         let w64 = check::<f64>(f64::EPSILON);
-        assert!(w32 <= 2.0 && w64 <= 2.0, "worst {w32} ε (f32), {w64} ε (f64)");
+        assert!(
+            w32 <= 2.0 && w64 <= 2.0,
+            "worst {w32} ε (f32), {w64} ε (f64)"
+        );
     }
 
     #[test]

@@ -155,3 +155,41 @@ impl<T: Scalar> RadialMap<T> {
         (ray, root.iterations, root.converged)
     }
 }
+#[cfg(test)]
+mod tests {
+    use crate::{Cap, RadialMap, Sampler, Vec3};
+
+    /// Lunes whose χ series fails the tail test (f32, α near 1.1–1.3,
+    /// |sin β| just above 0.62 sin α, tails of 1 000–1 800 ε; 1 787 of the
+    /// 89 401 lunes of a scan with |sin β| ≥ 0.62 sin α): their f32 samples
+    /// hold the CDF to 2e-6 (measured 2.9e-7; truth: the f64 map's inverse
+    /// at the f32 direction, the lab's measure), away from t = 0 and 1.
+    #[test]
+    fn lunes_whose_series_is_rejected_stay_accurate() {
+        let mut worst = 0.0f64;
+        for (a, b) in [
+            (1.2978653657457573f64, -0.641346032639048f64),
+            (1.237390652219312, -0.634859183679195),
+            (1.12476347837751, -0.5963615418076659),
+        ] {
+            let m32 = RadialMap::new(Cap::<f32>::from_angles(a as f32, b as f32).unwrap());
+            let m64 =
+                RadialMap::new(Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap());
+            for i in 0..16 {
+                // Not t = 0 or 1: there every s is the tip, and s cannot be
+                // read back.
+                for j in 1..16 {
+                    let u = [(i as f32 + 0.5) / 16.0, j as f32 / 16.0];
+                    let d = m32.sample(u).unwrap().direction;
+                    let [s, t] = m64
+                        .invert(Vec3::new(d.x as f64, d.y as f64, d.z as f64))
+                        .unwrap();
+                    worst = worst
+                        .max((s - u[0] as f64).abs())
+                        .max((t - u[1] as f64).abs());
+                }
+            }
+        }
+        assert!(worst <= 2e-6, "worst CDF error {worst:e}");
+    }
+}
