@@ -15,6 +15,21 @@ pub(super) struct ChiSeries<T> {
     pub(super) model: [T; 5],
 }
 
+impl<T: Scalar> ChiSeries<T> {
+    /// The lune sector up to χ, its density and the density's slope from
+    /// the series in x = χ · scale − 1 (the evaluation `solve_chi` searches
+    /// on; the chain rule gives the factors of scale).
+    #[inline]
+    pub(super) fn area_density_curvature(&self, chi: T) -> (T, T, Option<T>) {
+        let (prim, val, slope) = self.series.eval_curved(chi * self.scale - T::ONE);
+        (
+            (prim / self.scale).max(T::ZERO),
+            val.max(T::ZERO),
+            Some(slope * self.scale),
+        )
+    }
+}
+
 impl<T: Scalar> RadialMap<T> {
     /// Lune only: dA_r/dχ at the ray whose ellipse point has the polar angle
     /// χ (given by sin χ and cos χ), with tan θ = tan χ / |sin β|: the ray is
@@ -133,14 +148,7 @@ impl<T: Scalar> RadialMap<T> {
         let guess = pu * lune_end_guess(frac, cs.model);
         let root = solve_monotone_to_floor(
             self.options,
-            |chi| {
-                let (prim, val, slope) = cs.series.eval_curved(chi * cs.scale - T::ONE);
-                (
-                    (prim / cs.scale).max(T::ZERO),
-                    val.max(T::ZERO),
-                    Some(slope * cs.scale),
-                )
-            },
+            |chi| cs.area_density_curvature(chi),
             target,
             T::ZERO,
             pu,
@@ -158,6 +166,47 @@ impl<T: Scalar> RadialMap<T> {
 #[cfg(test)]
 mod tests {
     use crate::{Cap, RadialMap, Sampler, Vec3};
+
+    /// The series' three outputs agree with one another (§9): the area's
+    /// slope is the density and the curvature the density's slope, by
+    /// central differences of the other output (f32 lunes where the series
+    /// is kept; the differences in f64 from the f32 outputs, with a step
+    /// that resolves them), at interior angles of [0, φ_u].
+    #[test]
+    fn chi_series_outputs_are_consistent() {
+        let mut checked = 0;
+        for (a, b) in [(0.3f32, -0.25f32), (0.05, -0.045), (1.0, -0.8)] {
+            let map = RadialMap::new(Cap::<f32>::from_angles(a, b).unwrap());
+            let super::Plan::Lune(super::LunePlan {
+                chart: super::LuneChart::Chi(cs),
+                ..
+            }) = map.plan
+            else {
+                continue;
+            };
+            let pu = map.cap().phi_u();
+            for k in 2..9 {
+                let chi = pu * k as f32 / 10.0;
+                let h = pu * 0.01;
+                let (_, d0, c0) = cs.area_density_curvature(chi);
+                let (am, dm, _) = cs.area_density_curvature(chi - h);
+                let (ap, dp, _) = cs.area_density_curvature(chi + h);
+                let c0 = c0.unwrap() as f64;
+                let fd_slope = (ap as f64 - am as f64) / (2.0 * h as f64);
+                let fd_curv = (dp as f64 - dm as f64) / (2.0 * h as f64);
+                assert!(
+                    (fd_slope / d0 as f64 - 1.0).abs() < 1e-3,
+                    "density at {chi}"
+                );
+                assert!(
+                    (fd_curv - c0).abs() < 2e-2 * (d0 as f64 / pu as f64),
+                    "curvature at {chi}: {fd_curv} against {c0}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked >= 14, "only {checked} points had a series");
+    }
 
     /// Lunes whose χ series fails the tail test (f32, α near 1.1–1.3,
     /// |sin β| just above 0.62 sin α, tails of 1 000–1 800 ε; 1 787 of the
