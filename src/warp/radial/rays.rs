@@ -164,3 +164,65 @@ impl<T: Scalar> RadialMap<T> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{Cap, RadialMap, Scalar};
+
+    /// `ray_scaled` at every scale of normal (c, s), from where c² + s²
+    /// underflows to where it overflows: the ray's direction, n and r_C
+    /// against the formulas in f64 on the unscaled inputs: (c, s)/hypot(c, s)
+    /// and r_C = (1 − x_e²)/(sqrt(1 − x_e² sin²θ) + x_e cos θ) (§5).
+    /// (Below the normal range n itself is subnormal and keeps too few
+    /// digits; the crate's rays are never there.)
+    fn check<T: Scalar>(scales: &[f64], eps: f64) {
+        let map =
+            RadialMap::new(Cap::<T>::from_angles(T::from_f64(0.4), T::from_f64(-0.2)).unwrap());
+        let xe = map.cap.ellipse().centre_x.to_f64();
+        for &k in scales {
+            for (c0, s0) in [
+                (0.8f64, 0.6f64),
+                (0.1, 0.995),
+                (1.0, 0.0),
+                (0.0, 1.0),
+                (0.6, 0.3),
+            ] {
+                let (c, s) = (T::from_f64(c0 * k), T::from_f64(s0 * k));
+                let (cf, sf) = (c.to_f64() / k, s.to_f64() / k);
+                let n = cf.hypot(sf);
+                let (want_c, want_s) = (cf / n, sf / n);
+                let want_rc =
+                    (1.0 - xe * xe) / ((1.0 - xe * xe * want_s * want_s).sqrt() + xe * want_c);
+                let (ray, got_n) = map.ray_scaled(s, c).unwrap();
+                let tol = 4.0 * eps;
+                assert!(
+                    (ray.cos.to_f64() - want_c).abs() <= tol,
+                    "cos at scale {k}: {} against {want_c} ({c0}, {s0})",
+                    ray.cos.to_f64()
+                );
+                assert!((ray.sin.to_f64() - want_s).abs() <= tol, "sin at scale {k}");
+                assert!(
+                    (got_n.to_f64() / (n * k) - 1.0).abs() <= tol,
+                    "n at scale {k}"
+                );
+                assert!(
+                    (ray.r_c.to_f64() / want_rc - 1.0).abs() <= 8.0 * eps,
+                    "r_C at scale {k}"
+                );
+            }
+        }
+        assert!(map.ray_scaled(T::ZERO, T::ZERO).is_none());
+    }
+
+    #[test]
+    fn ray_scaled_holds_at_every_scale() {
+        check::<f32>(
+            &[1e-37, 1e-25, 1e-19, 1e-3, 1.0, 1e3, 1e19, 1e25, 1e37],
+            f32::EPSILON as f64,
+        );
+        check::<f64>(
+            &[1e-300, 1e-160, 1e-3, 1.0, 1e3, 1e160, 1e300],
+            f64::EPSILON,
+        );
+    }
+}
