@@ -214,6 +214,41 @@ mod tests {
         assert!(map.ray_scaled(T::ZERO, T::ZERO).is_none());
     }
 
+    /// The radial map's partial area A_r(θ) of a fully visible cap, whose
+    /// projected region is the ellipse (§3), against the sector integral
+    /// ∫₀^θ ½ r(φ)² dφ about the ellipse centre, r the distance to the
+    /// ellipse ((x − x_e)/a_x)² + (y/a_y)² = 1, by composite Simpson on
+    /// 20 000 intervals (f64).
+    #[test]
+    fn partial_area_is_the_sector_of_ellipse_and_disk() {
+        for (a, b) in [(0.4f64, 0.9f64), (0.3, 0.31), (1.2, 1.3), (0.05, 1.5)] {
+            let cap = Cap::<f64>::from_angles(a, b).unwrap();
+            let map = RadialMap::new(cap);
+            let e = cap.ellipse();
+            let (ax, ay) = (e.semi_x, e.semi_y);
+            let r = |p: f64| {
+                let (c, s) = (p.cos(), p.sin());
+                let r_e = 1.0 / ((c / ax).powi(2) + (s / ay).powi(2)).sqrt();
+                r_e
+            };
+            for theta in [0.3f64, 1.0, 2.0, 3.0, core::f64::consts::PI] {
+                let n = 20_000;
+                let h = theta / n as f64;
+                let mut sum = 0.5 * r(0.0).powi(2) + 0.5 * r(theta).powi(2);
+                for k in 1..n {
+                    let w = if k % 2 == 1 { 4.0 } else { 2.0 };
+                    sum += w * 0.5 * r(k as f64 * h).powi(2);
+                }
+                let want = sum * h / 3.0;
+                let got = map.partial_area(theta);
+                assert!(
+                    (got / want - 1.0).abs() < 1e-6,
+                    "α {a}, β {b}, θ {theta}: {got} against {want}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn ray_scaled_holds_at_every_scale() {
         check::<f32>(
