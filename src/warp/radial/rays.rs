@@ -226,11 +226,8 @@ mod tests {
             let map = RadialMap::new(cap);
             let e = cap.ellipse();
             let (ax, ay) = (e.semi_x, e.semi_y);
-            let r = |p: f64| {
-                let (c, s) = (p.cos(), p.sin());
-                let r_e = 1.0 / ((c / ax).powi(2) + (s / ay).powi(2)).sqrt();
-                r_e
-            };
+            // The ellipse's distance from its centre along the angle p.
+            let r = |p: f64| 1.0 / ((p.cos() / ax).powi(2) + (p.sin() / ay).powi(2)).sqrt();
             for theta in [0.3f64, 1.0, 2.0, 3.0, core::f64::consts::PI] {
                 let n = 20_000;
                 let h = theta / n as f64;
