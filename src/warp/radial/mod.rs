@@ -739,16 +739,32 @@ mod tests {
     /// eccentricities from 0 to 1 − 10⁻⁹ and ψ ∈ (0, π/2].
     #[test]
     fn kepler_guess_is_close() {
-        let mut worst = 0.0f64;
-        for &e in &[0.0f64, 5e-4, 0.3, 0.7, 0.9, 0.99, 0.9999, 1.0 - 1e-9] {
+        // Relative to ψ, and in proportion to e, the equation's departure
+        // from the linear ψ(1 − e) = m: measured 1.0e-10 at e = 1e-6,
+        // 1.3e-5 at 0.3 and 1.26e-3 as e → 1; the bound is 1.5e-3·e.
+        for &e in &[
+            0.0f64,
+            1e-6,
+            5e-4,
+            9.99e-4,
+            1e-3,
+            2e-3,
+            0.3,
+            0.7,
+            0.9,
+            0.99,
+            0.9999,
+            1.0 - 1e-9,
+        ] {
+            let mut worst = 0.0f64;
             for k in 1..=400 {
                 let psi = core::f64::consts::FRAC_PI_2 * k as f64 / 400.0;
                 let m = psi - e * psi.sin();
                 let g = kepler_guess(m, 1.0 - e, e);
                 worst = worst.max((g - psi).abs() / psi);
             }
+            assert!(worst <= 1.5e-3 * e, "e = {e}: {worst}");
         }
-        assert!(worst < 2e-3, "{worst}");
     }
 
     /// dA/dθ and d²A/dθ² of the lune part against central differences of
