@@ -212,4 +212,15 @@ mod tests {
             assert!((f.x.cross(f.y) - f.z).length() < 1e-15);
         }
     }
+
+    /// Negation flips every component (and is the difference from zero),
+    /// with signed zeros and at the largest magnitudes.
+    #[test]
+    fn negation_flips_each_component() {
+        let v = Vec3::new(1.5f32, -2.25, f32::MAX);
+        let n = -v;
+        assert_eq!((n.x, n.y, n.z), (-1.5, 2.25, -f32::MAX));
+        assert_eq!(n, Vec3::new(0.0, 0.0, 0.0) - v);
+        assert!((-Vec3::new(0.0f64, 0.0, 0.0)).x.is_sign_negative());
+    }
 }
