@@ -103,6 +103,22 @@ proptest! {
     }
 }
 
+/// Hemisphere-sized caps (α = π/2 as each precision rounds it), whose lune
+/// ends at φ_u = π/2, where the chord's ρ and x_ell both vanish: at the
+/// ends of t and s every sample is finite, unit, above the horizon and in
+/// the cap (the membership of `check_sample`).
+#[test]
+fn hemisphere_caps_at_the_ends_of_the_square() {
+    for beta in [-1.2, -0.5, -1e-3, 0.0, 0.3, HALF_PI] {
+        for s in [0.0, 0.5, 1.0] {
+            for t in [0.0, 1e-7, 0.5, 1.0 - 1e-7, 1.0] {
+                check_sample::<f64>(HALF_PI, beta, s, t).unwrap();
+                check_sample::<f32>(HALF_PI, beta, s, t).unwrap();
+            }
+        }
+    }
+}
+
 /// Worst |Δs|, |Δt| of invert ∘ sample over random caps and points.
 /// For f32 the errors are scaled by sin α (see the test).
 fn round_trip_error<T: Scalar>(seed: u64, n: usize) -> (f64, f64, String) {

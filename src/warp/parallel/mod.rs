@@ -496,7 +496,7 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         let x_minus_xmin = if x > c.rho * T::HALF {
             T::TWO * c.rho * sin2_half(c.psi_hi) - z * z / (c.rho + x)
         } else {
-            x - self.chord_ends(&c).0
+            x - self.chord_start(&c)
         };
         let s = if w > T::ZERO {
             x_minus_xmin / w

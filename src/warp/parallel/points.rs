@@ -5,23 +5,15 @@
 use super::*;
 
 impl<T: Scalar> ParallelMap<T> {
-    /// Ends of the chord, x_min = ρ cos(β + γ) = x_e − sin α sin β cos φ and
-    /// x_max = ρ cos(β − γ) = x_e + sin α sin β cos φ where β ≥ γ, else ρ (§4,
-    /// ellipse/circle form): products of the kept sines and cosines, so that
-    /// x keeps its relative precision where it is small (caps near the
-    /// zenith).
+    /// The chord's start x_min = ρ cos(β + γ) = x_e − sin α sin β cos φ
+    /// (§4, the ellipse end): a product of the kept sines and cosines, so
+    /// that x keeps its relative precision where it is small (caps near the
+    /// zenith). The inverse's s where x is not near ρ.
     #[inline]
-    pub(super) fn chord_ends(&self, c: &Chord<T>) -> (T, T) {
+    pub(super) fn chord_start(&self, c: &Chord<T>) -> T {
         let (sa, ca) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
-        let xe = ca * cb;
-        let half_width = sa * sb * c.cos_phi;
-        let x_max = if c.psi_lo > T::ZERO {
-            xe + half_width
-        } else {
-            c.rho
-        };
-        (xe - half_width, x_max)
+        ca * cb - sa * sb * c.cos_phi
     }
 
     /// cos φ_u − cos φ, formed from whichever of the two pairs carries the
