@@ -220,7 +220,7 @@ mod tests {
     /// ellipse ((x − x_e)/a_x)² + (y/a_y)² = 1, by composite Simpson on
     /// 20 000 intervals (f64).
     #[test]
-    fn partial_area_is_the_sector_of_ellipse_and_disk() {
+    fn partial_area_of_a_full_cap_is_the_ellipse_sector() {
         for (a, b) in [(0.4f64, 0.9f64), (0.3, 0.31), (1.2, 1.3), (0.05, 1.5)] {
             let cap = Cap::<f64>::from_angles(a, b).unwrap();
             let map = RadialMap::new(cap);
