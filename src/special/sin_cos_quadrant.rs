@@ -109,9 +109,9 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
 /// (sin x, cos x) for x ∈ [0, π/2]: [`sin_cos_quadrant`] in f32-class
 /// precision, `Scalar::sin_cos` otherwise. The root finders' evaluations
 /// (§6) take it: in f32 the polynomial pair is native f32 arithmetic where
-/// libm's `sinf`/`cosf` work in f64 (emulated on the Cortex-M4F: half of a
-/// partial cap's instructions there), while in f64 libm's minimax kernels
-/// are shorter than the Taylor series (3–6 % faster a sample on the host).
+/// libm's `sinf`/`cosf` work in f64 (emulated on FPUs without it), while in
+/// f64 libm's minimax kernels are shorter than the Taylor series (the
+/// performance log has both measurements).
 #[inline(always)]
 pub(crate) fn sin_cos_quadrant_f32<T: Scalar>(x: T) -> (T, T) {
     if is_f32_class::<T>() {

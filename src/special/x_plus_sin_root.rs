@@ -194,9 +194,8 @@ const SIN_HIGH: [f64; 7] = [
 /// a constant (0x553E_F0FF_289D_D796; within 3.5 % of the root over every
 /// binade), then four division-free Newton steps y ← y (4 − x y³)/3 (each
 /// squares the relative error, times two: 3.5 % → 2.4e-3 → 1.1e-5 →
-/// 2.6e-10 → rounding) and x^(1/3) = x y². libm's `cbrt` is correctly
-/// rounded and costs about four times as many instructions; a sample needs
-/// only far less than the fits' 8.7e-9.
+/// 2.6e-10 → rounding) and x^(1/3) = x y², without a division. libm's
+/// `cbrt` is correctly rounded, far beyond what the fits' 8.7e-9 need.
 ///
 /// *Error bound.* 4 ulp (8.9e-16 relative, measured on 80 000 points of
 /// the domain against libm's `cbrt`; tested to 2e-15).

@@ -326,7 +326,7 @@ impl<T: Scalar> ParallelMap<T> {
             }
             // The lune's end (t = 0 or 1, target = F/2): φ_u, where the
             // area's slope vanishes and a search would only bisect towards
-            // it (up to 54 evaluations in f64).
+            // it (§6).
             Plan::Lune { .. } if !(remaining > T::ZERO) => {
                 return Solved {
                     phi: pu,

@@ -137,7 +137,7 @@ impl<T: Scalar> RadialMap<T> {
         };
         // The lune's end (t = 0 or 1, target = total): χ = φ_u, the tip,
         // where the area's slope vanishes and a search would only bisect
-        // towards it (9 evaluations in f32).
+        // towards it (§6).
         if !(total - target > T::ZERO) {
             let (sp, cp) = self.cap.sin_cos_phi_u();
             let ray = self

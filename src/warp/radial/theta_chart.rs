@@ -78,7 +78,7 @@ impl<T: Scalar> RadialMap<T> {
         let floor = self.options.floor(total);
         // The lune's end (t = 0 or 1, target = total): its tip, where the
         // area's slope vanishes and a search would only bisect towards it
-        // (up to 50 evaluations in f64).
+        // (§6).
         if !(total - target > T::ZERO) {
             return (self.ray_in_quadrant(hi), 0, true);
         }

@@ -128,8 +128,7 @@ impl<T: Scalar> RadialMap<T> {
         let floor = self.options.floor(total);
         // The tip itself (t = 0 or 1, target = total): x = 0 is the root,
         // and a search would bisect towards it to the smallest normal
-        // number (the tolerance is relative to x: up to 96 evaluations in
-        // f64).
+        // number, the tolerance being relative to x (§6).
         if !(rest > T::ZERO) {
             let ray = self
                 .tip_ray(&tip.frame, T::ZERO)
