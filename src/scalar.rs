@@ -109,7 +109,8 @@ pub trait Scalar:
     /// `true` when the sign bit is set (−0 included).
     fn is_sign_negative(self) -> bool;
 
-    /// The smaller of two numbers; if one is NaN, the other.
+    /// The smaller of two numbers; if one is NaN, the other. On a tie
+    /// (+0 and −0 included), `self`.
     #[inline]
     fn min(self, other: Self) -> Self {
         if other < self || self.is_nan() {
@@ -119,7 +120,8 @@ pub trait Scalar:
         }
     }
 
-    /// The larger of two numbers; if one is NaN, the other.
+    /// The larger of two numbers; if one is NaN, the other. On a tie
+    /// (+0 and −0 included), `self`.
     #[inline]
     fn max(self, other: Self) -> Self {
         if other > self || self.is_nan() {
@@ -129,8 +131,8 @@ pub trait Scalar:
         }
     }
 
-    /// Clamps to [0, 1]; NaN becomes 0 (the documented clamp of sample
-    /// coordinates, §9).
+    /// Clamps to [0, 1]; NaN and −0 become +0 (the documented clamp of
+    /// sample coordinates, §9).
     #[inline]
     fn clamp01(self) -> Self {
         if self > Self::ZERO {
@@ -144,7 +146,8 @@ pub trait Scalar:
         }
     }
 
-    /// Clamps to [lo, hi]; NaN becomes `lo`.
+    /// Clamps to [lo, hi]; NaN, and any value not above `lo` (−0 for
+    /// lo = +0), becomes `lo`.
     #[inline]
     fn clamp_to(self, lo: Self, hi: Self) -> Self {
         if self > lo {
@@ -286,81 +289,9 @@ mod backend {
 }
 
 #[cfg(feature = "std")]
-mod backend {
-    extern crate std;
-    #[inline]
-    pub fn sqrtf(x: f32) -> f32 {
-        x.sqrt()
-    }
-    #[inline]
-    pub fn cbrtf(x: f32) -> f32 {
-        x.cbrt()
-    }
-    #[inline]
-    pub fn cbrt(x: f64) -> f64 {
-        x.cbrt()
-    }
-    #[inline]
-    pub fn sinf(x: f32) -> f32 {
-        x.sin()
-    }
-    #[inline]
-    pub fn cosf(x: f32) -> f32 {
-        x.cos()
-    }
-    #[inline]
-    pub fn sincosf(x: f32) -> (f32, f32) {
-        x.sin_cos()
-    }
-    #[inline]
-    pub fn atan2f(y: f32, x: f32) -> f32 {
-        y.atan2(x)
-    }
-    #[inline]
-    pub fn fabsf(x: f32) -> f32 {
-        x.abs()
-    }
-    #[inline]
-    pub fn hypotf(x: f32, y: f32) -> f32 {
-        x.hypot(y)
-    }
-    #[inline]
-    pub fn copysignf(x: f32, y: f32) -> f32 {
-        x.copysign(y)
-    }
-    #[inline]
-    pub fn sqrt(x: f64) -> f64 {
-        x.sqrt()
-    }
-    #[inline]
-    pub fn sin(x: f64) -> f64 {
-        x.sin()
-    }
-    #[inline]
-    pub fn cos(x: f64) -> f64 {
-        x.cos()
-    }
-    #[inline]
-    pub fn sincos(x: f64) -> (f64, f64) {
-        x.sin_cos()
-    }
-    #[inline]
-    pub fn atan2(y: f64, x: f64) -> f64 {
-        y.atan2(x)
-    }
-    #[inline]
-    pub fn fabs(x: f64) -> f64 {
-        x.abs()
-    }
-    #[inline]
-    pub fn hypot(x: f64, y: f64) -> f64 {
-        x.hypot(y)
-    }
-    #[inline]
-    pub fn copysign(x: f64, y: f64) -> f64 {
-        x.copysign(y)
-    }
-}
+mod std_backend;
+#[cfg(feature = "std")]
+use std_backend as backend;
 
 /// Whether the target has f64 arithmetic in hardware (64-bit CPUs and
 /// wasm): there an f64 constant or a conversion costs what an f32 one does.
@@ -425,6 +356,7 @@ impl_scalar!(
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::Scalar;
 
     #[test]
@@ -456,5 +388,72 @@ mod tests {
     fn min_max_ignore_nan() {
         assert_eq!(Scalar::max(f64::NAN, 1.0), 1.0);
         assert_eq!(Scalar::min(1.0f32, f32::NAN), 1.0);
+    }
+
+    /// The signed zeros of the documented ties and clamps, by their bits.
+    #[test]
+    fn ties_keep_self_and_clamps_give_positive_zero() {
+        fn check<T: Scalar>() {
+            let (p, n) = (T::ZERO, -T::ZERO);
+            let bits = |x: T| (x.is_sign_negative(), x == T::ZERO);
+            assert_eq!(bits(p.min(n)), (false, true), "min(+0, −0)");
+            assert_eq!(bits(n.min(p)), (true, true), "min(−0, +0)");
+            assert_eq!(bits(p.max(n)), (false, true), "max(+0, −0)");
+            assert_eq!(bits(n.max(p)), (true, true), "max(−0, +0)");
+            assert_eq!(bits(n.clamp01()), (false, true), "clamp01(−0)");
+            assert_eq!(
+                bits(n.clamp_to(p, T::ONE)),
+                (false, true),
+                "clamp_to(−0, +0, 1)"
+            );
+            let half = T::HALF;
+            assert!(half.clamp_to(T::ZERO, T::ONE) == half && T::TWO.clamp_to(p, T::ONE) == T::ONE);
+        }
+        check::<f32>();
+        check::<f64>();
+    }
+
+    /// |got − want| in units of the spacing of T at `want` (subnormal
+    /// spacings included).
+    fn spacings<T: Scalar>(got: T, want: f64) -> f64 {
+        let w = T::from_f64(want).abs();
+        let mut step = T::MIN_POSITIVE * T::EPSILON;
+        if w * T::EPSILON > step {
+            step = w * T::EPSILON;
+        }
+        (got.to_f64() - want).abs() / step.to_f64()
+    }
+
+    /// `hypot_fast` against libm's `hypot` (in f64, of the same inputs) at
+    /// every scale: where the squares are normal, subnormal, underflow to
+    /// zero and overflow.
+    #[test]
+    fn hypot_fast_holds_at_every_scale() {
+        fn check<T: Scalar>(lo: i32, hi: i32) {
+            let mut worst: f64 = 0.0;
+            for k in lo..=hi {
+                let scale = libm::pow(10.0, k as f64);
+                for (a, b) in [(3.0, 4.0), (1.0, 1e-3), (0.7, 0.7)] {
+                    let (x, y) = (T::from_f64(a * scale), T::from_f64(b * scale));
+                    let want = libm::hypot(x.to_f64(), y.to_f64());
+                    let e = spacings(x.hypot_fast(y), want);
+                    assert!(
+                        e <= 2.0,
+                        "{} hypot_fast({x:?}, {y:?}): {e} spacings",
+                        T::NAME
+                    );
+                    worst = worst.max(e);
+                }
+            }
+            std::println!("{} hypot_fast within {worst:.2} spacings", T::NAME);
+        }
+        check::<f32>(-44, 37);
+        check::<f64>(-322, 307);
+    }
+
+    #[test]
+    fn sq_squares() {
+        assert_eq!(Scalar::sq(-1.5f32), 2.25);
+        assert_eq!(Scalar::sq(3.0f64), 9.0);
     }
 }

@@ -8,6 +8,9 @@
 #       run the mutants of those files (all of src/ without --file), then
 #       fold the outcomes into docs/mutants.md (per-file counts at this
 #       commit; the missed mutants listed by name);
+#   bash tools/mutants.sh --std
+#       the `std` feature's backend (src/scalar/std_backend.rs), which the
+#       other runs do not build: its mutants with `--features std`;
 #   bash tools/mutants.sh --in-diff REV [--max N]
 #       only the mutants on lines changed since REV (CI); at most N of them
 #       (default 40, one round-robin shard beyond that); exits non-zero
@@ -26,7 +29,14 @@ install() {
     fi
 }
 
+std_backend=src/scalar/std_backend.rs
 common=(-p projcap --features heapless,micromath,mint --profile mutants -j 2 --no-shuffle --output target/mutants)
+if [ "${1:-}" = "--std" ]; then
+    shift
+    common+=(--features std --file "$std_backend")
+else
+    common+=(--exclude "$std_backend")
+fi
 # Justified survivors (docs/mutants.md, "Survivors, justified"): one
 # name per line between the markers, excluded by exact name.
 justified=()
