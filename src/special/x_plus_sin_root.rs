@@ -387,7 +387,9 @@ mod tests {
             let truth = bisect(PI * g);
             let guess = super::first_guess(PI * g, PI * (1.0 - g));
             worst_abs = worst_abs.max((guess - truth).abs());
-            if PI * g <= super::C_SPLIT {
+            // The documented split, 3π/4, written out: not read from the
+            // code under test.
+            if g <= 0.75 {
                 worst_rel = worst_rel.max((guess - truth).abs() / truth);
             }
         }
@@ -456,11 +458,11 @@ mod tests {
         assert!(worst.iter().all(|&w| w <= 0.6), "{worst:?}");
     }
 
-    /// The f32 method's (φ, sin φ, cos φ), rounded from the fits (as
-    /// `x_plus_sin_root` returns them on targets with f64 in hardware).
+    /// The f32 method's (φ, sin φ, cos φ) as `x_plus_sin_root` returns
+    /// them: on the hosts the tests run on (f64 in hardware), the fits.
     fn fits(c: f32, d: f32) -> [f32; 3] {
-        let (phi, s, co) = super::direct_in_f64(c as f64, d as f64);
-        [phi as f32, s as f32, co as f32]
+        let r = x_plus_sin_root(c, d);
+        [r.phi, r.sin, r.cos]
     }
 
     /// The f32 method is monotone where its branches meet (c = 0.6π): over
