@@ -146,7 +146,180 @@ pub(crate) fn odd_quintic_guess<T: Scalar>(g: T, [k0, c3, c4, c5]: [T; 4], start
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
+    use std::vec::Vec;
+
+    /// Σ cᵢ vⁱ and its derivative, written out here (not the code's Horner
+    /// forms).
+    fn poly(c: &[f64], v: f64) -> (f64, f64) {
+        let mut m = 0.0;
+        let mut dm = 0.0;
+        for (i, &ci) in c.iter().enumerate() {
+            m += ci * v.powi(i as i32);
+            if i > 0 {
+                dm += i as f64 * ci * v.powi(i as i32 - 1);
+            }
+        }
+        (m, dm)
+    }
+
+    /// The coefficients of (1 − v)³ P(v), P = 1 + p₁v + … + p₅v⁵, by
+    /// convolution.
+    fn closure_product(p: [f64; 5]) -> Vec<f64> {
+        let a = [1.0, -3.0, 3.0, -1.0];
+        let b = [1.0, p[0], p[1], p[2], p[3], p[4]];
+        let mut q = std::vec![0.0; 9];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                q[i + j] += x * y;
+            }
+        }
+        q
+    }
+
+    /// Each model against the conditions its documentation defines it by:
+    /// the slopes at both ends, m(1) = 1, the odd symmetry's missing
+    /// powers, the third derivative and the closure's coefficient.
+    #[test]
+    fn models_meet_their_defining_conditions() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+        for k0 in [0.1, 0.7, 1.0, 1.9, 3.0] {
+            for k1 in [0.05, 0.5, 1.0, 2.2] {
+                let [c1, c3, c4] = odd_quartic_model(k0, k1);
+                let (m1, dm1) = poly(&[0.0, c1, 0.0, c3, c4], 1.0);
+                assert!(
+                    c1 == k0 && close(m1, 1.0) && close(dm1, k1),
+                    "quartic {k0} {k1}"
+                );
+                for g3 in [-4.0, 0.0, 2.5] {
+                    let [c1, c3, c4, c5] = odd_quintic_model(k0, k1, g3);
+                    let (m1, dm1) = poly(&[0.0, c1, 0.0, c3, c4, c5], 1.0);
+                    assert!(c1 == k0 && close(6.0 * c3, g3), "quintic {k0} {k1} {g3}");
+                    assert!(close(m1, 1.0) && close(dm1, k1), "quintic {k0} {k1} {g3}");
+                }
+                let [c1, c3, c4, c5] = odd_quintic_model(k0, k1, f64::NAN);
+                assert_eq!([c1, c3, c4, c5], [k0, c3, c4, 0.0]);
+                assert_eq!([c1, c3, c4], odd_quartic_model(k0, k1));
+            }
+        }
+        for k in [0.2, 1.0, 2.5, 3.9] {
+            for g3 in [-20.0, -1.0, 0.0, 3.0] {
+                for closure in [0.3, 1.0, 2.0] {
+                    let p = lune_end_model(k, g3, closure);
+                    let q = closure_product(p);
+                    // g = 1 − (1 − v)³ P: g'(0) = −q₁, g'''(0) = −6q₃.
+                    assert!(
+                        close(-q[1], k) && close(-6.0 * q[3], g3),
+                        "{k} {g3} {closure}"
+                    );
+                    assert!(q[2].abs() <= 1e-12 && q[4].abs() <= 1e-11, "odd: {q:?}");
+                    assert!(close(1.0 + p.iter().sum::<f64>(), closure), "P(1)");
+                }
+            }
+        }
+        // The clamp of p₁ to [−1, 3], and the degenerate models.
+        assert_eq!(lune_end_model(10.0, 0.0, 1.0)[0], -1.0);
+        assert_eq!(lune_end_model(-5.0, 0.0, 1.0)[0], 3.0);
+        assert_eq!(lune_end_model(f64::INFINITY, 0.0, 1.0)[0], 0.0);
+        assert_eq!(
+            lune_end_model(1.0, f64::NAN, 1.0),
+            [2.0, 3.0, 0.0, 0.0, 0.0]
+        );
+        assert_eq!(
+            lune_end_model(1.0, 0.0, f64::INFINITY),
+            [2.0, 3.0, 0.0, 0.0, 0.0]
+        );
+    }
+
+    /// Each guess against its own model, evaluated here: the residual of
+    /// the two Newton steps on monotone models of the shapes the maps
+    /// build, in f64 and f32.
+    #[test]
+    fn guesses_invert_their_models() {
+        let gs: Vec<f64> = (1..200).map(|i| i as f64 / 200.0).collect();
+        let mut worst = [0.0f64; 3];
+        // Lune ends: 1 − g = (1 − v)³ P(v), slopes from 3 (the pure
+        // closure) down to half of it. (At smaller slopes the closure's
+        // start is too far for two steps: the search takes it from there.)
+        for k in [1.5, 2.0, 2.5, 3.0] {
+            for g3 in [-2.0, 0.0, 2.0] {
+                for closure in [0.6, 1.0, 1.6] {
+                    let p = lune_end_model(k, g3, closure);
+                    let q = closure_product(p);
+                    let monotone = (0..=400).all(|i| poly(&q, i as f64 / 400.0).1 < 0.0);
+                    if !monotone {
+                        continue;
+                    }
+                    for &g in &gs {
+                        let v = lune_end_guess(g, p);
+                        worst[0] = worst[0].max((1.0 - poly(&q, v).0 - g).abs());
+                        let v32 = lune_end_guess(g as f32, p.map(|c| c as f32)) as f64;
+                        worst[2] = worst[2].max((1.0 - poly(&q, v32).0 - g).abs());
+                    }
+                }
+            }
+        }
+        // The cubic end guess is the lune model with p₁ = a, p₂ = 3a − 3.
+        // (P(1) = 4a − 2 > 0 needs a > ½.)
+        for a in [0.75, 1.0, 1.5] {
+            let q = closure_product([a, 3.0 * a - 3.0, 0.0, 0.0, 0.0]);
+            assert!((0..=400).all(|i| poly(&q, i as f64 / 400.0).1 <= 0.0));
+            for &g in &gs {
+                let v = cubic_end_guess(g, a);
+                worst[0] = worst[0].max((1.0 - poly(&q, v).0 - g).abs());
+            }
+        }
+        // Odd quintics: m(v) = k₀v + c₃v³ + c₄v⁴ + c₅v⁵, from a start 0.03
+        // past the root (found here by bisection): two Newton steps.
+        let root = |c: &[f64], g: f64| {
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if poly(c, mid).0 < g {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        for k0 in [0.5, 1.0, 1.5] {
+            for k1 in [0.5, 1.0, 1.5] {
+                for g3 in [-1.0, 0.0, 1.0] {
+                    let [c1, c3, c4, c5] = odd_quintic_model(k0, k1, g3);
+                    let c = [0.0, c1, 0.0, c3, c4, c5];
+                    if !(0..=400).all(|i| poly(&c, i as f64 / 400.0).1 > 0.0) {
+                        continue;
+                    }
+                    let q4 = odd_quartic_model(k0, k1);
+                    let c4q = [0.0, q4[0], 0.0, q4[1], q4[2]];
+                    let quartic_monotone = (0..=400).all(|i| poly(&c4q, i as f64 / 400.0).1 > 0.0);
+                    for &g in &gs {
+                        let start = root(&c, g) + 0.03;
+                        let v = odd_quintic_guess(g, [c1, c3, c4, c5], start);
+                        worst[1] = worst[1].max((poly(&c, v).0 - g).abs());
+                        if quartic_monotone {
+                            let start = root(&c4q, g) - 0.03;
+                            let v = odd_quartic_guess(g, q4, start);
+                            worst[1] = worst[1].max((poly(&c4q, v).0 - g).abs());
+                        }
+                    }
+                }
+            }
+        }
+        std::println!(
+            "residuals: lune ends {:.2e}, odd {:.2e}, lune ends in f32 {:.2e}",
+            worst[0],
+            worst[1],
+            worst[2]
+        );
+        // Measured 6.8e-4, 2.8e-4 and 4.7e-4.
+        assert!(
+            worst[0] <= 1e-3 && worst[1] <= 5e-4 && worst[2] <= 1e-3,
+            "{worst:?}"
+        );
+    }
 
     /// The lune guess stays finite and in [0, 1] for any model and target,
     /// degenerate ones included, and inverts the model exactly at its ends.
