@@ -326,6 +326,7 @@ pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
 
     #[test]
@@ -428,6 +429,136 @@ mod tests {
             one.x,
             tiny.x
         );
+    }
+
+    /// A battery of monotone G with roots known in closed form (cube
+    /// roots at a cubic end, an inflection, a steep tanh, a line): every
+    /// root within the tolerance of the truth, with G″ and without, from
+    /// guesses near and far, in a bounded number of evaluations.
+    #[test]
+    fn roots_are_within_tolerance_of_the_truth() {
+        // (G with G′ and G″, its root as a function of the target, the
+        // bracket, and the scale below which the error counts as absolute:
+        // x³'s roots keep their relative precision towards 0, while the
+        // others form x − ½ and so know x to ε absolutely).
+        type Case = (fn(f64) -> (f64, f64, f64), fn(f64) -> f64, f64, f64, f64);
+        let cases: [Case; 4] = [
+            // G = x³ on [0, 2]: G′(0) = 0, the cubic end.
+            (
+                |x| (x * x * x, 3.0 * x * x, 6.0 * x),
+                |t| t.cbrt(),
+                0.0,
+                2.0,
+                0.0,
+            ),
+            // G = (x − ½)³ + (x − ½)/100: an inflection where G″ = 0.
+            (
+                |x| {
+                    let u = x - 0.5;
+                    (u * u * u + u / 100.0, 3.0 * u * u + 0.01, 6.0 * u)
+                },
+                |t| {
+                    // By bisection (Cardano's form cancels here).
+                    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+                    for _ in 0..80 {
+                        let mid = 0.5 * (lo + hi);
+                        let u = mid - 0.5;
+                        if u * u * u + u / 100.0 < t {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    0.5 * (lo + hi)
+                },
+                0.0,
+                1.0,
+                1.0,
+            ),
+            // G = tanh(20 (x − ½)): steep in the middle, flat at the ends.
+            (
+                |x| {
+                    let th = (20.0 * (x - 0.5)).tanh();
+                    let d = 20.0 * (1.0 - th * th);
+                    (th, d, -40.0 * th * d)
+                },
+                |t| 0.5 + t.atanh() / 20.0,
+                0.0,
+                1.0,
+                1.0,
+            ),
+            // G = 3x + 1 on [−1, 1].
+            (
+                |x| (3.0 * x + 1.0, 3.0, 0.0),
+                |t| (t - 1.0) / 3.0,
+                -1.0,
+                1.0,
+                1.0,
+            ),
+        ];
+        let mut worst = 0.0f64;
+        let mut most = [0; 4];
+        for (k, (g, root, lo, hi, scale)) in cases.iter().enumerate() {
+            let (g0, g1) = (g(*lo).0, g(*hi).0);
+            for i in 1..40 {
+                let want = lo + (hi - lo) * (i as f64 / 40.0).powi(3);
+                let target = g(want).0;
+                if !(target > g0 && target < g1) {
+                    continue;
+                }
+                let truth = root(target);
+                for guess in [want * (1.0 + 1e-3), lo + 0.3 * (hi - lo), *hi] {
+                    for curved in [true, false] {
+                        let r = solve_monotone_curved_with(
+                            RootOptions::default(),
+                            |x| {
+                                let (v, d, d2) = g(x);
+                                (v, d, curved.then_some(d2))
+                            },
+                            target,
+                            *lo,
+                            *hi,
+                            guess,
+                        );
+                        // In ε of the root's scale plus its conditioning: a G
+                        // known to ε|G| moves the root by that over G′.
+                        let cond = target.abs() / g(truth).1;
+                        let e = (r.x - truth).abs()
+                            / (f64::EPSILON * (truth.abs().max(*scale) + cond).max(1e-300));
+                        assert!(r.converged, "case {k} target {target} guess {guess}");
+                        assert!(e <= 4.0, "case {k} target {target} guess {guess}: {e} ulps");
+                        worst = worst.max(e);
+                        most[k] = most[k].max(r.iterations);
+                    }
+                }
+            }
+        }
+        std::println!("battery: worst {worst:.2} ε, at most {most:?} evaluations");
+        // Measured [32, 13, 25, 5]: x³ bisects towards tiny roots from far
+        // guesses, the tanh from its flat ends.
+        let bound = [36, 16, 30, 6];
+        assert!((0..4).all(|k| most[k] <= bound[k]), "{most:?}");
+    }
+
+    /// `rotate_small` against libm's sine and cosine of the rotated angle,
+    /// and its refusal beyond a step of 2e-6.
+    #[test]
+    fn rotate_small_matches_libm() {
+        let mut worst = 0.0f64;
+        for i in 0..=64 {
+            let x0 = 1.5 * i as f64 / 64.0;
+            let start = (x0, x0.sin(), x0.cos());
+            for d in [-1.9e-6, -3e-7, -1e-12, 0.0, 1e-9, 4e-7, 1.99e-6] {
+                let x = x0 + d;
+                let rotated = rotate_small(start, x);
+                assert!(rotated.is_some(), "a short step");
+                let (s, c) = rotated.unwrap_or((f64::NAN, f64::NAN));
+                worst = worst.max((s - x.sin()).abs()).max((c - x.cos()).abs());
+            }
+            assert!(rotate_small(start, x0 + 2.1e-6).is_none());
+            assert!(rotate_small(start, x0 - 2.1e-6).is_none());
+        }
+        assert!(worst <= 4.0 * f64::EPSILON, "{worst}");
     }
 
     #[test]
