@@ -433,6 +433,40 @@ mod tests {
         assert_eq!(at(1.0, f32::INFINITY), 0.0);
     }
 
+    /// The arithmetic, conversions and predicates are f32's own, and
+    /// beyond 9π/4 sin and cos are micromath's (1.1e-3 absolute).
+    #[test]
+    fn arithmetic_and_predicates_are_f32s() {
+        let (a, b) = (FastF32(1.75), FastF32(-0.3));
+        assert_eq!((a + b).0, 1.75f32 + -0.3);
+        assert_eq!((a - b).0, 1.75f32 - -0.3);
+        assert_eq!((a * b).0, 1.75f32 * -0.3);
+        assert_eq!((a / b).0, 1.75f32 / -0.3);
+        assert_eq!((-a).0, -1.75);
+        let mut c = a;
+        c += b;
+        assert_eq!(c.0, 1.75f32 + -0.3);
+        c -= a;
+        assert_eq!(c.0, (1.75f32 + -0.3) - 1.75);
+        c *= b;
+        assert_eq!(c.0, ((1.75f32 + -0.3) - 1.75) * -0.3);
+        assert_eq!(FastF32::from(2.5f32), FastF32(2.5));
+        assert_eq!(std::format!("{}", FastF32(2.5)), "2.5");
+        assert_eq!(FastF32::from_f64(0.1).0, 0.1f32);
+        assert_eq!(FastF32(0.1).to_f64(), 0.1f32 as f64);
+        assert_eq!(b.abs().0, 0.3);
+        assert_eq!(a.copysign(b).0, -1.75);
+        assert_eq!(FastF32(9.0).sqrt().0, 3.0);
+        assert!(a.is_finite() && !FastF32(f32::INFINITY).is_finite());
+        assert!(FastF32(f32::NAN).is_nan() && !a.is_nan());
+        assert!(FastF32(-0.0).is_sign_negative() && !FastF32(0.0).is_sign_negative());
+        for x in [7.5f32, -7.5, 10.0, -31.0] {
+            let (s, c) = FastF32(x).sin_cos();
+            assert!((s.0 as f64 - (x as f64).sin()).abs() <= 1.1e-3, "sin {x}");
+            assert!((c.0 as f64 - (x as f64).cos()).abs() <= 1.1e-3, "cos {x}");
+        }
+    }
+
     /// The projected area of tiny, grazing and thin caps within 1e-6 of the
     /// f64 one (micromath's own trigonometry, relative-inaccurate near zero,
     /// fails this), and samples inside the cap.
