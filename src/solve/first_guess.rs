@@ -232,6 +232,21 @@ mod tests {
         );
     }
 
+    /// The documented degenerate cases of `odd_quintic_guess`: no model
+    /// (k₀ ≤ 0) returns the start as it is, and a step from a point where
+    /// the model is flat is skipped rather than divided by zero.
+    #[test]
+    fn odd_guess_keeps_its_start_without_a_model_or_a_slope() {
+        for start in [0.25f64, 0.6] {
+            assert_eq!(odd_quintic_guess(0.5, [0.0, 1.0, -1.0, 0.0], start), start);
+            assert_eq!(odd_quintic_guess(0.5, [-1.0, 1.0, -1.0, 0.0], start), start);
+        }
+        // k₀ = 1, k₁ = 0: m(v) = v + v³ − v⁴ has m′(1) = 1 + 3 − 4 = 0.
+        let model = odd_quartic_model(1.0f64, 0.0);
+        assert_eq!(model, [1.0, 1.0, -1.0]);
+        assert_eq!(odd_quartic_guess(0.5, model, 1.0), 1.0);
+    }
+
     /// Each guess against its own model, evaluated here: the residual of
     /// the two Newton steps on monotone models of the shapes the maps
     /// build, in f64 and f32.
