@@ -409,8 +409,18 @@ mod tests {
                 worst = worst.max(ulps(got, (y as f64).atan2(x as f64)));
             }
         }
+        // Densely around r = tan(π/8), where the reduction switches: there
+        // the series' argument is largest on both branches (r itself below,
+        // |(r − 1)/(r + 1)| above), and its last terms weigh most.
+        for k in 0..2000 {
+            let r = 0.40 + 0.03 * k as f64 / 2000.0;
+            for (y, x) in [(r as f32, 1.0f32), (1.0, r as f32)] {
+                let got = FastF32(y).atan2(FastF32(x)).0;
+                worst = worst.max(ulps(got, (y as f64).atan2(x as f64)));
+            }
+        }
         std::println!("FastF32 atan2 {worst:.2} ulp");
-        assert!(worst <= 4.0, "atan2 {worst} ulps");
+        assert!(worst <= 2.5, "atan2 {worst} ulps");
         let at = |y: f32, x: f32| FastF32(y).atan2(FastF32(x)).0;
         assert_eq!(at(0.0, 1.0).to_bits(), 0.0f32.to_bits());
         assert_eq!(at(-0.0, 1.0).to_bits(), (-0.0f32).to_bits());
@@ -457,6 +467,7 @@ mod tests {
         assert_eq!(b.abs().0, 0.3);
         assert_eq!(a.copysign(b).0, -1.75);
         assert_eq!(FastF32(9.0).sqrt().0, 3.0);
+        assert!((FastF32(-27.0).cbrt().0 + 3.0).abs() <= 2.0 * 3.0 * f32::EPSILON);
         assert!(a.is_finite() && !FastF32(f32::INFINITY).is_finite());
         assert!(FastF32(f32::NAN).is_nan() && !a.is_nan());
         assert!(FastF32(-0.0).is_sign_negative() && !FastF32(0.0).is_sign_negative());

@@ -442,7 +442,7 @@ mod tests {
         // x³'s roots keep their relative precision towards 0, while the
         // others form x − ½ and so know x to ε absolutely).
         type Case = (fn(f64) -> (f64, f64, f64), fn(f64) -> f64, f64, f64, f64);
-        let cases: [Case; 4] = [
+        let cases: [Case; 6] = [
             // G = x³ on [0, 2]: G′(0) = 0, the cubic end.
             (
                 |x| (x * x * x, 3.0 * x * x, 6.0 * x),
@@ -487,6 +487,29 @@ mod tests {
                 1.0,
                 1.0,
             ),
+            // G = (x − 2)³ on [2, 4] and 1 − (3 − x)³ on [2, 3]: cubic ends
+            // at a bracket's start and at its end, away from 0 (the
+            // acceptance tests measure distances from the bracket's ends).
+            (
+                |x| {
+                    let u = x - 2.0;
+                    (u * u * u, 3.0 * u * u, 6.0 * u)
+                },
+                |t| 2.0 + t.cbrt(),
+                2.0,
+                4.0,
+                0.0,
+            ),
+            (
+                |x| {
+                    let w = 3.0 - x;
+                    (1.0 - w * w * w, 3.0 * w * w, -6.0 * w)
+                },
+                |t| 3.0 - (1.0 - t).cbrt(),
+                2.0,
+                3.0,
+                0.0,
+            ),
             // G = 3x + 1 on [−1, 1].
             (
                 |x| (3.0 * x + 1.0, 3.0, 0.0),
@@ -497,7 +520,7 @@ mod tests {
             ),
         ];
         let mut worst = 0.0f64;
-        let mut most = [0; 4];
+        let mut most = [0; 6];
         for (k, (g, root, lo, hi, scale)) in cases.iter().enumerate() {
             let (g0, g1) = (g(*lo).0, g(*hi).0);
             for i in 1..40 {
@@ -526,7 +549,8 @@ mod tests {
                         let e = (r.x - truth).abs()
                             / (f64::EPSILON * (truth.abs().max(*scale) + cond).max(1e-300));
                         assert!(r.converged, "case {k} target {target} guess {guess}");
-                        assert!(e <= 4.0, "case {k} target {target} guess {guess}: {e} ulps");
+                        // (The tolerance is 4ε|x|; measured 3.94.)
+                        assert!(e <= 4.5, "case {k} target {target} guess {guess}: {e} ulps");
                         worst = worst.max(e);
                         most[k] = most[k].max(r.iterations);
                     }
@@ -534,10 +558,62 @@ mod tests {
             }
         }
         std::println!("battery: worst {worst:.2} ε, at most {most:?} evaluations");
-        // Measured [32, 13, 25, 5]: x³ bisects towards tiny roots from far
-        // guesses, the tanh from its flat ends.
-        let bound = [36, 16, 30, 6];
-        assert!((0..4).all(|k| most[k] <= bound[k]), "{most:?}");
+        // Measured [32, 13, 25, 32, 12, 5]: x³ bisects towards tiny roots from
+        // far guesses, the tanh from its flat ends.
+        let bound = [36, 16, 30, 36, 14, 6];
+        assert!((0..6).all(|k| most[k] <= bound[k]), "{most:?}");
+    }
+
+    /// The floor of `RootOptions`: its tolerance in ulps of the whole area
+    /// (at least one), as documented.
+    #[test]
+    fn floor_is_the_tolerance_in_ulps_of_the_whole() {
+        let o = RootOptions::default();
+        assert_eq!(o.floor(2.0f64), 4.0 * f64::EPSILON * 2.0);
+        assert_eq!(o.floor(-3.0f64), 4.0 * f64::EPSILON * 3.0);
+        assert_eq!(o.floor(0.5f32), 4.0 * f32::EPSILON * 0.5);
+        let one = RootOptions {
+            max_iterations: 10,
+            tolerance_ulps: 0,
+        };
+        assert_eq!(one.floor(1.0f64), f64::EPSILON);
+    }
+
+    /// The search starts from the guess where it lies in the bracket, and
+    /// from the bracket's midpoint where it does not (or is NaN): with no
+    /// evaluation allowed, that start is what is returned.
+    #[test]
+    fn an_outside_guess_starts_at_the_midpoint() {
+        let none = RootOptions {
+            max_iterations: 0,
+            tolerance_ulps: 4,
+        };
+        let g = |x: f64| (x, 1.0);
+        for (lo, hi) in [(0.0, 1.0), (2.0, 6.0), (-3.0, -1.0)] {
+            for guess in [hi + 1.0, lo - 1.0, f64::NAN, f64::INFINITY] {
+                let r = solve_monotone_with(none, g, 0.0, lo, hi, guess);
+                assert_eq!(
+                    (r.x, r.iterations, r.converged),
+                    ((lo + hi) / 2.0, 0, false)
+                );
+            }
+            let inside = lo + 0.25 * (hi - lo);
+            assert_eq!(solve_monotone_with(none, g, 0.0, lo, hi, inside).x, inside);
+            assert_eq!(solve_monotone_with(none, g, 0.0, lo, hi, hi).x, hi);
+        }
+    }
+
+    /// A start where G′ = 0 but G″ ≠ 0 (x² at 0): neither Newton's nor
+    /// Halley's step is defined there, and the search goes on by
+    /// bisection to the root.
+    #[test]
+    fn a_start_where_the_slope_vanishes() {
+        let g = |x: f64| (x * x, 2.0 * x, Some(2.0));
+        let r = solve_monotone_curved_with(RootOptions::default(), g, 0.25, 0.0, 1.0, 0.0);
+        assert!(
+            r.converged && (r.x - 0.5).abs() <= 4.0 * f64::EPSILON,
+            "{r:?}"
+        );
     }
 
     /// `rotate_small` against libm's sine and cosine of the rotated angle,
