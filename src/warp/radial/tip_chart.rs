@@ -307,6 +307,34 @@ impl<T: Scalar> TipKnots<T> {
 mod tests {
     use super::*;
 
+    /// The placement rule on rest = (x/w)³, where q = x/w: the first knot
+    /// cuts the tip's interval at x₁/8, each later one halves the interval
+    /// holding the largest share q₂³ − q₁³. By hand: shares 1, then 0.998
+    /// ([1/8, 1]), 0.822 ([9/16, 1]), 0.523 ([25/32, 1]), so the knots are
+    /// 1/8, 9/16, 25/32 and 57/64 of w; and an area crowded at the tip
+    /// picks inner intervals.
+    #[test]
+    fn knots_split_the_largest_share() {
+        for w in [1.0f64, 2.5] {
+            let knot = |x: f64| ((x / w).powi(3).cbrt(), w);
+            let k = TipKnots::place(w, w, knot);
+            let want = [1.0 / 8.0, 9.0 / 16.0, 25.0 / 32.0, 57.0 / 64.0];
+            for ((x, q), f) in k.knots().into_iter().zip(want) {
+                assert!((x - f * w).abs() <= 1e-15 * w, "{w}: x {x} for {f}");
+                assert!((q - f).abs() <= 4e-16, "{w}: q {q} for {f}");
+            }
+            // Area crowded at the tip, q = (x/w)^(1/4): shares 0.79
+            // ([1/8, 1]), 0.44 ([1/8, 9/16]), 0.35 ([9/16, 1]) pick 9/16,
+            // 11/32 and 25/32.
+            let knot = |x: f64| ((x / w).powf(0.25), w);
+            let k = TipKnots::place(w, w, knot);
+            let want = [4.0 / 32.0, 11.0 / 32.0, 18.0 / 32.0, 25.0 / 32.0];
+            for ((x, _), f) in k.knots().into_iter().zip(want) {
+                assert!((x - f * w).abs() <= 1e-15 * w, "{w}: x {x} for {f}");
+            }
+        }
+    }
+
     /// The tip knots on rest(x) = x³ (1 + 3x + 10x⁴), w = 1 (cubic at the
     /// tip, then far from it; the true inverse by bisection): the guess
     /// passes through each knot, never decreases in q, stays in [0, w] (NaN
