@@ -209,3 +209,60 @@ fn sin_cos_constructor_agrees_with_angles() {
         );
     }
 }
+
+/// Both maps' Monte Carlo weight is F and their densities 1/F (projected)
+/// and cos θ/F (solid angle) inside the cap, against the mpmath table's F,
+/// at one of their own samples; 0 outside (a direction below the horizon).
+#[test]
+fn map_weights_and_densities_follow_the_truth_table() {
+    use projcap::{ParallelMap, RadialMap, Sampler, Vec3};
+    let mut n = 0;
+    for row in testkit::area_table() {
+        let Ok(cap) = Cap::<f64>::from_angles(row.alpha, row.beta) else {
+            continue;
+        };
+        if !(row.area > 1e-200) {
+            continue;
+        }
+        let below = Vec3::new(0.0, 0.0, -1.0);
+        let check = |weight: f64, pdf: f64, projected: f64, z: f64, outside: (f64, f64)| {
+            assert!(
+                (weight / row.area - 1.0).abs() <= 1e-12,
+                "{row:?}: weight {weight}"
+            );
+            assert!(
+                (projected * row.area - 1.0).abs() <= 1e-12,
+                "{row:?}: {projected}"
+            );
+            assert!(
+                (pdf * row.area / z - 1.0).abs() <= 1e-12,
+                "{row:?}: pdf {pdf}"
+            );
+            assert_eq!(outside, (0.0, 0.0), "{row:?}");
+        };
+        let p = ParallelMap::new(cap);
+        if let Some(s) = p.sample([0.3, 0.6]) {
+            let d = s.direction;
+            check(
+                p.weight(d),
+                p.pdf(d),
+                p.projected_pdf(d),
+                d.z,
+                (p.pdf(below), p.projected_pdf(below)),
+            );
+            n += 1;
+        }
+        let r = RadialMap::new(cap);
+        if let Some(s) = r.sample([0.3, 0.6]) {
+            let d = s.direction;
+            check(
+                r.weight(d),
+                r.pdf(d),
+                r.projected_pdf(d),
+                d.z,
+                (r.pdf(below), r.projected_pdf(below)),
+            );
+        }
+    }
+    assert!(n > 300, "{n}");
+}
