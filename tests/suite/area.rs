@@ -221,7 +221,7 @@ fn map_weights_and_densities_follow_the_truth_table() {
         let Ok(cap) = Cap::<f64>::from_angles(row.alpha, row.beta) else {
             continue;
         };
-        if !(row.area > 1e-200) {
+        if row.area <= 1e-200 {
             continue;
         }
         let below = Vec3::new(0.0, 0.0, -1.0);
