@@ -456,49 +456,44 @@ mod tests {
     /// tests with `std` judge that backend too (`std_backend.rs`).
     #[test]
     fn backend_functions_match_libm() {
-        let ulps32 = |got: f32, want: f32| {
-            let step = f32::EPSILON * want.abs().max(f32::MIN_POSITIVE);
-            ((got - want) / step).abs()
-        };
-        let ulps64 = |got: f64, want: f64| {
-            let step = f64::EPSILON * want.abs().max(f64::MIN_POSITIVE);
-            ((got - want) / step).abs()
-        };
-        let mut worst: f32 = 0.0;
-        let mut worst64: f64 = 0.0;
+        // The worst distance, in ulps of $t, of the backend's functions at
+        // (x, y) from libm's of that precision.
+        macro_rules! worst_against_libm {
+            ($t:ty, $x:expr, $y:expr, $sin:path, $cos:path, $sqrt:path, $cbrt:path,
+             $atan2:path, $hypot:path, $fabs:path) => {{
+                let (x, y): ($t, $t) = ($x, $y);
+                let (s, c) = Scalar::sin_cos(x);
+                [
+                    (Scalar::sin(x), $sin(x)),
+                    (Scalar::cos(x), $cos(x)),
+                    (s, $sin(x)),
+                    (c, $cos(x)),
+                    (Scalar::sqrt(y), $sqrt(y)),
+                    (Scalar::cbrt(x), $cbrt(x)),
+                    (Scalar::atan2(x, y), $atan2(x, y)),
+                    (Scalar::hypot(x, y), $hypot(x, y)),
+                    (Scalar::abs(x), $fabs(x)),
+                ]
+                .into_iter()
+                .map(|(got, want)| {
+                    let step = <$t>::EPSILON * want.abs().max(<$t>::MIN_POSITIVE);
+                    ((got - want) / step).abs() as f64
+                })
+                .fold(0.0f64, f64::max)
+            }};
+        }
+        let (mut worst, mut worst64) = (0.0f64, 0.0f64);
         for i in 1..2000 {
             let x = -7.0 + 14.0 * i as f64 / 2000.0;
             let y = 0.3 + (i % 17) as f64;
-            let x32 = x as f32;
-            let y32 = y as f32;
-            let (s, c) = Scalar::sin_cos(x32);
-            for (got, want) in [
-                (Scalar::sin(x32), libm::sinf(x32)),
-                (Scalar::cos(x32), libm::cosf(x32)),
-                (s, libm::sinf(x32)),
-                (c, libm::cosf(x32)),
-                (Scalar::sqrt(y32), libm::sqrtf(y32)),
-                (Scalar::cbrt(x32), libm::cbrtf(x32)),
-                (Scalar::atan2(x32, y32), libm::atan2f(x32, y32)),
-                (Scalar::hypot(x32, y32), libm::hypotf(x32, y32)),
-                (Scalar::abs(x32), libm::fabsf(x32)),
-            ] {
-                worst = worst.max(ulps32(got, want));
-            }
-            let (s, c) = Scalar::sin_cos(x);
-            for (got, want) in [
-                (Scalar::sin(x), libm::sin(x)),
-                (Scalar::cos(x), libm::cos(x)),
-                (s, libm::sin(x)),
-                (c, libm::cos(x)),
-                (Scalar::sqrt(y), libm::sqrt(y)),
-                (Scalar::cbrt(x), libm::cbrt(x)),
-                (Scalar::atan2(x, y), libm::atan2(x, y)),
-                (Scalar::hypot(x, y), libm::hypot(x, y)),
-                (Scalar::abs(x), libm::fabs(x)),
-            ] {
-                worst64 = worst64.max(ulps64(got, want));
-            }
+            use libm::{atan2, atan2f, cbrt, cbrtf, cos, cosf, fabs, fabsf};
+            use libm::{hypot, hypotf, sin, sinf, sqrt, sqrtf};
+            worst = worst.max(worst_against_libm!(
+                f32, x as f32, y as f32, sinf, cosf, sqrtf, cbrtf, atan2f, hypotf, fabsf
+            ));
+            worst64 = worst64.max(worst_against_libm!(
+                f64, x, y, sin, cos, sqrt, cbrt, atan2, hypot, fabs
+            ));
         }
         assert!(worst <= 2.0 && worst64 <= 2.0, "{worst} {worst64}");
     }

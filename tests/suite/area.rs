@@ -210,12 +210,46 @@ fn sin_cos_constructor_agrees_with_angles() {
     }
 }
 
+/// One map's weight and densities at its sample of (0.3, 0.6) against the
+/// true F, and both densities 0 below the horizon; false if the cap has no
+/// sample.
+fn check_map<S: projcap::Sampler<f64>>(
+    map: &S,
+    projected_pdf: impl Fn(projcap::Vec3<f64>) -> f64,
+    area: f64,
+) -> bool {
+    let Some(s) = map.sample([0.3, 0.6]) else {
+        return false;
+    };
+    let d = s.direction;
+    let (weight, pdf, projected) = (map.weight(d), map.pdf(d), projected_pdf(d));
+    assert!(
+        (weight / area - 1.0).abs() <= 1e-12,
+        "F {area}: weight {weight}"
+    );
+    assert!(
+        (projected * area - 1.0).abs() <= 1e-12,
+        "F {area}: {projected}"
+    );
+    assert!(
+        (pdf * area / d.z - 1.0).abs() <= 1e-12,
+        "F {area}: pdf {pdf}"
+    );
+    let below = projcap::Vec3::new(0.0, 0.0, -1.0);
+    assert_eq!(
+        (map.pdf(below), projected_pdf(below)),
+        (0.0, 0.0),
+        "F {area}"
+    );
+    true
+}
+
 /// Both maps' Monte Carlo weight is F and their densities 1/F (projected)
 /// and cos θ/F (solid angle) inside the cap, against the mpmath table's F,
 /// at one of their own samples; 0 outside (a direction below the horizon).
 #[test]
 fn map_weights_and_densities_follow_the_truth_table() {
-    use projcap::{ParallelMap, RadialMap, Sampler, Vec3};
+    use projcap::{ParallelMap, RadialMap};
     let mut n = 0;
     for row in testkit::area_table() {
         let Ok(cap) = Cap::<f64>::from_angles(row.alpha, row.beta) else {
@@ -224,45 +258,12 @@ fn map_weights_and_densities_follow_the_truth_table() {
         if row.area <= 1e-200 {
             continue;
         }
-        let below = Vec3::new(0.0, 0.0, -1.0);
-        let check = |weight: f64, pdf: f64, projected: f64, z: f64, outside: (f64, f64)| {
-            assert!(
-                (weight / row.area - 1.0).abs() <= 1e-12,
-                "{row:?}: weight {weight}"
-            );
-            assert!(
-                (projected * row.area - 1.0).abs() <= 1e-12,
-                "{row:?}: {projected}"
-            );
-            assert!(
-                (pdf * row.area / z - 1.0).abs() <= 1e-12,
-                "{row:?}: pdf {pdf}"
-            );
-            assert_eq!(outside, (0.0, 0.0), "{row:?}");
-        };
-        let p = ParallelMap::new(cap);
-        if let Some(s) = p.sample([0.3, 0.6]) {
-            let d = s.direction;
-            check(
-                p.weight(d),
-                p.pdf(d),
-                p.projected_pdf(d),
-                d.z,
-                (p.pdf(below), p.projected_pdf(below)),
-            );
+        let parallel = ParallelMap::new(cap);
+        let radial = RadialMap::new(cap);
+        if check_map(&parallel, |d| parallel.projected_pdf(d), row.area) {
             n += 1;
         }
-        let r = RadialMap::new(cap);
-        if let Some(s) = r.sample([0.3, 0.6]) {
-            let d = s.direction;
-            check(
-                r.weight(d),
-                r.pdf(d),
-                r.projected_pdf(d),
-                d.z,
-                (r.pdf(below), r.projected_pdf(below)),
-            );
-        }
+        check_map(&radial, |d| radial.projected_pdf(d), row.area);
     }
     assert!(n > 300, "{n}");
 }
