@@ -680,7 +680,7 @@ mod tests {
     /// no interval between neighbours holds more than half of it, for caps
     /// from α = 10⁻⁸ to 1.3 (in θ a small cap's area sat within ~α of the
     /// tip, and all four cuts went to the tip's interval).
-    fn check_tip_knots<T: Scalar>(tol: f64) -> f64 {
+    fn check_tip_knots<T: Scalar>(tol: f64, end_tol: f64) -> f64 {
         let mut worst_share = 0.0f64;
         for a in [1e-8, 1e-4, 1e-2, 0.1, 0.3, 0.5, 0.9, 1.3] {
             for rel in [-0.015, -0.06, -0.15, -0.5, -0.9] {
@@ -717,6 +717,24 @@ mod tests {
                     prev = (x, q);
                 }
                 worst_share = worst_share.max(1.0 - prev.1 * prev.1 * prev.1);
+                // The slope at the chart's start (x = w, q = 1): dx/dq =
+                // 3 span/(dA/dΘ) at Θ_q = atan κ, dA/dΘ by central
+                // differences of the f64 map's area in Θ (not through
+                // dA/dθ), limited to 3 · the last interval's secant.
+                let m64 = RadialMap::new(Cap::<f64>::from_angles(a, a * rel).unwrap());
+                let k64 = m64.theta_and_tip().unwrap().tip.unwrap().frame.kappa;
+                let area = |t: f64| m64.partial_area(t.sin().atan2(k64 * t.cos()));
+                let theta_q = k64.atan();
+                // (Θ_q ≈ κ is small on small caps.)
+                let step = 1e-4 * theta_q.min(chart.width.to_f64());
+                let slope = (area(theta_q + step) - area(theta_q - step)) / (2.0 * step);
+                let secant = (chart.width.to_f64() - prev.0) / (1.0 - prev.1);
+                let want = (3.0 * span / slope).min(3.0 * secant);
+                let got = chart.knots.end_slope().to_f64();
+                assert!(
+                    (got - want).abs() <= end_tol * want,
+                    "{a} {rel}: end slope {got} {want}"
+                );
             }
         }
         worst_share
@@ -725,8 +743,8 @@ mod tests {
     #[test]
     fn tip_knots_are_ordered_consistent_and_spread() {
         for (name, share) in [
-            ("f64", check_tip_knots::<f64>(1e-9)),
-            ("f32", check_tip_knots::<f32>(2e-3)),
+            ("f64", check_tip_knots::<f64>(1e-9, 1e-6)),
+            ("f32", check_tip_knots::<f32>(2e-3, 1e-5)),
         ] {
             assert!(
                 share <= 0.5,

@@ -284,6 +284,13 @@ impl<T: Scalar> TipKnots<T> {
         k
     }
 
+    /// dx/dq at the end w (q = 1) of the last piece, after the limit.
+    #[cfg(test)]
+    pub(crate) fn end_slope(&self) -> T {
+        let [_, inv_h, _, c1, c2, c3] = self.pieces[4];
+        (c1 + T::TWO * c2 + T::from_f64(3.0) * c3) * inv_h
+    }
+
     /// x at q = (rest/span)^(1/3): the piece of the interval holding q (see
     /// `place`), clamped to the interval's ends.
     #[inline]
@@ -387,5 +394,123 @@ mod tests {
         for q in [f64::NAN, -1.0, 2.0, f64::INFINITY] {
             assert!((0.0..=1.0).contains(&k.guess(q)), "{q}");
         }
+    }
+
+    /// The pieces against the cubic Hermite interpolant written in its
+    /// basis h₀₀ … h₁₁, with the documented slopes: the tip's the secant
+    /// to the first knot; elsewhere the knot's slope limited to
+    /// [0, 3 · secant] per interval, and the secant where it is not
+    /// finite. On q = √(x/w), w = 2, with the knots' slopes spoilt (7 times
+    /// too steep, negative, NaN, infinite) and the end's 100 times too
+    /// steep, so that every limit acts.
+    #[test]
+    fn pieces_are_the_limited_hermite_interpolant() {
+        let w = 2.0f64;
+        let spoil = [7.0, -1.0, f64::NAN, f64::INFINITY];
+        let mut calls = [(0.0f64, 0.0f64, 0.0f64); 4];
+        let mut n = 0;
+        let k = TipKnots::place(w, 100.0 * 2.0 * w, |x| {
+            let q = (x / w).sqrt();
+            let m = 2.0 * w * q * spoil[n];
+            calls[n] = (x, q, m);
+            n += 1;
+            (q, m)
+        });
+        assert_eq!(n, 4);
+        // The points in increasing x: the tip, the knots, the end.
+        calls.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let mut pts = [(0.0f64, 0.0f64, 0.0f64); 6];
+        pts[1..5].copy_from_slice(&calls);
+        pts[5] = (w, 1.0, 100.0 * 2.0 * w);
+        pts[0].2 = pts[1].0 / pts[1].1;
+        let hermite = |i: usize, q: f64| {
+            let ((x0, q0, m0), (x2, q2, m2)) = (pts[i], pts[i + 1]);
+            let h = q2 - q0;
+            let secant = (x2 - x0) / h;
+            let limit = |m: f64| {
+                if m.is_finite() {
+                    m.clamp(0.0, 3.0 * secant)
+                } else {
+                    secant
+                }
+            };
+            let t = (q - q0) / h;
+            let (t2, t3) = (t * t, t * t * t);
+            (2.0 * t3 - 3.0 * t2 + 1.0) * x0
+                + (t3 - 2.0 * t2 + t) * h * limit(m0)
+                + (3.0 * t2 - 2.0 * t3) * x2
+                + (t3 - t2) * h * limit(m2)
+        };
+        for j in 0..=1000 {
+            let q = j as f64 / 1000.0;
+            let i = (1..5).rev().find(|&i| q > pts[i].1).unwrap_or(0);
+            let want = hermite(i, q);
+            assert!(
+                (k.guess(q) - want).abs() <= 1e-14 * w,
+                "{q}: {} {want}",
+                k.guess(q)
+            );
+        }
+        // The end's slope is the last interval's limit, 3 · secant.
+        let last = 3.0 * (w - pts[4].0) / (1.0 - pts[4].1);
+        assert!(
+            (k.end_slope() - last).abs() <= 1e-12 * last,
+            "{}",
+            k.end_slope()
+        );
+    }
+
+    /// An interval of no width in q (no area between the tip and the first
+    /// knot) gives its midpoint, at q = 0, where it is the only interval
+    /// that starts at q.
+    #[test]
+    fn an_interval_without_area_gives_its_midpoint() {
+        let w = 2.0f64;
+        let knot = |x: f64| {
+            let q = ((x - 0.25 * w) / (0.75 * w)).max(0.0);
+            (q, 0.75 * w)
+        };
+        let k = TipKnots::place(w, 0.75 * w, knot);
+        assert_eq!(k.knots()[0], (w / 8.0, 0.0));
+        assert_eq!(k.guess(0.0), w / 16.0);
+        // Above q = 0 the next interval, from the first knot on.
+        let g = k.guess(1e-9);
+        assert!(g >= w / 8.0 && g <= w / 8.0 + 1e-6, "{g}");
+    }
+
+    /// Of intervals with equal shares, the first is cut. With q = ½ at the
+    /// first knot (w/8) and, at the second (9w/16), a q whose cube is
+    /// exactly 9/16 in f64 (found by search), the intervals [½, q] and
+    /// [q, 1] hold 7/16 each: the third knot placed halves [w/8, 9w/16].
+    #[test]
+    fn equal_shares_cut_the_first() {
+        let p = 0.5625f64;
+        let mut v = p.cbrt();
+        let mut found = false;
+        for step in 0..80 {
+            let c = f64::from_bits(
+                (p.cbrt().to_bits() as i64 + (step / 2) * if step % 2 == 0 { 1 } else { -1 })
+                    as u64,
+            );
+            if c * c * c == p && c * c * c - 0.125 == 1.0 - c * c * c {
+                v = c;
+                found = true;
+                break;
+            }
+        }
+        assert!(found, "no f64 whose cube is 9/16 near its cube root");
+        let w = 2.0f64;
+        let mut xs = [0.0f64; 4];
+        let mut calls = 0;
+        TipKnots::place(w, 1.0, |x| {
+            xs[calls] = x;
+            calls += 1;
+            match calls {
+                1 => (0.5, 1.0),
+                2 => (v, 1.0),
+                _ => ((x / w).cbrt(), 1.0),
+            }
+        });
+        assert_eq!(xs[..3], [w / 8.0, 9.0 * w / 16.0, 11.0 * w / 32.0]);
     }
 }
