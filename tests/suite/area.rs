@@ -6,7 +6,7 @@
 use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
-use projcap::{Cap, CapError, Scalar, Visibility};
+use projcap::{Cap, CapError, ParallelMap, Sampler, Scalar, Visibility};
 
 /// Worst relative error of F over the truth grid, and where.
 fn worst_area_error<T: Scalar>() -> (f64, f64, f64, usize) {
@@ -210,6 +210,114 @@ fn sin_cos_constructor_agrees_with_angles() {
     }
 }
 
+/// Each error's message names its cause (what a renderer prints when `?`
+/// passes it on).
+#[test]
+fn cap_errors_say_what_was_wrong() {
+    use CapError::*;
+    for (e, words) in [
+        (NotFinite, "NaN or infinite"),
+        (ApertureOutOfRange, "aperture"),
+        (ElevationOutOfRange, "elevation"),
+        (Degenerate, "is zero"),
+        (InsideLight, "inside the sphere light"),
+    ] {
+        let text = e.to_string();
+        assert!(text.contains(words), "{e:?}: {text:?}");
+    }
+}
+
+/// Each input of `from_sin_cos` that is NaN or infinite, alone, is named
+/// `NotFinite` (not `Degenerate`, which a NaN `hypot` would give, nor a
+/// cap); sin α = ±0 is `ApertureOutOfRange` whatever cos α.
+#[test]
+fn sin_cos_constructor_names_each_bad_input() {
+    use CapError::*;
+    let good = [0.6f32, 0.8, 0.28, 0.96];
+    for slot in 0..4 {
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            let mut v = good;
+            v[slot] = bad;
+            let got = Cap::<f32>::from_sin_cos(v[0], v[1], v[2], v[3]);
+            assert_eq!(got.unwrap_err(), NotFinite, "slot {slot}: {bad}");
+        }
+    }
+    for (z, c) in [(0.0f64, 1.0), (-0.0, 1.0), (0.0, 1e-300)] {
+        let got = Cap::<f64>::from_sin_cos(z, c, 0.28, 0.96);
+        assert_eq!(got.unwrap_err(), ApertureOutOfRange, "sin α = {z}");
+    }
+}
+
+/// `from_sin_cos` takes pairs of any length: each is scaled to unit length
+/// (its sine and cosine within 2 ε of the angle's, from std's), unless it
+/// is unit to within rounding, when it is kept bit for bit (rescaling two
+/// pairs by different factors would spoil sin α + sin β). 1 − cos α is
+/// 2 sin²(α/2) (no cancellation: within 4 ε, also for α = 1e-8).
+#[test]
+fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
+    fn check<T: Scalar>(a: f64, b: f64, k: f64, m: f64, tol: f64, inv_tol: f64) {
+        let (sa, ca) = (T::from_f64(a.sin()), T::from_f64(a.cos()));
+        let (sb, cb) = (T::from_f64(b.sin()), T::from_f64(b.cos()));
+        let (ks, kc) = (T::from_f64(k), T::from_f64(m));
+        let cap = Cap::<T>::from_sin_cos(sa * ks, ca * ks, sb * kc, cb * kc).unwrap();
+        let (s, c) = cap.sin_cos_alpha();
+        let (s2, c2) = cap.sin_cos_beta();
+        if k == 1.0 && m == 1.0 {
+            assert_eq!((s, c, s2, c2), (sa, ca, sb, cb), "{a} {b}: not kept");
+        }
+        let eps = T::EPSILON.to_f64();
+        for (got, want) in [(s, a.sin()), (c, a.cos()), (s2, b.sin()), (c2, b.cos())] {
+            assert!(
+                (got.to_f64() - want).abs() <= tol * eps,
+                "{} {a} {b} ×{k} ×{m}: {got:?} {want}",
+                T::NAME
+            );
+        }
+        // The angles α ± β it keeps (the parallel map's inverse reads them)
+        // against the ones `from_angles` forms: both caps invert the other's
+        // samples to the same point of the square.
+        let by_angles = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+        assert_eq!(cap.visibility(), by_angles.visibility(), "{a} {b}");
+        if cap.visibility() != projcap::Visibility::Hidden && a + b > 1e-3 {
+            let (mine, theirs) = (ParallelMap::new(cap), ParallelMap::new(by_angles));
+            // (t = 0 and 1 are points, where s is free.)
+            for i in 0..=8 {
+                for j in 1..8 {
+                    let u = [T::from_f64(i as f64 / 8.0), T::from_f64(j as f64 / 8.0)];
+                    let d = theirs.sample(u).unwrap().direction;
+                    let back = mine.invert(d).unwrap();
+                    for k in 0..2 {
+                        let e = (back[k].to_f64() - u[k].to_f64()).abs();
+                        assert!(e <= inv_tol, "{} {a} {b} {u:?}: {back:?} ({e:e})", T::NAME);
+                    }
+                }
+            }
+        }
+        let vers = 2.0 * (0.5 * a).sin().powi(2);
+        let got = cap.one_minus_cos_alpha().to_f64();
+        assert!(
+            (got - vers).abs() <= 4.0 * eps * vers,
+            "{} {a}: 1 − cos α {got} {vers}",
+            T::NAME
+        );
+    }
+    for (a, b) in [
+        (1e-8, -5e-9),
+        (0.3, 0.5),
+        (0.7, -0.4),
+        (1.2, 0.1),
+        (1.5, -1.4),
+        // β = ±0: ellipse and lune (§1), not a lune.
+        (0.4, 0.0),
+        (0.4, -0.0),
+    ] {
+        for (k, m) in [(1.0, 1.0), (3.0, 0.25), (1e-20, 1e20), (1.0 + 1e-6, 1.0)] {
+            check::<f64>(a, b, k, m, 2.0, 1e-12);
+            check::<f32>(a, b, k, m, 2.0, 1e-5);
+        }
+    }
+}
+
 /// One map's weight and densities at its sample of (0.3, 0.6) against the
 /// true F, and both densities 0 below the horizon; false if the cap has no
 /// sample.
@@ -266,4 +374,82 @@ fn map_weights_and_densities_follow_the_truth_table() {
         check_map(&radial, |d| radial.projected_pdf(d), row.area);
     }
     assert!(n > 300, "{n}");
+}
+
+/// The tangency point of a partially visible cap (§3) is where the
+/// projected boundary ellipse touches the unit circle: on the circle, on
+/// the ellipse ((x − x_e)/a_x)² + (y/a_y)² = 1, and at x_l = cos α/cos β
+/// (from the angles in f64), y_l ≥ 0; no point for other caps.
+#[test]
+fn the_tangency_point_is_where_the_ellipse_touches_the_circle() {
+    fn check<T: Scalar>(tol: f64) {
+        for (a, b) in [(0.3, 0.1), (0.3, -0.1), (0.7, 0.69), (1.2, -0.9), (1.5, 0.05), (0.05, -0.02)] {
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            let (x, y) = cap.tangency().unwrap();
+            let (x, y) = (x.to_f64(), y.to_f64());
+            let e = cap.ellipse();
+            let (xe, ax, ay) = (e.centre_x.to_f64(), e.semi_x.to_f64(), e.semi_y.to_f64());
+            let on_ellipse = ((x - xe) / ax).powi(2) + (y / ay).powi(2);
+            let at = format!("{} {a} {b}: ({x}, {y})", T::NAME);
+            assert!((x * x + y * y - 1.0).abs() <= tol, "{at}: not on the circle");
+            assert!((on_ellipse - 1.0).abs() <= tol / (ax * ax), "{at}: not on the ellipse");
+            assert!((x - a.cos() / b.cos()).abs() <= tol && y >= 0.0, "{at}");
+        }
+        for (a, b) in [(0.3, 0.5), (0.3, -0.5), (1.0, 1.0)] {
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            assert_eq!(cap.tangency(), None, "{a} {b}");
+        }
+    }
+    check::<f64>(1e-14);
+    check::<f32>(2e-6);
+}
+
+/// The hemisphere at the zenith (α = β = π/2, given exactly as sines and
+/// cosines, or as the precision's π/2 for a distant light along the
+/// normal) is the whole sky: fully visible, F = π (∫ cos θ dω over the
+/// hemisphere). sin(α + β) is 0 there, as for a hidden cap. Its mirror
+/// below the horizon (β = −π/2) is hidden.
+#[test]
+fn the_hemisphere_at_the_zenith_is_the_whole_sky() {
+    fn check<T: Scalar>() {
+        let (one, zero) = (T::ONE, T::ZERO);
+        let n = projcap::Vec3::new(zero, zero, one);
+        let caps = [
+            Cap::<T>::from_sin_cos(one, zero, one, zero).unwrap(),
+            Cap::<T>::from_distant(n, n, T::FRAC_PI_2).unwrap().0,
+            Cap::<T>::from_angles(T::FRAC_PI_2, T::FRAC_PI_2).unwrap(),
+        ];
+        for (k, cap) in caps.into_iter().enumerate() {
+            assert_eq!(cap.visibility(), Visibility::Full, "{} {k}", T::NAME);
+            let f = cap.projected_solid_angle().to_f64();
+            assert!(
+                (f - core::f64::consts::PI).abs() <= 4.0 * T::EPSILON.to_f64(),
+                "{} {k}: {f}",
+                T::NAME
+            );
+        }
+        // Both maps cover it: unit directions in the upper hemisphere, of
+        // solid-angle density cos θ/π.
+        let cap = caps[0];
+        for m in [
+            &projcap::ParallelMap::new(cap) as &dyn projcap::Sampler<T>,
+            &projcap::RadialMap::new(cap),
+        ] {
+            for i in 0..=8 {
+                for j in 0..=8 {
+                    let u = [T::from_f64(i as f64 / 8.0), T::from_f64(j as f64 / 8.0)];
+                    let d = m.sample(u).unwrap().direction;
+                    let len = d.length().to_f64();
+                    assert!(
+                        (len - 1.0).abs() <= 4.0 * T::EPSILON.to_f64() && d.z >= zero,
+                        "{d:?}"
+                    );
+                }
+            }
+        }
+        let below = Cap::<T>::from_sin_cos(one, zero, -one, zero).unwrap();
+        assert_eq!(below.visibility(), Visibility::Hidden, "{}", T::NAME);
+    }
+    check::<f64>();
+    check::<f32>();
 }

@@ -664,6 +664,68 @@ fn a_light_a_hair_off_the_zenith_keeps_its_azimuth() {
     }
 }
 
+/// The local frame of a light near the zenith (§8), for a normal off the
+/// axes, from a sphere and from a distant light. Above rounding (the
+/// tangential part longer than 16 d ε) X is the unit tangent towards the
+/// light, and the frame is orthonormal to 4 ε, although v − h n leaves
+/// rounding along n of relative size ε d/|v_t| (up to 1/16 here): the
+/// Gram–Schmidt step removes it. Within rounding of the zenith (shorter
+/// than 16 d ε, where the tangent is noise), the frame is the zenith's
+/// own, `Frame::from_normal(n)`, bit for bit, whatever the noise.
+fn check_frames_near_the_zenith<T: Scalar>() {
+    let eps = T::EPSILON.to_f64();
+    let n64 = [0.36, -0.48, 0.8];
+    let t64 = [0.8, 0.6, 0.0];
+    let p64 = [0.25, -0.5, 0.125];
+    let vec = |x: [f64; 3]| Vec3::new(T::from_f64(x[0]), T::from_f64(x[1]), T::from_f64(x[2]));
+    let f64s = |v: Vec3<T>| [v.x.to_f64(), v.y.to_f64(), v.z.to_f64()];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (n, p, d) = (vec(n64), vec(p64), 2.0);
+    let zenith = projcap::Frame::from_normal(n.normalized().unwrap());
+    for delta in [
+        1e-2,
+        1e-4,
+        300.0 * eps,
+        40.0 * eps,
+        24.0 * eps,
+        8.0 * eps,
+        2.0 * eps,
+        0.0,
+    ] {
+        let (c, s) = (delta.cos(), delta.sin());
+        let dir: [f64; 3] = core::array::from_fn(|i| n64[i] * c + t64[i] * s);
+        let centre = vec(core::array::from_fn(|i| p64[i] + d * dir[i]));
+        let (_, sphere) = Cap::from_sphere(p, n, centre, T::from_f64(0.1 * d)).unwrap();
+        let (_, distant) = Cap::from_distant(n, vec(dir), T::from_f64(0.01)).unwrap();
+        for (name, f) in [("sphere", sphere), ("distant", distant)] {
+            let at = |what: &str| format!("{} {name} δ = {delta:e}: {what}", T::NAME);
+            if delta < 10.0 * eps {
+                assert_eq!(f, zenith, "{}", at("not the zenith's frame"));
+                continue;
+            }
+            let (x, y, z) = (f64s(f.x), f64s(f.y), f64s(f.z));
+            for (u, v, want, what) in [
+                (x, x, 1.0, "|X|"),
+                (y, y, 1.0, "|Y|"),
+                (z, z, 1.0, "|Z|"),
+                (x, y, 0.0, "X·Y"),
+                (x, z, 0.0, "X·Z"),
+                (y, z, 0.0, "Y·Z"),
+            ] {
+                let e = (dot(u, v) - want).abs();
+                assert!(e <= 4.0 * eps, "{}", at(&format!("{what} off by {e:e}")));
+            }
+            assert!(dot(x, t64) >= 0.99, "{}", at("X not towards the light"));
+        }
+    }
+}
+
+#[test]
+fn frames_near_the_zenith_are_orthonormal_or_the_zeniths() {
+    check_frames_near_the_zenith::<f64>();
+    check_frames_near_the_zenith::<f32>();
+}
+
 #[test]
 fn one_projected_sample_gives_the_exact_answer_for_a_diffuse_unoccluded_light() {
     // Outgoing radiance of a diffuse receiver (albedo ρ) lit by a light of
