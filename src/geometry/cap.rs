@@ -734,9 +734,11 @@ impl<T: Scalar> Cap<T> {
 
     /// `true` when the unit direction ω (local frame) lies in the cap:
     /// 1 − ω·c = |ω − c|²/2 ≤ 1 − cos α (the §3 membership test, in the
-    /// form without cancellation), accepting a slack of a few ulps of the
-    /// cap's radius so that every direction a sampler returns is accepted.
-    /// Visibility (z ≥ 0) is not tested here.
+    /// form without cancellation), accepting a slack so that every
+    /// direction a sampler returns is accepted: |ω − c|² ≤ r² + 16 ε
+    /// (r + r² + ε) with r² = 2 (1 − cos α), about 8 ε (1 + r) in distance
+    /// (and ε² more for caps narrower than ε). Visibility (z ≥ 0) is not
+    /// tested here.
     #[inline]
     #[must_use]
     pub fn contains(&self, omega: Vec3<T>) -> bool {

@@ -6,7 +6,7 @@
 use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
-use projcap::{Cap, CapError, ParallelMap, Sampler, Scalar, Visibility};
+use projcap::{Cap, CapError, ParallelMap, Sampler, Scalar, Vec3, Visibility};
 
 /// Worst relative error of F over the truth grid, and where.
 fn worst_area_error<T: Scalar>() -> (f64, f64, f64, usize) {
@@ -277,7 +277,21 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
         // against the ones `from_angles` forms: both caps invert the other's
         // samples to the same point of the square.
         let by_angles = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
-        assert_eq!(cap.visibility(), by_angles.visibility(), "{a} {b}");
+        // (At |β| = α two pairs scaled by different factors may round
+        // either way of the edge.)
+        if (a - b.abs()).abs() > 1e-3 || (k == 1.0 && m == 1.0) {
+            assert_eq!(
+                cap.visibility(),
+                by_angles.visibility(),
+                "{a} {b} ×{k} ×{m}"
+            );
+        }
+        let alpha = cap.alpha().to_f64();
+        assert!(
+            (alpha - a).abs() <= tol * eps * a,
+            "{} {a}: α = {alpha}",
+            T::NAME
+        );
         if cap.visibility() != projcap::Visibility::Hidden && a + b > 1e-3 {
             let (mine, theirs) = (ParallelMap::new(cap), ParallelMap::new(by_angles));
             // (t = 0 and 1 are points, where s is free.)
@@ -307,6 +321,9 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
         (0.7, -0.4),
         (1.2, 0.1),
         (1.5, -1.4),
+        // The edges: β = −α is hidden, β = α fully visible.
+        (1.5, -1.5),
+        (0.4, 0.4),
         // β = ±0: ellipse and lune (§1), not a lune.
         (0.4, 0.0),
         (0.4, -0.0),
@@ -383,7 +400,14 @@ fn map_weights_and_densities_follow_the_truth_table() {
 #[test]
 fn the_tangency_point_is_where_the_ellipse_touches_the_circle() {
     fn check<T: Scalar>(tol: f64) {
-        for (a, b) in [(0.3, 0.1), (0.3, -0.1), (0.7, 0.69), (1.2, -0.9), (1.5, 0.05), (0.05, -0.02)] {
+        for (a, b) in [
+            (0.3, 0.1),
+            (0.3, -0.1),
+            (0.7, 0.69),
+            (1.2, -0.9),
+            (1.5, 0.05),
+            (0.05, -0.02),
+        ] {
             let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
             let (x, y) = cap.tangency().unwrap();
             let (x, y) = (x.to_f64(), y.to_f64());
@@ -391,8 +415,14 @@ fn the_tangency_point_is_where_the_ellipse_touches_the_circle() {
             let (xe, ax, ay) = (e.centre_x.to_f64(), e.semi_x.to_f64(), e.semi_y.to_f64());
             let on_ellipse = ((x - xe) / ax).powi(2) + (y / ay).powi(2);
             let at = format!("{} {a} {b}: ({x}, {y})", T::NAME);
-            assert!((x * x + y * y - 1.0).abs() <= tol, "{at}: not on the circle");
-            assert!((on_ellipse - 1.0).abs() <= tol / (ax * ax), "{at}: not on the ellipse");
+            assert!(
+                (x * x + y * y - 1.0).abs() <= tol,
+                "{at}: not on the circle"
+            );
+            assert!(
+                (on_ellipse - 1.0).abs() <= tol / (ax * ax),
+                "{at}: not on the ellipse"
+            );
             assert!((x - a.cos() / b.cos()).abs() <= tol && y >= 0.0, "{at}");
         }
         for (a, b) in [(0.3, 0.5), (0.3, -0.5), (1.0, 1.0)] {
@@ -402,6 +432,64 @@ fn the_tangency_point_is_where_the_ellipse_touches_the_circle() {
     }
     check::<f64>(1e-14);
     check::<f32>(2e-6);
+}
+
+/// `contains` is the membership test with its documented slack,
+/// |ω − c|² ≤ r² + S, S = 16 ε (r + r² + ε), r² = 4 sin²(α/2) (from α in
+/// f64): points at r² + S/2 are in, points at r² + 2S out, for caps from
+/// wide to narrower than ε (where the ε² term is all the slack), along
+/// the y axis (exact offsets from the centre) and along the cap's meridian.
+#[test]
+fn contains_accepts_its_slack_and_no_more() {
+    fn check<T: Scalar>() {
+        let eps = T::EPSILON.to_f64();
+        for (a, b) in [
+            (0.3, 0.5),
+            (1.2, -0.3),
+            (1e-3, 0.2),
+            (1e-9, 0.7),
+            (1e-18, 0.4),
+        ] {
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            let c = cap.centre();
+            let r2 = 4.0 * (0.5 * a).sin().powi(2);
+            let slack = 16.0 * eps * (r2.sqrt() + r2 + eps);
+            let meridian = Vec3::new(-c.z, T::ZERO, c.x);
+            let (mut inside, mut outside) = (0, 0);
+            for (u, name) in [
+                (Vec3::new(T::ZERO, T::ONE, T::ZERO), "y"),
+                (meridian, "meridian"),
+            ] {
+                for lambda in [0.5, 2.0] {
+                    let dist = T::from_f64((r2 + lambda * slack).sqrt());
+                    let w = c + u * dist;
+                    // The offset as rounded, in f64 (exact for f32; for f64
+                    // the difference of near numbers is exact too).
+                    let d = [
+                        (w.x - c.x).to_f64(),
+                        (w.y - c.y).to_f64(),
+                        (w.z - c.z).to_f64(),
+                    ];
+                    let got = ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - r2) / slack;
+                    let at = format!("{} {a} {b} {name}: {got} S", T::NAME);
+                    if got < 0.75 {
+                        assert!(cap.contains(w), "{at}: rejected");
+                        inside += 1;
+                    } else if got > 1.33 {
+                        assert!(!cap.contains(w), "{at}: accepted");
+                        outside += 1;
+                    }
+                }
+            }
+            assert!(
+                inside >= 1 && outside >= 1,
+                "{} {a} {b}: {inside} {outside}",
+                T::NAME
+            );
+        }
+    }
+    check::<f64>();
+    check::<f32>();
 }
 
 /// The hemisphere at the zenith (α = β = π/2, given exactly as sines and
@@ -444,6 +532,20 @@ fn the_hemisphere_at_the_zenith_is_the_whole_sky() {
                         (len - 1.0).abs() <= 4.0 * T::EPSILON.to_f64() && d.z >= zero,
                         "{d:?}"
                     );
+                    let (pdf, want) = (m.pdf(d).to_f64(), d.z.to_f64() / core::f64::consts::PI);
+                    assert!(
+                        (pdf - want).abs() <= 1e-5 * want + 1e-30,
+                        "{} {u:?}: pdf {pdf} {want}",
+                        T::NAME
+                    );
+                    // (Interior points: the square's edges meet at points and
+                    // seams of the disc.)
+                    if (1..8).contains(&i) && (1..8).contains(&j) {
+                        let back = m.invert(d).unwrap();
+                        let e = (back[0].to_f64() - u[0].to_f64()).abs();
+                        let e = e.max((back[1].to_f64() - u[1].to_f64()).abs());
+                        assert!(e <= 1e-4, "{} {u:?}: inverse {back:?}", T::NAME);
+                    }
                 }
             }
         }
