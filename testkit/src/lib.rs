@@ -11,7 +11,10 @@
 pub mod oracle;
 pub mod truth;
 
-pub use oracle::{angle_to_centre, area_by_membership, area_left_of, check_direction, in_cap};
+pub use oracle::{
+    angle_to_centre, area_by_membership, area_left_of, check_direction, in_cap,
+    sector_area_by_membership,
+};
 pub use truth::{area_table, exact_area_for, sample_table, AreaRow, SampleRow};
 
 /// A small deterministic generator (SplitMix64) for reproducible checks.

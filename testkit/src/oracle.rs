@@ -47,6 +47,96 @@ pub fn check_direction(
     Ok(())
 }
 
+/// The §3 membership test of a point (x, y) of the tangent plane: inside
+/// the unit disc, and its direction (x, y, sqrt(1 − x² − y²)) within α of
+/// the centre (cos β, 0, sin β).
+fn membership(alpha: f64, beta: f64) -> impl Fn(f64, f64) -> bool {
+    let (ca, sb, cb) = (alpha.cos().max(0.0), beta.sin(), beta.cos());
+    move |x: f64, y: f64| {
+        let r2 = x * x + y * y;
+        r2 <= 1.0 && x * cb + (1.0 - r2).max(0.0).sqrt() * sb >= ca
+    }
+}
+
+/// The radial map's partial area A_r(θ) (§5) by the membership test: the
+/// area of the upper half of the projected region between the rays from
+/// the ellipse centre (x_e, 0), x_e = cos α cos β, at angles 0 and θ,
+/// ½ ∫ Σ (r_out² − r_in²) dθ' over the stretches of each ray inside the
+/// region (found by a scan of 2 000 steps and bisection of each crossing),
+/// by composite Gauss–Legendre with the panels split at the tangency ray
+/// φ_l = atan2(y_l, x_l − x_e) (§3, where the ray's end changes from circle
+/// to ellipse). About 1e-10 relative on caps whose lune is not thin.
+pub fn sector_area_by_membership(alpha: f64, beta: f64, theta: f64) -> f64 {
+    let inside = membership(alpha, beta);
+    let (ca, cb) = (alpha.cos(), beta.cos());
+    let xe = ca * cb;
+    let along = |t: f64| -> f64 {
+        let (s, c) = t.sin_cos();
+        let at = |r: f64| inside(xe + r * c, r * s);
+        let edge = |mut a: f64, mut b: f64| {
+            // a is on the side of `at(a)`; b on the other.
+            let side = at(a);
+            for _ in 0..64 {
+                let m = 0.5 * (a + b);
+                if at(m) == side {
+                    a = m
+                } else {
+                    b = m
+                }
+            }
+            0.5 * (a + b)
+        };
+        let (n, reach) = (2000, 2.0);
+        let mut sum = 0.0;
+        let mut start = if at(0.0) { Some(0.0) } else { None };
+        let mut prev = 0.0;
+        for k in 1..=n {
+            let r = reach * k as f64 / n as f64;
+            match (start, at(r)) {
+                (None, true) => start = Some(edge(r, prev)),
+                (Some(r0), false) => {
+                    let r1 = edge(prev, r);
+                    sum += r1 * r1 - r0 * r0;
+                    start = None;
+                }
+                _ => {}
+            }
+            prev = r;
+        }
+        0.5 * sum
+    };
+    let p2 = ((alpha + beta).sin() * (alpha - beta).sin()).max(0.0);
+    let phi_l = if p2 > 0.0 {
+        (p2.sqrt() / cb).atan2(ca / cb - xe)
+    } else {
+        f64::INFINITY
+    };
+    let nodes = [
+        (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+        (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+        (0.0, 0.568_888_888_888_888_9),
+        (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+        (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+    ];
+    let piece = |lo: f64, hi: f64| {
+        let panels = 200;
+        let h = (hi - lo) / panels as f64;
+        let mut sum = 0.0;
+        for k in 0..panels {
+            let mid = lo + (k as f64 + 0.5) * h;
+            for (x, w) in nodes {
+                sum += w * 0.5 * h * along(mid + 0.5 * h * x);
+            }
+        }
+        sum
+    };
+    if theta > phi_l {
+        piece(0.0, phi_l) + piece(phi_l, theta)
+    } else {
+        piece(0.0, theta)
+    }
+}
+
 /// Projected area by direct numerical integration of the §3 membership test
 /// in f64: F = 2 ∫ (x_max(y) − x_min(y)) dy, the chord ends found by
 /// bisection on membership, integrated by composite Gauss–Legendre on a
@@ -59,11 +149,8 @@ pub fn area_by_membership(alpha: f64, beta: f64) -> f64 {
 /// Area of {region ∩ x ≤ c} by the same membership integration as
 /// [`area_by_membership`] (for χ² bins of exactly known area).
 pub fn area_left_of(alpha: f64, beta: f64, c: f64) -> f64 {
-    let (ca, sb, cb) = (alpha.cos().max(0.0), beta.sin(), beta.cos());
-    let inside = |x: f64, y: f64| {
-        let r2 = x * x + y * y;
-        r2 <= 1.0 && x * cb + (1.0 - r2).max(0.0).sqrt() * sb >= ca
-    };
+    let (sb, cb) = (beta.sin(), beta.cos());
+    let inside = membership(alpha, beta);
     let chord = |y: f64| -> f64 {
         let rho = (1.0 - y * y).max(0.0).sqrt();
         let x_in = if sb >= 0.0 {
@@ -122,6 +209,13 @@ mod tests {
         for (a, b) in [(0.3f64, 0.5f64), (1.0, 1.2), (0.05, 0.9)] {
             let f = std::f64::consts::PI * a.sin().powi(2) * b.sin();
             assert!((area_by_membership(a, b) / f - 1.0).abs() < 1e-8, "{a} {b}");
+        }
+        // The radial partial area of a full cap: the ellipse's sector,
+        // ½ a_x a_y atan2(sin β sin θ, cos θ) (§5).
+        for (a, b, t) in [(0.3f64, 0.5f64, 0.7f64), (0.6, 1.0, 2.5)] {
+            let want = 0.5 * a.sin().powi(2) * b.sin() * (b.sin() * t.sin()).atan2(t.cos());
+            let got = sector_area_by_membership(a, b, t);
+            assert!((got / want - 1.0).abs() < 1e-9, "{a} {b} {t}: {got} {want}");
         }
         let a = 1.0f64;
         let f0 = a - a.sin() * a.cos();

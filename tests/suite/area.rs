@@ -492,6 +492,53 @@ fn contains_accepts_its_slack_and_no_more() {
     check::<f32>();
 }
 
+/// The radial map's partial area A_r(θ) (§5, public) against the
+/// membership test integrated along the rays from the ellipse centre
+/// (`testkit::sector_area_by_membership`): a full cap, ellipse + lune caps
+/// on both sides of the tangency ray (the lune sector below it, K plus the
+/// ellipse's sector beyond), and a lune, at f64 (1e-12 of F) and f32 (4e-7).
+#[test]
+fn radial_partial_area_is_the_sector_of_the_region() {
+    fn check<T: Scalar>(tol: f64) {
+        for (a, b) in [
+            (0.4, 0.7),
+            (0.5, 0.2),
+            (1.0, 0.3),
+            (0.3, 0.05),
+            (1.3, 0.9),
+            (0.5, -0.2),
+            (1.0, -0.6),
+        ] {
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            let m = projcap::RadialMap::new(cap);
+            let f = cap.projected_solid_angle().to_f64();
+            let end = if b < 0.0 {
+                // The lune's tip: φ_l = atan2(y_l, x_l − x_e) (§3).
+                let p = ((a + b).sin() * (a - b).sin()).sqrt();
+                (p / b.cos()).atan2(a.cos() / b.cos() - a.cos() * b.cos())
+            } else {
+                core::f64::consts::PI
+            };
+            // (Near a lune's tip the stretches along a ray get thinner than
+            // the oracle's scan.)
+            let reach = if b < 0.0 { 0.9 } else { 0.999 };
+            for k in 1..=6 {
+                let theta = end * k as f64 / 6.0 * reach;
+                let want = testkit::sector_area_by_membership(a, b, theta);
+                let got = m.partial_area(T::from_f64(theta)).to_f64();
+                assert!(
+                    (got - want).abs() <= tol * f,
+                    "{} {a} {b} θ = {theta}: {got} {want} (F = {f})",
+                    T::NAME
+                );
+            }
+        }
+    }
+    // Measured: 3.2e-15 and 5.4e-8 of F.
+    check::<f64>(1e-12);
+    check::<f32>(4e-7);
+}
+
 /// The hemisphere at the zenith (α = β = π/2, given exactly as sines and
 /// cosines, or as the precision's π/2 for a distant light along the
 /// normal) is the whole sky: fully visible, F = π (∫ cos θ dω over the

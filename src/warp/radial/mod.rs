@@ -740,6 +740,46 @@ mod tests {
         worst_share
     }
 
+    /// A lune with φ_l ≤ π/4 (the θ chart): the first guess's shape is
+    /// a = 3 − k clamped to [−1, 3], k = A'(0) φ_l / A_max, with A'(0) from
+    /// the f64 area's difference quotient A(h)/h (A is odd in θ: the error
+    /// is O(h²)), for caps from wide to thin lunes; returns the range of a.
+    fn check_theta_shapes<T: Scalar>(tol: f64) -> (f64, f64) {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for a in [1e-6, 1e-3, 0.05, 0.3, 0.7, 1.0, 1.3, 1.5, 1.57] {
+            for rel in [-0.01, -0.1, -0.3, -0.6, -0.9, -0.99, -0.9999] {
+                let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)).unwrap();
+                let m = RadialMap::new(cap);
+                let Plan::Lune(LunePlan {
+                    chart: LuneChart::Theta { shape },
+                    ..
+                }) = m.plan
+                else {
+                    continue;
+                };
+                let m64 = RadialMap::new(Cap::<f64>::from_angles(a, a * rel).unwrap());
+                let top = m64.theta_max();
+                let h = 1e-4 * top;
+                let half_f = 0.5 * m64.cap.projected_solid_angle();
+                let k = m64.partial_area(h) / h * top / half_f;
+                let want = (3.0 - k).clamp(-1.0, 3.0);
+                let got = shape.to_f64();
+                assert!((got - want).abs() <= tol, "{a} {rel}: shape {got} {want}");
+                lo = lo.min(want);
+                hi = hi.max(want);
+            }
+        }
+        (lo, hi)
+    }
+
+    #[test]
+    fn theta_chart_shapes_match_the_starting_slope() {
+        let (lo, hi) = check_theta_shapes::<f64>(1e-6);
+        // Measured: a ∈ [1.11, 1.33]; the clamp does not act on these.
+        assert!(lo > 1.0 && hi < 1.5, "{lo} {hi}");
+        check_theta_shapes::<f32>(1e-4);
+    }
+
     #[test]
     fn tip_knots_are_ordered_consistent_and_spread() {
         for (name, share) in [
