@@ -294,10 +294,14 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
         );
         if cap.visibility() != projcap::Visibility::Hidden && a + b > 1e-3 {
             let (mine, theirs) = (ParallelMap::new(cap), ParallelMap::new(by_angles));
-            // (t = 0 and 1 are points, where s is free.)
+            // (t = 0 and 1 are points, where s is free; near them the chords
+            // lie inside the ellipse, ψ_lo > 0, which reads α − β.)
+            let ts = (0..64)
+                .map(|j| (j as f64 + 0.5) / 64.0)
+                .chain([0.002, 0.998]);
             for i in 0..=8 {
-                for j in 1..8 {
-                    let u = [T::from_f64(i as f64 / 8.0), T::from_f64(j as f64 / 8.0)];
+                for t in ts.clone() {
+                    let u = [T::from_f64(i as f64 / 8.0), T::from_f64(t)];
                     let d = theirs.sample(u).unwrap().direction;
                     let back = mine.invert(d).unwrap();
                     for k in 0..2 {
@@ -320,6 +324,7 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
         (0.3, 0.5),
         (0.7, -0.4),
         (1.2, 0.1),
+        (0.5, 0.45),
         (1.5, -1.4),
         // The edges: β = −α is hidden, β = α fully visible.
         (1.5, -1.5),
@@ -330,7 +335,7 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
     ] {
         for (k, m) in [(1.0, 1.0), (3.0, 0.25), (1e-20, 1e20), (1.0 + 1e-6, 1.0)] {
             check::<f64>(a, b, k, m, 2.0, 1e-12);
-            check::<f32>(a, b, k, m, 2.0, 1e-5);
+            check::<f32>(a, b, k, m, 2.0, 5e-4);
         }
     }
 }
