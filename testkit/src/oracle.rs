@@ -47,6 +47,15 @@ pub fn check_direction(
     Ok(())
 }
 
+/// The five-point Gauss–Legendre rule on [−1, 1]: (node, weight).
+const GAUSS_LEGENDRE_5: [(f64, f64); 5] = [
+    (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+    (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+    (0.0, 0.568_888_888_888_888_9),
+    (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+    (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+];
+
 /// The §3 membership test of a point (x, y) of the tangent plane: inside
 /// the unit disc, and its direction (x, y, sqrt(1 − x² − y²)) within α of
 /// the centre (cos β, 0, sin β).
@@ -111,20 +120,13 @@ pub fn sector_area_by_membership(alpha: f64, beta: f64, theta: f64) -> f64 {
     } else {
         f64::INFINITY
     };
-    let nodes = [
-        (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
-        (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-        (0.0, 0.568_888_888_888_888_9),
-        (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-        (0.906_179_845_938_664, 0.236_926_885_056_189_1),
-    ];
     let piece = |lo: f64, hi: f64| {
         let panels = 200;
         let h = (hi - lo) / panels as f64;
         let mut sum = 0.0;
         for k in 0..panels {
             let mid = lo + (k as f64 + 0.5) * h;
-            for (x, w) in nodes {
+            for (x, w) in GAUSS_LEGENDRE_5 {
                 sum += w * 0.5 * h * along(mid + 0.5 * h * x);
             }
         }
@@ -177,18 +179,11 @@ pub fn area_left_of(alpha: f64, beta: f64, c: f64) -> f64 {
     };
     let ymax = alpha.sin();
     let n_panels = 400;
-    let nodes = [
-        (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
-        (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-        (0.0, 0.568_888_888_888_888_9),
-        (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
-        (0.906_179_845_938_664, 0.236_926_885_056_189_1),
-    ];
     let mut sum = 0.0;
     let h = std::f64::consts::FRAC_PI_2 / n_panels as f64;
     for k in 0..n_panels {
         let mid = (k as f64 + 0.5) * h;
-        for (x, w) in nodes {
+        for (x, w) in GAUSS_LEGENDRE_5 {
             let phi = mid + 0.5 * h * x;
             let y = ymax * phi.sin();
             sum += w * 0.5 * h * chord(y) * ymax * phi.cos();
