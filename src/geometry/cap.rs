@@ -400,7 +400,7 @@ impl<T: Scalar> Cap<T> {
         };
         let cc = cos_a * cos_b;
         let ss = sin_a * sin_b;
-        // Hidden is β ≤ −α, where sin(α + β) ≤ 0. Not from the sign of
+        // Hidden is β ≤ −α (§1), where sin(α + β) ≤ 0. Not from the sign of
         // sin(α + β) alone: at α = β = π/2 (the hemisphere at the zenith,
         // α + β = π) it is 0 too, and the whole sky is visible.
         let visibility = if sin_b < T::ZERO {

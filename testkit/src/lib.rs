@@ -13,7 +13,7 @@ pub mod truth;
 
 pub use oracle::{
     angle_to_centre, area_by_membership, area_left_of, check_direction, in_cap,
-    sector_area_by_membership,
+    sector_area_by_membership, tangency_ray_angle,
 };
 pub use truth::{area_table, exact_area_for, sample_table, AreaRow, SampleRow};
 

@@ -67,6 +67,17 @@ fn membership(alpha: f64, beta: f64) -> impl Fn(f64, f64) -> bool {
     }
 }
 
+/// The angle φ_l = atan2(y_l, x_l − x_e) of the ray from the ellipse
+/// centre (x_e, 0) to the tangency point (x_l, y_l) = (cos α, P)/cos β,
+/// P = sqrt(sin(α + β) sin(α − β)) (§3, §5): where a lune ends, and where
+/// an ellipse + lune's rays change from the circle to the ellipse. `None`
+/// unless the cap is partially visible (|β| < α).
+pub fn tangency_ray_angle(alpha: f64, beta: f64) -> Option<f64> {
+    let p2 = (alpha + beta).sin() * (alpha - beta).sin();
+    let (ca, cb) = (alpha.cos(), beta.cos());
+    (p2 > 0.0).then(|| (p2.sqrt() / cb).atan2(ca / cb - ca * cb))
+}
+
 /// The radial map's partial area A_r(θ) (§5) by the membership test: the
 /// area of the upper half of the projected region between the rays from
 /// the ellipse centre (x_e, 0), x_e = cos α cos β, at angles 0 and θ,
@@ -114,12 +125,7 @@ pub fn sector_area_by_membership(alpha: f64, beta: f64, theta: f64) -> f64 {
         }
         0.5 * sum
     };
-    let p2 = ((alpha + beta).sin() * (alpha - beta).sin()).max(0.0);
-    let phi_l = if p2 > 0.0 {
-        (p2.sqrt() / cb).atan2(ca / cb - xe)
-    } else {
-        f64::INFINITY
-    };
+    let phi_l = tangency_ray_angle(alpha, beta).unwrap_or(f64::INFINITY);
     let piece = |lo: f64, hi: f64| {
         let panels = 200;
         let h = (hi - lo) / panels as f64;

@@ -6,7 +6,7 @@
 use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
-use projcap::{Cap, CapError, ParallelMap, Sampler, Scalar, Vec3, Visibility};
+use projcap::{Cap, CapError, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
 
 /// Worst relative error of F over the truth grid, and where.
 fn worst_area_error<T: Scalar>() -> (f64, f64, f64, usize) {
@@ -292,7 +292,7 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
             "{} {a}: α = {alpha}",
             T::NAME
         );
-        if cap.visibility() != projcap::Visibility::Hidden && a + b > 1e-3 {
+        if cap.visibility() != Visibility::Hidden && a + b > 1e-3 {
             let (mine, theirs) = (ParallelMap::new(cap), ParallelMap::new(by_angles));
             // (t = 0 and 1 are points, where s is free; near them the chords
             // lie inside the ellipse, ψ_lo > 0, which reads α − β.)
@@ -304,8 +304,8 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
                     let u = [T::from_f64(i as f64 / 8.0), T::from_f64(t)];
                     let d = theirs.sample(u).unwrap().direction;
                     let back = mine.invert(d).unwrap();
-                    for k in 0..2 {
-                        let e = (back[k].to_f64() - u[k].to_f64()).abs();
+                    for axis in 0..2 {
+                        let e = (back[axis].to_f64() - u[axis].to_f64()).abs();
                         assert!(e <= inv_tol, "{} {a} {b} {u:?}: {back:?} ({e:e})", T::NAME);
                     }
                 }
@@ -343,9 +343,9 @@ fn sin_cos_constructor_normalises_pairs_and_keeps_unit_ones() {
 /// One map's weight and densities at its sample of (0.3, 0.6) against the
 /// true F, and both densities 0 below the horizon; false if the cap has no
 /// sample.
-fn check_map<S: projcap::Sampler<f64>>(
+fn check_map<S: Sampler<f64>>(
     map: &S,
-    projected_pdf: impl Fn(projcap::Vec3<f64>) -> f64,
+    projected_pdf: impl Fn(Vec3<f64>) -> f64,
     area: f64,
 ) -> bool {
     let Some(s) = map.sample([0.3, 0.6]) else {
@@ -365,7 +365,7 @@ fn check_map<S: projcap::Sampler<f64>>(
         (pdf * area / d.z - 1.0).abs() <= 1e-12,
         "F {area}: pdf {pdf}"
     );
-    let below = projcap::Vec3::new(0.0, 0.0, -1.0);
+    let below = Vec3::new(0.0, 0.0, -1.0);
     assert_eq!(
         (map.pdf(below), projected_pdf(below)),
         (0.0, 0.0),
@@ -515,12 +515,11 @@ fn radial_partial_area_is_the_sector_of_the_region() {
             (1.0, -0.6),
         ] {
             let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
-            let m = projcap::RadialMap::new(cap);
+            let m = RadialMap::new(cap);
             let f = cap.projected_solid_angle().to_f64();
+            // A lune ends at its tip's ray φ_l; the other caps at π.
             let end = if b < 0.0 {
-                // The lune's tip: φ_l = atan2(y_l, x_l − x_e) (§3).
-                let p = ((a + b).sin() * (a - b).sin()).sqrt();
-                (p / b.cos()).atan2(a.cos() / b.cos() - a.cos() * b.cos())
+                testkit::tangency_ray_angle(a, b).unwrap()
             } else {
                 core::f64::consts::PI
             };
@@ -553,7 +552,7 @@ fn radial_partial_area_is_the_sector_of_the_region() {
 fn the_hemisphere_at_the_zenith_is_the_whole_sky() {
     fn check<T: Scalar>() {
         let (one, zero) = (T::ONE, T::ZERO);
-        let n = projcap::Vec3::new(zero, zero, one);
+        let n = Vec3::new(zero, zero, one);
         let caps = [
             Cap::<T>::from_sin_cos(one, zero, one, zero).unwrap(),
             Cap::<T>::from_distant(n, n, T::FRAC_PI_2).unwrap().0,
@@ -572,8 +571,8 @@ fn the_hemisphere_at_the_zenith_is_the_whole_sky() {
         // solid-angle density cos θ/π.
         let cap = caps[0];
         for m in [
-            &projcap::ParallelMap::new(cap) as &dyn projcap::Sampler<T>,
-            &projcap::RadialMap::new(cap),
+            &ParallelMap::new(cap) as &dyn Sampler<T>,
+            &RadialMap::new(cap),
         ] {
             for i in 0..=8 {
                 for j in 0..=8 {

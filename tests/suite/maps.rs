@@ -730,10 +730,11 @@ fn frames_near_the_zenith_are_orthonormal_or_the_zeniths() {
 /// nearby boundary point (its contract): directions a distance δ beyond a
 /// partially visible cap's tangency points (where the lune closes on the
 /// horizon), outside the cap by the membership test, come back from
-/// `sample(invert(d))` within 4δ of d, for both maps.
+/// `sample(invert(d))` within 16 δ of d, for both maps (measured: 8.9 δ;
+/// the region closes in a cusp at the tips).
 #[test]
 fn directions_beyond_the_tips_invert_to_nearby_points() {
-    let mut worst = 0.0f64;
+    let mut outside = 0;
     for (a, b) in [
         (0.5f64, -0.2f64),
         (1.0, -0.6),
@@ -749,23 +750,22 @@ fn directions_beyond_the_tips_invert_to_nearby_points() {
             Box::new(RadialMap::new(cap)),
         ];
         for side in [1.0, -1.0] {
-            let tip = [xl, side * yl, 0.0];
-            let along = [-side * yl, xl, 0.0].map(|v| v * side);
+            // The tip on the horizon, and the horizon's tangent there
+            // pointing away from the region.
+            let tip = Vec3::new(xl, side * yl, 0.0);
+            let (along, up) = (Vec3::new(-yl, side * xl, 0.0), Vec3::new(0.0, 0.0, 1.0));
             for delta in [1e-3, 1e-6] {
                 for k in 0..=8 {
                     let phi = HALF_PI * k as f64 / 8.0;
-                    let w: [f64; 3] = core::array::from_fn(|i| {
-                        tip[i] + delta * (along[i] * phi.cos() + [0.0, 0.0, 1.0][i] * phi.sin())
-                    });
-                    let n = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
-                    let d = Vec3::new(w[0] / n, w[1] / n, w[2] / n);
+                    let w = tip + (along * phi.cos() + up * phi.sin()) * delta;
+                    let d = w.normalized().unwrap();
                     if in_cap(a, b, to_f64(d), 0.0) {
                         continue;
                     }
+                    outside += 1;
                     for m in &maps {
                         let back = m.sample(m.invert(d).unwrap()).unwrap().direction;
                         let e = (back - d).length();
-                        worst = worst.max(e / delta);
                         assert!(
                             e <= 16.0 * delta,
                             "{a} {b} {side} δ = {delta} φ = {phi}: {e}"
@@ -775,8 +775,7 @@ fn directions_beyond_the_tips_invert_to_nearby_points() {
             }
         }
     }
-    // Measured: 8.9 δ at most (the region closes in a cusp at the tips).
-    assert!(worst > 0.0);
+    assert!(outside >= 100, "{outside}");
 }
 
 #[test]

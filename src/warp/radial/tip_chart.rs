@@ -484,21 +484,15 @@ mod tests {
     /// [q, 1] hold 7/16 each: the third knot placed halves [w/8, 9w/16].
     #[test]
     fn equal_shares_cut_the_first() {
+        // (9/16 − 1/8 and 1 − 9/16 are then both exactly 7/16.)
         let p = 0.5625f64;
-        let mut v = p.cbrt();
-        let mut found = false;
-        for step in 0..80 {
-            let c = f64::from_bits(
-                (p.cbrt().to_bits() as i64 + (step / 2) * if step % 2 == 0 { 1 } else { -1 })
-                    as u64,
-            );
-            if c * c * c == p && c * c * c - 0.125 == 1.0 - c * c * c {
-                v = c;
-                found = true;
-                break;
-            }
-        }
-        assert!(found, "no f64 whose cube is 9/16 near its cube root");
+        let root = p.cbrt().to_bits() as i64;
+        let Some(v) = (-40..40)
+            .map(|d| f64::from_bits((root + d) as u64))
+            .find(|&c| c * c * c == p)
+        else {
+            panic!("no f64 whose cube is 9/16 near its cube root");
+        };
         let w = 2.0f64;
         let mut xs = [0.0f64; 4];
         let mut calls = 0;
