@@ -171,3 +171,26 @@ fn zenith_chord_length_keeps_its_digits() {
         assert!((s32[k] as f64 - s64[k]).abs() <= 1e-6, "{s32:?} {s64:?}");
     }
 }
+
+/// fuzz f32_against_f64: a small cap on the horizon (α = 5.9e-6,
+/// β = 4.3e-8, an ellipse + lune), the direction of its f32 sample at
+/// (0.7408, 0.9961) past the tangency ray: in f32 the ray's angle and the
+/// tangency ray's both rounded to the value next to π/2, the comparison of
+/// the two said "not past", and the radial inverse's s was 0.325. The f64
+/// inverse of the same direction (the same formulas in twice the
+/// precision) gives 0.7408.
+#[test]
+fn radial_inverse_past_the_tangency_of_a_cap_on_the_horizon() {
+    let (a, b) = (f32::from_bits(0x36c6_de33), f32::from_bits(0x3338_8000));
+    let d = Vec3::new(1.0f32, 3.405_160_7e-6, 4.884_581_4e-6);
+    let s32 = RadialMap::new(Cap::from_angles(a, b).unwrap())
+        .invert(d)
+        .unwrap();
+    let d64 = Vec3::new(d.x as f64, d.y as f64, d.z as f64);
+    let s64 = RadialMap::new(Cap::from_angles(a as f64, b as f64).unwrap())
+        .invert(d64)
+        .unwrap();
+    for k in 0..2 {
+        assert!((s32[k] as f64 - s64[k]).abs() <= 1e-4, "{s32:?} {s64:?}");
+    }
+}

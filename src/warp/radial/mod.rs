@@ -525,14 +525,25 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         } else {
             direction.x - e.centre_x
         };
-        let theta = ay.atan2(dx);
         let r = dx.hypot(ay);
-        // The ray through the direction, from its sine and cosine (not from
-        // θ), clamped to the lune part's last ray.
-        let lune_ray = |tangency: TangencyRay<T>| {
-            if theta > tangency.theta_max || !(r > T::ZERO) {
-                let (s, c) = tangency.theta_max_complement.sin_cos();
-                self.ray_sc(c, s)
+        // Past the tangency ray (θ > φ_l) by the sign of
+        // sin(θ − φ_l) = ay cos φ_l − (x − x_e) sin φ_l (both angles in
+        // [0, π]), not from θ: for a small cap on the horizon θ and φ_l
+        // round to the one f32 value next to π/2. The last ray's sine and
+        // cosine come from its complement (§5).
+        let (past, (sin_l, cos_l)) = match &self.plan {
+            Plan::EllipseAndLune(EllipseLunePlan { tangency, .. })
+            | Plan::Lune(LunePlan { tangency, .. }) => {
+                let (cos_l, sin_l) = tangency.theta_max_complement.sin_cos();
+                (ay * cos_l - dx * sin_l > T::ZERO, (sin_l, cos_l))
+            }
+            Plan::Hidden | Plan::Full => (false, (T::ZERO, T::ONE)),
+        };
+        // The ray through the direction, from its sine and cosine, clamped
+        // to the lune part's last ray.
+        let lune_ray = || {
+            if past || !(r > T::ZERO) {
+                self.ray_sc(sin_l, cos_l)
             } else {
                 self.ray_sc(ay / r, dx / r)
             }
@@ -547,20 +558,20 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
                 let (chi, s) = ellipse_polar();
                 (T::HALF * axay * chi, s)
             }
-            Plan::EllipseAndLune(plan) if theta > plan.tangency.theta_max && axay > T::ZERO => {
+            Plan::EllipseAndLune(plan) if past && axay > T::ZERO => {
                 let (chi, s) = ellipse_polar();
                 (
                     plan.k + T::HALF * axay * (chi - self.cap.phi_u()).max(T::ZERO),
                     s,
                 )
             }
-            Plan::EllipseAndLune(plan) => {
-                let ray = lune_ray(plan.tangency);
+            Plan::EllipseAndLune(_) => {
+                let ray = lune_ray();
                 let q = r / ray.r_c;
                 (self.circle_sector(ray), q * q)
             }
-            Plan::Lune(plan) => {
-                let ray = lune_ray(plan.tangency);
+            Plan::Lune(_) => {
+                let ray = lune_ray();
                 let er = self.ellipse_ray(ray);
                 let r_e = er.r_e;
                 let gap = self.lune_gap(ray, er);
