@@ -188,13 +188,29 @@ pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
     }
 }
 
-/// Sample one map at (s, t) and check the whole contract.
+/// The samplers of `which` (0 parallel, 1 radial, 2 cone): each map with
+/// every set-up it offers (the radial map's `new` and `for_single_sample`).
+pub fn samplers<T: Scalar>(cap: Cap<T>, which: u8) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
+    match which % 3 {
+        0 => vec![("parallel", Box::new(ParallelMap::new(cap)) as Box<dyn Sampler<T>>)],
+        1 => vec![
+            ("radial", Box::new(RadialMap::new(cap)) as Box<dyn Sampler<T>>),
+            ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
+        ],
+        _ => vec![("cone", Box::new(ConeSampler::new(cap)) as Box<dyn Sampler<T>>)],
+    }
+}
+
+/// Sample one map at (s, t), with each of its set-ups, and check the whole
+/// contract.
 pub fn check_map<T: Scalar>(cap: Cap<T>, which: u8, u: [T; 2]) {
-    let (name, sampler): (&str, Box<dyn Sampler<T>>) = match which % 3 {
-        0 => ("parallel", Box::new(ParallelMap::new(cap))),
-        1 => ("radial", Box::new(RadialMap::new(cap))),
-        _ => ("cone", Box::new(ConeSampler::new(cap))),
-    };
+    for (name, sampler) in samplers(cap, which) {
+        check_sampler(&cap, name, sampler.as_ref(), u);
+    }
+}
+
+/// [`check_map`] for one sampler.
+fn check_sampler<T: Scalar>(cap: &Cap<T>, name: &str, sampler: &dyn Sampler<T>, u: [T; 2]) {
     let projected = name != "cone";
     let Some(s) = sampler.sample(u) else {
         assert!(
@@ -209,7 +225,7 @@ pub fn check_map<T: Scalar>(cap: Cap<T>, which: u8, u: [T; 2]) {
         "{name}: {} iterations",
         s.iterations
     );
-    check_in_cap(&cap, s.direction, projected);
+    check_in_cap(cap, s.direction, projected);
     let pdf = sampler.pdf(s.direction);
     assert!(pdf.is_finite() && pdf >= T::ZERO, "{name}: pdf {pdf:?}");
     let inv = sampler
@@ -223,11 +239,13 @@ pub fn check_map<T: Scalar>(cap: Cap<T>, which: u8, u: [T; 2]) {
 /// Invert an arbitrary direction: no panic, (s, t) in [0, 1]² or `None` for
 /// non-finite input or a hidden cap.
 pub fn check_invert<T: Scalar>(cap: Cap<T>, which: u8, d: Vec3<T>) {
-    let sampler: Box<dyn Sampler<T>> = match which % 3 {
-        0 => Box::new(ParallelMap::new(cap)),
-        1 => Box::new(RadialMap::new(cap)),
-        _ => Box::new(ConeSampler::new(cap)),
-    };
+    for (_, sampler) in samplers(cap, which) {
+        check_invert_one(&cap, which, sampler.as_ref(), d);
+    }
+}
+
+/// [`check_invert`] for one sampler.
+fn check_invert_one<T: Scalar>(cap: &Cap<T>, which: u8, sampler: &dyn Sampler<T>, d: Vec3<T>) {
     let pdf = sampler.pdf(d);
     assert!(pdf.is_finite() && pdf >= T::ZERO, "pdf {pdf:?} at {d:?}");
     match sampler.invert(d) {
@@ -304,14 +322,26 @@ pub fn check_f32_against_f64(alpha: f32, beta: f32, which: u8, u: [f32; 2]) {
         (f32_area / f64_area - 1.0).abs() <= 4e-6,
         "F {f32_area:e} against {f64_area:e} (α={alpha:e} β={beta:e})"
     );
-    let (m32, m64): (Box<dyn Sampler<f32>>, Box<dyn Sampler<f64>>) = if which % 2 == 0 {
-        (
-            Box::new(ParallelMap::new(c32)),
-            Box::new(ParallelMap::new(c64)),
-        )
+    let m64: Box<dyn Sampler<f64>> = if which % 2 == 0 {
+        Box::new(ParallelMap::new(c64))
     } else {
-        (Box::new(RadialMap::new(c32)), Box::new(RadialMap::new(c64)))
+        Box::new(RadialMap::new(c64))
     };
+    // Every f32 set-up of the map against the f64 map.
+    for (_, m32) in samplers(c32, which % 2) {
+        check_f32_sampler(alpha, beta, &c64, m32.as_ref(), m64.as_ref(), u);
+    }
+}
+
+/// [`check_f32_against_f64`] for one f32 sampler.
+fn check_f32_sampler(
+    alpha: f32,
+    beta: f32,
+    c64: &Cap<f64>,
+    m32: &dyn Sampler<f32>,
+    m64: &dyn Sampler<f64>,
+    u: [f32; 2],
+) {
     // The interior of the square: at its edges the maps degenerate (a chord
     // of zero length at t = 0 or 1 has every s at one point, the radial
     // map's centre at s = 0 every t), and there (s, t) is not a function

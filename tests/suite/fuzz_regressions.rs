@@ -3,10 +3,11 @@
 
 use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
 
-fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 3] {
+fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 4] {
     [
         Box::new(ParallelMap::new(cap)),
         Box::new(RadialMap::new(cap)),
+        Box::new(RadialMap::for_single_sample(cap)),
         Box::new(ConeSampler::new(cap)),
     ]
 }

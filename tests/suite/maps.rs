@@ -39,10 +39,11 @@ fn unit_strategy() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 3] {
+fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 4] {
     [
         ("parallel", Box::new(ParallelMap::new(cap))),
         ("radial", Box::new(RadialMap::new(cap))),
+        ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
         ("cone", Box::new(ConeSampler::new(cap))),
     ]
 }
@@ -962,4 +963,82 @@ fn cone_from_angles_has_the_caps_solid_angle_and_membership() {
     }
     check::<f32>(1e-5);
     check::<f64>(1e-12);
+}
+
+/// `RadialMap::for_single_sample` is the radial map of `RadialMap::new`:
+/// the same plan and bit-identical samples wherever `new`'s plan needs no
+/// evaluation at set-up, and on the lunes where it does (the tip chart's
+/// knots, the χ series) the whole-lune tip chart, whose samples land on the
+/// same rays within the search's tolerance: judged by the f64 map's inverse,
+/// t within 1e-12 in f64 and, in f32, within the bound of the differential
+/// fuzz target's order (4e-6 beyond 16 ε/sin α; measured: 4.0e-14 and 2.7e-7).
+#[test]
+fn the_single_sample_set_up_is_the_same_map() {
+    use projcap::RadialPlan;
+    fn worst<T: Scalar>() -> (f64, usize) {
+        let (mut worst, mut judged) = (0.0f64, 0);
+        for a in [1e-6, 1e-3, 0.05, 0.3, 0.8, 1.3, 1.55] {
+            for rel in [-0.999, -0.9, -0.6, -0.3, -0.05, -1e-3, 0.0, 0.4, 0.99, 1.2] {
+                let (ta, tb) = (T::from_f64(a), T::from_f64(a * rel));
+                let (Ok(cap), Ok(c64)) = (
+                    Cap::from_angles(ta, tb),
+                    Cap::from_angles(ta.to_f64(), tb.to_f64()),
+                ) else {
+                    continue;
+                };
+                let (many, one) = (RadialMap::new(cap), RadialMap::for_single_sample(cap));
+                let truth = RadialMap::new(c64);
+                let tabled = matches!(
+                    many.plan(),
+                    RadialPlan::LuneThetaAndTip | RadialPlan::LuneChiSeries
+                );
+                if tabled {
+                    assert!(
+                        matches!(
+                            one.plan(),
+                            RadialPlan::LuneWholeTipChart | RadialPlan::LuneTheta
+                        ),
+                        "α={a} β={}: {:?}",
+                        a * rel,
+                        one.plan()
+                    );
+                } else {
+                    assert_eq!(one.plan(), many.plan(), "α={a} β={}", a * rel);
+                }
+                for u in projcap::stratified::jittered(8, || T::HALF) {
+                    let (Some(x), Some(y)) = (many.sample(u), one.sample(u)) else {
+                        assert!(many.sample(u).is_none() && one.sample(u).is_none());
+                        continue;
+                    };
+                    if !tabled {
+                        assert_eq!(x.direction, y.direction, "α={a} β={} u={u:?}", a * rel);
+                        continue;
+                    }
+                    let t = |d: Vec3<T>| {
+                        let d = Vec3::new(d.x.to_f64(), d.y.to_f64(), d.z.to_f64());
+                        truth.invert(d).unwrap()[1]
+                    };
+                    // What an f32 direction resolves (none of it in f64).
+                    let floor = if T::NAME == "f32" {
+                        16.0 * T::EPSILON.to_f64() / c64.sin_cos_alpha().0
+                    } else {
+                        0.0
+                    };
+                    let e = (t(x.direction) - t(y.direction)).abs();
+                    let tol = if T::NAME == "f32" { 4e-6 } else { 1e-12 };
+                    assert!(e <= tol + floor, "α={a} β={} u={u:?}: {e:e}", a * rel);
+                    worst = worst.max(e);
+                    judged += 1;
+                }
+            }
+        }
+        (worst, judged)
+    }
+    let (w64, n64) = worst::<f64>();
+    let (w32, n32) = worst::<f32>();
+    println!("single vs new: f64 {w64:.2e} over {n64}, f32 {w32:.2e} over {n32}");
+    assert!(
+        n64 >= 1000 && n32 >= 1000,
+        "{n64} {n32} lune samples judged"
+    );
 }

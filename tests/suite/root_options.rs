@@ -27,9 +27,10 @@ fn budgets_bound_evaluations_and_stay_inside<T: Scalar>() {
             tolerance_ulps: 4,
         };
         for cap in caps::<T>() {
-            let maps: [Box<dyn Sampler<T>>; 2] = [
+            let maps: [Box<dyn Sampler<T>>; 3] = [
                 Box::new(ParallelMap::new(cap).with_root_options(options)),
                 Box::new(RadialMap::new(cap).with_root_options(options)),
+                Box::new(RadialMap::for_single_sample(cap).with_root_options(options)),
             ];
             for map in &maps {
                 for u in jittered(8, || T::HALF) {

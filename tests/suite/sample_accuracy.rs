@@ -8,6 +8,23 @@ use projcap_testkit as testkit;
 use projcap::stratified::jittered;
 use projcap::{Cap, ParallelMap, RadialMap, Sampler, Scalar};
 
+/// The sampler a test's map name stands for: "parallel", "radial", or
+/// "radial-single" (the radial map set up for one sample,
+/// `RadialMap::for_single_sample`, judged by the radial map's truth).
+fn sampler<T: Scalar>(map: &str, cap: Cap<T>) -> Box<dyn Sampler<T>> {
+    match map {
+        "parallel" => Box::new(ParallelMap::new(cap)),
+        "radial" => Box::new(RadialMap::new(cap)),
+        "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
+        _ => panic!("no map {map}"),
+    }
+}
+
+/// The truth table's name of a test's map.
+fn table_name(map: &str) -> &str {
+    map.strip_suffix("-single").unwrap_or(map)
+}
+
 struct Worst {
     ds: (f64, f64, f64),
     dt: (f64, f64, f64),
@@ -31,7 +48,7 @@ fn measure_rows<T: Scalar>(map_name: &str, keep: impl Fn(&testkit::SampleRow) ->
     let mut total_iterations = 0u64;
     for r in testkit::sample_table()
         .iter()
-        .filter(|r| r.map == map_name && keep(r))
+        .filter(|r| r.map == table_name(map_name) && keep(r))
     {
         let Ok(cap) = Cap::<T>::from_angles(T::from_f64(r.alpha), T::from_f64(r.beta)) else {
             assert_eq!(
@@ -42,12 +59,7 @@ fn measure_rows<T: Scalar>(map_name: &str, keep: impl Fn(&testkit::SampleRow) ->
             continue;
         };
         let u = [T::from_f64(r.s), T::from_f64(r.t)];
-        let sample = if map_name == "parallel" {
-            ParallelMap::new(cap).sample(u)
-        } else {
-            RadialMap::new(cap).sample(u)
-        }
-        .expect("visible cap");
+        let sample = sampler(map_name, cap).sample(u).expect("visible cap");
         let d = testkit::to_f64(sample.direction);
         assert!(d.iter().all(|v| v.is_finite()));
         assert!(d[2] >= 0.0);
@@ -117,6 +129,16 @@ fn radial_map_f64_within_1e_12_in_s_and_t() {
     check::<f64>("radial", 1e-12);
 }
 
+#[test]
+fn radial_map_for_one_sample_f32_within_1e_5_in_s_and_t() {
+    check::<f32>("radial-single", 1e-5);
+}
+
+#[test]
+fn radial_map_for_one_sample_f64_within_1e_12_in_s_and_t() {
+    check::<f64>("radial-single", 1e-12);
+}
+
 /// The thinnest lunes of the truth, (α + β)/α from 1e-5 down to one f32
 /// step above −α (about 7e-8), with truth at 100 digits checked against
 /// 140 (`tests/data/gen_truth.py`): the f64 claim of 1e-12 and the f32
@@ -130,7 +152,7 @@ fn thinnest_lunes_hold_both_claims() {
         .map(|r| (r.alpha + r.beta) / r.alpha)
         .fold(1.0f64, f64::min);
     assert!(thinnest < 1e-7, "thinnest lune of the table: {thinnest:e}");
-    for map in ["parallel", "radial"] {
+    for map in ["parallel", "radial", "radial-single"] {
         let w = measure_rows::<f64>(map, thin);
         assert!(w.n >= 200, "{map}: {} thin samples", w.n);
         assert!(
@@ -163,12 +185,9 @@ fn domain_iterations<T: Scalar>(map: &str) -> (f64, u32, f64) {
             continue;
         };
         let u = [T::from_f64(rng.uniform()), T::from_f64(rng.uniform())];
-        let s = if map == "parallel" {
-            ParallelMap::new(cap).sample(u)
-        } else {
-            RadialMap::new(cap).sample(u)
+        let Some(s) = sampler(map, cap).sample(u) else {
+            continue;
         };
-        let Some(s) = s else { continue };
         assert!(s.iterations <= T::MAX_ROOT_ITERATIONS);
         total += s.iterations as u64;
         largest = largest.max(s.iterations);
@@ -187,7 +206,7 @@ fn domain_iterations<T: Scalar>(map: &str) -> (f64, u32, f64) {
 /// as a step rounding onto the bracket's end once made it, takes 20 to 48).
 #[test]
 fn f32_root_finder_averages_at_most_two_evaluations_over_the_domain() {
-    for map in ["parallel", "radial"] {
+    for map in ["parallel", "radial", "radial-single"] {
         let (mean, largest, fallback) = domain_iterations::<f32>(map);
         println!(
             "{map} f32: mean {mean:.3} evaluations per sample, largest {largest}, fallback rate {fallback}"
@@ -202,7 +221,7 @@ fn f32_root_finder_averages_at_most_two_evaluations_over_the_domain() {
 /// evaluation for the extra digits at most.
 #[test]
 fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
-    for map in ["parallel", "radial"] {
+    for map in ["parallel", "radial", "radial-single"] {
         let (mean, largest, fallback) = domain_iterations::<f64>(map);
         println!(
             "{map} f64: mean {mean:.3} evaluations per sample, largest {largest}, fallback rate {fallback}"
@@ -222,7 +241,9 @@ fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
 /// cap's G′² (~α⁶) underflowed below α ≈ 5·10⁻⁷, Halley's one-evaluation
 /// acceptance was lost (1.75 and 2.00 at α = 10⁻⁸). Per cap over the 8 × 8
 /// cell centres, α from 10⁻⁸ to 10⁻²: in f32 a mean ≤ 1.25 and every count
-/// ≤ 2, in f64 ≤ 2.25 and ≤ 3 (measured: 1.00 and 1; 2.00 and 2).
+/// ≤ 2, in f64 ≤ 2.25 and ≤ 3 (measured: 1.00 and 1; 2.00 and 2); set up
+/// for one sample (no knots), f32 ≤ 2.5 and ≤ 3, f64 ≤ 3.25 and ≤ 4
+/// (measured: 2.25 and 3; 2.75 and 3).
 #[test]
 fn tiny_caps_below_the_horizon_take_few_evaluations() {
     fn per_cap<T: Scalar>(map: &str) -> (f64, u32, f64, f64) {
@@ -232,14 +253,10 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
                 let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(a * rel)) else {
                     continue;
                 };
-                let (par, rad) = (ParallelMap::new(cap), RadialMap::new(cap));
+                let m = sampler(map, cap);
                 let mut total = 0u32;
                 for u in jittered(8, || T::HALF) {
-                    let s = if map == "parallel" {
-                        par.sample(u)
-                    } else {
-                        rad.sample(u)
-                    };
+                    let s = m.sample(u);
                     let it = s.map_or(0, |s| s.iterations);
                     total += it;
                     largest = largest.max(it);
@@ -252,12 +269,18 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
         }
         (worst_mean, largest, at.0, at.1)
     }
-    for map in ["parallel", "radial"] {
+    for map in ["parallel", "radial", "radial-single"] {
         for (name, (mean, largest, a, b)) in
             [("f32", per_cap::<f32>(map)), ("f64", per_cap::<f64>(map))]
         {
             println!("{map} {name}: worst mean {mean:.2} at α={a} β={b}, largest {largest}");
-            let (bound, most) = if name == "f32" { (1.25, 2) } else { (2.25, 3) };
+            // A single sample's set-up has no knots: a cruder first guess.
+            let (bound, most) = match (map, name) {
+                ("radial-single", "f32") => (2.5, 3),
+                ("radial-single", _) => (3.25, 4),
+                (_, "f32") => (1.25, 2),
+                _ => (2.25, 3),
+            };
             assert!(mean <= bound, "{map} {name}: {mean} at α={a} β={b}");
             assert!(largest <= most, "{map} {name}: {largest}");
         }

@@ -40,7 +40,7 @@ mod tip_chart;
 
 use chi_series::ChiSeries;
 use rays::{EllipseRay, Ray};
-use tip_chart::TipChart;
+use tip_chart::{TipChart, WholeTipChart};
 
 /// Area-preserving map of the unit square onto the projected cap with radial
 /// t-isocurves through the ellipse centre (§5).
@@ -79,6 +79,10 @@ pub enum RadialPlan {
     /// A thin lune in f32-class precision: its sector as a Legendre series
     /// in the ellipse-polar angle χ (§12).
     LuneChiSeries,
+    /// A lune beyond θ = π/4 set up for one sample
+    /// ([`RadialMap::for_single_sample`]): the tip chart over the whole
+    /// lune, no evaluation at set-up (§13).
+    LuneWholeTipChart,
 }
 
 /// The set-up's plan with exactly the data each case needs (§5).
@@ -131,6 +135,8 @@ enum LuneChart<T> {
     ThetaAndTip(ThetaAndTip<T>),
     /// Thin, f32-class precision: the ellipse-polar angle χ.
     Chi(ChiSeries<T>),
+    /// φ_l > π/4, set up for one sample: the tip chart over the whole lune.
+    WholeTip(WholeTipChart<T>),
 }
 
 /// A lune beyond θ = π/4 (§5, §13).
@@ -158,6 +164,27 @@ impl<T: Scalar> RadialMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
+        Self::with_set_up(cap, false)
+    }
+
+    /// Set-up for one sample of this cap (a path tracer's case): the plan of
+    /// [`RadialMap::new`] without the tables that only pay over many
+    /// samples. A lune beyond θ = π/4 is searched in the tip chart over the
+    /// whole lune from a guess that needs no evaluation
+    /// ([`RadialPlan::LuneWholeTipChart`]), where `new` spends five
+    /// evaluations (the tip chart's knots) or a χ series fit on it. Every
+    /// other plan is `new`'s. Samples are the same map's, within the search's
+    /// tolerance (§6), at about two more evaluations a lune sample.
+    ///
+    /// See also [`RadialMap::new`], for n samples of one cap.
+    #[inline(always)]
+    #[must_use]
+    pub fn for_single_sample(cap: Cap<T>) -> Self {
+        Self::with_set_up(cap, true)
+    }
+
+    #[inline(always)]
+    fn with_set_up(cap: Cap<T>, single: bool) -> Self {
         let (sa, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
         let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
@@ -175,7 +202,7 @@ impl<T: Scalar> RadialMap<T> {
             options: RootOptions::default(),
         };
         if cap.is_partially_visible() {
-            map.set_up_lune_part();
+            map.set_up_lune_part(single);
         }
         map
     }
@@ -192,6 +219,7 @@ impl<T: Scalar> RadialMap<T> {
                 LuneChart::Theta { .. } => RadialPlan::LuneTheta,
                 LuneChart::ThetaAndTip(_) => RadialPlan::LuneThetaAndTip,
                 LuneChart::Chi(_) => RadialPlan::LuneChiSeries,
+                LuneChart::WholeTip(_) => RadialPlan::LuneWholeTipChart,
             },
         }
     }
@@ -199,9 +227,10 @@ impl<T: Scalar> RadialMap<T> {
     /// The partially visible cap's plan: φ_l and its complement; for an
     /// ellipse + lune ψ_l and the area K of the lune sector; for a lune its
     /// chart, with the slopes at the chart ends and the first-guess models
-    /// of `solve_lune`.
+    /// of `solve_lune` (for one sample, `single`, no chart that needs
+    /// evaluations at set-up).
     #[inline(never)]
-    fn set_up_lune_part(&mut self) {
+    fn set_up_lune_part(&mut self, single: bool) {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
@@ -234,7 +263,7 @@ impl<T: Scalar> RadialMap<T> {
             });
             return;
         }
-        if let Some(series) = self.fit_chi_series() {
+        if let Some(series) = (!single).then(|| self.fit_chi_series()).flatten() {
             self.plan = Plan::Lune(LunePlan {
                 tangency,
                 chart: LuneChart::Chi(series),
@@ -261,6 +290,13 @@ impl<T: Scalar> RadialMap<T> {
             self.plan = Plan::Lune(LunePlan {
                 tangency,
                 chart: LuneChart::Theta { shape },
+            });
+            return;
+        }
+        if single {
+            self.plan = Plan::Lune(LunePlan {
+                tangency,
+                chart: LuneChart::WholeTip(self.set_up_whole_tip_chart(half_f, density_at_0)),
             });
             return;
         }

@@ -48,6 +48,7 @@ impl<T: Scalar> RadialMap<T> {
         let theta_max = plan.tangency.theta_max;
         let (hi, guess) = match &plan.chart {
             LuneChart::Chi(cs) => return self.solve_chi(target, cs),
+            LuneChart::WholeTip(w) => return self.solve_whole_tip(w, total, target),
             LuneChart::Theta { shape } => {
                 let frac = if total > T::ZERO {
                     (target / total).clamp01()

@@ -29,31 +29,49 @@ pub(super) struct TipChart<T> {
 }
 
 impl<T: Scalar> RadialMap<T> {
+    /// The tip chart's frame (§13): κ = (1 − x_e)/sin α and the tip's
+    /// sin Θ_l, cos Θ_l from tan Θ_l = κ P/(cos α sin²β) (the two products,
+    /// normalised); `None` where both vanish.
+    fn tip_frame(&self) -> Option<TipFrame<T>> {
+        let cap = &self.cap;
+        let (_, ca) = cap.sin_cos_alpha();
+        let sb = cap.sin_cos_beta().0.abs();
+        let frame = self.degenerate_tip_frame();
+        let num = frame.kappa * cap.tangency_p();
+        let den = ca * sb * sb;
+        let h = num.hypot_fast(den);
+        (h > T::ZERO).then(|| TipFrame {
+            sin_cos: (num / h, den / h),
+            ..frame
+        })
+    }
+
+    /// The frame where the tip's angle is undefined (`tip_frame` is
+    /// `None`): κ with the tip at Θ_l = π/2.
+    fn degenerate_tip_frame(&self) -> TipFrame<T> {
+        TipFrame {
+            kappa: self.cap.one_minus_xe() / self.cap.sin_cos_alpha().0,
+            sin_cos: (T::ONE, T::ZERO),
+        }
+    }
+
     /// The tip chart of a lune beyond θ = π/4 (§13): κ, the tip's angle,
     /// the chart's width, and the first guess's knots, given the lune
     /// part's area `total`, the area `span` beyond π/4 and dA_r/dθ there.
     pub(super) fn set_up_tip_chart(&self, total: T, span: T, d_quarter: T) -> TipChart<T> {
-        let cap = &self.cap;
-        let (sa, ca) = cap.sin_cos_alpha();
-        let sb = cap.sin_cos_beta().0.abs();
-        let kappa = cap.one_minus_xe() / sa;
         // The chart starts at θ = π/4, tan Θ_q = κ, where
         // dθ/dΘ = κ/n² = (1 + κ²)/(2κ).
         // Θ_l − Θ_q as one arctangent: tan(Θ_l − Θ_q) =
         // (sin Θ_l − κ cos Θ_l)/(cos Θ_l + κ sin Θ_l).
-        let num = kappa * cap.tangency_p();
-        let den = ca * sb * sb;
-        let h = num.hypot_fast(den);
-        let mut frame = TipFrame {
-            kappa,
-            sin_cos: (T::ONE, T::ZERO),
+        let (frame, width) = match self.tip_frame() {
+            Some(frame) => {
+                let (sl, cl) = frame.sin_cos;
+                let k = frame.kappa;
+                (frame, (sl - k * cl).atan2(cl + k * sl).max(T::ZERO))
+            }
+            None => (self.degenerate_tip_frame(), T::ZERO),
         };
-        let mut width = T::ZERO;
-        if h > T::ZERO {
-            let (sl, cl) = (num / h, den / h);
-            frame.sin_cos = (sl, cl);
-            width = (sl - kappa * cl).atan2(cl + kappa * sl).max(T::ZERO);
-        }
+        let kappa = frame.kappa;
         // dx/dq = 3q² span / A_r'(Θ) (d rest/dx = dA_r/dΘ).
         let slope = |q: T, d: T| T::from_f64(3.0) * q * q * span / d;
         let d_end = d_quarter * (T::ONE + kappa * kappa) / (T::TWO * kappa);
@@ -125,40 +143,107 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             T::ZERO
         };
+        let guess = tip.knots.guess(q);
+        self.search_tip_frame(&tip.frame, tip.width, total, target, guess)
+    }
+
+    /// A lune set up for one sample (§13): the ray whose sector is `target`,
+    /// searched in x = Θ_l − Θ over the whole lune, x ∈ [0, Θ_l], from the
+    /// closure model's guess in v = Θ/Θ_l ([`cubic_end_guess`]), `total`
+    /// the lune part's area.
+    pub(super) fn solve_whole_tip(
+        &self,
+        chart: &WholeTipChart<T>,
+        total: T,
+        target: T,
+    ) -> (Ray<T>, u32, bool) {
+        let frac = if total > T::ZERO {
+            (target / total).clamp01()
+        } else {
+            T::ZERO
+        };
+        let guess = chart.width * (T::ONE - cubic_end_guess(frac, chart.shape));
+        self.search_tip_frame(&chart.frame, chart.width, total, target, guess)
+    }
+
+    /// The bounded search of §6 in the tip chart's x ∈ [0, width] for the
+    /// ray whose lune sector is `target`, from `guess`; `total` is the lune
+    /// part's area.
+    fn search_tip_frame(
+        &self,
+        frame: &TipFrame<T>,
+        width: T,
+        total: T,
+        target: T,
+        guess: T,
+    ) -> (Ray<T>, u32, bool) {
         let floor = self.options.floor(total);
         // The tip itself (t = 0 or 1, target = total): x = 0 is the root,
         // and a search would bisect towards it to the smallest normal
         // number, the tolerance being relative to x (§6).
-        if !(rest > T::ZERO) {
+        if !(total - target > T::ZERO) {
             let ray = self
-                .tip_ray(&tip.frame, T::ZERO)
+                .tip_ray(frame, T::ZERO)
                 .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0);
             return (ray, 0, true);
         }
-        let guess = tip.knots.guess(q);
         let mut last = None;
         // In x the area decreases: the search is on −A (dA/dx = −dA/dΘ).
         let root = solve_monotone_to_floor(
             self.options,
             |x| {
-                let ((a, d, dd), ray) = self.tip_eval(&tip.frame, x);
+                let ((a, d, dd), ray) = self.tip_eval(frame, x);
                 last = Some((x, ray));
                 (-a, d, dd.map(|v| -v))
             },
             -target,
             T::ZERO,
-            tip.width,
+            width,
             guess,
             floor,
         );
         let ray = match last {
             Some((x, ray)) if x == root.x => ray,
             _ => self
-                .tip_ray(&tip.frame, root.x)
+                .tip_ray(frame, root.x)
                 .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |r| r.0),
         };
         (ray, root.iterations, root.converged)
     }
+
+    /// The whole-lune tip chart of a single sample's set-up (§13): the
+    /// frame, Θ_l, and the closure model's shape a = 3 − k, k the slope
+    /// dA/dΘ at Θ = 0 (A_r'(0)/κ: dθ/dΘ = 1/κ there) times Θ_l over the
+    /// lune part's area `total`, as in the θ chart. No evaluation.
+    pub(super) fn set_up_whole_tip_chart(&self, total: T, density_at_0: T) -> WholeTipChart<T> {
+        let (frame, width) = match self.tip_frame() {
+            Some(frame) => (frame, frame.sin_cos.0.atan2(frame.sin_cos.1)),
+            None => (self.degenerate_tip_frame(), T::ZERO),
+        };
+        let three = T::from_f64(3.0);
+        let k = density_at_0 * width / (frame.kappa * total);
+        let shape = if k.is_finite() {
+            (three - k).clamp_to(-T::ONE, three)
+        } else {
+            T::ZERO
+        };
+        WholeTipChart {
+            frame,
+            width,
+            shape,
+        }
+    }
+}
+
+/// A lune beyond θ = π/4 set up for one sample (§13): the tip chart over
+/// the whole lune, whose first guess needs no evaluation at set-up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct WholeTipChart<T> {
+    pub(super) frame: TipFrame<T>,
+    /// Θ_l: x = Θ_l − Θ runs from the tip (0) to the ray θ = 0.
+    pub(super) width: T,
+    /// The closure model's a ([`cubic_end_guess`]).
+    pub(super) shape: T,
 }
 
 /// Where [`TipKnots::place`] cuts the interval at the tip (0, x₁): at
