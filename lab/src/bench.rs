@@ -4,7 +4,9 @@
 //! Per-sample cost amortises the per-cap set-up over 16 samples per cap:
 //! ns_per_sample = (set-up + 16 samples) / 16. A path tracer draws one sample
 //! per shading point, so the cost of a cap with a single sample (set-up and
-//! one sample, timed as such) is measured too. Each figure is the minimum
+//! one sample, timed as such) is measured too, with the set-up a renderer
+//! would choose for it: `RadialMap::for_single_sample` for the radial map
+//! (the parallel map and the cone have one set-up). Each figure is the minimum
 //! over several rounds of a loop over a fixed set of caps and sample points.
 
 use crate::query::MapKind;
@@ -60,7 +62,18 @@ impl Record {
             "ratio_to_cone": self.ratio_to_cone,
             "ns_one_sample": self.ns_one_sample,
             "ratio_one_sample": self.ratio_one_sample,
+            "one_sample_set_up": one_sample_set_up(self.sampler),
         })
+    }
+}
+
+/// The constructor `ns_one_sample` times: the one a renderer would choose
+/// for one sample of a cap.
+pub fn one_sample_set_up(k: MapKind) -> &'static str {
+    match k {
+        MapKind::Radial => "RadialMap::for_single_sample",
+        MapKind::Parallel => "ParallelMap::new",
+        MapKind::Cone => "ConeSampler::from_angles",
     }
 }
 
@@ -153,6 +166,11 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
             MapKind::Cone => run_samples(&ConeSampler::from_angles(a, b).expect("valid"), pts),
             MapKind::Parallel => run_samples(
                 &ParallelMap::new(Cap::from_angles(a, b).expect("valid")),
+                pts,
+            ),
+            // One sample a cap: the radial map's set-up for that case.
+            MapKind::Radial if PER_CAP == 1 => run_samples(
+                &RadialMap::for_single_sample(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
             MapKind::Radial => {

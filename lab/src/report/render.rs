@@ -127,26 +127,35 @@ impl Light {
 }
 
 /// A sampler built for a light seen from a shading point, as a renderer
-/// builds it: the maps through [`Cap`], the cone through its own
-/// constructors (which skip the projected geometry it does not use).
+/// builds it for `samples` samples of it: the maps through [`Cap`] (the
+/// radial map with its one-sample set-up below four samples, where that is
+/// the cheaper), the cone through its own constructors (which skip the
+/// projected geometry it does not use).
 trait FromLight: Sampler<f32> + Sized {
-    fn from_light(light: &Light, p: V, n: V) -> Option<(Self, Frame<f32>)>;
+    fn from_light(light: &Light, p: V, n: V, samples: usize) -> Option<(Self, Frame<f32>)>;
 }
 
 impl FromLight for ParallelMap<f32> {
-    fn from_light(light: &Light, p: V, n: V) -> Option<(Self, Frame<f32>)> {
+    fn from_light(light: &Light, p: V, n: V, _samples: usize) -> Option<(Self, Frame<f32>)> {
         light.cap(p, n).map(|(c, f)| (ParallelMap::new(c), f))
     }
 }
 
 impl FromLight for RadialMap<f32> {
-    fn from_light(light: &Light, p: V, n: V) -> Option<(Self, Frame<f32>)> {
-        light.cap(p, n).map(|(c, f)| (RadialMap::new(c), f))
+    fn from_light(light: &Light, p: V, n: V, samples: usize) -> Option<(Self, Frame<f32>)> {
+        light.cap(p, n).map(|(c, f)| {
+            let map = if samples < 4 {
+                RadialMap::for_single_sample(c)
+            } else {
+                RadialMap::new(c)
+            };
+            (map, f)
+        })
     }
 }
 
 impl FromLight for ConeSampler<f32> {
-    fn from_light(light: &Light, p: V, n: V) -> Option<(Self, Frame<f32>)> {
+    fn from_light(light: &Light, p: V, n: V, _samples: usize) -> Option<(Self, Frame<f32>)> {
         match *light {
             Light::Sphere { sphere, .. } => {
                 ConeSampler::from_sphere(p, n, sphere.centre, sphere.radius)
@@ -546,7 +555,7 @@ impl Scene {
         let brdf = self.albedo / core::f32::consts::PI;
         let mut out = Shade::default();
         for (l, light) in self.lights.iter().enumerate() {
-            let Some((sampler, frame)) = S::from_light(light, sp.p, sp.n) else {
+            let Some((sampler, frame)) = S::from_light(light, sp.p, sp.n, m * m) else {
                 continue;
             };
             let mut sum = 0.0f32;
@@ -719,7 +728,7 @@ fn outcomes_with<S: FromLight>(scene: &Scene, view: &View, surface: Surface, m: 
     let mut o = Outcomes::default();
     for sp in view.points.iter().filter(|p| p.surface == surface) {
         for (l, light) in scene.lights.iter().enumerate() {
-            let Some((sampler, frame)) = S::from_light(light, sp.p, sp.n) else {
+            let Some((sampler, frame)) = S::from_light(light, sp.p, sp.n, m * m) else {
                 continue;
             };
             let mut rng = stream(3, sp.pixel, l);
@@ -907,10 +916,10 @@ mod tests {
     /// Nothing drops a stratum: for every shading point and light whose cap
     /// is visible, each of the m² stratified points gives a sample (the
     /// sun's thin lunes included), so the average over m² keeps every
-    /// stratum's weight.
+    /// stratum's weight; with either set-up of the radial map.
     #[test]
     fn every_stratum_gives_a_sample() {
-        fn check<S: FromLight>(scene: &Scene, view: &View) -> usize {
+        fn check<S: FromLight>(scene: &Scene, view: &View, samples: usize) -> usize {
             let mut n = 0;
             for sp in &view.points {
                 for (l, light) in scene.lights.iter().enumerate() {
@@ -921,7 +930,7 @@ mod tests {
                         continue;
                     }
                     let (sampler, _) =
-                        S::from_light(light, sp.p, sp.n).expect("same inputs as the cap");
+                        S::from_light(light, sp.p, sp.n, samples).expect("same inputs as the cap");
                     let mut rng = stream(2, sp.pixel, l);
                     light_points(4, Stratification::Stratified, &mut rng, |u| {
                         assert!(
@@ -939,9 +948,10 @@ mod tests {
         for scene in [Scene::lune(), Scene::open()] {
             let view = scene.view(40, 25);
             for n in [
-                check::<ParallelMap<f32>>(&scene, &view),
-                check::<RadialMap<f32>>(&scene, &view),
-                check::<ConeSampler<f32>>(&scene, &view),
+                check::<ParallelMap<f32>>(&scene, &view, 16),
+                check::<RadialMap<f32>>(&scene, &view, 16),
+                check::<RadialMap<f32>>(&scene, &view, 1),
+                check::<ConeSampler<f32>>(&scene, &view, 16),
             ] {
                 assert!(n > 16 * view.points.len(), "{}: {n}", scene.name);
             }
