@@ -164,7 +164,7 @@ impl<T: Scalar> RadialMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
-        Self::with_set_up(cap, false)
+        Self::with_set_up::<false>(cap)
     }
 
     /// Set-up for one sample of this cap (a path tracer's case): the plan of
@@ -180,11 +180,13 @@ impl<T: Scalar> RadialMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn for_single_sample(cap: Cap<T>) -> Self {
-        Self::with_set_up(cap, true)
+        Self::with_set_up::<true>(cap)
     }
 
+    /// `new` (`SINGLE` false) or `for_single_sample` (true): a constant, so
+    /// that a program that calls one links one set-up.
     #[inline(always)]
-    fn with_set_up(cap: Cap<T>, single: bool) -> Self {
+    fn with_set_up<const SINGLE: bool>(cap: Cap<T>) -> Self {
         let (sa, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
         let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
@@ -202,7 +204,7 @@ impl<T: Scalar> RadialMap<T> {
             options: RootOptions::default(),
         };
         if cap.is_partially_visible() {
-            map.set_up_lune_part(single);
+            map.set_up_lune_part::<SINGLE>();
         }
         map
     }
@@ -227,10 +229,10 @@ impl<T: Scalar> RadialMap<T> {
     /// The partially visible cap's plan: φ_l and its complement; for an
     /// ellipse + lune ψ_l and the area K of the lune sector; for a lune its
     /// chart, with the slopes at the chart ends and the first-guess models
-    /// of `solve_lune` (for one sample, `single`, no chart that needs
+    /// of `solve_lune` (for one sample, `SINGLE`, no chart that needs
     /// evaluations at set-up).
     #[inline(never)]
-    fn set_up_lune_part(&mut self, single: bool) {
+    fn set_up_lune_part<const SINGLE: bool>(&mut self) {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
@@ -263,7 +265,7 @@ impl<T: Scalar> RadialMap<T> {
             });
             return;
         }
-        if let Some(series) = (!single).then(|| self.fit_chi_series()).flatten() {
+        if let Some(series) = (!SINGLE).then(|| self.fit_chi_series()).flatten() {
             self.plan = Plan::Lune(LunePlan {
                 tangency,
                 chart: LuneChart::Chi(series),
@@ -293,7 +295,7 @@ impl<T: Scalar> RadialMap<T> {
             });
             return;
         }
-        if single {
+        if SINGLE {
             self.plan = Plan::Lune(LunePlan {
                 tangency,
                 chart: LuneChart::WholeTip(self.set_up_whole_tip_chart(half_f, density_at_0)),

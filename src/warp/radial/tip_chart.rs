@@ -32,6 +32,7 @@ impl<T: Scalar> RadialMap<T> {
     /// The tip chart's frame (§13): κ = (1 − x_e)/sin α and the tip's
     /// sin Θ_l, cos Θ_l from tan Θ_l = κ P/(cos α sin²β) (the two products,
     /// normalised); `None` where both vanish.
+    #[inline(always)]
     fn tip_frame(&self) -> Option<TipFrame<T>> {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
@@ -48,6 +49,7 @@ impl<T: Scalar> RadialMap<T> {
 
     /// The frame where the tip's angle is undefined (`tip_frame` is
     /// `None`): κ with the tip at Θ_l = π/2.
+    #[inline(always)]
     fn degenerate_tip_frame(&self) -> TipFrame<T> {
         TipFrame {
             kappa: self.cap.one_minus_xe() / self.cap.sin_cos_alpha().0,
@@ -150,7 +152,8 @@ impl<T: Scalar> RadialMap<T> {
     /// A lune set up for one sample (§13): the ray whose sector is `target`,
     /// searched in x = Θ_l − Θ over the whole lune, x ∈ [0, Θ_l], from the
     /// closure model's guess in v = Θ/Θ_l ([`cubic_end_guess`]), `total`
-    /// the lune part's area.
+    /// the lune part's area. Out of line: `new`'s plans never reach it.
+    #[inline(never)]
     pub(super) fn solve_whole_tip(
         &self,
         chart: &WholeTipChart<T>,
@@ -169,6 +172,7 @@ impl<T: Scalar> RadialMap<T> {
     /// The bounded search of §6 in the tip chart's x ∈ [0, width] for the
     /// ray whose lune sector is `target`, from `guess`; `total` is the lune
     /// part's area.
+    #[inline(always)]
     fn search_tip_frame(
         &self,
         frame: &TipFrame<T>,
