@@ -40,7 +40,7 @@ mod tip_chart;
 
 use chi_series::ChiSeries;
 use rays::{EllipseRay, Ray};
-use tip_chart::{TipChart, WholeTipChart};
+use tip_chart::{TipChart, TipFrame, WholeTipChart};
 
 /// Area-preserving map of the unit square onto the projected cap with radial
 /// t-isocurves through the ellipse centre (§5).

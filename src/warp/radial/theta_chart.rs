@@ -22,6 +22,18 @@ pub(super) fn quadratic_guess<T: Scalar>(d0: T, top: T, hi: T, target: T) -> T {
     }
 }
 
+/// The chart a lune sample is searched in (see `solve_lune`).
+enum Chart<'a, T> {
+    /// The ray angle θ ∈ [0, hi], from `guess`.
+    Theta { hi: T, guess: T },
+    /// The tip chart's x ∈ [0, width] in `frame`, from `guess`.
+    Tip {
+        frame: &'a TipFrame<T>,
+        width: T,
+        guess: T,
+    },
+}
+
 impl<T: Scalar> RadialMap<T> {
     /// The ray θ ∈ [0, φ_l] of a lune at which its sector is `target` (§6),
     /// as follows.
@@ -46,21 +58,28 @@ impl<T: Scalar> RadialMap<T> {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.cap.projected_solid_angle() * T::HALF;
         let theta_max = plan.tangency.theta_max;
-        let (hi, guess) = match &plan.chart {
+        // Where the search runs: the θ chart up to `hi`, or the tip chart
+        // (beyond π/4, or over the whole lune set up for one sample). Each
+        // search is called from one place, so that it is compiled once.
+        let chart = match &plan.chart {
             LuneChart::Chi(cs) => return self.solve_chi(target, cs),
-            LuneChart::WholeTip(w) => return self.solve_whole_tip(w, total, target),
             LuneChart::Theta { shape } => {
                 let frac = if total > T::ZERO {
                     (target / total).clamp01()
                 } else {
                     T::ZERO
                 };
-                (theta_max, theta_max * cubic_end_guess(frac, *shape))
+                Chart::Theta {
+                    hi: theta_max,
+                    guess: theta_max * cubic_end_guess(frac, *shape),
+                }
             }
             LuneChart::ThetaAndTip(tt) => match &tt.tip {
-                Some(tip) if !(target <= tt.area_quarter) => {
-                    return self.solve_tip(tip, total, tt.area_quarter, target)
-                }
+                Some(tip) if !(target <= tt.area_quarter) => Chart::Tip {
+                    frame: &tip.frame,
+                    width: tip.width,
+                    guess: self.tip_guess(tip, total, tt.area_quarter, target),
+                },
                 _ => {
                     let top = tt.area_quarter;
                     let frac = if top > T::ZERO {
@@ -71,10 +90,25 @@ impl<T: Scalar> RadialMap<T> {
                     // The odd quartic through the chart's end with both
                     // slopes, from A ≈ d₀ θ + c θ² through (π/4, top).
                     let start = quadratic_guess(tt.density_at_0, top, quarter, target);
-                    let guess = odd_quintic_guess(frac, tt.theta_model, start / quarter) * quarter;
-                    (quarter, guess)
+                    Chart::Theta {
+                        hi: quarter,
+                        guess: odd_quintic_guess(frac, tt.theta_model, start / quarter) * quarter,
+                    }
                 }
             },
+            LuneChart::WholeTip(w) => Chart::Tip {
+                frame: &w.frame,
+                width: w.width,
+                guess: self.whole_tip_guess(w, total, target),
+            },
+        };
+        let (hi, guess) = match chart {
+            Chart::Tip {
+                frame,
+                width,
+                guess,
+            } => return self.search_tip_frame(frame, width, total, target, guess),
+            Chart::Theta { hi, guess } => (hi, guess),
         };
         let floor = self.options.floor(total);
         // The lune's end (t = 0 or 1, target = total): its tip, where the

@@ -126,16 +126,11 @@ impl<T: Scalar> RadialMap<T> {
             .map(|(ray, n)| (ray, n, sc, cc))
     }
 
-    /// A lune's ray beyond θ = π/4, searched in the tip chart's
-    /// x = Θ_l − Θ (§13) from the knots' first guess: `total` is the lune
-    /// part's area and `quarter_area` its part up to π/4.
-    pub(super) fn solve_tip(
-        &self,
-        tip: &TipChart<T>,
-        total: T,
-        quarter_area: T,
-        target: T,
-    ) -> (Ray<T>, u32, bool) {
+    /// The knots' first guess of x = Θ_l − Θ (§13) for a lune's ray beyond
+    /// θ = π/4: `total` is the lune part's area and `quarter_area` its part
+    /// up to π/4.
+    #[inline]
+    pub(super) fn tip_guess(&self, tip: &TipChart<T>, total: T, quarter_area: T, target: T) -> T {
         let span = total - quarter_area;
         // Area beyond the ray, from the tip x = 0.
         let rest = (total - target).max(T::ZERO);
@@ -145,35 +140,27 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             T::ZERO
         };
-        let guess = tip.knots.guess(q);
-        self.search_tip_frame(&tip.frame, tip.width, total, target, guess)
+        tip.knots.guess(q)
     }
 
-    /// A lune set up for one sample (§13): the ray whose sector is `target`,
-    /// searched in x = Θ_l − Θ over the whole lune, x ∈ [0, Θ_l], from the
-    /// closure model's guess in v = Θ/Θ_l ([`cubic_end_guess`]), `total`
-    /// the lune part's area. Out of line: `new`'s plans never reach it.
-    #[inline(never)]
-    pub(super) fn solve_whole_tip(
-        &self,
-        chart: &WholeTipChart<T>,
-        total: T,
-        target: T,
-    ) -> (Ray<T>, u32, bool) {
+    /// The first guess of x = Θ_l − Θ over the whole lune (a lune set up
+    /// for one sample, §13): the closure model in v = Θ/Θ_l
+    /// ([`cubic_end_guess`]), `total` the lune part's area.
+    #[inline]
+    pub(super) fn whole_tip_guess(&self, chart: &WholeTipChart<T>, total: T, target: T) -> T {
         let frac = if total > T::ZERO {
             (target / total).clamp01()
         } else {
             T::ZERO
         };
-        let guess = chart.width * (T::ONE - cubic_end_guess(frac, chart.shape));
-        self.search_tip_frame(&chart.frame, chart.width, total, target, guess)
+        chart.width * (T::ONE - cubic_end_guess(frac, chart.shape))
     }
 
     /// The bounded search of §6 in the tip chart's x ∈ [0, width] for the
     /// ray whose lune sector is `target`, from `guess`; `total` is the lune
-    /// part's area.
-    #[inline(always)]
-    fn search_tip_frame(
+    /// part's area. Both tip charts reach it from one call in `solve_lune`,
+    /// so that the search is compiled once, inlined there.
+    pub(super) fn search_tip_frame(
         &self,
         frame: &TipFrame<T>,
         width: T,
