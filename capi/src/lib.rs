@@ -122,6 +122,7 @@ macro_rules! precision {
         from_distant: $from_distant:ident, area: $area:ident, to_world: $to_world:ident,
         parallel: ($pn:ident, $ps:ident, $pp:ident, $pw:ident, $pi:ident),
         radial: ($rn:ident, $rs:ident, $rp:ident, $rw:ident, $ri:ident),
+        radial_single: $rns:ident,
         cone: ($cn:ident, $cs:ident, $cp:ident, $cw:ident, $ci:ident)
     ) => {
         /// A direction or point (x, y, z).
@@ -281,6 +282,22 @@ macro_rules! precision {
             $rn, $rs, $rp, $rw, $ri);
         precision!(@sampler $t, $vec3, $cap, $cone, ConeSampler, ConeSampler::new,
             $cn, $cs, $cp, $cw, $ci);
+
+        /// The radial map of a cap set up for one or a few samples
+        /// (`RadialMap::for_single_sample`: the same map as the radial
+        /// `_new`, without the lune's set-up evaluations); sampled, inverted
+        /// and weighted by the radial functions.
+        ///
+        /// # Safety
+        /// The crate's pointer contract (see the crate documentation).
+        #[no_mangle]
+        pub unsafe extern "C" fn $rns(cap: *const $cap, out: *mut $radial) -> i32 {
+            // SAFETY: the crate's contract (see the crate documentation).
+            match unsafe { load::<Cap<$t>, $cap>(cap) } {
+                Some(c) => store(out, RadialMap::for_single_sample(*c)),
+                None => PROJCAP_ERROR_NULL,
+            }
+        }
     };
     (@sampler $t:ty, $vec3:ident, $cap:ident, $store:ident, $ty:ident, $new:path,
         $n:ident, $s:ident, $p:ident, $w:ident, $i:ident) => {
@@ -375,6 +392,7 @@ precision!(
         projcap_parallel_weight_f, projcap_parallel_invert_f),
     radial: (projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_pdf_f,
         projcap_radial_weight_f, projcap_radial_invert_f),
+    radial_single: projcap_radial_new_single_f,
     cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_pdf_f,
         projcap_cone_weight_f, projcap_cone_invert_f)
 );
@@ -389,6 +407,7 @@ precision!(
         projcap_parallel_weight_d, projcap_parallel_invert_d),
     radial: (projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_pdf_d,
         projcap_radial_weight_d, projcap_radial_invert_d),
+    radial_single: projcap_radial_new_single_d,
     cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_pdf_d,
         projcap_cone_weight_d, projcap_cone_invert_d)
 );
@@ -522,7 +541,7 @@ mod header {
         let mut rust: BTreeSet<String> = BTreeSet::new();
         macro_rules! both {
             ($t:ty, $v:ty, $fr:ty, $cap:ty, $par:ty, $rad:ty, $cone:ty,
-             $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident,
+             $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident, $rns:ident,
              $($n:ident, $s:ident, $p:ident, $w:ident, $i:ident, $st:ty);*) => {
                 rust.extend(rust_side!(
                     $fa: F3<$t, $t, *mut $cap, i32>,
@@ -530,6 +549,7 @@ mod header {
                     $fd: F5<$v, $v, $t, *mut $cap, *mut $fr, i32>,
                     $ar: F1<*const $cap, $t>,
                     $tw: F2<*const $fr, $v, $v>,
+                    $rns: F2<*const $cap, *mut $rad, i32>,
                 ));
                 $(rust.extend(rust_side!(
                     $n: F2<*const $cap, *mut $st, i32>,
@@ -544,6 +564,7 @@ mod header {
             projcap_radial_f, projcap_cone_f,
             projcap_cap_from_angles_f, projcap_cap_from_sphere_f, projcap_cap_from_distant_f,
             projcap_cap_projected_solid_angle_f, projcap_frame_to_world_f,
+            projcap_radial_new_single_f,
             projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_pdf_f,
             projcap_parallel_weight_f, projcap_parallel_invert_f, projcap_parallel_f;
             projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_pdf_f,
@@ -554,6 +575,7 @@ mod header {
             projcap_radial_d, projcap_cone_d,
             projcap_cap_from_angles_d, projcap_cap_from_sphere_d, projcap_cap_from_distant_d,
             projcap_cap_projected_solid_angle_d, projcap_frame_to_world_d,
+            projcap_radial_new_single_d,
             projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_pdf_d,
             projcap_parallel_weight_d, projcap_parallel_invert_d, projcap_parallel_d;
             projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_pdf_d,
@@ -561,7 +583,7 @@ mod header {
             projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_pdf_d,
             projcap_cone_weight_d, projcap_cone_invert_d, projcap_cone_d);
         let header = header_prototypes();
-        assert_eq!(rust.len(), 40);
+        assert_eq!(rust.len(), 42);
         let missing: Vec<_> = rust.difference(&header).collect();
         let extra: Vec<_> = header.difference(&rust).collect();
         assert!(

@@ -47,6 +47,8 @@ static double dist(double ax, double ay, double az, double bx, double by, double
 static int rows = 0, f64_skipped = 0;
 static double worst_f = 0, worst_d = 0, worst_st_f = 0, worst_st_d = 0;
 
+/* radial: 0 the parallel map, 1 the radial map (_new), 2 the radial map set
+ * up for one sample (_new_single). */
 static void sample_row(int radial, double alpha, double beta, double s, double t,
                        double x, double y, double z) {
     /* f64: the table's inputs are f32 values, and f32's rounded pi/2 is
@@ -55,7 +57,7 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     projcap_cap_d cap_d;
     int rc = projcap_cap_from_angles_d(alpha, beta, &cap_d);
     if (rc == PROJCAP_ERROR_ELEVATION && fabs(beta) > 1.5707963267948966) {
-        f64_skipped++;
+        if (radial != 2) f64_skipped++;
         goto single;
     }
     CHECK(rc == PROJCAP_OK, "cap_d %g %g", alpha, beta);
@@ -64,7 +66,8 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     int r;
     if (radial) {
         projcap_radial_d m;
-        CHECK(projcap_radial_new_d(&cap_d, &m) == PROJCAP_OK, "radial_new_d");
+        CHECK((radial == 2 ? projcap_radial_new_single_d(&cap_d, &m)
+                           : projcap_radial_new_d(&cap_d, &m)) == PROJCAP_OK, "radial_new_d");
         r = projcap_radial_sample_d(&m, s, t, &d);
         CHECK(r == PROJCAP_OK, "radial_sample_d %d", r);
         CHECK(projcap_radial_invert_d(&m, d, st_d) == PROJCAP_OK, "radial_invert_d");
@@ -94,7 +97,8 @@ single:;
     float st_f[2];
     if (radial) {
         projcap_radial_f m;
-        CHECK(projcap_radial_new_f(&cap_f, &m) == PROJCAP_OK, "radial_new_f");
+        CHECK((radial == 2 ? projcap_radial_new_single_f(&cap_f, &m)
+                           : projcap_radial_new_f(&cap_f, &m)) == PROJCAP_OK, "radial_new_f");
         CHECK(projcap_radial_sample_f(&m, (float)s, (float)t, &v) == PROJCAP_OK, "radial_sample_f");
         CHECK(projcap_radial_invert_f(&m, v, st_f) == PROJCAP_OK, "radial_invert_f");
     } else {
@@ -109,7 +113,7 @@ single:;
           radial ? "radial" : "parallel", alpha, beta, s, t, e);
     double est_f = fmax(fabs(st_f[0] - (float)s), fabs(st_f[1] - (float)t));
     if (est_f > worst_st_f) worst_st_f = est_f;
-    rows++;
+    if (radial != 2) rows++;
 }
 
 static void error_codes(void) {
@@ -168,7 +172,10 @@ int main(int argc, char **argv) {
             CHECK(0, "unreadable row: %s", line);
             continue;
         }
-        sample_row(strcmp(map, "radial") == 0, a, b, s, t, x, y, z);
+        int radial = strcmp(map, "radial") == 0;
+        sample_row(radial, a, b, s, t, x, y, z);
+        /* The radial rows again, with the one-sample set-up. */
+        if (radial) sample_row(2, a, b, s, t, x, y, z);
     }
     fclose(f);
     error_codes();

@@ -4,9 +4,9 @@
 //! Per-sample cost amortises the per-cap set-up over 16 samples per cap:
 //! ns_per_sample = (set-up + 16 samples) / 16. A path tracer draws one sample
 //! per shading point, so the cost of a cap with a single sample (set-up and
-//! one sample, timed as such) is measured too, with the set-up a renderer
-//! would choose for it: `RadialMap::for_single_sample` for the radial map
-//! (the parallel map and the cone have one set-up). Each figure is the minimum
+//! one sample, timed as such) is measured too. The radial map is measured
+//! with each of its set-ups (`RadialMap::new` and
+//! `RadialMap::for_single_sample`), each a record of its own. Each figure is the minimum
 //! over several rounds of a loop over a fixed set of caps and sample points.
 
 use crate::query::MapKind;
@@ -36,10 +36,29 @@ impl Caps {
     }
 }
 
+/// How a sampler is set up for a cap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetUp {
+    /// `new` (the cone: `from_angles`): for any number of samples a cap.
+    New,
+    /// `RadialMap::for_single_sample`: for one or a few samples a cap.
+    SingleSample,
+}
+
+impl SetUp {
+    pub fn name(self) -> &'static str {
+        match self {
+            SetUp::New => "new",
+            SetUp::SingleSample => "for_single_sample",
+        }
+    }
+}
+
 /// One measurement.
 #[derive(Clone, Debug)]
 pub struct Record {
     pub sampler: MapKind,
+    pub set_up: SetUp,
     pub precision: &'static str,
     pub caps: Caps,
     pub ns_per_sample: f64,
@@ -62,18 +81,16 @@ impl Record {
             "ratio_to_cone": self.ratio_to_cone,
             "ns_one_sample": self.ns_one_sample,
             "ratio_one_sample": self.ratio_one_sample,
-            "one_sample_set_up": one_sample_set_up(self.sampler),
+            "set_up": self.set_up.name(),
         })
     }
 }
 
-/// The constructor `ns_one_sample` times: the one a renderer would choose
-/// for one sample of a cap.
-pub fn one_sample_set_up(k: MapKind) -> &'static str {
-    match k {
-        MapKind::Radial => "RadialMap::for_single_sample",
-        MapKind::Parallel => "ParallelMap::new",
-        MapKind::Cone => "ConeSampler::from_angles",
+/// The sampler's name with its set-up where that is not `new`.
+pub fn mode_name(k: MapKind, set_up: SetUp) -> String {
+    match set_up {
+        SetUp::New => sampler_name(k).to_string(),
+        SetUp::SingleSample => format!("{} (one-sample set-up)", sampler_name(k)),
     }
 }
 
@@ -109,6 +126,7 @@ pub fn caps(dist: Caps, n: usize, seed: u64) -> Vec<(f64, f64)> {
 /// work is the sampler's.
 fn time_kind<T: Scalar>(
     kind: MapKind,
+    set_up: SetUp,
     caps: &[(T, T)],
     points: &[[T; 2]],
     rounds: usize,
@@ -117,8 +135,8 @@ fn time_kind<T: Scalar>(
     let mut best_setup = f64::INFINITY;
     let mut best_one = f64::INFINITY;
     for _ in 0..rounds {
-        best_one = best_one.min(time_caps::<T, 1>(kind, caps, points));
-        best_total = best_total.min(time_caps::<T, SAMPLES_PER_CAP>(kind, caps, points));
+        best_one = best_one.min(time_caps::<T, 1>(kind, set_up, caps, points));
+        best_total = best_total.min(time_caps::<T, SAMPLES_PER_CAP>(kind, set_up, caps, points));
 
         let start = Instant::now();
         for &(a, b) in caps {
@@ -128,6 +146,11 @@ fn time_kind<T: Scalar>(
                 }
                 MapKind::Parallel => {
                     black_box(ParallelMap::new(
+                        Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
+                    ));
+                }
+                MapKind::Radial if set_up == SetUp::SingleSample => {
+                    black_box(RadialMap::for_single_sample(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
                     ));
                 }
@@ -154,6 +177,7 @@ fn time_kind<T: Scalar>(
 /// 16 samples a cap un-unrolled: 7 → 13–18 ns a sample).
 fn time_caps<T: Scalar, const PER_CAP: usize>(
     kind: MapKind,
+    set_up: SetUp,
     caps: &[(T, T)],
     points: &[[T; 2]],
 ) -> f64 {
@@ -168,8 +192,7 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
                 &ParallelMap::new(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
-            // One sample a cap: the radial map's set-up for that case.
-            MapKind::Radial if PER_CAP == 1 => run_samples(
+            MapKind::Radial if set_up == SetUp::SingleSample => run_samples(
                 &RadialMap::for_single_sample(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
@@ -203,7 +226,12 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
         let c = caps(caps_kind, n, 7);
         for precision in ["f32", "f64"] {
             let mut recs = Vec::new();
-            for kind in [MapKind::Cone, MapKind::Parallel, MapKind::Radial] {
+            for (kind, set_up) in [
+                (MapKind::Cone, SetUp::New),
+                (MapKind::Parallel, SetUp::New),
+                (MapKind::Radial, SetUp::New),
+                (MapKind::Radial, SetUp::SingleSample),
+            ] {
                 let (per_sample, setup, one) = if precision == "f32" {
                     let c32: Vec<(f32, f32)> =
                         c.iter().map(|&(a, b)| (a as f32, b as f32)).collect();
@@ -211,17 +239,18 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
                         .iter()
                         .map(|p| [p[0] as f32, p[1] as f32])
                         .collect();
-                    time_kind(kind, &c32, &p32, rounds)
+                    time_kind(kind, set_up, &c32, &p32, rounds)
                 } else {
-                    time_kind(kind, &c, &points64, rounds)
+                    time_kind(kind, set_up, &c, &points64, rounds)
                 };
                 progress();
-                recs.push((kind, per_sample, setup, one));
+                recs.push((kind, set_up, per_sample, setup, one));
             }
-            let (cone, cone_one) = (recs[0].1, recs[0].3);
-            for (kind, per_sample, setup, one) in recs {
+            let (cone, cone_one) = (recs[0].2, recs[0].4);
+            for (kind, set_up, per_sample, setup, one) in recs {
                 out.push(Record {
                     sampler: kind,
+                    set_up,
                     precision,
                     caps: caps_kind,
                     ns_per_sample: per_sample,
@@ -248,13 +277,13 @@ pub fn run(args: &[String]) -> Result<(), String> {
         );
     } else {
         println!(
-            "{:<9} {:<4} {:<8} {:>12} {:>10} {:>8} {:>12} {:>8}",
+            "{:<32} {:<4} {:<8} {:>12} {:>10} {:>8} {:>12} {:>8}",
             "sampler", "prec", "caps", "ns/sample", "ns setup", "× cone", "ns 1/cap", "× cone"
         );
         for r in &recs {
             println!(
-                "{:<9} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2} {:>12.1} {:>8.2}",
-                sampler_name(r.sampler),
+                "{:<32} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2} {:>12.1} {:>8.2}",
+                mode_name(r.sampler, r.set_up),
                 r.precision,
                 r.caps.name(),
                 r.ns_per_sample,

@@ -10,7 +10,7 @@ pub mod svg;
 mod tradeoff;
 mod warp;
 
-use crate::bench::{self, sampler_name, Record};
+use crate::bench::{self, mode_name, sampler_name, Record};
 use crate::query::MapKind;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
@@ -150,7 +150,7 @@ fn speed_charts(records: &[Record]) -> Vec<(String, String)> {
                     MapKind::Radial => svg::PALETTE[1],
                 };
                 (
-                    format!("{} {}", sampler_name(r.sampler), r.precision),
+                    format!("{} {}", mode_name(r.sampler, r.set_up), r.precision),
                     r.ratio_to_cone,
                     colour,
                 )
@@ -169,11 +169,13 @@ fn speed_charts(records: &[Record]) -> Vec<(String, String)> {
 /// The firmware sentence of the answer: the f32 map cheaper at one sample
 /// per cap in this run, with its accuracy and the FastF32 trade.
 fn firmware_answer(records: &[Record], stab: &Value, trade: &Value) -> String {
+    // The map's cheaper set-up for one sample.
     let ratio = |kind: MapKind, caps: &str| {
         records
             .iter()
-            .find(|r| r.sampler == kind && r.precision == "f32" && r.caps.name() == caps)
-            .map_or(f64::NAN, |r| r.ratio_one_sample)
+            .filter(|r| r.sampler == kind && r.precision == "f32" && r.caps.name() == caps)
+            .map(|r| r.ratio_one_sample)
+            .fold(f64::NAN, f64::min)
     };
     let score = |kind: MapKind| (ratio(kind, "mixed") * ratio(kind, "partial")).sqrt();
     let (best, other) = if score(MapKind::Radial) < score(MapKind::Parallel) {
@@ -258,12 +260,12 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     h.push_str("</ul><p class=note>Each figure is from this run: the renders of section 4 (shadow rays modelled at 300 ns), the speed and accuracy of sections 1 and 2.</p>");
 
     // Speed.
-    h.push_str("<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run; and a cap with one sample (set-up and one sample, as a path tracer draws them), timed as such, with the set-up made for it (the radial map's <code>RadialMap::for_single_sample</code>). Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
+    h.push_str("<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run; and a cap with one sample (set-up and one sample, as a path tracer draws them), timed as such, and the radial map with each of its set-ups (<code>RadialMap::new</code>, and <code>RadialMap::for_single_sample</code> for one or a few samples of a cap). Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
     for r in records {
         let _ = write!(
             h,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.1}</td><td>{:.2}</td><td>{:.1}</td><td>{:.2}</td></tr>",
-            sampler_name(r.sampler),
+            mode_name(r.sampler, r.set_up),
             r.precision,
             r.caps.name(),
             r.ns_per_sample,
