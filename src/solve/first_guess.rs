@@ -55,6 +55,21 @@ pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
     [p1, p2, p3, p4, p5]
 }
 
+/// The model of [`cubic_end_guess`] in the form of [`lune_end_model`],
+/// from the slope k alone: p₁ = 3 − k (clamped to [−1, 3]; 0 for a
+/// non-finite k), p₂ = 3p₁ − 3, no higher terms (`lune_end_model`'s
+/// fallback for non-finite end data).
+#[inline]
+pub(crate) fn cubic_end_model<T: Scalar>(k: T) -> [T; 5] {
+    let three = T::from_f64(3.0);
+    let p1 = if k.is_finite() {
+        (three - k).clamp_to(-T::ONE, three)
+    } else {
+        T::ZERO
+    };
+    [p1, three * p1 - three, T::ZERO, T::ZERO, T::ZERO]
+}
+
 /// The first guess v ∈ [0, 1] with g(v) = g for the model of
 /// [`lune_end_model`]: two Newton steps on (1 − v)³ P(v) = 1 − g from the
 /// pure closure's v = 1 − (1 − g)^(1/3), each clamped to [0, 1] and skipped

@@ -971,7 +971,7 @@ fn cone_from_angles_has_the_caps_solid_angle_and_membership() {
 /// knots, the χ series) the whole-lune tip chart, whose samples land on the
 /// same rays within the search's tolerance: judged by the f64 map's inverse,
 /// t within 1e-12 in f64 and, in f32, within the bound of the differential
-/// fuzz target's order (4e-6 beyond 16 ε/sin α; measured: 4.0e-14 and 2.7e-7).
+/// fuzz target's order (4e-6 beyond 16 ε/sin α; measured: 3.5e-14 and 2.7e-7).
 #[test]
 fn the_single_sample_set_up_is_the_same_map() {
     use projcap::RadialPlan;

@@ -155,13 +155,14 @@ fn iterations_are_bounded_f64() {
 }
 
 /// The one-sample set-up's first guess (`RadialMap::for_single_sample`,
-/// the whole-lune tip chart's closure model, §13), returned unrefined at
-/// budget 0: judged by the f64 map's inverse of the guessed direction, t
-/// within 0.15 of the input and 0.02 on the mean over every lune it plans
-/// for, on a grid of caps from α = 10⁻³ to π/2 and jittered (s, t)
-/// (measured: 0.100 and 0.0149), so that a search from it needs a step or
-/// two. A guess from a wrong slope at θ = 0, or none, misses by 0.24 to
-/// 0.44 (measured on those mutants).
+/// the whole-lune tip chart's model, §13), returned unrefined at budget 0
+/// and judged by the f64 map's inverse of the guessed direction, on a grid
+/// of lunes from α = 10⁻³ to π/2 and jittered (s, t): where the model has
+/// its closure and third derivative (|sin β| ≥ sin α/10), t within 0.06 of
+/// the input (measured: 0.043); nearer the horizon, with the slope alone,
+/// within 0.15 (measured: 0.100); 0.017 on the mean (measured: 0.0163;
+/// the closure's reach with 1 + x_e x_l for 1 − x_e x_l reads 0.0180). A
+/// guess from a wrong slope, or none, misses by 0.24 to 0.44.
 #[test]
 fn the_whole_lune_guess_is_close() {
     use projcap::RadialPlan;
@@ -169,26 +170,37 @@ fn the_whole_lune_guess_is_close() {
         max_iterations: 0,
         tolerance_ulps: 4,
     };
-    let (mut worst, mut sum, mut judged) = (0.0f64, 0.0f64, 0);
+    let (mut worst_full, mut worst_slope, mut sum, mut judged) = (0.0f64, 0.0f64, 0.0f64, 0);
     for a in [1e-3, 0.02, 0.1, 0.3, 0.6, 1.0, 1.4, 1.55] {
-        for rel in [-0.999, -0.95, -0.8, -0.6, -0.4, -0.2, -0.05, -0.005] {
+        for rel in [
+            -0.999, -0.95, -0.8, -0.6, -0.4, -0.2, -0.1, -0.05, -0.02, -0.005,
+        ] {
             let cap = Cap::<f64>::from_angles(a, a * rel).unwrap();
             let guess = RadialMap::for_single_sample(cap).with_root_options(options);
             if guess.plan() != RadialPlan::LuneWholeTipChart {
                 continue;
             }
+            let full = (a * rel).sin().abs() >= 0.1 * a.sin();
             let exact = RadialMap::new(cap);
             for u in jittered(8, || 0.5f64) {
                 let d = guess.sample(u).unwrap().direction;
-                let t = exact.invert(d).unwrap()[1];
-                worst = worst.max((t - u[1]).abs());
-                sum += (t - u[1]).abs();
+                let e = (exact.invert(d).unwrap()[1] - u[1]).abs();
+                if full {
+                    worst_full = worst_full.max(e);
+                } else {
+                    worst_slope = worst_slope.max(e);
+                }
+                sum += e;
                 judged += 1;
             }
         }
     }
     let mean = sum / judged as f64;
-    println!("whole-lune guess: worst |Δt| {worst:.2e}, mean {mean:.2e} over {judged}");
+    println!(
+        "whole-lune guess: worst |Δt| {worst_full:.3} (full model), {worst_slope:.3} (slope only), mean {mean:.4} over {judged}"
+    );
     assert!(judged >= 1000, "{judged} samples judged");
-    assert!(worst <= 0.15 && mean <= 0.02, "{worst:e} {mean:e}");
+    assert!(worst_full <= 0.06, "full model: {worst_full:e}");
+    assert!(worst_slope <= 0.15, "slope only: {worst_slope:e}");
+    assert!(mean <= 0.017, "mean {mean:e}");
 }

@@ -128,7 +128,7 @@ impl Light {
 
 /// A sampler built for a light seen from a shading point, as a renderer
 /// builds it for `samples` samples of it: the maps through [`Cap`] (the
-/// radial map with its one-sample set-up below four samples, where that is
+/// radial map with its one-sample set-up below eight samples, where that is
 /// the cheaper), the cone through its own constructors (which skip the
 /// projected geometry it does not use).
 trait FromLight: Sampler<f32> + Sized {
@@ -144,7 +144,7 @@ impl FromLight for ParallelMap<f32> {
 impl FromLight for RadialMap<f32> {
     fn from_light(light: &Light, p: V, n: V, samples: usize) -> Option<(Self, Frame<f32>)> {
         light.cap(p, n).map(|(c, f)| {
-            let map = if samples < 4 {
+            let map = if samples < 8 {
                 RadialMap::for_single_sample(c)
             } else {
                 RadialMap::new(c)

@@ -21,8 +21,8 @@ use crate::geometry::Vec3;
 use crate::geometry::{Cap, LuneMethod, Visibility};
 use crate::scalar::is_f32_class;
 use crate::solve::{
-    cubic_end_guess, lune_end_guess, lune_end_model, odd_quintic_guess, odd_quintic_model,
-    rotate_small, solve_monotone_to_floor, RootOptions,
+    cubic_end_guess, cubic_end_model, lune_end_guess, lune_end_model, odd_quintic_guess,
+    odd_quintic_model, rotate_small, solve_monotone_to_floor, RootOptions,
 };
 use crate::special::{
     asin_minus_x, integrate_4, sin_cos_quadrant_f32, sin_cos_quarter_turns, x_minus_sin,
@@ -295,24 +295,27 @@ impl<T: Scalar> RadialMap<T> {
             });
             return;
         }
+        // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0 (§5, §6), with
+        // (r_C²)'' = 2 x_e (1 − x_e)² and (r_E²)'' = 2 a_x² cos²β:
+        // x_e (1 − x_e)² − a_x² cos²β = x_e w₀ (1 − x_e + a_x)
+        // − a_x² cos β P²/(cos α + cos β), w₀ = 1 − x_e − a_x.
+        let third = || {
+            let (_, cb) = cap.sin_cos_beta();
+            let ax = e.semi_x;
+            e.centre_x * gap * (one_minus_xe + ax) - ax * ax * cb * (p * p) / (ca + cb)
+        };
         if SINGLE {
+            let chart = self.set_up_whole_tip_chart(half_f, density_at_0, third());
             self.plan = Plan::Lune(LunePlan {
                 tangency,
-                chart: LuneChart::WholeTip(self.set_up_whole_tip_chart(half_f, density_at_0)),
+                chart: LuneChart::WholeTip(chart),
             });
             return;
         }
         let (a, d_quarter, _) = self.lune_part_eval(self.ray(quarter));
         let mut theta_model = [T::ZERO; 4];
         if a > T::ZERO {
-            // A_r‴(0) = ½ (r_C² − r_E²)'' at θ = 0 (§5, §6), with
-            // (r_C²)'' = 2 x_e (1 − x_e)² and (r_E²)'' = 2 a_x² cos²β:
-            // x_e (1 − x_e)² − a_x² cos²β = x_e w₀ (1 − x_e + a_x)
-            // − a_x² cos β P²/(cos α + cos β), w₀ = 1 − x_e − a_x.
-            let (_, cb) = cap.sin_cos_beta();
-            let ax = e.semi_x;
-            let p2 = p * p;
-            let d3 = e.centre_x * gap * (one_minus_xe + ax) - ax * ax * cb * p2 / (ca + cb);
+            let d3 = third();
             let inv = quarter / a;
             theta_model = odd_quintic_model(
                 density_at_0 * inv,
@@ -668,6 +671,68 @@ mod tests {
                 _ => None,
             }
         }
+    }
+
+    /// The one-sample set-up's whole-lune model (§13) against the lune's
+    /// own end data, measured on the sector in f64 (`tip_eval`, an
+    /// evaluation the model never sees): its slope at Θ = 0 (the density
+    /// there), its third derivative (Richardson on A(h) − A'(0) h at
+    /// h = 0.02 and 0.01 of Θ_l) and its closure at the tip (Richardson on
+    /// (A_max − A)/x³ at x = 2e-3 and 1e-3 of Θ_l), each normalised as the
+    /// model is. Where the model keeps all three (|sin β| ≥ sin α/10): the
+    /// slope within 1e-9, g₃ within 1e-5 and the closure within 2 %
+    /// (measured: 5.0e-16, 4.4e-7, 1.1e-2; the closure's is the differences'
+    /// truncation, below 0.8 % at x = 1e-4 of Θ_l where rounding allows).
+    #[test]
+    fn whole_tip_model_has_the_lunes_end_data() {
+        let mut worst = [0.0f64; 3];
+        for a in [1e-3, 0.05, 0.3, 0.8, 1.3, 1.55] {
+            for rel in [-0.95, -0.8, -0.5, -0.3, -0.15] {
+                let m = RadialMap::for_single_sample(Cap::from_angles(a, a * rel).unwrap());
+                let Plan::Lune(LunePlan {
+                    chart: LuneChart::WholeTip(w),
+                    ..
+                }) = m.plan
+                else {
+                    continue;
+                };
+                let total = m.cap.projected_solid_angle() * 0.5;
+                let width = w.width;
+                let area = |theta: f64| m.tip_eval(&w.frame, width - theta).0 .0;
+                let [p1, p2, p3, ..] = w.model;
+                let model_k = 3.0 - p1;
+                let model_g3 = 6.0 * (3.0 * (p2 - p1) + 1.0 - p3);
+                let model_c = 1.0 + w.model.iter().sum::<f64>();
+                let d0 = m.tip_eval(&w.frame, width).0 .1;
+                let k = d0 * width / total;
+                let third = |h: f64| 6.0 * (area(h) - d0 * h) / (h * h * h);
+                let (h1, h2) = (0.02 * width, 0.01 * width);
+                let g3 = (4.0 * third(h2) - third(h1)) / 3.0 * width.powi(3) / total;
+                let rest = |x: f64| (total - m.tip_eval(&w.frame, x).0 .0) / (x * x * x);
+                let (x1, x2) = (2e-3 * width, 1e-3 * width);
+                let c = (2.0 * rest(x2) - rest(x1)) * width.powi(3) / total;
+                let e = [
+                    (model_k - k).abs() / k.abs(),
+                    (model_g3 - g3).abs() / g3.abs(),
+                    (model_c - c).abs() / c.abs(),
+                ];
+                for (w, e) in worst.iter_mut().zip(e) {
+                    *w = w.max(e);
+                }
+                assert!(
+                    e[0] <= 1e-9 && e[1] <= 1e-5 && e[2] <= 0.02,
+                    "α={a} β={}: k {model_k} {k}, g3 {model_g3} {g3}, C {model_c} {c}",
+                    a * rel
+                );
+            }
+        }
+        extern crate std;
+        std::println!(
+            "whole-lune model against the lune: {:.2e} {:.2e} {:.2e}",
+            worst[0],
+            worst[1],
+            worst[2]
+        );
     }
 
     /// Ellipse + lune: the sector as a function of the circle point's polar

@@ -144,16 +144,18 @@ impl<T: Scalar> RadialMap<T> {
     }
 
     /// The first guess of x = Θ_l − Θ over the whole lune (a lune set up
-    /// for one sample, §13): the closure model in v = Θ/Θ_l
-    /// ([`cubic_end_guess`]), `total` the lune part's area.
-    #[inline]
+    /// for one sample, §13): the model of `set_up_whole_tip_chart` in
+    /// v = Θ/Θ_l ([`lune_end_guess`]), `total` the lune part's area. Out of
+    /// line: inlined, its copy of the model's inverse beside the parallel
+    /// map's moved that map's Cortex-M4F counts (0.2–0.6 %).
+    #[inline(never)]
     pub(super) fn whole_tip_guess(&self, chart: &WholeTipChart<T>, total: T, target: T) -> T {
         let frac = if total > T::ZERO {
             (target / total).clamp01()
         } else {
             T::ZERO
         };
-        chart.width * (T::ONE - cubic_end_guess(frac, chart.shape))
+        chart.width * (T::ONE - lune_end_guess(frac, chart.model))
     }
 
     /// The bounded search of §6 in the tip chart's x ∈ [0, width] for the
@@ -203,25 +205,57 @@ impl<T: Scalar> RadialMap<T> {
     }
 
     /// The whole-lune tip chart of a single sample's set-up (§13): the
-    /// frame, Θ_l, and the closure model's shape a = 3 − k, k the slope
-    /// dA/dΘ at Θ = 0 (A_r'(0)/κ: dθ/dΘ = 1/κ there) times Θ_l over the
-    /// lune part's area `total`, as in the θ chart. No evaluation.
-    pub(super) fn set_up_whole_tip_chart(&self, total: T, density_at_0: T) -> WholeTipChart<T> {
+    /// frame, Θ_l, and the model of [`lune_end_model`] in v = Θ/Θ_l from
+    /// closed forms (no evaluation), `total` being the lune part's area
+    /// A_max, `d0` = A_r'(0) and `d3` = A_r‴(0) in θ:
+    ///
+    /// - the slope k = A'(0) Θ_l/A_max, A'(0) = d₀/κ (dθ/dΘ = 1/κ at 0);
+    /// - g₃ = A‴(0) Θ_l³/A_max with A‴(0) = [2 d₀ (κ² − 1) + d₃]/κ³, from
+    ///   θ = Θ/κ + Θ³ (κ² − 1)/(3κ³) + O(Θ⁵) (tan Θ = κ tan θ);
+    /// - the closure C = c Θ_l³/A_max of A_max − A ≈ c x³ at the tip: the
+    ///   cusp between circle and ellipse holds Δκ d³/6 beyond a cut at
+    ///   distance d from the tip along its tangent. The parallel map's
+    ///   closure (§4: |sin β| P²/6 in φ, y_l − y ≈ cos α |sin β|/cos β ·
+    ///   (φ_u − φ), the tangent at the angle whose sine is cos α/cos β from
+    ///   the horizontal) gives Δκ/6 = P²/(6 sin²β); a ray at x from the
+    ///   tip cuts the tangent at d = |ET| θ'_l x/cos(θ_l − ψ_l), with θ'_l =
+    ///   κ/n² at Θ_l, E the ellipse centre, T the tip, ψ_l its polar angle:
+    ///   |ET|/cos(θ_l − ψ_l) = |ET|²/(1 − x_e x_l), |ET|² = (cos²α sin⁴β +
+    ///   P²)/cos²β, x_l = cos α/cos β (x_e < 0: no cancellation).
+    pub(super) fn set_up_whole_tip_chart(&self, total: T, d0: T, d3: T) -> WholeTipChart<T> {
         let (frame, width) = match self.tip_frame() {
             Some(frame) => (frame, frame.sin_cos.0.atan2(frame.sin_cos.1)),
             None => (self.degenerate_tip_frame(), T::ZERO),
         };
-        let three = T::from_f64(3.0);
-        let k = density_at_0 * width / (frame.kappa * total);
-        let shape = if k.is_finite() {
-            (three - k).clamp_to(-T::ONE, three)
+        let cap = &self.cap;
+        let (_, ca) = cap.sin_cos_alpha();
+        let (sb, cb) = cap.sin_cos_beta();
+        let p = cap.tangency_p();
+        let kappa = frame.kappa;
+        let (sl, cl) = frame.sin_cos;
+        let inv = T::ONE / total;
+        let w3 = width * width * width;
+        let k3 = kappa * kappa * kappa;
+        let k = d0 * width / kappa * inv;
+        let g3 = (T::TWO * d0 * (kappa - T::ONE) * (kappa + T::ONE) + d3) / k3 * w3 * inv;
+        let theta_slope = kappa / (kappa * cl * (kappa * cl) + sl * sl);
+        let et2 = (ca * sb * sb * (ca * sb * sb) + p * p) / (cb * cb);
+        let xl = ca / cb;
+        let reach = theta_slope * et2 / (T::ONE - cap.ellipse().centre_x * xl);
+        let closure = p * p / (T::from_f64(6.0) * sb * sb) * (reach * reach * reach) * w3 * inv;
+        // Near the horizon (|sin β| < sin α/10) the cusp's asymptote holds
+        // only very near the tip (its coefficient grows like 1/sin²β): there
+        // the slope alone ([`cubic_end_guess`]'s model) guesses better
+        // (measured: within 0.10 of t against 0.31).
+        let model = if sb.abs() >= T::from_f64(0.1) * cap.sin_cos_alpha().0 {
+            lune_end_model(k, g3, closure)
         } else {
-            T::ZERO
+            cubic_end_model(k)
         };
         WholeTipChart {
             frame,
             width,
-            shape,
+            model,
         }
     }
 }
@@ -233,8 +267,8 @@ pub(super) struct WholeTipChart<T> {
     pub(super) frame: TipFrame<T>,
     /// Θ_l: x = Θ_l − Θ runs from the tip (0) to the ray θ = 0.
     pub(super) width: T,
-    /// The closure model's a ([`cubic_end_guess`]).
-    pub(super) shape: T,
+    /// The first guess's model in v = Θ/Θ_l ([`lune_end_model`]).
+    pub(super) model: [T; 5],
 }
 
 /// Where [`TipKnots::place`] cuts the interval at the tip (0, x₁): at
