@@ -1,7 +1,9 @@
 //! The speed–accuracy trade-off of the root finder: each map sampled with a
 //! smaller iteration budget or a looser tolerance (`RootOptions`, opt-in),
-//! timed on the mixed cap distribution in f32 and judged by the exact inverse
-//! map (f64) at the returned direction.
+//! with the radial map's one-sample set-up (`RadialMap::for_single_sample`)
+//! and with the `FastF32` scalar, timed on the mixed cap distribution in f32
+//! at 16 samples a cap and at one, and judged by the exact inverse map (f64)
+//! at the returned direction.
 
 use super::svg;
 use crate::bench::{caps, Caps, Rng, SAMPLES_PER_CAP};
@@ -37,15 +39,31 @@ fn settings() -> Vec<(String, RootOptions)> {
     v
 }
 
+/// The sampler of a mode: "parallel", "radial", or "radial-single" (the
+/// radial map's one-sample set-up).
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
-    if map == "parallel" {
-        Box::new(ParallelMap::new(cap).with_root_options(o))
-    } else {
-        Box::new(RadialMap::new(cap).with_root_options(o))
+    match map {
+        "parallel" => Box::new(ParallelMap::new(cap).with_root_options(o)),
+        "radial-single" => Box::new(RadialMap::for_single_sample(cap).with_root_options(o)),
+        _ => Box::new(RadialMap::new(cap).with_root_options(o)),
     }
 }
 
-fn time_ns<T: Scalar>(
+/// ns a sample at 16 samples a cap and at one (set-up included).
+fn time_both<T: Scalar>(
+    map: &str,
+    o: RootOptions,
+    capset: &[(T, T)],
+    pts: &[[T; 2]],
+    rounds: usize,
+) -> (f64, f64) {
+    (
+        time_ns::<T, SAMPLES_PER_CAP>(map, o, capset, pts, rounds),
+        time_ns::<T, 1>(map, o, capset, pts, rounds),
+    )
+}
+
+fn time_ns<T: Scalar, const PER_CAP: usize>(
     map: &str,
     o: RootOptions,
     capset: &[(T, T)],
@@ -58,27 +76,31 @@ fn time_ns<T: Scalar>(
         let mut acc = T::ZERO;
         for (i, &(a, b)) in capset.iter().enumerate() {
             let cap = Cap::from_angles(a, b).expect("valid");
-            let p = &pts[(i * SAMPLES_PER_CAP) % pts.len()..][..SAMPLES_PER_CAP];
-            if map == "parallel" {
-                let m = ParallelMap::new(cap).with_root_options(o);
-                for &u in p {
-                    if let Some(s) = m.sample(black_box(u)) {
-                        acc += s.direction.z;
-                    }
+            let p = &pts[(i * PER_CAP) % pts.len()..][..PER_CAP];
+            match map {
+                "parallel" => acc += run_samples(&ParallelMap::new(cap).with_root_options(o), p),
+                "radial-single" => {
+                    acc += run_samples(&RadialMap::for_single_sample(cap).with_root_options(o), p)
                 }
-            } else {
-                let m = RadialMap::new(cap).with_root_options(o);
-                for &u in p {
-                    if let Some(s) = m.sample(black_box(u)) {
-                        acc += s.direction.z;
-                    }
-                }
+                _ => acc += run_samples(&RadialMap::new(cap).with_root_options(o), p),
             }
         }
         black_box(acc);
         best = best.min(start.elapsed().as_secs_f64());
     }
-    best * 1e9 / (capset.len() * SAMPLES_PER_CAP) as f64
+    best * 1e9 / (capset.len() * PER_CAP) as f64
+}
+
+/// The sum of the samples' z (kept from the optimiser), monomorphic.
+#[inline]
+fn run_samples<T: Scalar, S: Sampler<T>>(m: &S, pts: &[[T; 2]]) -> T {
+    let mut acc = T::ZERO;
+    for &u in pts {
+        if let Some(s) = m.sample(black_box(u)) {
+            acc += s.direction.z;
+        }
+    }
+    acc
 }
 
 /// Mean and worst max(|Δs|, |Δt|) of T samples judged by the exact (f64)
@@ -155,23 +177,41 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         .collect();
     let acc_caps = caps(Caps::Mixed, n_acc, 11);
     let mut series = Vec::new();
+    let mut series_one = Vec::new();
     let mut rows = Vec::new();
+    let mut row = |map: &str,
+                   scalar: &str,
+                   label: &str,
+                   o: RootOptions,
+                   (ns, ns_one): (f64, f64),
+                   (mean, worst, f_worst, outside): (f64, f64, f64, usize)| {
+        rows.push(json!({"map": map, "scalar": scalar, "setting": label, "max_iterations": o.max_iterations.min(48), "tolerance_ulps": o.tolerance_ulps,
+                         "ns_per_sample": ns, "ns_one_sample": ns_one, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
+    };
+    let mut point = |name: String, colour: &'static str, points: Vec<(f64, f64, f64)>| {
+        series.push(svg::Series {
+            name: name.clone(),
+            points: points.iter().map(|p| (p.0, p.2)).collect(),
+            colour,
+            dashed: false,
+        });
+        series_one.push(svg::Series {
+            name,
+            points: points.iter().map(|p| (p.1, p.2)).collect(),
+            colour,
+            dashed: false,
+        });
+    };
     for (k, map) in ["parallel", "radial"].iter().enumerate() {
         let mut points = Vec::new();
         for (label, o) in settings() {
-            let ns = time_ns(map, o, &capset, &pts, rounds);
-            let (mean, worst, f_worst, outside) = accuracy::<f32>(map, o, &acc_caps);
+            let ns = time_both(map, o, &capset, &pts, rounds);
+            let acc = accuracy::<f32>(map, o, &acc_caps);
             tick();
-            points.push((ns, mean.max(1e-12)));
-            rows.push(json!({"map": map, "scalar": "f32", "setting": label, "max_iterations": o.max_iterations.min(48), "tolerance_ulps": o.tolerance_ulps,
-                             "ns_per_sample": ns, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
+            points.push((ns.0, ns.1, acc.0.max(1e-12)));
+            row(map, "f32", &label, o, ns, acc);
         }
-        series.push(svg::Series {
-            name: format!("{map} f32"),
-            points,
-            colour: svg::PALETTE[k],
-            dashed: false,
-        });
+        point(format!("{map} f32"), svg::PALETTE[k], points);
         // The micromath scalar, exact root-finder settings: its own point.
         let cf: Vec<(FastF32, FastF32)> = capset
             .iter()
@@ -179,30 +219,53 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
             .collect();
         let pf: Vec<[FastF32; 2]> = pts.iter().map(|p| [FastF32(p[0]), FastF32(p[1])]).collect();
         let o = RootOptions::default();
-        let ns = time_ns(map, o, &cf, &pf, rounds);
-        let (mean, worst, f_worst, outside) = accuracy::<FastF32>(map, o, &acc_caps);
+        let ns = time_both(map, o, &cf, &pf, rounds);
+        let acc = accuracy::<FastF32>(map, o, &acc_caps);
         tick();
-        series.push(svg::Series {
-            name: format!("{map} f32-micromath"),
-            points: vec![(ns, mean.max(1e-12))],
-            colour: svg::PALETTE[k + 3],
-            dashed: false,
-        });
-        rows.push(json!({"map": map, "scalar": "f32-micromath", "setting": "exact (default)", "max_iterations": 48, "tolerance_ulps": 4,
-                         "ns_per_sample": ns, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
+        point(
+            format!("{map} f32-micromath"),
+            svg::PALETTE[k + 3],
+            vec![(ns.0, ns.1, acc.0.max(1e-12))],
+        );
+        row(map, "f32-micromath", "exact (default)", o, ns, acc);
     }
+    // The radial map's one-sample set-up, exact: its own point.
+    let o = RootOptions::default();
+    let ns = time_both("radial-single", o, &capset, &pts, rounds);
+    let acc = accuracy::<f32>("radial-single", o, &acc_caps);
+    tick();
+    point(
+        "radial f32, one-sample set-up".into(),
+        svg::PALETTE[2],
+        vec![(ns.0, ns.1, acc.0.max(1e-12))],
+    );
+    row("radial", "f32", "one-sample set-up (exact)", o, ns, acc);
     let chart = svg::line_chart(
-        "speed against accuracy, mixed caps (root-finder settings; micromath)",
+        "speed against accuracy, mixed caps, 16 samples a cap (root-finder settings; set-ups; micromath)",
         "ns per sample",
         "mean max(|Δs|, |Δt|)",
         &series,
         true,
         true,
     );
-    (vec![("tradeoff.svg".into(), chart)], Value::Array(rows))
+    let chart_one = svg::line_chart(
+        "speed against accuracy, mixed caps, one sample a cap (set-up and sample)",
+        "ns per cap",
+        "mean max(|Δs|, |Δt|)",
+        &series_one,
+        true,
+        true,
+    );
+    (
+        vec![
+            ("tradeoff.svg".into(), chart),
+            ("tradeoff_one.svg".into(), chart_one),
+        ],
+        Value::Array(rows),
+    )
 }
 
 /// Number of progress ticks of [`run`].
 pub fn ticks() -> u64 {
-    2 * (settings().len() as u64 + 1)
+    2 * (settings().len() as u64 + 1) + 1
 }
