@@ -167,16 +167,18 @@ impl<T: Scalar> RadialMap<T> {
         Self::with_set_up::<false>(cap)
     }
 
-    /// Set-up for one sample of this cap (a path tracer's case): the plan of
-    /// [`RadialMap::new`] without the tables that only pay over many
-    /// samples. A lune beyond θ = π/4 is searched in the tip chart over the
-    /// whole lune from a guess that needs no evaluation
-    /// ([`RadialPlan::LuneWholeTipChart`]), where `new` spends five
-    /// evaluations (the tip chart's knots) or a χ series fit on it. Every
-    /// other plan is `new`'s. Samples are the same map's, within the search's
-    /// tolerance (§6), at about two more evaluations a lune sample.
+    /// Set-up for one or a few samples of this cap (a path tracer's case;
+    /// cheaper than [`RadialMap::new`] below about eight samples): the plan
+    /// of `new` without the tables that only pay over many samples. A lune
+    /// beyond θ = π/4 is searched in the tip chart over the whole lune from a
+    /// guess built from the lune's end data in closed form, with no
+    /// evaluation at set-up ([`RadialPlan::LuneWholeTipChart`], §13), where
+    /// `new` spends five evaluations (the tip chart's knots) or a χ series
+    /// fit on it. Every other plan is `new`'s, and so are its samples, bit
+    /// for bit. On those lunes the samples are the same map's within the
+    /// search's tolerance (§6), at about 0.3 more evaluations a sample.
     ///
-    /// See also [`RadialMap::new`], for n samples of one cap.
+    /// See also [`RadialMap::new`], for many samples of one cap.
     #[inline(always)]
     #[must_use]
     pub fn for_single_sample(cap: Cap<T>) -> Self {
