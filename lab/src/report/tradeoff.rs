@@ -235,7 +235,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
     let acc = accuracy::<f32>("radial-single", o, &acc_caps);
     tick();
     point(
-        "radial f32, one-sample set-up".into(),
+        "radial f32 one-sample".into(),
         svg::PALETTE[2],
         vec![(ns.0, ns.1, acc.0.max(1e-12))],
     );
