@@ -241,7 +241,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
     );
     row("radial", "f32", "one-sample set-up (exact)", o, ns, acc);
     let chart = svg::line_chart(
-        "speed against accuracy, mixed caps, 16 samples a cap (root-finder settings; set-ups; micromath)",
+        "speed against accuracy, mixed caps, 16 samples a cap",
         "ns per sample",
         "mean max(|Δs|, |Δt|)",
         &series,
