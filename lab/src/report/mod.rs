@@ -320,17 +320,19 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
         }
     }
     h.push_str("</table>");
-    h.push_str("<h3>Root finder: speed against accuracy</h3><p class=note>Opt-in <code>RootOptions</code>: an iteration budget (0 = the first guess alone) or a looser tolerance, against the exact default; the radial map's one-sample set-up (<code>RadialMap::for_single_sample</code>, exact); and the opt-in <code>FastF32</code> scalar (f32-only polynomial sin, cos and atan2, micromath beyond their range). Mixed caps, timed at 16 samples a cap (ns a sample, set-up amortised) and at one (ns a cap, set-up and sample); error judged by the exact (f64) inverse map at the returned direction.</p><img src=\"tradeoff.svg\"><img src=\"tradeoff_one.svg\"><table><tr><th>map</th><th>scalar</th><th>setting</th><th>ns/sample</th><th>ns, one sample a cap</th><th>mean error</th><th>worst error</th><th>worst F error</th><th>samples outside cap</th></tr>");
+    h.push_str("<h3>Root finder: speed against accuracy</h3><p class=note>Opt-in <code>RootOptions</code>: an iteration budget (0 = the first guess alone) or a looser tolerance, against the exact default; the radial map's one-sample set-up (<code>RadialMap::for_single_sample</code>, exact); and the opt-in <code>FastF32</code> scalar (f32-only polynomial sin, cos and atan2, micromath beyond their range). Mixed caps, timed at 16 samples a cap (ns a sample, set-up amortised) and at one (ns a cap, set-up and sample), each with its ratio to the cone of the same run in the same scalar; error judged by the exact (f64) inverse map at the returned direction.</p><img src=\"tradeoff.svg\"><img src=\"tradeoff_one.svg\"><table><tr><th>map</th><th>scalar</th><th>setting</th><th>ns/sample</th><th>× cone</th><th>ns, one sample a cap</th><th>× cone</th><th>mean error</th><th>worst error</th><th>worst F error</th><th>samples outside cap</th></tr>");
     if let Some(rows) = trade.as_array() {
         for r in rows {
             let _ = write!(
                 h,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.1}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.2}</td><td>{:.1}</td><td>{:.2}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                 r["map"].as_str().unwrap_or(""),
                 r["scalar"].as_str().unwrap_or(""),
                 r["setting"].as_str().unwrap_or(""),
                 r["ns_per_sample"].as_f64().unwrap_or(0.0),
+                r["ratio_to_cone"].as_f64().unwrap_or(0.0),
                 r["ns_one_sample"].as_f64().unwrap_or(0.0),
+                r["ratio_one_sample"].as_f64().unwrap_or(0.0),
                 e(&r["mean_error"]),
                 e(&r["worst_error"]),
                 e(&r["worst_area_error"]),

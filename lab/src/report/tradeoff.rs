@@ -7,7 +7,9 @@
 
 use super::svg;
 use crate::bench::{caps, Caps, Rng, SAMPLES_PER_CAP};
-use projcap::{Cap, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3};
+use projcap::{
+    Cap, ConeSampler, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
+};
 use serde_json::{json, Value};
 use std::hint::black_box;
 use std::time::Instant;
@@ -75,8 +77,13 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
         let start = Instant::now();
         let mut acc = T::ZERO;
         for (i, &(a, b)) in capset.iter().enumerate() {
-            let cap = Cap::from_angles(a, b).expect("valid");
             let p = &pts[(i * PER_CAP) % pts.len()..][..PER_CAP];
+            if map == "cone" {
+                // The baseline, by its own constructor (as in `bench`).
+                acc += run_samples(&ConeSampler::from_angles(a, b).expect("valid"), p);
+                continue;
+            }
+            let cap = Cap::from_angles(a, b).expect("valid");
             match map {
                 "parallel" => acc += run_samples(&ParallelMap::new(cap).with_root_options(o), p),
                 "radial-single" => {
@@ -179,14 +186,25 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
     let mut series = Vec::new();
     let mut series_one = Vec::new();
     let mut rows = Vec::new();
+    // The cone of the same run, f32 and FastF32, for the ratios.
+    let o = RootOptions::default();
+    let cone = time_both("cone", o, &capset, &pts, rounds);
+    let cf: Vec<(FastF32, FastF32)> = capset
+        .iter()
+        .map(|&(a, b)| (FastF32(a), FastF32(b)))
+        .collect();
+    let pf: Vec<[FastF32; 2]> = pts.iter().map(|p| [FastF32(p[0]), FastF32(p[1])]).collect();
+    let cone_fast = time_both("cone", o, &cf, &pf, rounds);
     let mut row = |map: &str,
                    scalar: &str,
                    label: &str,
                    o: RootOptions,
                    (ns, ns_one): (f64, f64),
                    (mean, worst, f_worst, outside): (f64, f64, f64, usize)| {
+        let (c, c_one) = if scalar == "f32" { cone } else { cone_fast };
         rows.push(json!({"map": map, "scalar": scalar, "setting": label, "max_iterations": o.max_iterations.min(48), "tolerance_ulps": o.tolerance_ulps,
-                         "ns_per_sample": ns, "ns_one_sample": ns_one, "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
+                         "ns_per_sample": ns, "ratio_to_cone": ns / c, "ns_one_sample": ns_one, "ratio_one_sample": ns_one / c_one,
+                         "mean_error": mean, "worst_error": worst, "worst_area_error": f_worst, "outside_cap": outside}));
     };
     let mut point = |name: String, colour: &'static str, points: Vec<(f64, f64, f64)>| {
         series.push(svg::Series {
@@ -213,11 +231,6 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         }
         point(format!("{map} f32"), svg::PALETTE[k], points);
         // The micromath scalar, exact root-finder settings: its own point.
-        let cf: Vec<(FastF32, FastF32)> = capset
-            .iter()
-            .map(|&(a, b)| (FastF32(a), FastF32(b)))
-            .collect();
-        let pf: Vec<[FastF32; 2]> = pts.iter().map(|p| [FastF32(p[0]), FastF32(p[1])]).collect();
         let o = RootOptions::default();
         let ns = time_both(map, o, &cf, &pf, rounds);
         let acc = accuracy::<FastF32>(map, o, &acc_caps);
