@@ -125,6 +125,26 @@ pub unsafe extern "ptx-kernel" fn projcap_radial_f32(
     unsafe { sample_cap(caps, n_caps, n, dirs, pdfs, RadialMap::new) }
 }
 
+/// The radial map in f32 (`FastF32`) set up for few samples a cap
+/// (`RadialMap::for_single_sample`, the cheaper below eight samples: n ≤ 2);
+/// see the module documentation. A kernel of its own: with both set-ups in
+/// one kernel its frame outgrew the local-memory bound of `check-ptx.sh`.
+#[cfg(feature = "f32")]
+///
+/// # Safety
+/// The buffers have the sizes the module documentation states.
+#[no_mangle]
+pub unsafe extern "ptx-kernel" fn projcap_radial_single_f32(
+    caps: *const FastF32,
+    n_caps: u32,
+    n: u32,
+    dirs: *mut FastF32,
+    pdfs: *mut FastF32,
+) {
+    // SAFETY: forwarded contract.
+    unsafe { sample_cap(caps, n_caps, n, dirs, pdfs, RadialMap::for_single_sample) }
+}
+
 /// The parallel map in f64: see the module documentation.
 #[cfg(feature = "f64")]
 ///
