@@ -146,8 +146,9 @@ impl<T: Scalar> RadialMap<T> {
     /// The first guess of x = Θ_l − Θ over the whole lune (a lune set up
     /// for one sample, §13): the model of `set_up_whole_tip_chart` in
     /// v = Θ/Θ_l ([`lune_end_guess`]), `total` the lune part's area. Out of
-    /// line: inlined, its copy of the model's inverse beside the parallel
-    /// map's moved that map's Cortex-M4F counts (0.2–0.6 %).
+    /// line, so that a second inlined copy of the model's inverse does not
+    /// change how the parallel map's is compiled (the performance log,
+    /// session 13).
     #[inline(never)]
     pub(super) fn whole_tip_guess(&self, chart: &WholeTipChart<T>, total: T, target: T) -> T {
         let frac = if total > T::ZERO {
