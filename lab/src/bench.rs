@@ -205,8 +205,9 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
     start.elapsed().as_secs_f64()
 }
 
+/// The sum of the samples' z (kept from the optimiser), monomorphic.
 #[inline]
-fn run_samples<T: Scalar, S: Sampler<T>>(s: &S, pts: &[[T; 2]]) -> T {
+pub fn run_samples<T: Scalar, S: Sampler<T>>(s: &S, pts: &[[T; 2]]) -> T {
     let mut acc = T::ZERO;
     for &u in pts {
         if let Some(smp) = s.sample(black_box(u)) {

@@ -6,7 +6,7 @@
 //! at the returned direction.
 
 use super::svg;
-use crate::bench::{caps, Caps, Rng, SAMPLES_PER_CAP};
+use crate::bench::{caps, run_samples, Caps, Rng, SAMPLES_PER_CAP};
 use projcap::{
     Cap, ConeSampler, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
 };
@@ -96,18 +96,6 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
         best = best.min(start.elapsed().as_secs_f64());
     }
     best * 1e9 / (capset.len() * PER_CAP) as f64
-}
-
-/// The sum of the samples' z (kept from the optimiser), monomorphic.
-#[inline]
-fn run_samples<T: Scalar, S: Sampler<T>>(m: &S, pts: &[[T; 2]]) -> T {
-    let mut acc = T::ZERO;
-    for &u in pts {
-        if let Some(s) = m.sample(black_box(u)) {
-            acc += s.direction.z;
-        }
-    }
-    acc
 }
 
 /// Mean and worst max(|Δs|, |Δt|) of T samples judged by the exact (f64)
