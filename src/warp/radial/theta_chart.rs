@@ -53,7 +53,9 @@ impl<T: Scalar> RadialMap<T> {
     /// slopes at both ends and its third derivative at 0 (from
     /// A ≈ d₀ θ + c θ² through the chart's end). In the
     /// tip chart x is interpolated in the cube root of the remaining area,
-    /// through four set-up knots with their slopes ([`TipKnots`]).
+    /// through four set-up knots with their slopes ([`TipKnots`]); set up
+    /// for one sample, the whole lune is searched in the tip chart from the
+    /// closure model of its end data (`whole_tip_guess`, §13).
     pub(super) fn solve_lune(&self, plan: &LunePlan<T>, target: T) -> (Ray<T>, u32, bool) {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.cap.projected_solid_angle() * T::HALF;
