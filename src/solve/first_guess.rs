@@ -40,15 +40,11 @@ pub(crate) fn cubic_end_guess<T: Scalar>(g: T, a: T) -> T {
 #[inline]
 pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
     let three = T::from_f64(3.0);
-    let p1 = if k.is_finite() {
-        (three - k).clamp_to(-T::ONE, three)
-    } else {
-        T::ZERO
-    };
-    let p2 = three * p1 - three;
+    let slope_only = cubic_end_model(k);
     if !(g3.is_finite() && closure.is_finite()) {
-        return [p1, p2, T::ZERO, T::ZERO, T::ZERO];
+        return slope_only;
     }
+    let [p1, p2, ..] = slope_only;
     let p3 = three * (p2 - p1) + T::ONE - g3 * T::from_f64(1.0 / 6.0);
     let p4 = three * (p3 - p2) + p1;
     let p5 = closure - (T::ONE + p1 + p2 + p3 + p4);
@@ -57,8 +53,8 @@ pub(crate) fn lune_end_model<T: Scalar>(k: T, g3: T, closure: T) -> [T; 5] {
 
 /// The model of [`cubic_end_guess`] in the form of [`lune_end_model`],
 /// from the slope k alone: p₁ = 3 − k (clamped to [−1, 3]; 0 for a
-/// non-finite k), p₂ = 3p₁ − 3, no higher terms (`lune_end_model`'s
-/// fallback for non-finite end data).
+/// non-finite k), p₂ = 3p₁ − 3, no higher terms (also `lune_end_model`'s
+/// first two coefficients, and its fallback for non-finite end data).
 #[inline]
 pub(crate) fn cubic_end_model<T: Scalar>(k: T) -> [T; 5] {
     let three = T::from_f64(3.0);

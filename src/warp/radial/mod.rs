@@ -267,7 +267,9 @@ impl<T: Scalar> RadialMap<T> {
             });
             return;
         }
-        if let Some(series) = (!SINGLE).then(|| self.fit_chi_series()).flatten() {
+        // A single sample does not pay for the series' node evaluations.
+        let series = if SINGLE { None } else { self.fit_chi_series() };
+        if let Some(series) = series {
             self.plan = Plan::Lune(LunePlan {
                 tangency,
                 chart: LuneChart::Chi(series),
