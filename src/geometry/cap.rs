@@ -105,13 +105,54 @@ pub(super) struct Trig<T> {
     pub(super) vers_a: T,
     pub(super) sin_b: T,
     pub(super) cos_b: T,
-    /// α + β and its sine.
-    pub(super) sum: T,
+    /// sin(α + β).
     pub(super) sin_sum: T,
-    /// α − β and its sine.
-    pub(super) diff: T,
+    /// sin(α − β).
     pub(super) sin_diff: T,
-    pub(super) alpha: T,
+    /// The angles themselves, where the constructor was given them.
+    pub(super) angles: Angles<T>,
+}
+
+/// The angles α + β, α − β and α as the constructor had them (§8). Only the
+/// parallel map's inverse (its chord angles) and [`Cap::alpha`] read them, so
+/// a cap built from sines and cosines derives them when asked rather than
+/// paying three arctangents at set-up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Angles<T> {
+    /// [`Cap::from_angles`]: α ± β formed from the angles (exact where they
+    /// nearly cancel, Sterbenz) and α as given.
+    Given { sum: T, diff: T, alpha: T },
+    /// [`Cap::from_distant`]: α as given, α ± β from the sines.
+    Aperture(T),
+    /// [`Cap::from_sin_cos`], [`Cap::from_sphere`]: every angle from the
+    /// sines and cosines.
+    FromSines,
+}
+
+impl<T: Scalar> Trig<T> {
+    /// (α + β, α − β): the given angles, else atan2 of their sines and
+    /// cosines, cos(α ± β) = cos α cos β ∓ sin α sin β (its cancellation
+    /// near a quarter turn costs only absolute error, where atan2 is flat).
+    #[inline]
+    pub(super) fn sum_diff(&self) -> (T, T) {
+        match self.angles {
+            Angles::Given { sum, diff, .. } => (sum, diff),
+            Angles::Aperture(_) | Angles::FromSines => {
+                let cc = self.cos_a * self.cos_b;
+                let ss = self.sin_a * self.sin_b;
+                (self.sin_sum.atan2(cc - ss), self.sin_diff.atan2(cc + ss))
+            }
+        }
+    }
+
+    /// α: as given, else atan2(sin α, cos α).
+    #[inline]
+    pub(super) fn alpha(&self) -> T {
+        match self.angles {
+            Angles::Given { alpha, .. } | Angles::Aperture(alpha) => alpha,
+            Angles::FromSines => self.sin_a.atan2(self.cos_a),
+        }
+    }
 }
 
 /// A spherical cap of directions seen from a shading point, in the local
@@ -330,11 +371,9 @@ impl<T: Scalar> Cap<T> {
             vers_a: sin_a * sin_a / (T::ONE + cos_a.max(T::ZERO)),
             sin_b,
             cos_b: cos_b.max(T::ZERO),
-            sum,
             sin_sum,
-            diff,
             sin_diff,
-            alpha,
+            angles: Angles::Given { sum, diff, alpha },
         };
         Ok(Self::from_trig(trig, visibility))
     }
@@ -398,8 +437,6 @@ impl<T: Scalar> Cap<T> {
         } else {
             (big, small)
         };
-        let cc = cos_a * cos_b;
-        let ss = sin_a * sin_b;
         // Hidden is β ≤ −α (§1), where sin(α + β) ≤ 0. Not from the sign of
         // sin(α + β) alone: at α = β = π/2 (the hemisphere at the zenith,
         // α + β = π) it is 0 too, and the whole sky is visible.
@@ -420,11 +457,9 @@ impl<T: Scalar> Cap<T> {
             vers_a,
             sin_b,
             cos_b,
-            sum: sin_sum.atan2(cc - ss),
             sin_sum,
-            diff: sin_diff.atan2(cc + ss),
             sin_diff,
-            alpha: sin_a.atan2(cos_a),
+            angles: Angles::FromSines,
         };
         Self::from_trig(trig, visibility)
     }
@@ -474,7 +509,7 @@ impl<T: Scalar> Cap<T> {
         let v = Sight::of_distant(normal, direction, angular_radius)?;
         let mut cap = Self::from_sight(&v);
         // Keep the given angle rather than its atan2 round trip.
-        cap.trig.alpha = angular_radius;
+        cap.trig.angles = Angles::Aperture(angular_radius);
         Ok((cap, v.frame))
     }
 
@@ -722,7 +757,7 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     #[must_use]
     pub fn alpha(&self) -> T {
-        self.trig.alpha
+        self.trig.alpha()
     }
 
     /// The cap centre c = (cos β, 0, sin β) in the local frame (§1).

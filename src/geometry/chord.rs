@@ -70,13 +70,8 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn chord(&self, phi: T) -> Chord<T> {
         let (sp, cp) = phi.sin_cos();
-        let Trig {
-            sin_a,
-            cos_a,
-            sum,
-            diff,
-            ..
-        } = self.trig;
+        let Trig { sin_a, cos_a, .. } = self.trig;
+        let (sum, diff) = self.trig.sum_diff();
         let rho = cp.hypot_fast(cos_a * sp);
         let two_sin2_half = sp * sp / (T::ONE + cp);
         let a_minus_g = (sin_a * cos_a * two_sin2_half).atan2(cos_a * cos_a + sin_a * sin_a * cp);

@@ -5,6 +5,7 @@
 //! onto the tangent plane, **Y** = Z × X. A [`Frame`] maps local directions to
 //! world space and back.
 
+use crate::scalar::{is_f32_class, F64_IN_HARDWARE};
 use crate::Scalar;
 use core::ops::{Add, Mul, Neg, Sub};
 
@@ -46,10 +47,31 @@ impl<T: Scalar> Vec3<T> {
     }
 
     /// Euclidean length, without overflow for large components.
+    ///
+    /// f32-class components on a target with f64 hardware: the sum of
+    /// squares in f64 and one square root, rounded once (no finite f32
+    /// square overflows or underflows in f64: within half an ulp, one
+    /// correctly rounded step instead of two `hypot` calls). Elsewhere
+    /// (f64, and f32 where f64 is emulated) `hypot(hypot(x, y), z)`.
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
+        if let Some(l2) = self.length_squared_in_f64() {
+            return T::from_f64(Scalar::sqrt(l2));
+        }
         self.x.hypot(self.y).hypot(self.z)
+    }
+
+    /// |v|² in f64, for f32-class components where f64 is hardware (see
+    /// [`Vec3::length`]); `None` elsewhere.
+    #[inline(always)]
+    fn length_squared_in_f64(self) -> Option<f64> {
+        if F64_IN_HARDWARE && is_f32_class::<T>() {
+            let (x, y, z) = (self.x.to_f64(), self.y.to_f64(), self.z.to_f64());
+            Some(x * x + y * y + z * z)
+        } else {
+            None
+        }
     }
 
     /// `true` when every component is finite.
@@ -64,10 +86,25 @@ impl<T: Scalar> Vec3<T> {
     #[inline]
     #[must_use]
     pub fn normalized(self) -> Option<Self> {
+        // f32 through f64 (see `length`): every component divided by the
+        // f64 length, rounded once. Zero and non-finite vectors give a
+        // zero, infinite or NaN sum of squares.
+        if let Some(l2) = self.length_squared_in_f64() {
+            if !(l2 > 0.0 && l2.is_finite()) {
+                return None;
+            }
+            let inv = 1.0 / Scalar::sqrt(l2);
+            return Some(Self::new(
+                T::from_f64(self.x.to_f64() * inv),
+                T::from_f64(self.y.to_f64() * inv),
+                T::from_f64(self.z.to_f64() * inv),
+            ));
+        }
         // Scale by the largest component first: subnormal components keep
         // too few bits for their length, and 1/|v| may overflow.
+        // (`max` passes over a NaN component: test each one.)
         let m = self.x.abs().max(self.y.abs()).max(self.z.abs());
-        if !(m > T::ZERO && m.is_finite()) {
+        if !(m > T::ZERO && self.is_finite()) {
             return None;
         }
         let v = Self::new(self.x / m, self.y / m, self.z / m);
@@ -211,6 +248,106 @@ mod tests {
             // Right-handed: X × Y = Z.
             assert!((f.x.cross(f.y) - f.z).length() < 1e-15);
         }
+    }
+
+    /// |x − truth| in ulps of the f32 result's binade.
+    fn ulps(got: f32, truth: f64) -> f64 {
+        let spacing = if got == 0.0 {
+            f64::from(f32::from_bits(1))
+        } else {
+            let e = f64::from(got.abs()).log2().floor();
+            2f64.powf(e - 23.0).max(f64::from(f32::from_bits(1)))
+        };
+        (f64::from(got) - truth).abs() / spacing
+    }
+
+    /// f32 vectors of every scale, subnormal to near overflow, signs mixed.
+    fn f32_vectors() -> impl Iterator<Item = Vec3<f32>> {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1);
+            state
+        };
+        (0..20_000).map(move |_| {
+            let scale = (next() >> 40) as i32 % 250 - 140;
+            let mut c = || {
+                let r = next();
+                let m = 1.0 + (r >> 41) as f64 / (1u64 << 23) as f64;
+                let sign = if r & 1 == 0 { 1.0 } else { -1.0 };
+                // Components up to 2^6 apart in scale, so that none is lost.
+                let e = scale - ((r >> 8) % 7) as i32;
+                (sign * m * 2f64.powi(e)) as f32
+            };
+            Vec3::new(c(), c(), c())
+        })
+    }
+
+    /// f32 lengths and unit vectors are rounded once (within half an ulp of
+    /// the exact value, taken here from f64 `hypot`, another formula) where
+    /// f64 is hardware, at every scale from subnormal to near overflow.
+    #[test]
+    fn f32_lengths_and_unit_vectors_are_rounded_once() {
+        if !F64_IN_HARDWARE {
+            return;
+        }
+        let mut checked = 0;
+        for v in f32_vectors() {
+            let (x, y, z) = (f64::from(v.x), f64::from(v.y), f64::from(v.z));
+            let truth = libm::hypot(libm::hypot(x, y), z);
+            if !(truth < f64::from(f32::MAX)) {
+                continue;
+            }
+            let len = v.length();
+            assert!(
+                ulps(len, truth) <= 0.5 + 1e-6,
+                "|{v:?}| = {len:e}, exact {truth:e}"
+            );
+            let u = v.normalized().unwrap();
+            for (got, c) in [(u.x, x), (u.y, y), (u.z, z)] {
+                assert!(
+                    ulps(got, c / truth) <= 0.5 + 1e-6,
+                    "{v:?}: {got:e} against {:e}",
+                    c / truth
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked > 19_000);
+    }
+
+    /// The documented results at the edges: no unit vector for a zero or
+    /// non-finite vector, an exact one for a single subnormal or huge
+    /// component, and lengths that overflow to ∞ only where the exact length
+    /// exceeds f32::MAX (both precisions).
+    #[test]
+    fn normalized_and_length_at_the_edges() {
+        fn check<T: Scalar>() {
+            let v =
+                |x: f64, y: f64, z: f64| Vec3::new(T::from_f64(x), T::from_f64(y), T::from_f64(z));
+            assert!(v(0.0, 0.0, 0.0).normalized().is_none());
+            assert!(v(-0.0, 0.0, -0.0).normalized().is_none());
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                assert!(v(bad, 1.0, 0.0).normalized().is_none());
+                assert!(v(0.0, 1.0, bad).normalized().is_none());
+            }
+            let tiny = T::MIN_POSITIVE.to_f64() * 2f64.powi(-10);
+            let u = v(0.0, -tiny, 0.0).normalized().unwrap();
+            assert_eq!((u.x.to_f64(), u.y.to_f64(), u.z.to_f64()), (0.0, -1.0, 0.0));
+            let big = T::MAX.to_f64();
+            let u = v(big, big, big).normalized().unwrap();
+            let third = (1.0f64 / 3.0).sqrt();
+            for c in [u.x, u.y, u.z] {
+                assert!((c.to_f64() - third).abs() <= 2.0 * T::EPSILON.to_f64());
+            }
+            assert!(!v(big, big, 0.0).length().is_finite());
+            let len = v(big * 0.5, big * 0.5, 0.0).length().to_f64();
+            assert!((len / (big * 0.5 * 2f64.sqrt()) - 1.0).abs() <= 2.0 * T::EPSILON.to_f64());
+            assert_eq!(v(3.0, 4.0, 12.0).length().to_f64(), 13.0);
+        }
+        check::<f32>();
+        check::<f64>();
     }
 
     /// Negation flips every component (and is the difference from zero),

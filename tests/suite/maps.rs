@@ -122,15 +122,50 @@ fn hemisphere_caps_at_the_ends_of_the_square() {
 
 /// Worst |Δs|, |Δt| of invert ∘ sample over random caps and points.
 /// For f32 the errors are scaled by sin α (see the test).
-fn round_trip_error<T: Scalar>(seed: u64, n: usize) -> (f64, f64, String) {
+/// How a round trip's cap is built: the constructors keep different
+/// inputs (the angles, or only their sines and cosines).
+#[derive(Clone, Copy, Debug)]
+enum Build {
+    Angles,
+    SinCos,
+    Distant,
+}
+
+/// The cap of (α, β) by one constructor, with the aperture it must report:
+/// the given angle where the constructor takes one, else atan2 of the sines.
+fn build_cap<T: Scalar>(build: Build, a: f64, b: f64) -> Option<(Cap<T>, f64)> {
+    let (at, bt) = (T::from_f64(a), T::from_f64(b));
+    match build {
+        Build::Angles => Cap::from_angles(at, bt).ok().map(|c| (c, at.to_f64())),
+        Build::SinCos => {
+            let (sa, ca) = (at.sin(), at.cos());
+            let cap = Cap::from_sin_cos(sa, ca, bt.sin(), bt.cos()).ok()?;
+            Some((cap, libm::atan2(sa.to_f64(), ca.to_f64())))
+        }
+        Build::Distant => {
+            let n = Vec3::new(T::ZERO, T::ZERO, T::ONE);
+            let dir = Vec3::new(bt.cos(), T::ZERO, bt.sin());
+            let (cap, _) = Cap::from_distant(n, dir, at).ok()?;
+            Some((cap, at.to_f64()))
+        }
+    }
+}
+
+fn round_trip_error<T: Scalar>(seed: u64, n: usize, build: Build) -> (f64, f64, String) {
     let mut rng = Rng(seed);
     let mut worst = (0.0f64, 0.0f64, String::new());
     for _ in 0..n {
         let a = (-9.2 + 9.65 * rng.uniform()).exp().min(HALF_PI);
         let b = -a + (HALF_PI + a) * rng.uniform();
-        let Ok(cap) = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)) else {
+        let Some((cap, alpha)) = build_cap::<T>(build, a, b) else {
             continue;
         };
+        // Its aperture, as the constructor had it (§8).
+        let got = cap.alpha().to_f64();
+        assert!(
+            (got - alpha).abs() <= 2.0 * T::EPSILON.to_f64() * alpha,
+            "{build:?} α = {a}: alpha() {got} against {alpha}"
+        );
         if cap.visibility() == Visibility::Hidden {
             continue;
         }
@@ -148,7 +183,7 @@ fn round_trip_error<T: Scalar>(seed: u64, n: usize) -> (f64, f64, String) {
             }
             let (ds, dt) = (ds * scale, dt * scale);
             if ds.max(dt) > worst.0.max(worst.1) {
-                worst.2 = format!("{name} α={a} β={b} s={s} t={t}");
+                worst.2 = format!("{name} {build:?} α={a} β={b} s={s} t={t}");
             }
             worst.0 = worst.0.max(ds);
             worst.1 = worst.1.max(dt);
@@ -157,19 +192,29 @@ fn round_trip_error<T: Scalar>(seed: u64, n: usize) -> (f64, f64, String) {
     worst
 }
 
+/// Each constructor's cap (from the angles, from their sines and cosines,
+/// from a distant light's direction) round-trips through every map: the
+/// parallel map's inverse reads the angles α ± β, which a cap built from
+/// sines derives when asked.
 #[test]
 fn invert_after_sample_is_the_identity() {
-    let (ds, dt, at) = round_trip_error::<f64>(1, 4000);
-    println!("f64 round trip: |Δs| {ds:.2e} |Δt| {dt:.2e} worst at {at}");
-    assert!(ds < 1e-8 && dt < 1e-8, "{ds:e} {dt:e} at {at}");
-    // In f32 a unit vector resolves a point of a cap of radius α only to
-    // about ε/α (ε = 2⁻²³): the round trip is judged against that limit.
-    let (ds, dt, at) = round_trip_error::<f32>(2, 4000);
-    println!("f32 round trip: |Δs|·α {ds:.2e} |Δt|·α {dt:.2e} worst at {at} (scaled by sin α)");
-    assert!(
-        ds < 64.0 * f32::EPSILON as f64 && dt < 64.0 * f32::EPSILON as f64,
-        "{ds:e} {dt:e} at {at}"
-    );
+    for (k, build) in [Build::Angles, Build::SinCos, Build::Distant]
+        .into_iter()
+        .enumerate()
+    {
+        let n = if k == 0 { 4000 } else { 1000 };
+        let (ds, dt, at) = round_trip_error::<f64>(1 + 2 * k as u64, n, build);
+        println!("f64 round trip: |Δs| {ds:.2e} |Δt| {dt:.2e} worst at {at}");
+        assert!(ds < 1e-8 && dt < 1e-8, "{ds:e} {dt:e} at {at}");
+        // In f32 a unit vector resolves a point of a cap of radius α only to
+        // about ε/α (ε = 2⁻²³): the round trip is judged against that limit.
+        let (ds, dt, at) = round_trip_error::<f32>(2 + 2 * k as u64, n, build);
+        println!("f32 round trip: |Δs|·α {ds:.2e} |Δt|·α {dt:.2e} worst at {at} (scaled by sin α)");
+        assert!(
+            ds < 64.0 * f32::EPSILON as f64 && dt < 64.0 * f32::EPSILON as f64,
+            "{ds:e} {dt:e} at {at}"
+        );
+    }
 }
 
 #[test]
