@@ -119,9 +119,9 @@ pub(super) struct Trig<T> {
 /// paying three arctangents at set-up.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) enum Angles<T> {
-    /// [`Cap::from_angles`]: α ± β formed from the angles (exact where they
-    /// nearly cancel, Sterbenz) and α as given.
-    Given { sum: T, diff: T, alpha: T },
+    /// [`Cap::from_angles`]: α and β as given; α ± β are formed from them
+    /// (exact where they nearly cancel, Sterbenz).
+    Given { alpha: T, beta: T },
     /// [`Cap::from_distant`]: α as given, α ± β from the sines.
     Aperture(T),
     /// [`Cap::from_sin_cos`], [`Cap::from_sphere`]: every angle from the
@@ -136,7 +136,7 @@ impl<T: Scalar> Trig<T> {
     #[inline]
     pub(super) fn sum_diff(&self) -> (T, T) {
         match self.angles {
-            Angles::Given { sum, diff, .. } => (sum, diff),
+            Angles::Given { alpha, beta } => (alpha + beta, alpha - beta),
             Angles::Aperture(_) | Angles::FromSines => {
                 let cc = self.cos_a * self.cos_b;
                 let ss = self.sin_a * self.sin_b;
@@ -373,7 +373,7 @@ impl<T: Scalar> Cap<T> {
             cos_b: cos_b.max(T::ZERO),
             sin_sum,
             sin_diff,
-            angles: Angles::Given { sum, diff, alpha },
+            angles: Angles::Given { alpha, beta },
         };
         Ok(Self::from_trig(trig, visibility))
     }
