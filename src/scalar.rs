@@ -8,13 +8,15 @@
 //!
 //! By default the elementary functions come from the `libm` crate, so that the
 //! same input gives the same output on every platform with the same
-//! arithmetic, in `no_std` too. One method differs by target (§17): f32
+//! arithmetic, in `no_std` too. Two methods differ by target (§17): f32
 //! roots of `2φ + sin 2φ = c` are fits evaluated in f64 where f64 is
 //! hardware (`F64_IN_HARDWARE`), a guess and a Halley step in f32
 //! elsewhere, so f32 samples on a Cortex-M or RISC-V microcontroller may
 //! differ from a host's by an ulp (measured by the firmware self-test: at
 //! most 1.2e-7 on a direction component over 2 400 samples, 93 %
-//! bit-identical; README, "One output on every target"). f64 is the same
+//! bit-identical; README, "One output on every target"); and the f32
+//! lengths and unit vectors of the scene constructors are formed in f64
+//! where it is hardware, by `hypot` elsewhere (§8). f64 is the same
 //! everywhere. With the `std` feature the functions are routed to the
 //! standard library (which may use the platform's libm: faster on some
 //! targets, not bit-reproducible across platforms).
