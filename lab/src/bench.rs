@@ -266,9 +266,203 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
     out
 }
 
+/// One plan's share of a distribution's caps and its cost on them.
+#[derive(Clone, Debug)]
+pub struct PlanRecord {
+    pub sampler: MapKind,
+    pub set_up: SetUp,
+    pub precision: &'static str,
+    pub caps: Caps,
+    /// The plan's name (`ParallelPlan` / `RadialPlan`).
+    pub plan: String,
+    /// The fraction of the distribution's caps that get this plan.
+    pub share: f64,
+    /// The map's size in bytes (cap and plan; the same for every plan).
+    pub state_bytes: usize,
+    pub ns_per_sample: f64,
+    /// `ns_per_sample` over the cone's on the same caps in the same run.
+    pub ratio_to_cone: f64,
+    pub ns_one_sample: f64,
+    pub ratio_one_sample: f64,
+}
+
+impl PlanRecord {
+    pub fn to_json(&self) -> Value {
+        json!({
+            "sampler": sampler_name(self.sampler),
+            "set_up": self.set_up.name(),
+            "precision": self.precision,
+            "caps": self.caps.name(),
+            "plan": self.plan,
+            "share": self.share,
+            "state_bytes": self.state_bytes,
+            "ns_per_sample": self.ns_per_sample,
+            "ratio_to_cone": self.ratio_to_cone,
+            "ns_one_sample": self.ns_one_sample,
+            "ratio_one_sample": self.ratio_one_sample,
+        })
+    }
+}
+
+/// The plan a map of `kind` and `set_up` chooses for a cap, and the map's
+/// size in bytes.
+fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usize) {
+    use std::mem::size_of;
+    match (kind, set_up) {
+        (MapKind::Parallel, _) => (
+            format!("{:?}", ParallelMap::new(cap).plan()),
+            size_of::<ParallelMap<T>>(),
+        ),
+        (MapKind::Radial, SetUp::SingleSample) => (
+            format!("{:?}", RadialMap::for_single_sample(cap).plan()),
+            size_of::<RadialMap<T>>(),
+        ),
+        (MapKind::Radial, SetUp::New) => (
+            format!("{:?}", RadialMap::new(cap).plan()),
+            size_of::<RadialMap<T>>(),
+        ),
+        (MapKind::Cone, _) => ("Cone".into(), size_of::<ConeSampler<T>>()),
+    }
+}
+
+/// Each map's plans over the bench's caps: per set-up, precision and
+/// distribution, the caps grouped by the plan the map chooses, each group
+/// timed as `measure` times a distribution (at 16 samples a cap and at one)
+/// beside the cone on the same caps.
+pub fn measure_plans(quick: bool, mut progress: impl FnMut()) -> Vec<PlanRecord> {
+    let (n, rounds) = if quick { (2048, 3) } else { (16384, 7) };
+    let mut rng = Rng(99);
+    let points64: Vec<[f64; 2]> = (0..4096).map(|_| [rng.uniform(), rng.uniform()]).collect();
+    let points32: Vec<[f32; 2]> = points64
+        .iter()
+        .map(|p| [p[0] as f32, p[1] as f32])
+        .collect();
+    let mut out = Vec::new();
+    for caps_kind in [Caps::Mixed, Caps::Partial] {
+        let c = caps(caps_kind, n, 7);
+        let c32: Vec<(f32, f32)> = c.iter().map(|&(a, b)| (a as f32, b as f32)).collect();
+        for precision in ["f32", "f64"] {
+            for (kind, set_up) in [
+                (MapKind::Parallel, SetUp::New),
+                (MapKind::Radial, SetUp::New),
+                (MapKind::Radial, SetUp::SingleSample),
+            ] {
+                if precision == "f32" {
+                    plans_of(
+                        kind, set_up, caps_kind, "f32", &c32, &points32, rounds, &mut out,
+                    );
+                } else {
+                    plans_of(
+                        kind, set_up, caps_kind, "f64", &c, &points64, rounds, &mut out,
+                    );
+                }
+                progress();
+            }
+        }
+    }
+    out
+}
+
+/// [`measure_plans`] for one map, set-up, distribution and precision.
+#[allow(clippy::too_many_arguments)]
+fn plans_of<T: Scalar>(
+    kind: MapKind,
+    set_up: SetUp,
+    caps_kind: Caps,
+    precision: &'static str,
+    caps: &[(T, T)],
+    points: &[[T; 2]],
+    rounds: usize,
+    out: &mut Vec<PlanRecord>,
+) {
+    // (plan, the map's bytes, the plan's caps)
+    type Group<T> = (String, usize, Vec<(T, T)>);
+    let mut groups: Vec<Group<T>> = Vec::new();
+    for &(a, b) in caps {
+        let Ok(cap) = Cap::from_angles(a, b) else {
+            continue;
+        };
+        let (plan, bytes) = plan_of(kind, set_up, cap);
+        match groups.iter_mut().find(|g| g.0 == plan) {
+            Some(g) => g.2.push((a, b)),
+            None => groups.push((plan, bytes, vec![(a, b)])),
+        }
+    }
+    // In the order of the plan enums' variants (closed forms first).
+    const ORDER: [&str; 9] = [
+        "Hidden",
+        "Full",
+        "EllipseAndLune",
+        "Lune",
+        "ThinLune",
+        "LuneTheta",
+        "LuneThetaAndTip",
+        "LuneChiSeries",
+        "LuneWholeTipChart",
+    ];
+    groups.sort_by_key(|g| ORDER.iter().position(|&p| p == g.0).unwrap_or(ORDER.len()));
+    for (plan, state_bytes, group) in groups {
+        let (per_sample, _, one) = time_kind(kind, set_up, &group, points, rounds);
+        let (cone, _, cone_one) = time_kind(MapKind::Cone, SetUp::New, &group, points, rounds);
+        out.push(PlanRecord {
+            sampler: kind,
+            set_up,
+            precision,
+            caps: caps_kind,
+            plan,
+            share: group.len() as f64 / caps.len() as f64,
+            state_bytes,
+            ns_per_sample: per_sample,
+            ratio_to_cone: per_sample / cone,
+            ns_one_sample: one,
+            ratio_one_sample: one / cone_one,
+        });
+    }
+}
+
 pub fn run(args: &[String]) -> Result<(), String> {
     let quick = args.iter().any(|a| a == "--quick");
     let json_out = args.iter().any(|a| a == "--json");
+    if args.iter().any(|a| a == "--plans") {
+        let recs = measure_plans(quick, || {});
+        if json_out {
+            let v: Vec<Value> = recs.iter().map(PlanRecord::to_json).collect();
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+            );
+        } else {
+            println!(
+                "{:<32} {:<4} {:<8} {:<18} {:>6} {:>6} {:>10} {:>7} {:>10} {:>7}",
+                "sampler",
+                "prec",
+                "caps",
+                "plan",
+                "share",
+                "bytes",
+                "ns/sample",
+                "× cone",
+                "ns 1/cap",
+                "× cone"
+            );
+            for r in &recs {
+                println!(
+                    "{:<32} {:<4} {:<8} {:<18} {:>6.3} {:>6} {:>10.1} {:>7.2} {:>10.1} {:>7.2}",
+                    mode_name(r.sampler, r.set_up),
+                    r.precision,
+                    r.caps.name(),
+                    r.plan,
+                    r.share,
+                    r.state_bytes,
+                    r.ns_per_sample,
+                    r.ratio_to_cone,
+                    r.ns_one_sample,
+                    r.ratio_one_sample
+                );
+            }
+        }
+        return Ok(());
+    }
     let recs = measure(quick, || {});
     if json_out {
         let v: Vec<Value> = recs.iter().map(Record::to_json).collect();
@@ -296,4 +490,60 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every cap of a distribution gets exactly one plan, and each map's
+    /// case plans cover the caps of that case: the shares of a map's plans
+    /// sum to one, its full-cap plan's share is the share of β ≥ α and its
+    /// ellipse + lune plan's that of 0 ≤ β < α, both counted from the
+    /// angles (§1), not from the maps.
+    #[test]
+    fn plan_shares_cover_the_caps_of_each_case() {
+        let recs = measure_plans(true, || {});
+        for caps_kind in [Caps::Mixed, Caps::Partial] {
+            let c = caps(caps_kind, 2048, 7);
+            let full = c.iter().filter(|&&(a, b)| b >= a).count() as f64 / c.len() as f64;
+            let el = c.iter().filter(|&&(a, b)| b >= 0.0 && b < a).count() as f64 / c.len() as f64;
+            for precision in ["f32", "f64"] {
+                for (kind, set_up) in [
+                    (MapKind::Parallel, SetUp::New),
+                    (MapKind::Radial, SetUp::New),
+                    (MapKind::Radial, SetUp::SingleSample),
+                ] {
+                    let mine: Vec<&PlanRecord> = recs
+                        .iter()
+                        .filter(|r| {
+                            r.caps == caps_kind
+                                && r.precision == precision
+                                && r.sampler == kind
+                                && r.set_up == set_up
+                        })
+                        .collect();
+                    let total: f64 = mine.iter().map(|r| r.share).sum();
+                    assert!((total - 1.0).abs() < 1e-12, "{kind:?} {set_up:?}: {total}");
+                    let share =
+                        |p: &str| mine.iter().find(|r| r.plan == p).map_or(0.0, |r| r.share);
+                    // f32 rounding of (α, β) may move a cap across β = α.
+                    let slack = if precision == "f32" {
+                        2.0 / c.len() as f64
+                    } else {
+                        0.0
+                    };
+                    assert!((share("Full") - full).abs() <= slack, "{kind:?} full");
+                    assert!(
+                        (share("EllipseAndLune") - el).abs() <= slack,
+                        "{kind:?} e+l"
+                    );
+                    for r in &mine {
+                        assert!(r.ns_per_sample > 0.0 && r.ns_one_sample > 0.0);
+                        assert!(r.state_bytes >= std::mem::size_of::<Cap<f32>>());
+                    }
+                }
+            }
+        }
+    }
 }

@@ -10,7 +10,7 @@ pub mod svg;
 mod tradeoff;
 mod warp;
 
-use crate::bench::{self, mode_name, sampler_name, Record};
+use crate::bench::{self, mode_name, sampler_name, PlanRecord, Record};
 use crate::query::MapKind;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
@@ -54,6 +54,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
         records
             .iter()
             .map(Record::to_json)
+            .collect::<Vec<_>>()
+            .into(),
+    );
+
+    // 1b. Each map's plans: share of the bench's caps, cost, state size.
+    let pb = bar(12, "speed by plan");
+    let plans = bench::measure_plans(quick, || pb.inc(1));
+    pb.finish();
+    results.insert(
+        "speed_plans".into(),
+        plans
+            .iter()
+            .map(PlanRecord::to_json)
             .collect::<Vec<_>>()
             .into(),
     );
@@ -118,6 +131,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     html_page(
         &mut html,
         &records,
+        &plans,
         &acc,
         &stab,
         &stab_files,
@@ -230,6 +244,7 @@ fn e(v: &Value) -> String {
 fn html_page(
     h: &mut String,
     records: &[Record],
+    plans: &[PlanRecord],
     acc: &Value,
     stab: &Value,
     stab_files: &[(String, String)],
@@ -279,6 +294,24 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     for (name, _) in speed_files {
         let _ = write!(h, r#"<img src="{name}">"#);
     }
+    h.push_str("<h3>Each map's plans</h3><p class=note>The plan each map's constructor chooses (<code>ParallelPlan</code>, <code>RadialPlan</code>), the share of the distribution's caps that get it, and its cost on those caps, timed as above beside the cone on the same caps. State: the map's size in bytes (the cap and the largest plan).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>plan</th><th>share</th><th>state, bytes</th><th>ns/sample</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
+    for r in plans {
+        let _ = write!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{:.1}</td><td>{:.2}</td><td>{:.1}</td><td>{:.2}</td></tr>",
+            mode_name(r.sampler, r.set_up),
+            r.precision,
+            r.caps.name(),
+            r.plan,
+            100.0 * r.share,
+            r.state_bytes,
+            r.ns_per_sample,
+            r.ratio_to_cone,
+            r.ns_one_sample,
+            r.ratio_one_sample
+        );
+    }
+    h.push_str("</table>");
     let _ = write!(h, "<h3>Accuracy (the other axis)</h3><p class=note>Against the mpmath truth of <code>tests/data</code>: exact F of {} caps (f32-representable inputs covering thin lunes down to one f32 step above −α, sun-sized caps at the horizon, β within ulps of α and 0, α up to π/2) and exact images of {} (s, t) points under both maps. “naive”: the closed forms of §3 evaluated as written, like a direct transcription of the paper.</p>", projcap_testkit::area_table().len(), projcap_testkit::sample_table().len());
     h.push_str("<table><tr><th>F relative error</th><th>f32 ours worst</th><th>f32 naive worst</th><th>f64 ours worst</th><th>f64 naive worst</th></tr>");
     if let Some(regions) = acc["area"]["f32"]["ours"].as_object() {
