@@ -250,6 +250,33 @@ mod tests {
         }
     }
 
+    /// `to_world` is the inverse of `to_local` (its dot products, another
+    /// formula) and sends the local axes to X, Y and Z, on frames from
+    /// normals of every octant and on directions with every component set.
+    #[test]
+    fn to_world_inverts_to_local() {
+        let normals = [
+            Vec3::new(0.3f64, -0.4, 0.5),
+            Vec3::new(-0.7, 0.1, -0.2),
+            Vec3::new(0.0, 0.0, 1.0),
+            Vec3::new(0.2, 0.9, -0.05),
+        ];
+        for n in normals {
+            let f = Frame::from_normal(n.normalized().unwrap());
+            for (e, axis) in [
+                (Vec3::new(1.0, 0.0, 0.0), f.x),
+                (Vec3::new(0.0, 1.0, 0.0), f.y),
+                (Vec3::new(0.0, 0.0, 1.0), f.z),
+            ] {
+                assert!((f.to_world(e) - axis).length() < 1e-15);
+            }
+            for v in [Vec3::new(0.6, -0.48, 0.64), Vec3::new(-0.1, 0.7, 0.2)] {
+                let back = f.to_local(f.to_world(v));
+                assert!((back - v).length() < 1e-14, "{v:?} -> {back:?}");
+            }
+        }
+    }
+
     /// |x − truth| in ulps of the f32 result's binade.
     fn ulps(got: f32, truth: f64) -> f64 {
         let spacing = if got == 0.0 {
