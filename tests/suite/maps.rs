@@ -633,6 +633,88 @@ fn world_constructors_agree_with_angles() {
 /// its own: one non-finite vector or length gives `NotFinite` whatever the
 /// others are; a radius of ±0 and an angular radius of 0, below 0 or past
 /// π/2 give `ApertureOutOfRange`. The cone's constructors agree.
+/// f32 caps from a scene keep what their f32 inputs carry (§8): against
+/// the same constructor in f64 on the same f32 inputs (the truth: the same
+/// formulas in higher precision), the mean errors of sin β and F stay
+/// below what two roundings of each length gave, and the frame's normal
+/// is correctly rounded where f64 is hardware. Random shading
+/// points, normals and sphere lights; distant lights in the same
+/// directions. (The worst cases are the inputs' own conditioning, not
+/// bounded here.)
+#[test]
+fn f32_scene_caps_round_their_lengths_once() {
+    let eps = f64::from(f32::EPSILON);
+    for distant in [false, true] {
+        let mut rng = Rng(if distant { 6 } else { 5 });
+        let (mut n_caps, mut sum_sb, mut sum_f, mut worst_normal) = (0usize, 0.0, 0.0, 0.0f64);
+        for _ in 0..40_000 {
+            let mut g = || {
+                Vec3::new(
+                    (rng.uniform() * 4.0 - 2.0) as f32,
+                    (rng.uniform() * 4.0 - 2.0) as f32,
+                    (rng.uniform() * 2.0 - 0.5) as f32,
+                )
+            };
+            let (p, n, c) = (g(), g(), g());
+            let r = if distant {
+                (rng.uniform() * 1.5 + 1e-4) as f32
+            } else {
+                (0.02 + rng.uniform()) as f32
+            };
+            let w = |v: Vec3<f32>| Vec3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z));
+            let (got, truth) = if distant {
+                (
+                    Cap::from_distant(n, c, r),
+                    Cap::from_distant(w(n), w(c), f64::from(r)),
+                )
+            } else {
+                (
+                    Cap::from_sphere(p, n, c, r),
+                    Cap::from_sphere(w(p), w(n), w(c), f64::from(r)),
+                )
+            };
+            let (Ok((cap, frame)), Ok((cap64, frame64))) = (got, truth) else {
+                continue;
+            };
+            let f64_area = cap64.projected_solid_angle();
+            let f32_area = f64::from(cap.projected_solid_angle());
+            // Caps whose case the f32 rounding can flip are the inputs'
+            // conditioning, not the constructor's: skipped.
+            if f64_area <= 0.0 || (f32_area / f64_area - 1.0).abs() > 1e-3 {
+                continue;
+            }
+            n_caps += 1;
+            let sb = cap64.sin_cos_beta().0;
+            sum_sb +=
+                (f64::from(cap.sin_cos_beta().0) - sb).abs() / sb.abs().max(1.0 / 256.0) / eps;
+            sum_f += (f32_area / f64_area - 1.0).abs() / eps;
+            for (a, b) in [
+                (frame.z.x, frame64.z.x),
+                (frame.z.y, frame64.z.y),
+                (frame.z.z, frame64.z.z),
+            ] {
+                // In ulps of the component's binade.
+                let ulp = f64::from(f32::EPSILON) * 2f64.powf(b.abs().log2().floor()).max(1e-30);
+                worst_normal = worst_normal.max((f64::from(a) - b).abs() / ulp);
+            }
+        }
+        let (mean_sb, mean_f) = (sum_sb / n_caps as f64, sum_f / n_caps as f64);
+        println!(
+            "distant {distant}: {n_caps} caps, mean |Δ sin β| {mean_sb:.3} ε, mean |ΔF|/F {mean_f:.3} ε, worst normal {worst_normal:.3} ulp"
+        );
+        assert!(n_caps > 20_000);
+        // Measured on these caps, before (two roundings) → after: sphere
+        // 1.455 → 1.293 and 4.004 → 3.475, distant 1.341 → 1.063 and
+        // 3.830 → 2.762; the normal's worst 3.2 → 0.5 ulp.
+        let (sb_bound, f_bound) = if distant { (1.20, 3.25) } else { (1.37, 3.70) };
+        assert!(mean_sb <= sb_bound, "{mean_sb}");
+        assert!(mean_f <= f_bound, "{mean_f}");
+        if cfg!(any(target_arch = "x86_64", target_arch = "aarch64")) {
+            assert!(worst_normal <= 0.5 + 1e-6, "{worst_normal}");
+        }
+    }
+}
+
 #[test]
 fn scene_constructors_judge_each_input() {
     use projcap::CapError::{ApertureOutOfRange, NotFinite};
