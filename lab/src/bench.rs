@@ -217,32 +217,60 @@ pub fn run_samples<T: Scalar, S: Sampler<T>>(s: &S, pts: &[[T; 2]]) -> T {
     acc
 }
 
+/// The projected maps and their set-ups, as the bench times them.
+pub const MAPS: [(MapKind, SetUp); 3] = [
+    (MapKind::Parallel, SetUp::New),
+    (MapKind::Radial, SetUp::New),
+    (MapKind::Radial, SetUp::SingleSample),
+];
+
+/// The bench's inputs: caps per distribution, rounds, and the sample
+/// points in both precisions.
+struct Inputs {
+    n: usize,
+    rounds: usize,
+    points64: Vec<[f64; 2]>,
+    points32: Vec<[f32; 2]>,
+}
+
+impl Inputs {
+    fn new(quick: bool) -> Self {
+        let (n, rounds) = if quick { (2048, 3) } else { (16384, 7) };
+        let mut rng = Rng(99);
+        let points64: Vec<[f64; 2]> = (0..4096).map(|_| [rng.uniform(), rng.uniform()]).collect();
+        let points32 = points64
+            .iter()
+            .map(|p| [p[0] as f32, p[1] as f32])
+            .collect();
+        Self {
+            n,
+            rounds,
+            points64,
+            points32,
+        }
+    }
+}
+
+/// (α, β) pairs rounded to f32.
+fn to_f32(c: &[(f64, f64)]) -> Vec<(f32, f32)> {
+    c.iter().map(|&(a, b)| (a as f32, b as f32)).collect()
+}
+
 /// All measurements of the benchmark, in one run.
 pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
-    let (n, rounds) = if quick { (2048, 3) } else { (16384, 7) };
-    let mut rng = Rng(99);
-    let points64: Vec<[f64; 2]> = (0..4096).map(|_| [rng.uniform(), rng.uniform()]).collect();
+    let inputs = Inputs::new(quick);
+    let rounds = inputs.rounds;
     let mut out = Vec::new();
     for caps_kind in [Caps::Mixed, Caps::Partial] {
-        let c = caps(caps_kind, n, 7);
+        let c = caps(caps_kind, inputs.n, 7);
+        let c32 = to_f32(&c);
         for precision in ["f32", "f64"] {
             let mut recs = Vec::new();
-            for (kind, set_up) in [
-                (MapKind::Cone, SetUp::New),
-                (MapKind::Parallel, SetUp::New),
-                (MapKind::Radial, SetUp::New),
-                (MapKind::Radial, SetUp::SingleSample),
-            ] {
+            for (kind, set_up) in std::iter::once((MapKind::Cone, SetUp::New)).chain(MAPS) {
                 let (per_sample, setup, one) = if precision == "f32" {
-                    let c32: Vec<(f32, f32)> =
-                        c.iter().map(|&(a, b)| (a as f32, b as f32)).collect();
-                    let p32: Vec<[f32; 2]> = points64
-                        .iter()
-                        .map(|p| [p[0] as f32, p[1] as f32])
-                        .collect();
-                    time_kind(kind, set_up, &c32, &p32, rounds)
+                    time_kind(kind, set_up, &c32, &inputs.points32, rounds)
                 } else {
-                    time_kind(kind, set_up, &c, &points64, rounds)
+                    time_kind(kind, set_up, &c, &inputs.points64, rounds)
                 };
                 progress();
                 recs.push((kind, set_up, per_sample, setup, one));
@@ -269,38 +297,24 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
 /// One plan's share of a distribution's caps and its cost on them.
 #[derive(Clone, Debug)]
 pub struct PlanRecord {
-    pub sampler: MapKind,
-    pub set_up: SetUp,
-    pub precision: &'static str,
-    pub caps: Caps,
     /// The plan's name (`ParallelPlan` / `RadialPlan`).
     pub plan: String,
     /// The fraction of the distribution's caps that get this plan.
     pub share: f64,
     /// The map's size in bytes (cap and plan; the same for every plan).
     pub state_bytes: usize,
-    pub ns_per_sample: f64,
-    /// `ns_per_sample` over the cone's on the same caps in the same run.
-    pub ratio_to_cone: f64,
-    pub ns_one_sample: f64,
-    pub ratio_one_sample: f64,
+    /// The timings on this plan's caps, the ratios against the cone on the
+    /// same caps.
+    pub timing: Record,
 }
 
 impl PlanRecord {
     pub fn to_json(&self) -> Value {
-        json!({
-            "sampler": sampler_name(self.sampler),
-            "set_up": self.set_up.name(),
-            "precision": self.precision,
-            "caps": self.caps.name(),
-            "plan": self.plan,
-            "share": self.share,
-            "state_bytes": self.state_bytes,
-            "ns_per_sample": self.ns_per_sample,
-            "ratio_to_cone": self.ratio_to_cone,
-            "ns_one_sample": self.ns_one_sample,
-            "ratio_one_sample": self.ratio_one_sample,
-        })
+        let mut v = self.timing.to_json();
+        v["plan"] = json!(self.plan);
+        v["share"] = json!(self.share);
+        v["state_bytes"] = json!(self.state_bytes);
+        v
     }
 }
 
@@ -330,31 +344,24 @@ fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usi
 /// timed as `measure` times a distribution (at 16 samples a cap and at one)
 /// beside the cone on the same caps.
 pub fn measure_plans(quick: bool, mut progress: impl FnMut()) -> Vec<PlanRecord> {
-    let (n, rounds) = if quick { (2048, 3) } else { (16384, 7) };
-    let mut rng = Rng(99);
-    let points64: Vec<[f64; 2]> = (0..4096).map(|_| [rng.uniform(), rng.uniform()]).collect();
-    let points32: Vec<[f32; 2]> = points64
-        .iter()
-        .map(|p| [p[0] as f32, p[1] as f32])
-        .collect();
+    let inputs = Inputs::new(quick);
     let mut out = Vec::new();
     for caps_kind in [Caps::Mixed, Caps::Partial] {
-        let c = caps(caps_kind, n, 7);
-        let c32: Vec<(f32, f32)> = c.iter().map(|&(a, b)| (a as f32, b as f32)).collect();
+        let c = caps(caps_kind, inputs.n, 7);
+        let c32 = to_f32(&c);
         for precision in ["f32", "f64"] {
-            for (kind, set_up) in [
-                (MapKind::Parallel, SetUp::New),
-                (MapKind::Radial, SetUp::New),
-                (MapKind::Radial, SetUp::SingleSample),
-            ] {
+            for (kind, set_up) in MAPS {
+                let run = PlanRun {
+                    kind,
+                    set_up,
+                    caps_kind,
+                    precision,
+                    rounds: inputs.rounds,
+                };
                 if precision == "f32" {
-                    plans_of(
-                        kind, set_up, caps_kind, "f32", &c32, &points32, rounds, &mut out,
-                    );
+                    run.plans_of(&c32, &inputs.points32, &mut out);
                 } else {
-                    plans_of(
-                        kind, set_up, caps_kind, "f64", &c, &points64, rounds, &mut out,
-                    );
+                    run.plans_of(&c, &inputs.points64, &mut out);
                 }
                 progress();
             }
@@ -363,61 +370,82 @@ pub fn measure_plans(quick: bool, mut progress: impl FnMut()) -> Vec<PlanRecord>
     out
 }
 
-/// [`measure_plans`] for one map, set-up, distribution and precision.
-#[allow(clippy::too_many_arguments)]
-fn plans_of<T: Scalar>(
+/// One map, set-up, distribution and precision of [`measure_plans`].
+#[derive(Clone, Copy)]
+struct PlanRun {
     kind: MapKind,
     set_up: SetUp,
     caps_kind: Caps,
     precision: &'static str,
-    caps: &[(T, T)],
-    points: &[[T; 2]],
     rounds: usize,
-    out: &mut Vec<PlanRecord>,
-) {
-    // (plan, the map's bytes, the plan's caps)
-    type Group<T> = (String, usize, Vec<(T, T)>);
-    let mut groups: Vec<Group<T>> = Vec::new();
-    for &(a, b) in caps {
-        let Ok(cap) = Cap::from_angles(a, b) else {
-            continue;
-        };
-        let (plan, bytes) = plan_of(kind, set_up, cap);
-        match groups.iter_mut().find(|g| g.0 == plan) {
-            Some(g) => g.2.push((a, b)),
-            None => groups.push((plan, bytes, vec![(a, b)])),
+}
+
+impl PlanRun {
+    /// The caps grouped by this map's plan, each group timed beside the cone.
+    fn plans_of<T: Scalar>(&self, caps: &[(T, T)], points: &[[T; 2]], out: &mut Vec<PlanRecord>) {
+        let PlanRun {
+            kind,
+            set_up,
+            caps_kind,
+            precision,
+            rounds,
+        } = *self;
+        // (plan, the map's bytes, the plan's caps)
+        type PlanCaps<T> = (String, usize, Vec<(T, T)>);
+        let mut groups: Vec<PlanCaps<T>> = Vec::new();
+        for &(a, b) in caps {
+            let Ok(cap) = Cap::from_angles(a, b) else {
+                continue;
+            };
+            let (plan, bytes) = plan_of(kind, set_up, cap);
+            match groups.iter_mut().find(|g| g.0 == plan) {
+                Some(g) => g.2.push((a, b)),
+                None => groups.push((plan, bytes, vec![(a, b)])),
+            }
+        }
+        // In the order of the plan enums' variants (closed forms first).
+        const ORDER: [&str; 9] = [
+            "Hidden",
+            "Full",
+            "EllipseAndLune",
+            "Lune",
+            "ThinLune",
+            "LuneTheta",
+            "LuneThetaAndTip",
+            "LuneChiSeries",
+            "LuneWholeTipChart",
+        ];
+        groups.sort_by_key(|g| ORDER.iter().position(|&p| p == g.0).unwrap_or(ORDER.len()));
+        for (plan, state_bytes, group) in groups {
+            let (per_sample, setup, one) = time_kind(kind, set_up, &group, points, rounds);
+            let (cone, _, cone_one) = time_kind(MapKind::Cone, SetUp::New, &group, points, rounds);
+            out.push(PlanRecord {
+                plan,
+                share: group.len() as f64 / caps.len() as f64,
+                state_bytes,
+                timing: Record {
+                    sampler: kind,
+                    set_up,
+                    precision,
+                    caps: caps_kind,
+                    ns_per_sample: per_sample,
+                    ns_setup: setup,
+                    ratio_to_cone: per_sample / cone,
+                    ns_one_sample: one,
+                    ratio_one_sample: one / cone_one,
+                },
+            });
         }
     }
-    // In the order of the plan enums' variants (closed forms first).
-    const ORDER: [&str; 9] = [
-        "Hidden",
-        "Full",
-        "EllipseAndLune",
-        "Lune",
-        "ThinLune",
-        "LuneTheta",
-        "LuneThetaAndTip",
-        "LuneChiSeries",
-        "LuneWholeTipChart",
-    ];
-    groups.sort_by_key(|g| ORDER.iter().position(|&p| p == g.0).unwrap_or(ORDER.len()));
-    for (plan, state_bytes, group) in groups {
-        let (per_sample, _, one) = time_kind(kind, set_up, &group, points, rounds);
-        let (cone, _, cone_one) = time_kind(MapKind::Cone, SetUp::New, &group, points, rounds);
-        out.push(PlanRecord {
-            sampler: kind,
-            set_up,
-            precision,
-            caps: caps_kind,
-            plan,
-            share: group.len() as f64 / caps.len() as f64,
-            state_bytes,
-            ns_per_sample: per_sample,
-            ratio_to_cone: per_sample / cone,
-            ns_one_sample: one,
-            ratio_one_sample: one / cone_one,
-        });
-    }
+}
+
+/// Prints records as one pretty JSON array.
+fn print_json(v: Vec<Value>) -> Result<(), String> {
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+    );
+    Ok(())
 }
 
 pub fn run(args: &[String]) -> Result<(), String> {
@@ -426,68 +454,59 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if args.iter().any(|a| a == "--plans") {
         let recs = measure_plans(quick, || {});
         if json_out {
-            let v: Vec<Value> = recs.iter().map(PlanRecord::to_json).collect();
+            return print_json(recs.iter().map(PlanRecord::to_json).collect());
+        }
+        println!(
+            "{:<32} {:<4} {:<8} {:<18} {:>6} {:>6} {:>10} {:>7} {:>10} {:>7}",
+            "sampler",
+            "prec",
+            "caps",
+            "plan",
+            "share",
+            "bytes",
+            "ns/sample",
+            "× cone",
+            "ns 1/cap",
+            "× cone"
+        );
+        for r in &recs {
+            let t = &r.timing;
             println!(
-                "{}",
-                serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+                "{:<32} {:<4} {:<8} {:<18} {:>6.3} {:>6} {:>10.1} {:>7.2} {:>10.1} {:>7.2}",
+                mode_name(t.sampler, t.set_up),
+                t.precision,
+                t.caps.name(),
+                r.plan,
+                r.share,
+                r.state_bytes,
+                t.ns_per_sample,
+                t.ratio_to_cone,
+                t.ns_one_sample,
+                t.ratio_one_sample
             );
-        } else {
-            println!(
-                "{:<32} {:<4} {:<8} {:<18} {:>6} {:>6} {:>10} {:>7} {:>10} {:>7}",
-                "sampler",
-                "prec",
-                "caps",
-                "plan",
-                "share",
-                "bytes",
-                "ns/sample",
-                "× cone",
-                "ns 1/cap",
-                "× cone"
-            );
-            for r in &recs {
-                println!(
-                    "{:<32} {:<4} {:<8} {:<18} {:>6.3} {:>6} {:>10.1} {:>7.2} {:>10.1} {:>7.2}",
-                    mode_name(r.sampler, r.set_up),
-                    r.precision,
-                    r.caps.name(),
-                    r.plan,
-                    r.share,
-                    r.state_bytes,
-                    r.ns_per_sample,
-                    r.ratio_to_cone,
-                    r.ns_one_sample,
-                    r.ratio_one_sample
-                );
-            }
         }
         return Ok(());
     }
     let recs = measure(quick, || {});
     if json_out {
-        let v: Vec<Value> = recs.iter().map(Record::to_json).collect();
+        return print_json(recs.iter().map(Record::to_json).collect());
+    }
+    println!(
+        "{:<32} {:<4} {:<8} {:>12} {:>10} {:>8} {:>12} {:>8}",
+        "sampler", "prec", "caps", "ns/sample", "ns setup", "× cone", "ns 1/cap", "× cone"
+    );
+    for r in &recs {
         println!(
-            "{}",
-            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?
+            "{:<32} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2} {:>12.1} {:>8.2}",
+            mode_name(r.sampler, r.set_up),
+            r.precision,
+            r.caps.name(),
+            r.ns_per_sample,
+            r.ns_setup,
+            r.ratio_to_cone,
+            r.ns_one_sample,
+            r.ratio_one_sample
         );
-    } else {
-        println!(
-            "{:<32} {:<4} {:<8} {:>12} {:>10} {:>8} {:>12} {:>8}",
-            "sampler", "prec", "caps", "ns/sample", "ns setup", "× cone", "ns 1/cap", "× cone"
-        );
-        for r in &recs {
-            println!(
-                "{:<32} {:<4} {:<8} {:>12.1} {:>10.1} {:>8.2} {:>12.1} {:>8.2}",
-                mode_name(r.sampler, r.set_up),
-                r.precision,
-                r.caps.name(),
-                r.ns_per_sample,
-                r.ns_setup,
-                r.ratio_to_cone,
-                r.ns_one_sample,
-                r.ratio_one_sample
-            );
-        }
     }
     Ok(())
 }
@@ -509,18 +528,15 @@ mod tests {
             let full = c.iter().filter(|&&(a, b)| b >= a).count() as f64 / c.len() as f64;
             let el = c.iter().filter(|&&(a, b)| b >= 0.0 && b < a).count() as f64 / c.len() as f64;
             for precision in ["f32", "f64"] {
-                for (kind, set_up) in [
-                    (MapKind::Parallel, SetUp::New),
-                    (MapKind::Radial, SetUp::New),
-                    (MapKind::Radial, SetUp::SingleSample),
-                ] {
+                for (kind, set_up) in MAPS {
                     let mine: Vec<&PlanRecord> = recs
                         .iter()
                         .filter(|r| {
-                            r.caps == caps_kind
-                                && r.precision == precision
-                                && r.sampler == kind
-                                && r.set_up == set_up
+                            let t = &r.timing;
+                            t.caps == caps_kind
+                                && t.precision == precision
+                                && t.sampler == kind
+                                && t.set_up == set_up
                         })
                         .collect();
                     let total: f64 = mine.iter().map(|r| r.share).sum();
@@ -539,7 +555,7 @@ mod tests {
                         "{kind:?} e+l"
                     );
                     for r in &mine {
-                        assert!(r.ns_per_sample > 0.0 && r.ns_one_sample > 0.0);
+                        assert!(r.timing.ns_per_sample > 0.0 && r.timing.ns_one_sample > 0.0);
                         assert!(r.state_bytes >= std::mem::size_of::<Cap<f32>>());
                     }
                 }

@@ -98,10 +98,9 @@ pub enum LuneMethod {
 /// Sines and cosines of the cap's angles, kept as the caller computed them
 /// (§8), plus the cancellation-free differences the thin cases need.
 ///
-/// In declared order (`repr(C)`, the enum last): with the compiler's own
-/// order the Cortex-M4F build moved part of a copied cap through a
-/// `memcpy` call instead of word moves (+150 instructions on
-/// `embedded/icount.sh`'s radial runs; the performance log, session 14).
+/// In declared order (`repr(C)`, the enum last), so that the Cortex-M4F
+/// build copies a cap by word moves: in the compiler's own order part of
+/// it went through a `memcpy` call (the performance log, session 14).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
 pub(super) struct Trig<T> {

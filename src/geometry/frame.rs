@@ -46,7 +46,7 @@ impl<T: Scalar> Vec3<T> {
         )
     }
 
-    /// Euclidean length, without overflow for large components.
+    /// Euclidean length, without overflow for large components (§8).
     ///
     /// f32-class components on a target with f64 hardware: the sum of
     /// squares in f64 and one square root, rounded once (no finite f32
@@ -82,7 +82,8 @@ impl<T: Scalar> Vec3<T> {
     }
 
     /// The vector scaled to unit length, or `None` when it is zero or has a
-    /// non-finite component. Accurate for subnormal and huge components.
+    /// non-finite component. Accurate for subnormal and huge components
+    /// (§8; f32 through f64 as in [`Vec3::length`]).
     #[inline]
     #[must_use]
     pub fn normalized(self) -> Option<Self> {

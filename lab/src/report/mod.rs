@@ -295,16 +295,17 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
         let _ = write!(h, r#"<img src="{name}">"#);
     }
     h.push_str("<h3>Each map's plans</h3><p class=note>The plan each map's constructor chooses (<code>ParallelPlan</code>, <code>RadialPlan</code>), the share of the distribution's caps that get it, and its cost on those caps, timed as above beside the cone on the same caps. State: the map's size in bytes (the cap and the largest plan).</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>plan</th><th>share</th><th>state, bytes</th><th>ns/sample</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
-    for r in plans {
+    for p in plans {
+        let r = &p.timing;
         let _ = write!(
             h,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1} %</td><td>{}</td><td>{:.1}</td><td>{:.2}</td><td>{:.1}</td><td>{:.2}</td></tr>",
             mode_name(r.sampler, r.set_up),
             r.precision,
             r.caps.name(),
-            r.plan,
-            100.0 * r.share,
-            r.state_bytes,
+            p.plan,
+            100.0 * p.share,
+            p.state_bytes,
             r.ns_per_sample,
             r.ratio_to_cone,
             r.ns_one_sample,
