@@ -659,9 +659,24 @@ impl<T: Scalar> Cap<T> {
         // = (Δ − sin Δ) + 2 sin²((φ_u+φ_x)/2) sin Δ, where
         // tan Δ = P cos α (1 − |sin β|) / (cos²α |sin β| + P²).
         let one_minus_sb = cos_b * cos_b / (T::ONE + sb);
+        let (tan_num, tan_den) = (p * cos_a * one_minus_sb, cos_a * cos_a * sb + p * p);
+        // Skip the regrouping where it cannot pass (§9). F = seg_x − S =
+        // K − d exactly, so the closed test's failure (S > r seg_x,
+        // r = (C − 1)/(C + 1) ≥ 0.6) and this test's pass (d ≤ 0.6 K, so
+        // seg_x ≥ ⅔ d + S) force d < S · 3(1 − r)/(2r) ≤ S. A lower bound:
+        // d ≥ 2 sin²φ_x sin Δ (φ_x ≤ (φ_u + φ_x)/2 ≤ π/2, Δ − sin Δ ≥ 0),
+        // sin²φ_x = P²/(P² + cos²α), sin Δ = tan_num/hypot(tan_num, tan_den):
+        // products and one square root in place of the arctangent and two
+        // sines below. The 1 % margin is far above the rounding of either
+        // test, so the choice is always the full test's.
+        let d_low =
+            T::TWO * p * p * tan_num / ((p * p + cos_a * cos_a) * tan_num.hypot_fast(tan_den));
+        if d_low >= T::from_f64(1.01) * subtracted {
+            return (T::ZERO, LuneMethod::Quadrature);
+        }
         let t1 = one_minus_sb * seg_u;
         let t2 = cos_a * cos_a * sb * seg_u;
-        let delta = (p * cos_a * one_minus_sb).atan2(cos_a * cos_a * sb + p * p);
+        let delta = tan_num.atan2(tan_den);
         let half_sum = ((phi_u + phi_x) * T::HALF).sin();
         let d = x_minus_sin(delta) + T::TWO * half_sum * half_sum * delta.sin();
         let kept = t1 + t2;

@@ -191,3 +191,73 @@ fn parallel_ellipse_and_lune_pieces_meet_at_the_tangency_height() {
         assert_seamless(&m, lo, hi, a, b);
     }
 }
+
+/// Each lune gets the method its conditioning asks for (§9): the closed
+/// difference where its condition number is within the precision's limit
+/// C (4 in f32, 64 in f64), else the regrouped form where its own is
+/// within 4, else quadrature. The truth is the two tests' ratios written
+/// out in f64 from §3's segments, seg(φ) = φ − sin φ cos φ of φ_x and φ_u,
+/// with d = seg(φ_u) − seg(φ_x) as a plain difference; lunes within 2 % of
+/// either limit are left out, where the crate's own rounding decides.
+fn check_lune_method_choice<T: Scalar>(limit: f64) -> [usize; 3] {
+    let seg = |phi: f64| phi - phi.sin() * phi.cos();
+    let r = (limit - 1.0) / (limit + 1.0);
+    let mut seen = [0; 3];
+    for i in 0..120 {
+        let alpha = T::from_f64(0.02 + 1.55 * i as f64 / 119.0);
+        for k in 0..160 {
+            let thin = 10f64.powf(-7.0 * k as f64 / 159.0);
+            let beta = -alpha * T::from_f64(1.0 - thin);
+            let Ok(cap) = Cap::from_angles(alpha, beta) else {
+                continue;
+            };
+            if cap.visibility() != Visibility::Lune {
+                continue;
+            }
+            let (a, b) = (alpha.to_f64(), beta.to_f64());
+            let (sa, ca, sb) = (a.sin(), a.cos(), b.sin().abs());
+            let p = ((a + b).sin() * (a - b).sin()).sqrt();
+            let (seg_x, seg_u) = (seg(p.atan2(ca)), seg(p.atan2(ca * sb)));
+            let subtracted = sa * sa * sb * seg_u;
+            let kept = (1.0 - sa * sa * sb) * seg_u;
+            let d = seg_u - seg_x;
+            let closed = subtracted / (r * seg_x);
+            let regrouped = d / (0.6 * kept);
+            let want = if closed < 0.98 {
+                LuneMethod::Closed
+            } else if closed > 1.02 && regrouped < 0.98 {
+                LuneMethod::Regrouped
+            } else if closed > 1.02 && regrouped > 1.02 {
+                LuneMethod::Quadrature
+            } else {
+                continue;
+            };
+            assert_eq!(
+                cap.lune_method(),
+                want,
+                "{} α = {a}, β = {b}: closed ratio {closed}, regrouped ratio {regrouped}",
+                T::NAME
+            );
+            seen[match want {
+                LuneMethod::Closed => 0,
+                LuneMethod::Regrouped => 1,
+                _ => 2,
+            }] += 1;
+        }
+    }
+    seen
+}
+
+#[test]
+fn lunes_take_the_method_their_conditioning_asks_for() {
+    for (name, seen) in [
+        ("f32", check_lune_method_choice::<f32>(4.0)),
+        ("f64", check_lune_method_choice::<f64>(64.0)),
+    ] {
+        std::println!("{name}: closed, regrouped, quadrature {seen:?}");
+        assert!(
+            seen.iter().all(|&n| n >= 50),
+            "{name}: too few of a method: {seen:?}"
+        );
+    }
+}
