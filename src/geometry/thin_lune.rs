@@ -35,7 +35,7 @@ impl<T: Scalar> Cap<T> {
         let series = PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
             // cos φ > 0.0145 at every node: ρ² cannot underflow.
             let rho = (cp * cp + ca * sp * (ca * sp)).sqrt();
-            self.parallel_density_at(sp, cp, rho)
+            self.parallel_density_at_node(sp, cp, rho)
         });
         // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
         let half_area = series.integral() * half;
@@ -107,6 +107,39 @@ impl<T: Scalar> Cap<T> {
             -scb * cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
         };
         z.max(T::ZERO)
+    }
+
+    /// [`Cap::parallel_density_at`] at a node of the set-up's rule with
+    /// one division in place of two: the boundary height is kept as a
+    /// quotient z_ell = n/m ([`Cap::lune_boundary_height`]'s two forms, with
+    /// the base form's drop over 1 + cos φ and the tip form's `cos_gap` over
+    /// cos φ_u + cos φ), so w = n²/(m² (ρ + x_ell)). At every node
+    /// cos φ > 0.0145, so m > 0 and ρ + x_ell ≥ cos φ > 0 (x_ell ≥ 0 on a
+    /// lune): no guard is needed. The node loop runs on the divider, so its
+    /// divisions set its time (§9).
+    #[inline(always)]
+    fn parallel_density_at_node(&self, sp: T, cp: T, rho: T) -> T {
+        let Trig {
+            sin_a,
+            sin_b,
+            cos_b,
+            sin_sum,
+            ..
+        } = self.trig;
+        let scb = sin_a * cos_b;
+        let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
+        let one_plus_cp = T::ONE + cp;
+        let drop_num = scb * sp * sp;
+        let (s0, c0) = (self.sin_phi_u, self.cos_phi_u);
+        let (n, m) = if drop_num * T::TWO <= sin_sum * one_plus_cp {
+            (sin_sum * one_plus_cp - drop_num, one_plus_cp)
+        } else if c0 < s0 {
+            (-scb * (c0 - cp), T::ONE)
+        } else {
+            (-scb * ((sp - s0) * (sp + s0)), c0 + cp)
+        };
+        let n = n.max(T::ZERO);
+        n * n / (m * m * (rho + x_ell)) * sin_a * cp
     }
 
     /// dA/dφ of a lune's partial area in the parallel map:
