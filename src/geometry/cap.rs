@@ -186,6 +186,27 @@ pub struct Cap<T> {
     pub(super) lune_series: Option<LuneSeries<T>>,
 }
 
+/// Whether a lune whose closed form failed its test can be shown to fail
+/// the regrouped test too, before that test's arctangent and sines (§12):
+/// with S = seg(x_l), T = a_x a_y seg(u) (`subtracted`) and
+/// K = (1 − sin²α |sin β|) seg(u), F = S − T = K − d, so a pass would need
+/// d < T; and d ≥ 2 sin²φ_x sin Δ, with sin²φ_x = P²/(P² + cos²α) and
+/// sin Δ from tan Δ = `tan_num`/`tan_den`. True where that bound reaches
+/// 1.01 T: the margin is far above either test's rounding, so the choice
+/// is always the full test's. A bound that underflows to 0 (or a NaN)
+/// gives false, and the full test decides.
+#[inline]
+fn regrouping_cannot_pass<T: Scalar>(
+    p: T,
+    cos_a: T,
+    tan_num: T,
+    tan_den: T,
+    subtracted: T,
+) -> bool {
+    let d_low = T::TWO * p * p * tan_num / ((p * p + cos_a * cos_a) * tan_num.hypot_fast(tan_den));
+    d_low >= T::from_f64(1.01) * subtracted
+}
+
 /// The frame with Z = `n` and X along the tangential part `vt` of the
 /// direction to the light (§8). `vt` is re-orthogonalised against n (one
 /// Gram–Schmidt step: the subtraction that formed it leaves rounding noise
@@ -660,18 +681,7 @@ impl<T: Scalar> Cap<T> {
         // tan Δ = P cos α (1 − |sin β|) / (cos²α |sin β| + P²).
         let one_minus_sb = cos_b * cos_b / (T::ONE + sb);
         let (tan_num, tan_den) = (p * cos_a * one_minus_sb, cos_a * cos_a * sb + p * p);
-        // Skip the regrouping where it cannot pass (§9). F = seg_x − S =
-        // K − d exactly, so the closed test's failure (S > r seg_x,
-        // r = (C − 1)/(C + 1) ≥ 0.6) and this test's pass (d ≤ 0.6 K, so
-        // seg_x ≥ ⅔ d + S) force d < S · 3(1 − r)/(2r) ≤ S. A lower bound:
-        // d ≥ 2 sin²φ_x sin Δ (φ_x ≤ (φ_u + φ_x)/2 ≤ π/2, Δ − sin Δ ≥ 0),
-        // sin²φ_x = P²/(P² + cos²α), sin Δ = tan_num/hypot(tan_num, tan_den):
-        // products and one square root in place of the arctangent and two
-        // sines below. The 1 % margin is far above the rounding of either
-        // test, so the choice is always the full test's.
-        let d_low =
-            T::TWO * p * p * tan_num / ((p * p + cos_a * cos_a) * tan_num.hypot_fast(tan_den));
-        if d_low >= T::from_f64(1.01) * subtracted {
+        if regrouping_cannot_pass(p, cos_a, tan_num, tan_den, subtracted) {
             return (T::ZERO, LuneMethod::Quadrature);
         }
         let t1 = one_minus_sb * seg_u;
@@ -870,5 +880,62 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn sin_diff(&self) -> T {
         self.trig.sin_diff
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::regrouping_cannot_pass;
+    use crate::special::x_minus_sin;
+
+    /// The regrouped test's pre-check (§12) never rejects a lune the full
+    /// test passes, and rejects almost every thin lune below α = 1, which
+    /// is what it is for. The truth is the full test written out in f64
+    /// from the angles (Δ by its arctangent, the half-sum's sine), on
+    /// lunes whose closed form fails in f32; the pre-check runs on the
+    /// f32 rounding of its inputs.
+    #[test]
+    fn regrouping_pre_check_is_sound_and_decisive() {
+        let (mut passes, mut small, mut small_skipped) = (0, 0, 0);
+        for i in 0..200 {
+            let a = 0.005 + 1.565 * f64::from(i) / 199.0;
+            for k in 0..120 {
+                let b = -a * (1.0 - 10f64.powf(-7.0 * f64::from(k) / 119.0));
+                let (sa, ca, sb, cb) = (a.sin(), a.cos(), b.sin().abs(), b.cos());
+                let p = ((a + b).sin() * (a - b).sin()).sqrt();
+                let (phi_x, phi_u) = (p.atan2(ca), p.atan2(ca * sb));
+                let seg = |phi: f64| phi - phi.sin() * phi.cos();
+                let subtracted = sa * sa * sb * seg(phi_u);
+                if subtracted <= 0.6 * seg(phi_x) {
+                    continue;
+                }
+                let one_minus_sb = cb * cb / (1.0 + sb);
+                let (num, den) = (p * ca * one_minus_sb, ca * ca * sb + p * p);
+                let delta = num.atan2(den);
+                let half_sum = ((phi_u + phi_x) * 0.5).sin();
+                let d = x_minus_sin(delta) + 2.0 * half_sum * half_sum * delta.sin();
+                let kept = (1.0 - sa * sa * sb) * seg(phi_u);
+                let skipped = regrouping_cannot_pass(
+                    p as f32,
+                    ca as f32,
+                    num as f32,
+                    den as f32,
+                    subtracted as f32,
+                );
+                if d <= 0.6 * kept {
+                    passes += 1;
+                    assert!(!skipped, "α = {a}, β = {b}: skipped a lune the test passes");
+                }
+                if a < 1.0 {
+                    small += 1;
+                    small_skipped += usize::from(skipped);
+                }
+            }
+        }
+        assert!(passes >= 100, "only {passes} lunes pass the full test");
+        assert!(
+            small_skipped * 100 >= small * 80,
+            "{small_skipped} of {small} thin lunes below α = 1 skipped"
+        );
     }
 }

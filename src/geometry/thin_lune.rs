@@ -116,7 +116,7 @@ impl<T: Scalar> Cap<T> {
     /// cos φ_u + cos φ), so w = n²/(m² (ρ + x_ell)). At every node
     /// cos φ > 0.0145, so m > 0 and ρ + x_ell ≥ cos φ > 0 (x_ell ≥ 0 on a
     /// lune): no guard is needed. The node loop runs on the divider, so its
-    /// divisions set its time (§9).
+    /// divisions set its time (§12).
     #[inline(always)]
     fn parallel_density_at_node(&self, sp: T, cp: T, rho: T) -> T {
         let Trig {
