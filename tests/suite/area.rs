@@ -606,3 +606,38 @@ fn the_hemisphere_at_the_zenith_is_the_whole_sky() {
     check::<f64>();
     check::<f32>();
 }
+
+/// f32 thin lunes (β → −α, §9, §12) hold the accuracy target F ≤ 1e-6
+/// relative, and their mean error stays near the rounding of the inputs'
+/// sines: 20 000 lunes, α log-uniform in [1e-4, 1.5], (α + β)/α
+/// log-uniform in [1e-7, 1], against F of the same (f32) angles in f64
+/// (within 1e-12 of the mpmath table). The near-base form of the chord's
+/// height is what holds the mean: evaluating every node by the tip form
+/// reads 2.2e-7 mean and 1.5e-6 worst.
+#[test]
+fn f32_thin_lunes_hold_f_to_1e_6() {
+    let mut rng = projcap::stratified::SplitMix64(2026);
+    let (mut sum, mut worst, mut n) = (0.0f64, 0.0f64, 0usize);
+    while n < 20_000 {
+        let a = ((-9.2 + 9.6 * rng.uniform()).exp().min(1.5) as f32).max(1e-4);
+        let b = -a * (1.0 - 10f64.powf(-7.0 * rng.uniform())) as f32;
+        let (Ok(c32), Ok(c64)) = (
+            Cap::<f32>::from_angles(a, b),
+            Cap::<f64>::from_angles(f64::from(a), f64::from(b)),
+        ) else {
+            continue;
+        };
+        if c32.visibility() != Visibility::Lune {
+            continue;
+        }
+        let truth = c64.projected_solid_angle();
+        let e = (f64::from(c32.projected_solid_angle()) - truth).abs() / truth;
+        sum += e;
+        worst = worst.max(e);
+        n += 1;
+    }
+    let mean = sum / n as f64;
+    std::println!("f32 thin lunes: F mean error {mean:.3e}, worst {worst:.3e}");
+    assert!(worst <= 1e-6, "worst {worst:e}");
+    assert!(mean <= 1.2e-7, "mean {mean:e}");
+}
