@@ -13,14 +13,25 @@ use crate::Scalar;
 /// sines). Only the difference of a root's value and a kept one is formed.
 #[inline]
 pub(crate) fn cos_gap<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> T {
+    let (num, den) = cos_gap_quotient(s0, c0, sp, cp);
+    num / den
+}
+
+/// [`cos_gap`] as a numerator and a positive denominator, for callers that
+/// fold the division into one of their own (the thin lune's node density,
+/// §12): (cos φ₀ − cos φ, 1) where φ₀ > π/4, else
+/// ((sin φ − sin φ₀)(sin φ + sin φ₀), cos φ₀ + cos φ), and (0, 1) where
+/// that sum is not positive.
+#[inline]
+pub(crate) fn cos_gap_quotient<T: Scalar>(s0: T, c0: T, sp: T, cp: T) -> (T, T) {
     if c0 < s0 {
-        return c0 - cp;
+        return (c0 - cp, T::ONE);
     }
     let den = c0 + cp;
     if den > T::ZERO {
-        (sp - s0) * (sp + s0) / den
+        ((sp - s0) * (sp + s0), den)
     } else {
-        T::ZERO
+        (T::ZERO, T::ONE)
     }
 }
 

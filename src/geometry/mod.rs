@@ -10,5 +10,5 @@ mod thin_lune;
 use cap::Trig;
 pub(crate) use cap::{check_angles, Sight};
 pub use cap::{Cap, CapError, Ellipse, LuneMethod, Visibility};
-pub(crate) use chord::{cos_gap, Chord};
+pub(crate) use chord::{cos_gap, cos_gap_quotient, Chord};
 pub use frame::{Frame, Vec3};

@@ -5,7 +5,7 @@
 //! partial area, the radial map for the part of a sector below the ray's
 //! ellipse point.
 
-use super::{cos_gap, Cap, Trig};
+use super::{cos_gap, cos_gap_quotient, Cap, Trig};
 use crate::special::{integrate_12, PrimitiveSeries};
 use crate::Scalar;
 
@@ -133,10 +133,9 @@ impl<T: Scalar> Cap<T> {
         let (s0, c0) = (self.sin_phi_u, self.cos_phi_u);
         let (n, m) = if drop_num * T::TWO <= sin_sum * one_plus_cp {
             (sin_sum * one_plus_cp - drop_num, one_plus_cp)
-        } else if c0 < s0 {
-            (-scb * (c0 - cp), T::ONE)
         } else {
-            (-scb * ((sp - s0) * (sp + s0)), c0 + cp)
+            let (gap, den) = cos_gap_quotient(s0, c0, sp, cp);
+            (-scb * gap, den)
         };
         let n = n.max(T::ZERO);
         n * n / (m * m * (rho + x_ell)) * sin_a * cp
