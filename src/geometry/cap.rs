@@ -890,7 +890,8 @@ mod tests {
 
     /// The regrouped test's pre-check (§12) never rejects a lune the full
     /// test passes, and rejects almost every thin lune below α = 1, which
-    /// is what it is for. The truth is the full test written out in f64
+    /// is what it is for (85.6 % of this grid's; with 2P in place of the
+    /// denominator's P² it reads 80.7 %). The truth is the full test written out in f64
     /// from the angles (Δ by its arctangent, the half-sum's sine), on
     /// lunes whose closed form fails in f32; the pre-check runs on the
     /// f32 rounding of its inputs.
@@ -934,7 +935,7 @@ mod tests {
         }
         assert!(passes >= 100, "only {passes} lunes pass the full test");
         assert!(
-            small_skipped * 100 >= small * 80,
+            small_skipped * 100 >= small * 85,
             "{small_skipped} of {small} thin lunes below α = 1 skipped"
         );
     }
