@@ -890,11 +890,11 @@ mod tests {
 
     /// The regrouped test's pre-check (§12) never rejects a lune the full
     /// test passes, and rejects almost every thin lune below α = 1, which
-    /// is what it is for (85.6 % of this grid's; with 2P in place of the
-    /// denominator's P² it reads 80.7 %). The truth is the full test written out in f64
-    /// from the angles (Δ by its arctangent, the half-sum's sine), on
-    /// lunes whose closed form fails in f32; the pre-check runs on the
-    /// f32 rounding of its inputs.
+    /// is what it is for (the floor of 85 % fails a bound weakened by 2P
+    /// in place of P²). The truth is the full test written out in f64 from
+    /// the angles (Δ by its arctangent, the half-sum's sine), on lunes
+    /// whose closed form fails in f32; the pre-check runs on the f32
+    /// rounding of its inputs.
     #[test]
     fn regrouping_pre_check_is_sound_and_decisive() {
         let (mut passes, mut small, mut small_skipped) = (0, 0, 0);
