@@ -70,7 +70,38 @@ pub struct Record {
     pub ratio_one_sample: f64,
 }
 
+/// One sampler's times on a set of caps: ns a sample at 16 a cap, ns of
+/// the set-up alone, ns of a set-up and one sample.
+#[derive(Clone, Copy, Debug)]
+struct Times {
+    per_sample: f64,
+    setup: f64,
+    one: f64,
+}
+
 impl Record {
+    /// The record of `times`, its ratios taken against the cone's `cone`
+    /// timed on the same caps in the same run.
+    fn new(
+        (sampler, set_up): (MapKind, SetUp),
+        precision: &'static str,
+        caps: Caps,
+        times: Times,
+        cone: Times,
+    ) -> Self {
+        Record {
+            sampler,
+            set_up,
+            precision,
+            caps,
+            ns_per_sample: times.per_sample,
+            ns_setup: times.setup,
+            ratio_to_cone: times.per_sample / cone.per_sample,
+            ns_one_sample: times.one,
+            ratio_one_sample: times.one / cone.one,
+        }
+    }
+
     pub fn to_json(&self) -> Value {
         json!({
             "sampler": sampler_name(self.sampler),
@@ -130,7 +161,7 @@ fn time_kind<T: Scalar>(
     caps: &[(T, T)],
     points: &[[T; 2]],
     rounds: usize,
-) -> (f64, f64, f64) {
+) -> Times {
     let mut best_total = f64::INFINITY;
     let mut best_setup = f64::INFINITY;
     let mut best_one = f64::INFINITY;
@@ -164,11 +195,11 @@ fn time_kind<T: Scalar>(
         best_setup = best_setup.min(start.elapsed().as_secs_f64());
     }
     let n = caps.len() as f64;
-    (
-        best_total * 1e9 / (n * SAMPLES_PER_CAP as f64),
-        best_setup * 1e9 / n,
-        best_one * 1e9 / n,
-    )
+    Times {
+        per_sample: best_total * 1e9 / (n * SAMPLES_PER_CAP as f64),
+        setup: best_setup * 1e9 / n,
+        one: best_one * 1e9 / n,
+    }
 }
 
 /// Seconds for set-up and `PER_CAP` samples of every cap (the points taken
@@ -267,27 +298,17 @@ pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
         for precision in ["f32", "f64"] {
             let mut recs = Vec::new();
             for (kind, set_up) in std::iter::once((MapKind::Cone, SetUp::New)).chain(MAPS) {
-                let (per_sample, setup, one) = if precision == "f32" {
+                let times = if precision == "f32" {
                     time_kind(kind, set_up, &c32, &inputs.points32, rounds)
                 } else {
                     time_kind(kind, set_up, &c, &inputs.points64, rounds)
                 };
                 progress();
-                recs.push((kind, set_up, per_sample, setup, one));
+                recs.push(((kind, set_up), times));
             }
-            let (cone, cone_one) = (recs[0].2, recs[0].4);
-            for (kind, set_up, per_sample, setup, one) in recs {
-                out.push(Record {
-                    sampler: kind,
-                    set_up,
-                    precision,
-                    caps: caps_kind,
-                    ns_per_sample: per_sample,
-                    ns_setup: setup,
-                    ratio_to_cone: per_sample / cone,
-                    ns_one_sample: one,
-                    ratio_one_sample: one / cone_one,
-                });
+            let cone = recs[0].1;
+            for (mode, times) in recs {
+                out.push(Record::new(mode, precision, caps_kind, times, cone));
             }
         }
     }
@@ -417,23 +438,13 @@ impl PlanRun {
         ];
         groups.sort_by_key(|g| ORDER.iter().position(|&p| p == g.0).unwrap_or(ORDER.len()));
         for (plan, state_bytes, group) in groups {
-            let (per_sample, setup, one) = time_kind(kind, set_up, &group, points, rounds);
-            let (cone, _, cone_one) = time_kind(MapKind::Cone, SetUp::New, &group, points, rounds);
+            let times = time_kind(kind, set_up, &group, points, rounds);
+            let cone = time_kind(MapKind::Cone, SetUp::New, &group, points, rounds);
             out.push(PlanRecord {
                 plan,
                 share: group.len() as f64 / caps.len() as f64,
                 state_bytes,
-                timing: Record {
-                    sampler: kind,
-                    set_up,
-                    precision,
-                    caps: caps_kind,
-                    ns_per_sample: per_sample,
-                    ns_setup: setup,
-                    ratio_to_cone: per_sample / cone,
-                    ns_one_sample: one,
-                    ratio_one_sample: one / cone_one,
-                },
+                timing: Record::new((kind, set_up), precision, caps_kind, times, cone),
             });
         }
     }
