@@ -4,10 +4,13 @@
 //!   results.json, SVG charts, PNG renders) in `report/` by default;
 //! - `projcap-lab query area|sample|invert ...`: a batch interface for
 //!   scripts, one output line per input line;
-//! - `projcap-lab bench --json [--quick]`: the speed measurements alone.
+//! - `projcap-lab bench --json [--quick]`: the speed measurements alone;
+//! - `projcap-lab inverse-fit [--caps N]`: the study of a fitted inverse
+//!   for the radial map's lunes (accuracy by degree, cost of its pieces).
 
 mod bench;
 mod dd;
+mod inverse_fit;
 mod query;
 mod report;
 
@@ -19,7 +22,8 @@ fn usage() -> &'static str {
   projcap-lab query area --precision f32|f64             (stdin: alpha beta)
   projcap-lab query sample --map parallel|radial|cone --precision f32|f64   (stdin: alpha beta s t)
   projcap-lab query invert --map parallel|radial|cone --precision f32|f64   (stdin: alpha beta x y z)
-  projcap-lab bench --json [--quick]"
+  projcap-lab bench --json [--quick]
+  projcap-lab inverse-fit [--caps N]"
 }
 
 /// The value following `--name` in `args`, if any.
@@ -39,6 +43,7 @@ fn main() -> ExitCode {
         "query" => query::run(rest),
         "bench" => bench::run(rest),
         "report" => report::run(rest),
+        "inverse-fit" => inverse_fit::run(rest),
         s if s.starts_with("--") => report::run(&args),
         "-h" | "--help" | "help" => {
             println!("{}", usage());
