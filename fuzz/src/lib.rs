@@ -189,13 +189,15 @@ pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
 }
 
 /// The samplers of `which` (0 parallel, 1 radial, 2 cone): each map with
-/// every set-up it offers (the radial map's `new` and `for_single_sample`).
+/// every set-up it offers (the radial map's `new`, `for_single_sample` and
+/// `for_many_samples`).
 pub fn samplers<T: Scalar>(cap: Cap<T>, which: u8) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
     match which % 3 {
         0 => vec![("parallel", Box::new(ParallelMap::new(cap)) as Box<dyn Sampler<T>>)],
         1 => vec![
             ("radial", Box::new(RadialMap::new(cap)) as Box<dyn Sampler<T>>),
             ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
+            ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
         ],
         _ => vec![("cone", Box::new(ConeSampler::new(cap)) as Box<dyn Sampler<T>>)],
     }

@@ -43,6 +43,8 @@ pub enum SetUp {
     New,
     /// `RadialMap::for_single_sample`: for one or a few samples a cap.
     SingleSample,
+    /// `RadialMap::for_many_samples`: for n × n sets of 64 and more.
+    ManySamples,
 }
 
 impl SetUp {
@@ -50,6 +52,7 @@ impl SetUp {
         match self {
             SetUp::New => "new",
             SetUp::SingleSample => "for_single_sample",
+            SetUp::ManySamples => "for_many_samples",
         }
     }
 }
@@ -122,6 +125,7 @@ pub fn mode_name(k: MapKind, set_up: SetUp) -> String {
     match set_up {
         SetUp::New => sampler_name(k).to_string(),
         SetUp::SingleSample => format!("{} (one-sample set-up)", sampler_name(k)),
+        SetUp::ManySamples => format!("{} (many-sample set-up)", sampler_name(k)),
     }
 }
 
@@ -185,6 +189,11 @@ fn time_kind<T: Scalar>(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
                     ));
                 }
+                MapKind::Radial if set_up == SetUp::ManySamples => {
+                    black_box(RadialMap::for_many_samples(
+                        Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
+                    ));
+                }
                 MapKind::Radial => {
                     black_box(RadialMap::new(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
@@ -227,6 +236,10 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
                 &RadialMap::for_single_sample(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
+            MapKind::Radial if set_up == SetUp::ManySamples => run_samples(
+                &RadialMap::for_many_samples(Cap::from_angles(a, b).expect("valid")),
+                pts,
+            ),
             MapKind::Radial => {
                 run_samples(&RadialMap::new(Cap::from_angles(a, b).expect("valid")), pts)
             }
@@ -249,10 +262,11 @@ pub fn run_samples<T: Scalar, S: Sampler<T>>(s: &S, pts: &[[T; 2]]) -> T {
 }
 
 /// The projected maps and their set-ups, as the bench times them.
-pub const MAPS: [(MapKind, SetUp); 3] = [
+pub const MAPS: [(MapKind, SetUp); 4] = [
     (MapKind::Parallel, SetUp::New),
     (MapKind::Radial, SetUp::New),
     (MapKind::Radial, SetUp::SingleSample),
+    (MapKind::Radial, SetUp::ManySamples),
 ];
 
 /// The bench's inputs: caps per distribution, rounds, and the sample
@@ -354,6 +368,10 @@ fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usi
         ),
         (MapKind::Radial, SetUp::New) => (
             format!("{:?}", RadialMap::new(cap).plan()),
+            size_of::<RadialMap<T>>(),
+        ),
+        (MapKind::Radial, SetUp::ManySamples) => (
+            format!("{:?}", RadialMap::for_many_samples(cap).plan()),
             size_of::<RadialMap<T>>(),
         ),
         (MapKind::Cone, _) => ("Cone".into(), size_of::<ConeSampler<T>>()),

@@ -1,7 +1,7 @@
 //! `inverse-fit`: how well a polynomial fitted per cap at set-up inverts a
 //! radial lune's sector area, and what the pieces of such a sample cost —
-//! the measurements behind the performance log's fitted-inverse lead
-//! (issue 16). Nothing in the crate uses a fitted inverse yet.
+//! the measurements behind `RadialMap::for_many_samples` (issue 16, the
+//! performance log's session-16 entry).
 //!
 //! Accuracy (f64, every figure against an independent truth): t ↦ θ, with
 //! A_r(θ) = t A_r(φ_l) and A_r the map's own `partial_area`, is found by
@@ -17,9 +17,9 @@
 //!
 //! Cost (f32, the same caps, one run, minimum of the rounds): a cap's
 //! set-up and n samples by `RadialMap::new`, the same with the search's
-//! budget at 0 (first guess, ray and point: what a sample from a fitted
-//! inverse would cost, its polynomial in place of the guess), and one
-//! sector evaluation (`partial_area`).
+//! budget at 0 (first guess, ray and point: a sample with no evaluation),
+//! by `RadialMap::for_many_samples` (the fitted inverse), and one sector
+//! evaluation (`partial_area`).
 
 use crate::bench::{caps, Caps, Rng};
 use crate::flag_value;
@@ -215,9 +215,9 @@ fn accuracy(lunes: &[Lune], ks: &[usize], ms: &[usize]) -> Vec<(Chart, Vec<f64>,
 }
 
 /// ns a cap, f32: set-up and n samples by `RadialMap::new` (exact, and
-/// with the search's budget at 0), set-up and one sector evaluation, and
-/// set-up alone.
-fn cost(caps: &[(f32, f32, f32)], n: usize, rounds: usize) -> [f64; 4] {
+/// with the search's budget at 0), set-up and one sector evaluation,
+/// set-up alone, and set-up and n samples by `RadialMap::for_many_samples`.
+fn cost(caps: &[(f32, f32, f32)], n: usize, rounds: usize) -> [f64; 5] {
     let mut rng = Rng(5);
     let pts: Vec<[f32; 2]> = (0..8192)
         .map(|_| [rng.uniform_f32(), rng.uniform_f32()])
@@ -226,7 +226,7 @@ fn cost(caps: &[(f32, f32, f32)], n: usize, rounds: usize) -> [f64; 4] {
         max_iterations: 0,
         ..RootOptions::default()
     };
-    let mut best = [f64::INFINITY; 4];
+    let mut best = [f64::INFINITY; 5];
     for _ in 0..rounds {
         for (mode, best) in best.iter_mut().enumerate() {
             let start = Instant::now();
@@ -235,13 +235,17 @@ fn cost(caps: &[(f32, f32, f32)], n: usize, rounds: usize) -> [f64; 4] {
                 let Ok(cap) = Cap::<f32>::from_angles(black_box(a), black_box(b)) else {
                     continue;
                 };
-                let map = RadialMap::new(cap);
+                let map = if mode == 4 {
+                    RadialMap::for_many_samples(cap)
+                } else {
+                    RadialMap::new(cap)
+                };
                 match mode {
                     2 => acc += map.partial_area(black_box(theta_l * 0.5)),
                     3 => acc += black_box(&map).cap().projected_solid_angle(),
                     _ => {}
                 }
-                if mode >= 2 {
+                if mode == 2 || mode == 3 {
                     continue;
                 }
                 let map = if mode == 1 {
@@ -317,10 +321,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
         caps32.len()
     );
     for n in [1, 16, 64, 256] {
-        let [exact, guess, eval, setup] = cost(&caps32, n, 15);
+        let [exact, guess, eval, setup, many] = cost(&caps32, n, 15);
         println!(
-            "  n = {n:3}: set-up and n samples {exact:8.1}, at budget 0 {guess:8.1}; \
-             set-up {setup:6.1}, one sector evaluation {:5.1}",
+            "  n = {n:3}: set-up and n samples {exact:8.1}, at budget 0 {guess:8.1}, \
+             for_many_samples {many:8.1}; set-up {setup:6.1}, one sector evaluation {:5.1}",
             eval - setup
         );
     }

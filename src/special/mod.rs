@@ -153,6 +153,24 @@ pub(crate) fn horner<T: Scalar>(coeffs: &[f64], x: T) -> T {
     acc
 }
 
+/// The 12 Chebyshev points of [0, 1] in increasing order,
+/// (1 − cos((2i + 1)π/24))/2: the nodes of the radial map's fitted lune
+/// inverse (§13).
+pub(crate) const CHEBYSHEV_POINTS_12: Table<12> = table![
+    0.004_277_569_313_094_809,
+    0.038_060_233_744_356_63,
+    0.103_323_329_854_382_42,
+    0.195_619_285_495_639_67,
+    0.308_658_283_817_455_1,
+    0.434_736_903_889_974_16,
+    0.565_263_096_110_025_8,
+    0.691_341_716_182_544_8,
+    0.804_380_714_504_360_3,
+    0.896_676_670_145_617_5,
+    0.961_939_766_255_643_4,
+    0.995_722_430_686_905_2,
+];
+
 #[cfg(test)]
 mod tests {
     use super::Table;

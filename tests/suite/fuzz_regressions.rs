@@ -3,11 +3,12 @@
 
 use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
 
-fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 4] {
+fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 5] {
     [
         Box::new(ParallelMap::new(cap)),
         Box::new(RadialMap::new(cap)),
         Box::new(RadialMap::for_single_sample(cap)),
+        Box::new(RadialMap::for_many_samples(cap)),
         Box::new(ConeSampler::new(cap)),
     ]
 }

@@ -39,11 +39,12 @@ fn unit_strategy() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 4] {
+fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 5] {
     [
         ("parallel", Box::new(ParallelMap::new(cap))),
         ("radial", Box::new(RadialMap::new(cap))),
         ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
+        ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
         ("cone", Box::new(ConeSampler::new(cap))),
     ]
 }

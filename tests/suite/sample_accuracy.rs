@@ -10,19 +10,24 @@ use projcap::{Cap, ParallelMap, RadialMap, Sampler, Scalar};
 
 /// The sampler a test's map name stands for: "parallel", "radial", or
 /// "radial-single" (the radial map set up for one sample,
-/// `RadialMap::for_single_sample`, judged by the radial map's truth).
+/// `RadialMap::for_single_sample`, judged by the radial map's truth), or
+/// "radial-many" (set up for many, `RadialMap::for_many_samples`, judged
+/// the same way).
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>) -> Box<dyn Sampler<T>> {
     match map {
         "parallel" => Box::new(ParallelMap::new(cap)),
         "radial" => Box::new(RadialMap::new(cap)),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
+        "radial-many" => Box::new(RadialMap::for_many_samples(cap)),
         _ => panic!("no map {map}"),
     }
 }
 
-/// The truth table's name of a test's map.
+/// The truth table's name of a test's map (its set-ups share its truth).
 fn table_name(map: &str) -> &str {
-    map.strip_suffix("-single").unwrap_or(map)
+    map.strip_suffix("-single")
+        .or_else(|| map.strip_suffix("-many"))
+        .unwrap_or(map)
 }
 
 struct Worst {
@@ -139,6 +144,16 @@ fn radial_map_for_one_sample_f64_within_1e_12_in_s_and_t() {
     check::<f64>("radial-single", 1e-12);
 }
 
+#[test]
+fn radial_map_for_many_samples_f32_within_1e_5_in_s_and_t() {
+    check::<f32>("radial-many", 1e-5);
+}
+
+#[test]
+fn radial_map_for_many_samples_f64_within_1e_12_in_s_and_t() {
+    check::<f64>("radial-many", 1e-12);
+}
+
 /// The thinnest lunes of the truth, (α + β)/α from 1e-5 down to one f32
 /// step above −α (about 7e-8), with truth at 100 digits checked against
 /// 140 (`tests/data/gen_truth.py`): the f64 claim of 1e-12 and the f32
@@ -152,7 +167,7 @@ fn thinnest_lunes_hold_both_claims() {
         .map(|r| (r.alpha + r.beta) / r.alpha)
         .fold(1.0f64, f64::min);
     assert!(thinnest < 1e-7, "thinnest lune of the table: {thinnest:e}");
-    for map in ["parallel", "radial", "radial-single"] {
+    for map in ["parallel", "radial", "radial-single", "radial-many"] {
         let w = measure_rows::<f64>(map, thin);
         assert!(w.n >= 200, "{map}: {} thin samples", w.n);
         assert!(
@@ -206,7 +221,7 @@ fn domain_iterations<T: Scalar>(map: &str) -> (f64, u32, f64) {
 /// as a step rounding onto the bracket's end once made it, takes 20 to 48).
 #[test]
 fn f32_root_finder_averages_at_most_two_evaluations_over_the_domain() {
-    for map in ["parallel", "radial", "radial-single"] {
+    for map in ["parallel", "radial", "radial-single", "radial-many"] {
         let (mean, largest, fallback) = domain_iterations::<f32>(map);
         println!(
             "{map} f32: mean {mean:.3} evaluations per sample, largest {largest}, fallback rate {fallback}"
@@ -221,7 +236,7 @@ fn f32_root_finder_averages_at_most_two_evaluations_over_the_domain() {
 /// evaluation for the extra digits at most.
 #[test]
 fn f64_root_finder_stays_near_two_evaluations_over_the_domain() {
-    for map in ["parallel", "radial", "radial-single"] {
+    for map in ["parallel", "radial", "radial-single", "radial-many"] {
         let (mean, largest, fallback) = domain_iterations::<f64>(map);
         println!(
             "{map} f64: mean {mean:.3} evaluations per sample, largest {largest}, fallback rate {fallback}"
@@ -269,7 +284,7 @@ fn tiny_caps_below_the_horizon_take_few_evaluations() {
         }
         (worst_mean, largest, at.0, at.1)
     }
-    for map in ["parallel", "radial", "radial-single"] {
+    for map in ["parallel", "radial", "radial-single", "radial-many"] {
         for (name, (mean, largest, a, b)) in
             [("f32", per_cap::<f32>(map)), ("f64", per_cap::<f64>(map))]
         {

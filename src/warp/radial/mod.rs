@@ -32,6 +32,7 @@ use crate::warp::{Sample, Sampler};
 use crate::Scalar;
 
 mod chi_series;
+mod fitted_tip;
 mod kepler;
 mod lune_sector;
 mod rays;
@@ -39,6 +40,7 @@ mod theta_chart;
 mod tip_chart;
 
 use chi_series::ChiSeries;
+use fitted_tip::FittedTip;
 use rays::{EllipseRay, Ray};
 use tip_chart::{TipChart, TipFrame, WholeTipChart};
 
@@ -83,6 +85,11 @@ pub enum RadialPlan {
     /// ([`RadialMap::for_single_sample`]): the tip chart over the whole
     /// lune, no evaluation at set-up (§13).
     LuneWholeTipChart,
+    /// A lune beyond θ = π/4 in f32-class precision set up for many
+    /// samples ([`RadialMap::for_many_samples`]): the tip chart over the
+    /// whole lune, inverted by a polynomial fitted at set-up, no
+    /// evaluation a sample (§13).
+    LuneFittedTip,
 }
 
 /// The set-up's plan with exactly the data each case needs (§5).
@@ -137,6 +144,9 @@ enum LuneChart<T> {
     Chi(ChiSeries<T>),
     /// φ_l > π/4, set up for one sample: the tip chart over the whole lune.
     WholeTip(WholeTipChart<T>),
+    /// φ_l > π/4, f32-class, set up for many samples: the tip chart over
+    /// the whole lune with its fitted inverse.
+    Fitted(FittedTip<T>),
 }
 
 /// A lune beyond θ = π/4 (§5, §13).
@@ -164,7 +174,7 @@ impl<T: Scalar> RadialMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
-        Self::with_set_up::<false>(cap)
+        Self::with_set_up::<false, false>(cap)
     }
 
     /// Set-up for one or a few samples of this cap (a path tracer's case;
@@ -182,13 +192,32 @@ impl<T: Scalar> RadialMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn for_single_sample(cap: Cap<T>) -> Self {
-        Self::with_set_up::<true>(cap)
+        Self::with_set_up::<true, false>(cap)
     }
 
-    /// `new` (`SINGLE` false) or `for_single_sample` (true): a constant, so
-    /// that a program that calls one links one set-up.
+    /// Set-up for many samples of this cap (an n × n set of 64 or more; it
+    /// pays from about a dozen): the plan of `new`, except that a lune beyond
+    /// θ = π/4 in f32-class precision is inverted by a polynomial fitted at
+    /// set-up from twelve evaluations of its sector, so that a sample makes
+    /// no evaluation ([`RadialPlan::LuneFittedTip`], §13), where `new`
+    /// spends five evaluations at set-up and about one a sample. On those
+    /// lunes the samples are the same map's within the fit's error (§13);
+    /// every other plan is `new`'s, and so are its samples, bit for bit
+    /// (f64 and wider types keep `new`'s plan throughout: the fit is not
+    /// accurate to their rounding).
+    ///
+    /// See also [`RadialMap::new`] and [`RadialMap::for_single_sample`].
     #[inline(always)]
-    fn with_set_up<const SINGLE: bool>(cap: Cap<T>) -> Self {
+    #[must_use]
+    pub fn for_many_samples(cap: Cap<T>) -> Self {
+        Self::with_set_up::<false, true>(cap)
+    }
+
+    /// `new` (`SINGLE` and `MANY` false), `for_single_sample` (`SINGLE`) or
+    /// `for_many_samples` (`MANY`): constants, so that a program that calls
+    /// one links one set-up.
+    #[inline(always)]
+    fn with_set_up<const SINGLE: bool, const MANY: bool>(cap: Cap<T>) -> Self {
         let (sa, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
         let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
@@ -206,7 +235,7 @@ impl<T: Scalar> RadialMap<T> {
             options: RootOptions::default(),
         };
         if cap.is_partially_visible() {
-            map.set_up_lune_part::<SINGLE>();
+            map.set_up_lune_part::<SINGLE, MANY>();
         }
         map
     }
@@ -224,6 +253,7 @@ impl<T: Scalar> RadialMap<T> {
                 LuneChart::ThetaAndTip(_) => RadialPlan::LuneThetaAndTip,
                 LuneChart::Chi(_) => RadialPlan::LuneChiSeries,
                 LuneChart::WholeTip(_) => RadialPlan::LuneWholeTipChart,
+                LuneChart::Fitted(_) => RadialPlan::LuneFittedTip,
             },
         }
     }
@@ -232,9 +262,10 @@ impl<T: Scalar> RadialMap<T> {
     /// ellipse + lune ψ_l and the area K of the lune sector; for a lune its
     /// chart, with the slopes at the chart ends and the first-guess models
     /// of `solve_lune` (for one sample, `SINGLE`, no chart that needs
-    /// evaluations at set-up).
+    /// evaluations at set-up; for many, `MANY`, the fitted inverse where
+    /// it holds).
     #[inline(never)]
-    fn set_up_lune_part<const SINGLE: bool>(&mut self) {
+    fn set_up_lune_part<const SINGLE: bool, const MANY: bool>(&mut self) {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
@@ -267,6 +298,28 @@ impl<T: Scalar> RadialMap<T> {
             });
             return;
         }
+        let quarter = T::FRAC_PI_2 * T::HALF;
+        let half_f = cap.projected_solid_angle() * T::HALF;
+        // Many samples pay for a fitted inverse; it is accurate to f32's
+        // rounding, not to f64's (§13).
+        // Near the horizon the tip is a boundary layer in the chart, which
+        // no polynomial of the fit's degree follows: CDF errors reach 0.2
+        // below |sin β| = sin α/10 and 1.4e-6 just above it, 4.5e-7 at most
+        // from 0.15 on (f32, α to 1.5; the performance log, session 16).
+        let (sa, _) = cap.sin_cos_alpha();
+        if MANY
+            && is_f32_class::<T>()
+            && tangency.theta_max > quarter
+            && sb.abs() >= T::from_f64(0.15) * sa
+        {
+            if let Some(fit) = self.fit_tip() {
+                self.plan = Plan::Lune(LunePlan {
+                    tangency,
+                    chart: LuneChart::Fitted(fit),
+                });
+                return;
+            }
+        }
         // A single sample does not pay for the series' node evaluations.
         let series = if SINGLE { None } else { self.fit_chi_series() };
         if let Some(series) = series {
@@ -282,8 +335,6 @@ impl<T: Scalar> RadialMap<T> {
         let cos_sum = e.centre_x + e.semi_x;
         let gap = cap.sin_sum() * cap.sin_sum() / (T::ONE + cos_sum);
         let density_at_0 = T::HALF * gap * (one_minus_xe + e.semi_x);
-        let quarter = T::FRAC_PI_2 * T::HALF;
-        let half_f = cap.projected_solid_angle() * T::HALF;
         let theta_max = tangency.theta_max;
         if theta_max <= quarter {
             // a = 3 − k, k = A'(0) φ_l / A_max.
@@ -495,8 +546,15 @@ impl<T: Scalar> RadialMap<T> {
                 }
             }
             Plan::Lune(plan) => {
-                let target = g * half_f;
-                let (ray, it, ok) = self.solve_lune(plan, target);
+                let (ray, it, ok) = match &plan.chart {
+                    // 1 − |t'| = 2 min(t, 1 − t), exact: the tip keeps its digits.
+                    LuneChart::Fitted(fit) => (
+                        self.fitted_tip_ray(fit, T::TWO * t.min(T::ONE - t)),
+                        0,
+                        true,
+                    ),
+                    _ => self.solve_lune(plan, g * half_f),
+                };
                 let er = self.ellipse_ray(ray);
                 let r_e = er.r_e;
                 let span = self.lune_gap(ray, er) * (ray.r_c + r_e); // r_C² − r_E²

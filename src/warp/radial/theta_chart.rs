@@ -65,6 +65,14 @@ impl<T: Scalar> RadialMap<T> {
         // search is called from one place, so that it is compiled once.
         let chart = match &plan.chart {
             LuneChart::Chi(cs) => return self.solve_chi(target, cs),
+            LuneChart::Fitted(fit) => {
+                let rest = if total > T::ZERO {
+                    T::ONE - target / total
+                } else {
+                    T::ZERO
+                };
+                return (self.fitted_tip_ray(fit, rest), 0, true);
+            }
             LuneChart::Theta { shape } => {
                 let frac = if total > T::ZERO {
                     (target / total).clamp01()

@@ -33,7 +33,7 @@ impl<T: Scalar> RadialMap<T> {
     /// sin Θ_l, cos Θ_l from tan Θ_l = κ P/(cos α sin²β) (the two products,
     /// normalised); `None` where both vanish.
     #[inline(always)]
-    fn tip_frame(&self) -> Option<TipFrame<T>> {
+    pub(super) fn tip_frame(&self) -> Option<TipFrame<T>> {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let sb = cap.sin_cos_beta().0.abs();

@@ -1,0 +1,283 @@
+//! A lune's sector inverted by a polynomial fitted at set-up, for many
+//! samples of one cap (§13): the tip chart's x = Θ_l − Θ over the whole
+//! lune as a function of q = (rest/A_max)^(1/3), interpolated with its
+//! slopes through twelve evaluations of the sector. A sample makes no
+//! evaluation.
+
+use super::*;
+use crate::scalar::F64_IN_HARDWARE;
+use crate::special::CHEBYSHEV_POINTS_12;
+
+/// Evaluations of the sector at set-up: the fit's nodes.
+const NODES: usize = 12;
+
+/// The fit's coefficients: a value and a slope at each node (degree 23).
+const TERMS: usize = 2 * NODES;
+
+/// A lune beyond θ = π/4 set up for many samples (§13): the tip chart over
+/// the whole lune and the Hermite interpolant of x(q) in Newton form.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct FittedTip<T> {
+    pub(super) frame: TipFrame<T>,
+    /// Θ_l: x runs from the tip (0) to the ray θ = 0.
+    pub(super) width: T,
+    /// The nodes q₀ < … < q₁₁, each a double node of the Newton form.
+    nodes: [T; NODES],
+    /// The Newton form's coefficients: the confluent divided differences
+    /// of x on the nodes z₂ᵢ = z₂ᵢ₊₁ = qᵢ.
+    coef: [T; TERMS],
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// The fitted inverse of a lune's sector (§13), from the same cap's
+    /// geometry in f64 ([`Cap::widened`]): near the tip the area beyond a
+    /// ray is a small difference of the sector's total and its value, which
+    /// f32 cannot resolve (it moves the nodes there by up to half their
+    /// value). `None`, and the caller keeps the searched plan, where f64 is
+    /// not hardware, where the tip's frame is undefined, or where the nodes
+    /// are not strictly increasing with finite slopes.
+    pub(super) fn fit_tip(&self) -> Option<FittedTip<T>> {
+        if !F64_IN_HARDWARE {
+            return None;
+        }
+        let frame = self.tip_frame()?;
+        let width = frame.sin_cos.0.atan2(frame.sin_cos.1);
+        let wide = RadialMap::<f64>::unplanned(self.cap.widened()?);
+        let (nodes, coef) = wide.hermite_inverse()?;
+        Some(FittedTip {
+            frame,
+            width,
+            nodes: nodes.map(T::from_f64),
+            coef: coef.map(T::from_f64),
+        })
+    }
+}
+
+/// Horner's rule on (part of) a Newton form with double nodes, from its
+/// top term down, in f64: each (cₖ, cₖ₊₁) pair with its node.
+#[inline(always)]
+fn newton_horner<'a, T: Scalar + 'a>(
+    pairs: impl DoubleEndedIterator<Item = (&'a [T], &'a T)>,
+    q: f64,
+) -> f64 {
+    pairs.rev().fold(0.0, |x, (pair, z)| {
+        let d = q - z.to_f64();
+        match pair {
+            [lo, hi] => lo.to_f64() + d * (hi.to_f64() + d * x),
+            _ => x,
+        }
+    })
+}
+
+/// The cube root of f ∈ [0, 1] to f64's rounding: f32's root, then two
+/// Newton steps in f64 (a third the cost of f64's own `cbrt`, and the
+/// nodes need every digit: the interpolant amplifies their errors about
+/// 10⁵ times).
+fn cube_root(f: f64) -> f64 {
+    let mut y = f64::from((f as f32).cbrt());
+    if !(y > 0.0) {
+        return f.cbrt();
+    }
+    for _ in 0..2 {
+        y -= (y * y * y - f) / (3.0 * y * y);
+    }
+    y
+}
+
+impl RadialMap<f64> {
+    /// The map's ray geometry for a cap with no plan: enough for the
+    /// sector's evaluations (`tip_eval`) at set-up, without the set-up's
+    /// own arctangents and models.
+    fn unplanned(cap: Cap<f64>) -> Self {
+        let (sa, ca) = cap.sin_cos_alpha();
+        let (sb, _) = cap.sin_cos_beta();
+        let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
+        Self {
+            cap,
+            one_minus_xe2,
+            sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
+            plan: Plan::Hidden,
+            options: RootOptions::default(),
+        }
+    }
+
+    /// The Hermite interpolant of x(q) in Newton form (§13): twelve
+    /// evaluations at the Chebyshev points of x ∈ [0, Θ_l], each giving the
+    /// node qᵢ = ((A_max − A)/A_max)^(1/3) and the slope
+    /// dx/dq = 3q² A_max / A'(Θ), then the confluent divided differences.
+    fn hermite_inverse(&self) -> Option<([f64; NODES], [f64; TERMS])> {
+        let frame = self.tip_frame()?;
+        let width = frame.sin_cos.0.atan2(frame.sin_cos.1);
+        // The sector's own value at the tip, not F/2: the nodes near the tip
+        // are small differences from it, and F/2 of a cap whose sines are
+        // rounded f32 values agrees with the sector only to about 1e-8.
+        let total = self.tip_eval(&frame, 0.0).0 .0;
+        if !(width > 0.0 && total > 0.0) {
+            return None;
+        }
+        let mut nodes = [0.0; NODES];
+        let mut column = [0.0; TERMS];
+        let mut slopes = [0.0; NODES];
+        for (i, ((q, slope), pair)) in nodes
+            .iter_mut()
+            .zip(slopes.iter_mut())
+            .zip(column.chunks_exact_mut(2))
+            .enumerate()
+        {
+            let x = width * CHEBYSHEV_POINTS_12.at::<f64>(i);
+            let ((a, d, _), _) = self.tip_eval(&frame, x);
+            *q = cube_root(((total - a) / total).clamp01());
+            *slope = 3.0 * *q * *q * total / d;
+            pair.fill(x);
+        }
+        // Increasing nodes and finite slopes: else the interpolant is not
+        // defined (a degenerate lune).
+        let increasing = nodes.iter().zip(nodes.iter().skip(1)).all(|(a, b)| b > a);
+        if !increasing || !slopes.iter().all(|s| s.is_finite() && *s >= 0.0) {
+            return None;
+        }
+        // Confluent divided differences in place, a level at a time, each
+        // entry from its old value and its left neighbour's (carried), over
+        // the doubled nodes zᵢ: at a double node (level 1, zᵢ = zᵢ₋₁) the
+        // difference is its slope. Entry i ends as the coefficient cᵢ.
+        let mut z = [0.0; TERMS];
+        let mut dz = [0.0; TERMS];
+        for ((pair, slope_pair), (&q, &slope)) in z
+            .chunks_exact_mut(2)
+            .zip(dz.chunks_exact_mut(2))
+            .zip(nodes.iter().zip(&slopes))
+        {
+            pair.fill(q);
+            slope_pair.fill(slope);
+        }
+        let mut coef = column;
+        for level in 1..TERMS {
+            let mut left = coef.get(level - 1).copied().unwrap_or(0.0);
+            for ((c, (&hi, &slope)), &lo) in coef
+                .iter_mut()
+                .skip(level)
+                .zip(z.iter().zip(&dz).skip(level))
+                .zip(&z)
+            {
+                let old = *c;
+                *c = if hi == lo {
+                    slope
+                } else {
+                    (old - left) / (hi - lo)
+                };
+                left = old;
+            }
+        }
+        coef.iter().all(|c| c.is_finite()).then_some((nodes, coef))
+    }
+}
+
+impl<T: Scalar> RadialMap<T> {
+    /// The ray of a lune sample from the fit (§13), given the fraction of
+    /// the lune part's area beyond it, `rest` = 1 − |t'| (exact from t):
+    /// x(q) by the Newton form at q = rest^(1/3), clamped to [0, Θ_l].
+    #[inline]
+    pub(super) fn fitted_tip_ray(&self, fit: &FittedTip<T>, rest: T) -> Ray<T> {
+        let q = rest.clamp01().cbrt().to_f64();
+        // The Newton form in f64 (in f32 it would add up to 2.7e-6 to the
+        // CDF error, §13) as two halves of twelve terms, each by Horner's
+        // rule (the two terms of a double node share q − qᵢ), joined by
+        // ω = Π (q − qᵢ)² over the first six nodes: two chains of half the
+        // length, which run side by side.
+        let half = NODES / 2;
+        let pairs = || fit.coef.chunks_exact(2).zip(&fit.nodes);
+        let low = newton_horner(pairs().take(half), q);
+        let high = newton_horner(pairs().skip(half), q);
+        let omega = fit.nodes.iter().take(half).fold(1.0, |w, z| {
+            let d = q - z.to_f64();
+            w * d * d
+        });
+        let x = low + omega * high;
+        let x = T::from_f64(x).clamp_to(T::ZERO, fit.width);
+        match self.tip_ray(&fit.frame, x) {
+            Some((ray, ..)) => ray,
+            None => self.ray_sc(T::ZERO, T::ONE),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fitted inverse against the exact sector in f64 (§13): on f32
+    /// lunes from the tiniest to α near π/2, thick to thin, at 201 points
+    /// of the area beyond the ray, |A_r(θ_fit)/A_r(φ_l) − t| (A_r of the
+    /// f64 map of the same angles, whose sector the suite holds to the
+    /// mpmath table) stays within 8e-7, where one f32 ulp of t near 1 is
+    /// 6e-8 (measured: 4.1e-7 at α = 1.55, β = −0.95 α, 31 of the 36
+    /// lunes fitted; the Newton form evaluated in f32 instead of f64 read
+    /// 2.7e-6 there).
+    #[test]
+    fn fitted_inverse_holds_the_sector_to_f32() {
+        let mut worst = (0.0f64, 0.0, 0.0);
+        let mut fitted = 0;
+        for a in [1e-3f32, 0.05, 0.3, 0.8, 1.3, 1.55] {
+            for rel in [-0.99f32, -0.95, -0.8, -0.5, -0.3, -0.15] {
+                let cap = Cap::from_angles(a, a * rel).unwrap();
+                let map = RadialMap::for_many_samples(cap);
+                let Plan::Lune(LunePlan {
+                    chart: LuneChart::Fitted(fit),
+                    ..
+                }) = map.plan
+                else {
+                    continue;
+                };
+                fitted += 1;
+                let exact = RadialMap::new(
+                    Cap::<f64>::from_angles(f64::from(a), f64::from(a * rel)).unwrap(),
+                );
+                let half = exact.cap.projected_solid_angle() * 0.5;
+                for k in 0..=200 {
+                    let rest = k as f32 / 200.0;
+                    let ray = map.fitted_tip_ray(&fit, rest);
+                    let theta = f64::from(ray.sin).atan2(f64::from(ray.cos));
+                    let e = (exact.partial_area(theta) / half - (1.0 - f64::from(rest))).abs();
+                    if e > worst.0 {
+                        worst = (e, f64::from(a), f64::from(rel));
+                    }
+                }
+            }
+        }
+        assert!(fitted >= 30, "{fitted} lunes fitted");
+        assert!(
+            worst.0 <= 8e-7,
+            "worst {:e} at α={} β/α={}",
+            worst.0,
+            worst.1,
+            worst.2
+        );
+    }
+
+    /// Where the fit is not used (§13): near the horizon (|sin β| below
+    /// 0.15 sin α, where the tip is a boundary layer the polynomial cannot
+    /// follow), in f64 (the fit is not accurate to its rounding) and for a
+    /// lune that ends within θ ≤ π/4.
+    #[test]
+    fn fit_is_kept_only_where_it_holds() {
+        let plan =
+            |a: f32, b: f32| RadialMap::for_many_samples(Cap::from_angles(a, b).unwrap()).plan();
+        assert_eq!(plan(0.3, -0.1), RadialPlan::LuneFittedTip);
+        assert_ne!(plan(0.3, -0.02), RadialPlan::LuneFittedTip);
+        let wide = RadialMap::for_many_samples(Cap::from_angles(0.3f64, -0.1).unwrap());
+        assert_eq!(wide.plan(), RadialMap::new(wide.cap).plan());
+        // Lunes that end within φ_l ≤ π/4 (the one-sample set-up searches
+        // them in θ alone) keep `new`'s plan.
+        let mut early = 0;
+        for a in [0.01f32, 0.1, 0.5, 1.0, 1.5] {
+            for rel in [-0.999f32, -0.99, -0.9, -0.7] {
+                let cap = Cap::from_angles(a, a * rel).unwrap();
+                if RadialMap::for_single_sample(cap).plan() == RadialPlan::LuneTheta {
+                    early += 1;
+                    assert_eq!(plan(a, a * rel), RadialMap::new(cap).plan());
+                }
+            }
+        }
+        assert!(early > 0);
+    }
+}
