@@ -546,39 +546,32 @@ impl<T: Scalar> Cap<T> {
         Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb)
     }
 
-    /// The same cap in f64, built from its angles (§8) so that its
-    /// geometry is consistent to f64's rounding: the given α and β where
-    /// the constructor had them, else α from its sine and cosine and β as
-    /// (α + β) − α, so that a thin lune keeps the thickness this cap has
-    /// rather than the one its rounded sines would give. (The f32 values of
-    /// the sines themselves are not a consistent f64 cap: sin²α + cos²α
-    /// differs from 1 by an f32 rounding, which f64 work at the lune's tip
-    /// would resolve.) For set-up work that f32 cannot resolve (the radial
-    /// map's fitted lune inverse, §13); `None` if the angles fall outside
-    /// the domain.
+    /// The same partially visible cap in f64, built from its angles (§8)
+    /// so that its geometry is consistent to f64's rounding: the given α
+    /// and β where the constructor had them, else α from its sine and
+    /// cosine (or as given) and β as (α + β) − α, with α + β from its sine
+    /// and cos(α + β) = cos α cos β − sin α sin β (a sum of two positive
+    /// terms for a lune), so that a thin lune keeps the thickness this cap
+    /// has rather than the one its rounded sines would give. (The f32
+    /// values of the sines themselves are not a consistent f64 cap:
+    /// sin²α + cos²α differs from 1 by an f32 rounding, which f64 work at
+    /// the lune's tip would resolve.) For set-up work that f32 cannot
+    /// resolve (the radial map's fitted lune inverse, §13); `None` where the
+    /// angles fall outside the domain.
     #[inline(never)]
     pub(crate) fn widened(&self) -> Option<Cap<f64>> {
         let t = &self.trig;
         let (alpha, beta) = match t.angles {
             Angles::Given { alpha, beta } => (alpha.to_f64(), beta.to_f64()),
             angles => {
+                let (sa, ca) = (t.sin_a.to_f64(), t.cos_a.to_f64());
+                let (sb, cb) = (t.sin_b.to_f64(), t.cos_b.to_f64());
                 let alpha = match angles {
                     Angles::Aperture(alpha) => alpha.to_f64(),
-                    _ => t.sin_a.to_f64().atan2(t.cos_a.to_f64()),
+                    _ => sa.atan2(ca),
                 };
-                // α + β ∈ (−π/2, π] from its sine, on the side β gives.
-                let s = t.sin_sum.to_f64();
-                let c = ((1.0 - s) * (1.0 + s)).max(0.0).sqrt();
-                let sum = if t.sin_b.to_f64() < 0.0 {
-                    s.atan2(c)
-                } else {
-                    s.atan2(-c)
-                };
-                (
-                    alpha,
-                    (sum - alpha)
-                        .clamp(-core::f64::consts::FRAC_PI_2, core::f64::consts::FRAC_PI_2),
-                )
+                let sum = t.sin_sum.to_f64().atan2(ca * cb - sa * sb);
+                (alpha, sum - alpha)
             }
         };
         Cap::<f64>::from_angles(alpha, beta).ok()

@@ -1,7 +1,8 @@
 //! The speed–accuracy trade-off of the root finder: each map sampled with a
 //! smaller iteration budget or a looser tolerance (`RootOptions`, opt-in),
-//! with the radial map's one-sample set-up (`RadialMap::for_single_sample`)
-//! and with the `FastF32` scalar, timed on the mixed cap distribution in f32
+//! with the radial map's one-sample and many-sample set-ups
+//! (`RadialMap::for_single_sample`, `RadialMap::for_many_samples`) and with
+//! the `FastF32` scalar, timed on the mixed cap distribution in f32
 //! at 16 samples a cap and at one, and judged by the exact inverse map (f64)
 //! at the returned direction.
 
@@ -41,12 +42,13 @@ fn settings() -> Vec<(String, RootOptions)> {
     v
 }
 
-/// The sampler of a mode: "parallel", "radial", or "radial-single" (the
-/// radial map's one-sample set-up).
+/// The sampler of a mode: "parallel", "radial", "radial-single" or
+/// "radial-many" (the radial map's one-sample and many-sample set-ups).
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
     match map {
         "parallel" => Box::new(ParallelMap::new(cap).with_root_options(o)),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap).with_root_options(o)),
+        "radial-many" => Box::new(RadialMap::for_many_samples(cap).with_root_options(o)),
         _ => Box::new(RadialMap::new(cap).with_root_options(o)),
     }
 }
@@ -88,6 +90,9 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
                 "parallel" => acc += run_samples(&ParallelMap::new(cap).with_root_options(o), p),
                 "radial-single" => {
                     acc += run_samples(&RadialMap::for_single_sample(cap).with_root_options(o), p)
+                }
+                "radial-many" => {
+                    acc += run_samples(&RadialMap::for_many_samples(cap).with_root_options(o), p)
                 }
                 _ => acc += run_samples(&RadialMap::new(cap).with_root_options(o), p),
             }
@@ -241,6 +246,23 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         vec![(ns.0, ns.1, acc.0.max(1e-12))],
     );
     row("radial", "f32", "one-sample set-up (exact)", o, ns, acc);
+    // The many-sample set-up (the fitted lune inverse): its own point.
+    let ns = time_both("radial-many", o, &capset, &pts, rounds);
+    let acc = accuracy::<f32>("radial-many", o, &acc_caps);
+    tick();
+    point(
+        "radial f32 many-sample".into(),
+        svg::PALETTE[5],
+        vec![(ns.0, ns.1, acc.0.max(1e-12))],
+    );
+    row(
+        "radial",
+        "f32",
+        "many-sample set-up (fitted lune inverse)",
+        o,
+        ns,
+        acc,
+    );
     let chart = svg::line_chart(
         "speed against accuracy, mixed caps, 16 samples a cap",
         "ns per sample",
@@ -268,5 +290,5 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
 
 /// Number of progress ticks of [`run`].
 pub fn ticks() -> u64 {
-    2 * (settings().len() as u64 + 1) + 1
+    2 * (settings().len() as u64 + 1) + 2
 }

@@ -72,11 +72,12 @@ fn newton_horner<'a, T: Scalar + 'a>(
 /// The cube root of f ∈ [0, 1] to f64's rounding: f32's root, then two
 /// Newton steps in f64 (a third the cost of f64's own `cbrt`, and the
 /// nodes need every digit: the interpolant amplifies their errors about
-/// 10⁵ times).
+/// 10⁵ times). An f below f32's range (under 1.4e-45, whose root is under
+/// 1.2e-15) reads as 0.
 fn cube_root(f: f64) -> f64 {
     let mut y = f64::from((f as f32).cbrt());
     if !(y > 0.0) {
-        return f.cbrt();
+        return 0.0;
     }
     for _ in 0..2 {
         y -= (y * y * y - f) / (3.0 * y * y);
@@ -204,40 +205,50 @@ impl<T: Scalar> RadialMap<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Vec3;
+
+    /// The worst |A_r(θ_fit)/A_r(φ_l) − t| of a fitted f32 map against the
+    /// exact sector of an f64 map, at 201 points of the area beyond the
+    /// ray; `None` where the map's plan is not the fit.
+    fn worst_fit_error(map: &RadialMap<f32>, exact: &RadialMap<f64>) -> Option<f64> {
+        let Plan::Lune(LunePlan {
+            chart: LuneChart::Fitted(fit),
+            ..
+        }) = map.plan
+        else {
+            return None;
+        };
+        let half = exact.cap.projected_solid_angle() * 0.5;
+        let worst = (0..=200)
+            .map(|k| {
+                let rest = k as f32 / 200.0;
+                let ray = map.fitted_tip_ray(&fit, rest);
+                let theta = f64::from(ray.sin).atan2(f64::from(ray.cos));
+                (exact.partial_area(theta) / half - (1.0 - f64::from(rest))).abs()
+            })
+            .fold(0.0, f64::max);
+        Some(worst)
+    }
 
     /// The fitted inverse against the exact sector in f64 (§13): on f32
-    /// lunes from the tiniest to α near π/2, thick to thin, at 201 points
-    /// of the area beyond the ray, |A_r(θ_fit)/A_r(φ_l) − t| (A_r of the
-    /// f64 map of the same angles, whose sector the suite holds to the
-    /// mpmath table) stays within 8e-7, where one f32 ulp of t near 1 is
-    /// 6e-8 (measured: 4.1e-7 at α = 1.55, β = −0.95 α, 31 of the 36
-    /// lunes fitted; the Newton form evaluated in f32 instead of f64 read
-    /// 2.7e-6 there).
+    /// lunes from the tiniest to α near π/2, thick to thin, the CDF error
+    /// of `worst_fit_error` (A_r of the f64 map of the same angles, whose
+    /// sector the suite holds to the mpmath table) stays within 8e-7,
+    /// where one f32 ulp of t near 1 is 6e-8 (measured: 4.1e-7 at
+    /// α = 1.55, β = −0.95 α, 31 of the 36 lunes fitted; the Newton form
+    /// evaluated in f32 instead of f64 read 2.7e-6 there).
     #[test]
     fn fitted_inverse_holds_the_sector_to_f32() {
         let mut worst = (0.0f64, 0.0, 0.0);
         let mut fitted = 0;
         for a in [1e-3f32, 0.05, 0.3, 0.8, 1.3, 1.55] {
             for rel in [-0.99f32, -0.95, -0.8, -0.5, -0.3, -0.15] {
-                let cap = Cap::from_angles(a, a * rel).unwrap();
-                let map = RadialMap::for_many_samples(cap);
-                let Plan::Lune(LunePlan {
-                    chart: LuneChart::Fitted(fit),
-                    ..
-                }) = map.plan
-                else {
-                    continue;
-                };
-                fitted += 1;
+                let map = RadialMap::for_many_samples(Cap::from_angles(a, a * rel).unwrap());
                 let exact = RadialMap::new(
                     Cap::<f64>::from_angles(f64::from(a), f64::from(a * rel)).unwrap(),
                 );
-                let half = exact.cap.projected_solid_angle() * 0.5;
-                for k in 0..=200 {
-                    let rest = k as f32 / 200.0;
-                    let ray = map.fitted_tip_ray(&fit, rest);
-                    let theta = f64::from(ray.sin).atan2(f64::from(ray.cos));
-                    let e = (exact.partial_area(theta) / half - (1.0 - f64::from(rest))).abs();
+                if let Some(e) = worst_fit_error(&map, &exact) {
+                    fitted += 1;
                     if e > worst.0 {
                         worst = (e, f64::from(a), f64::from(rel));
                     }
@@ -252,6 +263,41 @@ mod tests {
             worst.1,
             worst.2
         );
+    }
+
+    /// The same for caps given by sines and cosines, as a renderer builds
+    /// them (`Cap::from_sin_cos`, `Cap::from_distant`): the widened cap
+    /// takes α from its sine and cosine (or as given) and β from
+    /// sin(α + β). Judged by the f64 cap of the same inputs (which differs
+    /// from the f32 cap by the f32 sines' rounding, harmless off thin
+    /// lunes): within 8e-7 (measured: 4.2e-7).
+    #[test]
+    fn fitted_inverse_holds_for_caps_from_sines() {
+        let mut worst = 0.0f64;
+        let mut fitted = 0;
+        for a in [0.05f32, 0.3, 0.8, 1.3] {
+            for rel in [-0.8f32, -0.5, -0.3] {
+                let (sa, ca) = a.sin_cos();
+                let (sb, cb) = (a * rel).sin_cos();
+                let wide = |v: f32| f64::from(v);
+                let exact = RadialMap::new(
+                    Cap::<f64>::from_sin_cos(wide(sa), wide(ca), wide(sb), wide(cb)).unwrap(),
+                );
+                let from_sines = Cap::from_sin_cos(sa, ca, sb, cb).unwrap();
+                let distant =
+                    Cap::from_distant(Vec3::new(0.0, 0.0, 1.0), Vec3::new(cb, 0.0, sb), a)
+                        .unwrap()
+                        .0;
+                for cap in [from_sines, distant] {
+                    if let Some(e) = worst_fit_error(&RadialMap::for_many_samples(cap), &exact) {
+                        fitted += 1;
+                        worst = worst.max(e);
+                    }
+                }
+            }
+        }
+        assert_eq!(fitted, 24);
+        assert!(worst <= 8e-7, "worst {worst:e}");
     }
 
     /// Where the fit is not used (§13): near the horizon (|sin β| below

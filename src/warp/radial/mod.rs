@@ -546,15 +546,10 @@ impl<T: Scalar> RadialMap<T> {
                 }
             }
             Plan::Lune(plan) => {
-                let (ray, it, ok) = match &plan.chart {
-                    // 1 − |t'| = 2 min(t, 1 − t), exact: the tip keeps its digits.
-                    LuneChart::Fitted(fit) => (
-                        self.fitted_tip_ray(fit, T::TWO * t.min(T::ONE - t)),
-                        0,
-                        true,
-                    ),
-                    _ => self.solve_lune(plan, g * half_f),
-                };
+                // 1 − |t'| = 2 min(t, 1 − t), exact: the fitted inverse's
+                // tip keeps its digits.
+                let rest = T::TWO * t.min(T::ONE - t);
+                let (ray, it, ok) = self.solve_lune(plan, g * half_f, rest);
                 let er = self.ellipse_ray(ray);
                 let r_e = er.r_e;
                 let span = self.lune_gap(ray, er) * (ray.r_c + r_e); // r_C² − r_E²

@@ -56,7 +56,11 @@ impl<T: Scalar> RadialMap<T> {
     /// through four set-up knots with their slopes ([`TipKnots`]); set up
     /// for one sample, the whole lune is searched in the tip chart from the
     /// closure model of its end data (`whole_tip_guess`, §13).
-    pub(super) fn solve_lune(&self, plan: &LunePlan<T>, target: T) -> (Ray<T>, u32, bool) {
+    ///
+    /// `rest` is 1 − |t'|, the fraction of the lune part beyond the ray,
+    /// formed exactly from t: the fitted inverse (§13) reads it in place of
+    /// the target.
+    pub(super) fn solve_lune(&self, plan: &LunePlan<T>, target: T, rest: T) -> (Ray<T>, u32, bool) {
         let quarter = T::FRAC_PI_2 * T::HALF;
         let total = self.cap.projected_solid_angle() * T::HALF;
         let theta_max = plan.tangency.theta_max;
@@ -65,14 +69,7 @@ impl<T: Scalar> RadialMap<T> {
         // search is called from one place, so that it is compiled once.
         let chart = match &plan.chart {
             LuneChart::Chi(cs) => return self.solve_chi(target, cs),
-            LuneChart::Fitted(fit) => {
-                let rest = if total > T::ZERO {
-                    T::ONE - target / total
-                } else {
-                    T::ZERO
-                };
-                return (self.fitted_tip_ray(fit, rest), 0, true);
-            }
+            LuneChart::Fitted(fit) => return (self.fitted_tip_ray(fit, rest), 0, true),
             LuneChart::Theta { shape } => {
                 let frac = if total > T::ZERO {
                     (target / total).clamp01()
