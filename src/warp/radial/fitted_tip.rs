@@ -14,6 +14,9 @@ const NODES: usize = 12;
 /// The fit's coefficients: a value and a slope at each node (degree 23).
 const TERMS: usize = 2 * NODES;
 
+/// The nodes of the first of the two halves a sample evaluates apart.
+const HALF: usize = 6;
+
 /// A lune beyond θ = π/4 set up for many samples (§13): the tip chart over
 /// the whole lune and the Hermite interpolant of x(q) in Newton form.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,7 +38,7 @@ impl<T: Scalar> RadialMap<T> {
     /// f32 cannot resolve (it moves the nodes there by up to half their
     /// value). `None`, and the caller keeps the searched plan, where f64 is
     /// not hardware, where the tip's frame is undefined, or where the nodes
-    /// are not strictly increasing with finite slopes.
+    /// are not strictly increasing or the coefficients not finite.
     pub(super) fn fit_tip(&self) -> Option<FittedTip<T>> {
         if !F64_IN_HARDWARE {
             return None;
@@ -113,9 +116,6 @@ impl RadialMap<f64> {
         // are small differences from it, and F/2 of a cap whose sines are
         // rounded f32 values agrees with the sector only to about 1e-8.
         let total = self.tip_eval(&frame, 0.0).0 .0;
-        if !(width > 0.0 && total > 0.0) {
-            return None;
-        }
         let mut nodes = [0.0; NODES];
         let mut column = [0.0; TERMS];
         let mut slopes = [0.0; NODES];
@@ -131,10 +131,10 @@ impl RadialMap<f64> {
             *slope = 3.0 * *q * *q * total / d;
             pair.fill(x);
         }
-        // Increasing nodes and finite slopes: else the interpolant is not
-        // defined (a degenerate lune).
-        let increasing = nodes.iter().zip(nodes.iter().skip(1)).all(|(a, b)| b > a);
-        if !increasing || !slopes.iter().all(|s| s.is_finite() && *s >= 0.0) {
+        // Strictly increasing nodes, else the interpolant is not defined: a
+        // degenerate lune (no width, no area: every node reads 0). A slope
+        // that is not finite shows in the coefficients, tested last.
+        if !nodes.iter().zip(nodes.iter().skip(1)).all(|(a, b)| b > a) {
             return None;
         }
         // Confluent divided differences in place, a level at a time, each
@@ -185,11 +185,10 @@ impl<T: Scalar> RadialMap<T> {
         // rule (the two terms of a double node share q − qᵢ), joined by
         // ω = Π (q − qᵢ)² over the first six nodes: two chains of half the
         // length, which run side by side.
-        let half = NODES / 2;
         let pairs = || fit.coef.chunks_exact(2).zip(&fit.nodes);
-        let low = newton_horner(pairs().take(half), q);
-        let high = newton_horner(pairs().skip(half), q);
-        let omega = fit.nodes.iter().take(half).fold(1.0, |w, z| {
+        let low = newton_horner(pairs().take(HALF), q);
+        let high = newton_horner(pairs().skip(HALF), q);
+        let omega = fit.nodes.iter().take(HALF).fold(1.0, |w, z| {
             let d = q - z.to_f64();
             w * d * d
         });
