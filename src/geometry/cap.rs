@@ -549,7 +549,8 @@ impl<T: Scalar> Cap<T> {
     /// The same partially visible cap in f64, built from its angles (§8)
     /// so that its geometry is consistent to f64's rounding: the given α
     /// and β where the constructor had them, else α from its sine and
-    /// cosine (or as given) and β as (α + β) − α, with α + β from its sine
+    /// cosine (those the cap is built on) and β as (α + β) − α, with α + β
+    /// from its sine
     /// and cos(α + β) = cos α cos β − sin α sin β (a sum of two positive
     /// terms for a lune), so that a thin lune keeps the thickness this cap
     /// has rather than the one its rounded sines would give. (The f32
@@ -563,13 +564,10 @@ impl<T: Scalar> Cap<T> {
         let t = &self.trig;
         let (alpha, beta) = match t.angles {
             Angles::Given { alpha, beta } => (alpha.to_f64(), beta.to_f64()),
-            angles => {
+            Angles::Aperture(_) | Angles::FromSines => {
                 let (sa, ca) = (t.sin_a.to_f64(), t.cos_a.to_f64());
                 let (sb, cb) = (t.sin_b.to_f64(), t.cos_b.to_f64());
-                let alpha = match angles {
-                    Angles::Aperture(alpha) => alpha.to_f64(),
-                    _ => sa.atan2(ca),
-                };
+                let alpha = sa.atan2(ca);
                 let sum = t.sin_sum.to_f64().atan2(ca * cb - sa * sb);
                 (alpha, sum - alpha)
             }

@@ -37,8 +37,8 @@ impl<T: Scalar> RadialMap<T> {
     /// ray is a small difference of the sector's total and its value, which
     /// f32 cannot resolve (it moves the nodes there by up to half their
     /// value). `None`, and the caller keeps the searched plan, where f64 is
-    /// not hardware, where the tip's frame is undefined, or where the nodes
-    /// are not strictly increasing or the coefficients not finite.
+    /// not hardware, where the tip's frame is undefined, or where two nodes
+    /// coincide or a coefficient is not finite.
     pub(super) fn fit_tip(&self) -> Option<FittedTip<T>> {
         if !F64_IN_HARDWARE {
             return None;
@@ -72,11 +72,12 @@ fn newton_horner<'a, T: Scalar + 'a>(
     })
 }
 
-/// The cube root of f ∈ [0, 1] to f64's rounding: f32's root, then two
-/// Newton steps in f64 (a third the cost of f64's own `cbrt`, and the
-/// nodes need every digit: the interpolant amplifies their errors about
-/// 10⁵ times). An f below f32's range (under 1.4e-45, whose root is under
-/// 1.2e-15) reads as 0.
+/// The cube root of f ∈ [0, 1] to f64's rounding where f is in f32's
+/// normal range: f32's root, then two Newton steps in f64 (less than half
+/// the cost of f64's own `cbrt`; the nodes need every digit, since the
+/// interpolant amplifies their errors about 10⁵ times). Below that range
+/// (never a node's f) the start, and so the root, has fewer digits; an f
+/// below f32's range reads as 0.
 fn cube_root(f: f64) -> f64 {
     let mut y = f64::from((f as f32).cbrt());
     if !(y > 0.0) {
@@ -131,12 +132,6 @@ impl RadialMap<f64> {
             *slope = 3.0 * *q * *q * total / d;
             pair.fill(x);
         }
-        // Strictly increasing nodes, else the interpolant is not defined: a
-        // degenerate lune (no width, no area: every node reads 0). A slope
-        // that is not finite shows in the coefficients, tested last.
-        if !nodes.iter().zip(nodes.iter().skip(1)).all(|(a, b)| b > a) {
-            return None;
-        }
         // Confluent divided differences in place, a level at a time, each
         // entry from its old value and its left neighbour's (carried), over
         // the doubled nodes zᵢ: at a double node (level 1, zᵢ = zᵢ₋₁) the
@@ -169,6 +164,9 @@ impl RadialMap<f64> {
                 left = old;
             }
         }
+        // Two equal nodes (a degenerate lune, with no width or no area:
+        // every node reads 0) or a slope that is not finite leave a
+        // coefficient that is not finite.
         coef.iter().all(|c| c.is_finite()).then_some((nodes, coef))
     }
 }
@@ -266,8 +264,7 @@ mod tests {
 
     /// The same for caps given by sines and cosines, as a renderer builds
     /// them (`Cap::from_sin_cos`, `Cap::from_distant`): the widened cap
-    /// takes α from its sine and cosine (or as given) and β from
-    /// sin(α + β). Judged by the f64 cap of the same inputs (which differs
+    /// takes α from its sine and cosine and β from sin(α + β). Judged by the f64 cap of the same inputs (which differs
     /// from the f32 cap by the f32 sines' rounding, harmless off thin
     /// lunes): within 8e-7 (measured: 4.2e-7).
     #[test]
@@ -297,6 +294,22 @@ mod tests {
         }
         assert_eq!(fitted, 24);
         assert!(worst <= 8e-7, "worst {worst:e}");
+    }
+
+    /// `cube_root` against f64's `cbrt` within 2 ulps over f32's normal
+    /// range of f (1e-37 to 1); 0 and an f below f32's range read as 0.
+    #[test]
+    fn cube_root_is_f64_exact() {
+        assert_eq!(cube_root(0.0), 0.0);
+        assert_eq!(cube_root(1e-50), 0.0);
+        for k in 0..=2000 {
+            let f = 10f64.powf(-37.0 * k as f64 / 2000.0);
+            let (got, want) = (cube_root(f), f.cbrt());
+            assert!(
+                (got - want).abs() <= 2.0 * f64::EPSILON * want,
+                "{f:e}: {got} {want}"
+            );
+        }
     }
 
     /// Where the fit is not used (§13): near the horizon (|sin β| below
