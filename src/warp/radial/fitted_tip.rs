@@ -177,6 +177,11 @@ impl<T: Scalar> RadialMap<T> {
     /// x(q) by the Newton form at q = rest^(1/3), clamped to [0, Θ_l].
     #[inline]
     pub(super) fn fitted_tip_ray(&self, fit: &FittedTip<T>, rest: T) -> Ray<T> {
+        // Where f64 is not hardware no fit is built (`fit_tip`): the ray of
+        // θ = 0 stands in, and the f64 code below is not linked.
+        if !F64_IN_HARDWARE {
+            return self.ray_sc(T::ZERO, T::ONE);
+        }
         let q = rest.clamp01().cbrt().to_f64();
         // The Newton form in f64 (in f32 it would add up to 2.7e-6 to the
         // CDF error, §13) as two halves of twelve terms, each by Horner's
