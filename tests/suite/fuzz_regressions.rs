@@ -196,3 +196,21 @@ fn radial_inverse_past_the_tangency_of_a_cap_on_the_horizon() {
         assert!((s32[k] as f64 - s64[k]).abs() <= 1e-4, "{s32:?} {s64:?}");
     }
 }
+
+#[test]
+fn fitted_lune_inverse_holds_near_the_last_ray() {
+    // fuzz f32_against_f64: the many-sample set-up's fitted inverse, with
+    // its nodes in increasing order, put t = ½ + 2.4e-7 of this cap 2.3e-4
+    // away in t (the Newton form's terms grew to 10³ near q = 1, and its
+    // f32 coefficients lost the sum); Leja's order keeps them small.
+    let (a, b) = (1.546_229_8f32, -1.352_951f32);
+    let cap = Cap::<f32>::from_angles(a, b).unwrap();
+    let exact = RadialMap::new(Cap::<f64>::from_angles(f64::from(a), f64::from(b)).unwrap());
+    let map = RadialMap::for_many_samples(cap);
+    for t in [0.5f32, 0.500_000_24, 0.501, 0.6] {
+        let d = map.sample([0.032_425_404, t]).unwrap().direction;
+        let [x, y, z] = projcap_testkit::to_f64(d);
+        let st = exact.invert(Vec3::new(x, y, z)).unwrap();
+        assert!((st[1] - f64::from(t)).abs() <= 1e-6, "t = {t}: {}", st[1]);
+    }
+}

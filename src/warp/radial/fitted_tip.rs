@@ -17,6 +17,13 @@ const TERMS: usize = 2 * NODES;
 /// The nodes of the first of the two halves a sample evaluates apart.
 const HALF: usize = 6;
 
+/// The order of the Chebyshev points in the Newton form: Leja's (each
+/// point the farthest, by the product of distances, from those before),
+/// so that the form's terms stay small over all of [0, 1]. In increasing
+/// order they grow to 10³ times the sum near q = 1 for a cap near α = π/2,
+/// where the f32 coefficients then cost 2e-4 in t.
+const LEJA_ORDER: [usize; NODES] = [11, 0, 6, 3, 8, 4, 9, 1, 7, 10, 2, 5];
+
 /// A lune beyond θ = π/4 set up for many samples (§13): the tip chart over
 /// the whole lune and the Hermite interpolant of x(q) in Newton form.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -120,12 +127,12 @@ impl RadialMap<f64> {
         let mut nodes = [0.0; NODES];
         let mut column = [0.0; TERMS];
         let mut slopes = [0.0; NODES];
-        for (i, ((q, slope), pair)) in nodes
-            .iter_mut()
-            .zip(slopes.iter_mut())
-            .zip(column.chunks_exact_mut(2))
-            .enumerate()
-        {
+        for (&i, ((q, slope), pair)) in LEJA_ORDER.iter().zip(
+            nodes
+                .iter_mut()
+                .zip(slopes.iter_mut())
+                .zip(column.chunks_exact_mut(2)),
+        ) {
             let x = width * CHEBYSHEV_POINTS_12.at::<f64>(i);
             let ((a, d, _), _) = self.tip_eval(&frame, x);
             *q = cube_root(((total - a) / total).clamp01());
@@ -206,6 +213,7 @@ impl<T: Scalar> RadialMap<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
     use crate::Vec3;
 
@@ -236,9 +244,10 @@ mod tests {
     /// lunes from the tiniest to α near π/2, thick to thin, the CDF error
     /// of `worst_fit_error` (A_r of the f64 map of the same angles, whose
     /// sector the suite holds to the mpmath table) stays within 8e-7,
-    /// where one f32 ulp of t near 1 is 6e-8 (measured: 4.1e-7 at
-    /// α = 1.55, β = −0.95 α, 31 of the 36 lunes fitted; the Newton form
-    /// evaluated in f32 instead of f64 read 2.7e-6 there).
+    /// where one f32 ulp of t near 1 is 6e-8 (measured: 4.9e-7 at
+    /// α = 10⁻³, β = −0.99 α, 31 of the 36 lunes fitted; the Newton form
+    /// evaluated in f32 instead of f64 read 2.7e-6 at α = 1.55,
+    /// β = −0.95 α).
     #[test]
     fn fitted_inverse_holds_the_sector_to_f32() {
         let mut worst = (0.0f64, 0.0, 0.0);
@@ -267,11 +276,42 @@ mod tests {
         );
     }
 
+    /// Over the domain: 400 random f32 lunes, α uniform in [1e-4, π/2),
+    /// β uniform in (−α, 0), those the fit takes, within 8e-7 (measured:
+    /// 5.9e-7 on these; 3.7e-7 over 32 random samples each of 20 000 such
+    /// lunes). With the nodes in increasing
+    /// order instead of Leja's, the lune the fuzz target `f32_against_f64`
+    /// found (α = 1.546, β = −1.353, below) read 2.3e-4 near t = ½.
+    #[test]
+    fn fitted_inverse_holds_over_the_domain() {
+        let mut rng = crate::stratified::SplitMix64(16);
+        let (mut worst, mut fitted) = (0.0f64, 0);
+        let mut caps = std::vec![(1.546_229_8f32, -1.352_951f32)];
+        while caps.len() < 400 {
+            let a = 1e-4 + (core::f64::consts::FRAC_PI_2 - 1e-4) * rng.uniform();
+            caps.push((a as f32, (-a * rng.uniform()) as f32));
+        }
+        for (a, b) in caps {
+            let Ok(cap) = Cap::from_angles(a, b) else {
+                continue;
+            };
+            let exact =
+                RadialMap::new(Cap::<f64>::from_angles(f64::from(a), f64::from(b)).unwrap());
+            if let Some(e) = worst_fit_error(&RadialMap::for_many_samples(cap), &exact) {
+                fitted += 1;
+                assert!(e <= 8e-7, "{e:e} at α={a} β={b}");
+                worst = worst.max(e);
+            }
+        }
+        assert!(fitted >= 250, "{fitted} lunes fitted");
+        assert!(worst > 0.0);
+    }
+
     /// The same for caps given by sines and cosines, as a renderer builds
     /// them (`Cap::from_sin_cos`, `Cap::from_distant`): the widened cap
     /// takes α from its sine and cosine and β from sin(α + β). Judged by the f64 cap of the same inputs (which differs
     /// from the f32 cap by the f32 sines' rounding, harmless off thin
-    /// lunes): within 8e-7 (measured: 4.2e-7).
+    /// lunes): within 8e-7 (measured: 4.6e-7).
     #[test]
     fn fitted_inverse_holds_for_caps_from_sines() {
         let mut worst = 0.0f64;
