@@ -235,34 +235,33 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         );
         row(map, "f32-micromath", "exact (default)", o, ns, acc);
     }
-    // The radial map's one-sample set-up, exact: its own point.
+    // The radial map's other set-ups, exact: a point each (the one-sample
+    // set-up, and the many-sample one with its fitted lune inverse).
     let o = RootOptions::default();
-    let ns = time_both("radial-single", o, &capset, &pts, rounds);
-    let acc = accuracy::<f32>("radial-single", o, &acc_caps);
-    tick();
-    point(
-        "radial f32 one-sample".into(),
-        svg::PALETTE[2],
-        vec![(ns.0, ns.1, acc.0.max(1e-12))],
-    );
-    row("radial", "f32", "one-sample set-up (exact)", o, ns, acc);
-    // The many-sample set-up (the fitted lune inverse): its own point.
-    let ns = time_both("radial-many", o, &capset, &pts, rounds);
-    let acc = accuracy::<f32>("radial-many", o, &acc_caps);
-    tick();
-    point(
-        "radial f32 many-sample".into(),
-        svg::PALETTE[5],
-        vec![(ns.0, ns.1, acc.0.max(1e-12))],
-    );
-    row(
-        "radial",
-        "f32",
-        "many-sample set-up (fitted lune inverse)",
-        o,
-        ns,
-        acc,
-    );
+    for (mode, label, colour, setting) in [
+        (
+            "radial-single",
+            "one-sample",
+            2,
+            "one-sample set-up (exact)",
+        ),
+        (
+            "radial-many",
+            "many-sample",
+            5,
+            "many-sample set-up (fitted lune inverse)",
+        ),
+    ] {
+        let ns = time_both(mode, o, &capset, &pts, rounds);
+        let acc = accuracy::<f32>(mode, o, &acc_caps);
+        tick();
+        point(
+            format!("radial f32 {label}"),
+            svg::PALETTE[colour],
+            vec![(ns.0, ns.1, acc.0.max(1e-12))],
+        );
+        row("radial", "f32", setting, o, ns, acc);
+    }
     let chart = svg::line_chart(
         "speed against accuracy, mixed caps, 16 samples a cap",
         "ns per sample",

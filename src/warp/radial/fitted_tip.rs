@@ -51,8 +51,10 @@ impl<T: Scalar> RadialMap<T> {
             return None;
         }
         let frame = self.tip_frame()?;
-        let width = frame.sin_cos.0.atan2(frame.sin_cos.1);
-        let wide = RadialMap::<f64>::unplanned(self.cap.widened()?);
+        let width = frame.tip_angle();
+        // The ray geometry of the widened cap with no plan: enough for the
+        // sector's evaluations, without the set-up's arctangents and models.
+        let wide = RadialMap::<f64>::with_plan(self.cap.widened()?, Plan::Hidden);
         let (nodes, coef) = wide.hermite_inverse()?;
         Some(FittedTip {
             frame,
@@ -97,63 +99,41 @@ fn cube_root(f: f64) -> f64 {
 }
 
 impl RadialMap<f64> {
-    /// The map's ray geometry for a cap with no plan: enough for the
-    /// sector's evaluations (`tip_eval`) at set-up, without the set-up's
-    /// own arctangents and models.
-    fn unplanned(cap: Cap<f64>) -> Self {
-        let (sa, ca) = cap.sin_cos_alpha();
-        let (sb, _) = cap.sin_cos_beta();
-        let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
-        Self {
-            cap,
-            one_minus_xe2,
-            sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
-            plan: Plan::Hidden,
-            options: RootOptions::default(),
-        }
-    }
-
     /// The Hermite interpolant of x(q) in Newton form (§13): twelve
     /// evaluations at the Chebyshev points of x ∈ [0, Θ_l], each giving the
     /// node qᵢ = ((A_max − A)/A_max)^(1/3) and the slope
     /// dx/dq = 3q² A_max / A'(Θ), then the confluent divided differences.
     fn hermite_inverse(&self) -> Option<([f64; NODES], [f64; TERMS])> {
         let frame = self.tip_frame()?;
-        let width = frame.sin_cos.0.atan2(frame.sin_cos.1);
+        let width = frame.tip_angle();
         // The sector's own value at the tip, not F/2: the nodes near the tip
         // are small differences from it, and F/2 of a cap whose sines are
         // rounded f32 values agrees with the sector only to about 1e-8.
         let total = self.tip_eval(&frame, 0.0).0 .0;
+        // Each node written twice (z₂ᵢ = z₂ᵢ₊₁ = qᵢ), with its value x and
+        // its slope beside it.
         let mut nodes = [0.0; NODES];
-        let mut column = [0.0; TERMS];
-        let mut slopes = [0.0; NODES];
-        for (&i, ((q, slope), pair)) in LEJA_ORDER.iter().zip(
-            nodes
-                .iter_mut()
-                .zip(slopes.iter_mut())
-                .zip(column.chunks_exact_mut(2)),
+        let mut coef = [0.0; TERMS];
+        let mut z = [0.0; TERMS];
+        let mut dz = [0.0; TERMS];
+        for (&i, (q, ((x_pair, z_pair), dz_pair))) in LEJA_ORDER.iter().zip(
+            nodes.iter_mut().zip(
+                coef.chunks_exact_mut(2)
+                    .zip(z.chunks_exact_mut(2))
+                    .zip(dz.chunks_exact_mut(2)),
+            ),
         ) {
             let x = width * CHEBYSHEV_POINTS_12.at::<f64>(i);
             let ((a, d, _), _) = self.tip_eval(&frame, x);
             *q = cube_root(((total - a) / total).clamp01());
-            *slope = 3.0 * *q * *q * total / d;
-            pair.fill(x);
+            x_pair.fill(x);
+            z_pair.fill(*q);
+            dz_pair.fill(3.0 * *q * *q * total / d);
         }
         // Confluent divided differences in place, a level at a time, each
-        // entry from its old value and its left neighbour's (carried), over
-        // the doubled nodes zᵢ: at a double node (level 1, zᵢ = zᵢ₋₁) the
-        // difference is its slope. Entry i ends as the coefficient cᵢ.
-        let mut z = [0.0; TERMS];
-        let mut dz = [0.0; TERMS];
-        for ((pair, slope_pair), (&q, &slope)) in z
-            .chunks_exact_mut(2)
-            .zip(dz.chunks_exact_mut(2))
-            .zip(nodes.iter().zip(&slopes))
-        {
-            pair.fill(q);
-            slope_pair.fill(slope);
-        }
-        let mut coef = column;
+        // entry from its old value and its left neighbour's (carried): at a
+        // double node (level 1, zᵢ = zᵢ₋₁) the difference is its slope.
+        // Entry i ends as the coefficient cᵢ.
         for level in 1..TERMS {
             let mut left = coef.get(level - 1).copied().unwrap_or(0.0);
             for ((c, (&hi, &slope)), &lo) in coef

@@ -196,7 +196,7 @@ impl<T: Scalar> RadialMap<T> {
     }
 
     /// Set-up for many samples of this cap (an n × n set of 64 or more; it
-    /// pays from about a dozen): the plan of `new`, except that a lune beyond
+    /// pays from about two dozen): the plan of `new`, except that a lune beyond
     /// θ = π/4 in f32-class precision is inverted by a polynomial fitted at
     /// set-up from twelve evaluations of its sector, so that a sample makes
     /// no evaluation ([`RadialPlan::LuneFittedTip`], §13), where `new`
@@ -218,26 +218,36 @@ impl<T: Scalar> RadialMap<T> {
     /// one links one set-up.
     #[inline(always)]
     fn with_set_up<const SINGLE: bool, const MANY: bool>(cap: Cap<T>) -> Self {
-        let (sa, ca) = cap.sin_cos_alpha();
-        let (sb, _) = cap.sin_cos_beta();
-        let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
         // The plan is written in place: a partial cap's is set by
         // `set_up_lune_part` into the map (returning it by value would copy
         // the largest variant for every cap).
-        let mut map = Self {
+        let mut map = Self::with_plan(
             cap,
-            one_minus_xe2,
-            sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
-            plan: match cap.visibility() {
+            match cap.visibility() {
                 Visibility::Full => Plan::Full,
                 _ => Plan::Hidden,
             },
-            options: RootOptions::default(),
-        };
+        );
         if cap.is_partially_visible() {
             map.set_up_lune_part::<SINGLE, MANY>();
         }
         map
+    }
+
+    /// The map of `cap` with `plan`: 1 − x_e² = sin²α + cos²α sin²β and its
+    /// square root, which every ray needs (§5), and the exact root options.
+    #[inline(always)]
+    fn with_plan(cap: Cap<T>, plan: Plan<T>) -> Self {
+        let (sa, ca) = cap.sin_cos_alpha();
+        let (sb, _) = cap.sin_cos_beta();
+        let one_minus_xe2 = sa * sa + ca * ca * sb * sb;
+        Self {
+            cap,
+            one_minus_xe2,
+            sqrt_one_minus_xe2: one_minus_xe2.sqrt(),
+            plan,
+            options: RootOptions::default(),
+        }
     }
 
     /// Which case and chart of §5 the constructor chose for this cap.

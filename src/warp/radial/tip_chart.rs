@@ -28,6 +28,15 @@ pub(super) struct TipChart<T> {
     pub(super) knots: TipKnots<T>,
 }
 
+impl<T: Scalar> TipFrame<T> {
+    /// Θ_l, the tip's angle in the chart (§13): the whole lune's width in
+    /// x = Θ_l − Θ.
+    #[inline]
+    pub(super) fn tip_angle(&self) -> T {
+        self.sin_cos.0.atan2(self.sin_cos.1)
+    }
+}
+
 impl<T: Scalar> RadialMap<T> {
     /// The tip chart's frame (§13): κ = (1 − x_e)/sin α and the tip's
     /// sin Θ_l, cos Θ_l from tan Θ_l = κ P/(cos α sin²β) (the two products,
@@ -225,7 +234,7 @@ impl<T: Scalar> RadialMap<T> {
     ///   P²)/cos²β, x_l = cos α/cos β (x_e < 0: no cancellation).
     pub(super) fn set_up_whole_tip_chart(&self, total: T, d0: T, d3: T) -> WholeTipChart<T> {
         let (frame, width) = match self.tip_frame() {
-            Some(frame) => (frame, frame.sin_cos.0.atan2(frame.sin_cos.1)),
+            Some(frame) => (frame, frame.tip_angle()),
             None => (self.degenerate_tip_frame(), T::ZERO),
         };
         let cap = &self.cap;
