@@ -312,6 +312,17 @@ pub(crate) const F64_IN_HARDWARE: bool = cfg!(any(
     target_arch = "s390x"
 ));
 
+/// Whether a node loop takes its square roots in a pass of their own
+/// (`PrimitiveSeries::from_angle_nodes`): on hosts with a baseline vector
+/// unit, where libm's square root is an instruction the compiler cannot
+/// see into and would keep the loop's other arithmetic scalar; elsewhere
+/// (microcontrollers, GPUs) one pass, which saves the stores.
+pub(crate) const SQRT_IN_OWN_PASS: bool = cfg!(any(
+    target_arch = "x86_64",
+    target_arch = "x86",
+    target_arch = "aarch64"
+));
+
 /// Whether T has about f32's precision (ε > 1e-10: `f32` and `FastF32`),
 /// the class whose fits, polynomials and series thresholds the crate tunes
 /// for f32 rounding.

@@ -6,6 +6,7 @@
 //! ellipse point.
 
 use super::{cos_gap, cos_gap_quotient, Cap, Trig};
+use crate::scalar::SQRT_IN_OWN_PASS;
 use crate::special::{integrate_12, PrimitiveSeries};
 use crate::Scalar;
 
@@ -32,11 +33,19 @@ impl<T: Scalar> Cap<T> {
         }
         let half = pu * T::HALF;
         let ca = self.trig.cos_a;
-        let series = PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
-            // cos φ > 0.0145 at every node: ρ² cannot underflow.
-            let rho = (cp * cp + ca * sp * (ca * sp)).sqrt();
-            self.parallel_density_at_node(sp, cp, rho)
-        });
+        // cos φ > 0.0145 at every node: ρ² cannot underflow.
+        let rho2 = |sp: T, cp: T| cp * cp + ca * sp * (ca * sp);
+        let series = if SQRT_IN_OWN_PASS {
+            PrimitiveSeries::from_angle_nodes_rooted(
+                half,
+                |sp, cp| [rho2(sp, cp)],
+                |sp, cp, [rho]| self.parallel_density_at_node(sp, cp, rho),
+            )
+        } else {
+            PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
+                self.parallel_density_at_node(sp, cp, rho2(sp, cp).sqrt())
+            })
+        };
         // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
         let half_area = series.integral() * half;
         let kept = if series.tail() <= T::from_f64(200.0) * T::EPSILON {

@@ -247,7 +247,9 @@ impl<T: Scalar> PrimitiveSeries<T> {
     /// φ = h(1 ± xᵢ), whose sines and cosines come from
     /// [`node_sin_cos_12`](super::node_sin_cos_12), in one loop without a
     /// branch on the data, so that an `f` of plain arithmetic runs as vector
-    /// arithmetic (the set-up of the thin lunes' series, §9).
+    /// arithmetic (the set-up of the thin lunes' series, §9). An `f` that
+    /// takes square roots is given to [`PrimitiveSeries::from_angle_nodes_rooted`]
+    /// instead on hosts with a vector unit (`SQRT_IN_OWN_PASS`).
     #[inline(always)]
     pub(crate) fn from_angle_nodes(h: T, f: impl Fn(T, T) -> T) -> Self {
         let (sines, cosines) = super::node_sin_cos_12(h);
@@ -255,6 +257,40 @@ impl<T: Scalar> PrimitiveSeries<T> {
         for ((v, &s), &c) in v.iter_mut().zip(&sines).zip(&cosines) {
             *v = f(s, c);
         }
+        Self::from_values_12(v)
+    }
+
+    /// [`PrimitiveSeries::from_angle_nodes`] for an integrand with square
+    /// roots, taken in a pass of their own: `radicands` gives the K numbers
+    /// at each node whose roots `f` then receives, f(sin φ, cos φ, roots).
+    /// libm's square root is an instruction the compiler cannot see into:
+    /// inside the loop it kept every node's arithmetic scalar (the
+    /// performance log, session 17). The values are those of the one loop.
+    #[inline(always)]
+    pub(crate) fn from_angle_nodes_rooted<const K: usize>(
+        h: T,
+        radicands: impl Fn(T, T) -> [T; K],
+        f: impl Fn(T, T, [T; K]) -> T,
+    ) -> Self {
+        let (sines, cosines) = super::node_sin_cos_12(h);
+        let mut roots = [[T::ZERO; K]; 12];
+        for ((r, &s), &c) in roots.iter_mut().zip(&sines).zip(&cosines) {
+            *r = radicands(s, c);
+        }
+        for r in roots.iter_mut().flatten() {
+            *r = r.sqrt();
+        }
+        let mut v = [T::ZERO; 12];
+        for (((v, &s), &c), &r) in v.iter_mut().zip(&sines).zip(&cosines).zip(&roots) {
+            *v = f(s, c, r);
+        }
+        Self::from_values_12(v)
+    }
+
+    /// [`PrimitiveSeries::from_node_values`] from the 12 values in the
+    /// node order of [`node_sin_cos_12`](super::node_sin_cos_12).
+    #[inline(always)]
+    fn from_values_12(v: [T; 12]) -> Self {
         let [n0, n1, n2, n3, n4, n5, p0, p1, p2, p3, p4, p5] = v;
         Self::from_node_values(&[n0, n1, n2, n3, n4, n5], &[p0, p1, p2, p3, p4, p5])
     }
@@ -354,6 +390,29 @@ mod tests {
         let neg = core::array::from_fn(|i| f(-NODES_12.f64[i]));
         let pos = core::array::from_fn(|i| f(NODES_12.f64[i]));
         PrimitiveSeries::from_node_values(&neg, &pos)
+    }
+
+    /// The two node loops give one series: the rooted loop's roots reach
+    /// the node they were taken at (an integrand with two different roots
+    /// a node, in f32 and f64, bit for bit).
+    #[test]
+    fn rooted_node_loop_is_the_one_loop() {
+        fn check<T: crate::Scalar>(h: T) {
+            let k = T::from_f64(0.37);
+            let radicands = |s: T, c: T| [c * c + k * s * s, T::ONE + s];
+            let f = |s: T, c: T, [r0, r1]: [T; 2]| s * r0 / (r1 + c) + c * c;
+            let one = PrimitiveSeries::from_angle_nodes(h, |s, c| {
+                let [a, b] = radicands(s, c);
+                f(s, c, [a.sqrt(), b.sqrt()])
+            });
+            let rooted = PrimitiveSeries::from_angle_nodes_rooted(h, radicands, f);
+            assert_eq!(one, rooted);
+            assert!(one.integral() > T::ZERO);
+        }
+        for h in [0.01, 0.3, 0.7] {
+            check::<f64>(h);
+            check::<f32>(h as f32);
+        }
     }
 
     /// The end curvatures against the second derivative of a function the

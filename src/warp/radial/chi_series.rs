@@ -3,6 +3,7 @@
 //! polynomial.
 
 use super::*;
+use crate::scalar::SQRT_IN_OWN_PASS;
 
 /// A thin lune's sector A_r as a function of χ (§5, §9): the
 /// degree-11 Legendre series of dA_r/dχ on [0, φ_u] and its primitive, the
@@ -47,10 +48,28 @@ impl<T: Scalar> RadialMap<T> {
     /// requires sin α ≥ 10⁻¹²: no square below underflows.
     #[inline(always)]
     pub(super) fn chi_density(&self, sc: T, cc: T) -> T {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let (ray, n) = self.ray_scaled_in_range(sc, sb * cc);
+        self.chi_density_on_ray(sc, cc, ray, n)
+    }
+
+    /// [`RadialMap::chi_density`] given the square roots
+    /// [`RadialMap::ray_scaled_in_range`] takes (`roots`: those of
+    /// [`RadialMap::ray_scaled_radicands`] at (sin χ, |sin β| cos χ)), for
+    /// a node loop that takes them in a pass of their own.
+    #[inline(always)]
+    fn chi_density_from_roots(&self, sc: T, cc: T, [n, big_r]: [T; 2]) -> T {
+        let sb = self.cap.sin_cos_beta().0.abs();
+        let (ray, n) = self.ray_scaled_from_roots(sc, sb * cc, n, big_r);
+        self.chi_density_on_ray(sc, cc, ray, n)
+    }
+
+    /// [`RadialMap::chi_density`] from the node's ray and n.
+    #[inline(always)]
+    fn chi_density_on_ray(&self, sc: T, cc: T, ray: Ray<T>, n: T) -> T {
         let sa = self.cap.sin_cos_alpha().0;
         let sb = self.cap.sin_cos_beta().0.abs();
         let xe = self.cap.ellipse().centre_x;
-        let (ray, n) = self.ray_scaled_in_range(sc, sb * cc);
         let sum = ray.r_c + sa * n;
         let z_e = self.cap.lune_boundary_height(sc, cc);
         let gap = z_e * z_e / (sum + T::TWO * xe * ray.cos);
@@ -99,7 +118,15 @@ impl<T: Scalar> RadialMap<T> {
             return None;
         }
         let half = pu * T::HALF;
-        let series = PrimitiveSeries::from_angle_nodes(half, |sc, cc| self.chi_density(sc, cc));
+        let series = if SQRT_IN_OWN_PASS {
+            PrimitiveSeries::from_angle_nodes_rooted(
+                half,
+                |sc, cc| self.ray_scaled_radicands(sc, sb * cc),
+                |sc, cc, roots| self.chi_density_from_roots(sc, cc, roots),
+            )
+        } else {
+            PrimitiveSeries::from_angle_nodes(half, |sc, cc| self.chi_density(sc, cc))
+        };
         if !(series.tail() <= T::from_f64(200.0) * T::EPSILON) {
             return None;
         }

@@ -71,8 +71,21 @@ impl<T: Scalar> RadialMap<T> {
     /// form of the set-up's node loop, `chi_density`).
     #[inline(always)]
     pub(super) fn ray_scaled_in_range(&self, s: T, c: T) -> (Ray<T>, T) {
-        let n = (c * c + s * s).sqrt();
-        let big_r = (c * c + s * s * self.one_minus_xe2).sqrt();
+        let [n2, big_r2] = self.ray_scaled_radicands(s, c);
+        self.ray_scaled_from_roots(s, c, n2.sqrt(), big_r2.sqrt())
+    }
+
+    /// The two squares whose roots [`RadialMap::ray_scaled_in_range`]
+    /// takes: n² = c² + s² and R² = c² + s² (1 − x_e²).
+    #[inline(always)]
+    pub(super) fn ray_scaled_radicands(&self, s: T, c: T) -> [T; 2] {
+        [c * c + s * s, c * c + s * s * self.one_minus_xe2]
+    }
+
+    /// [`RadialMap::ray_scaled_in_range`] given n and R (the roots of
+    /// [`RadialMap::ray_scaled_radicands`]).
+    #[inline(always)]
+    pub(super) fn ray_scaled_from_roots(&self, s: T, c: T, n: T, big_r: T) -> (Ray<T>, T) {
         let inv = T::ONE / n;
         let xe = self.cap.ellipse().centre_x;
         let ray = Ray {
