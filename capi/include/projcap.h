@@ -58,6 +58,9 @@ int32_t projcap_parallel_invert_f(const projcap_parallel_f *map, projcap_vec3f d
 int32_t projcap_radial_new_f(const projcap_cap_f *cap, projcap_radial_f *out);
 /* The same map set up for one or a few samples of the cap (no lune set-up evaluations). */
 int32_t projcap_radial_new_single_f(const projcap_cap_f *cap, projcap_radial_f *out);
+/* The same map set up for many samples of the cap (a lune's inverse fitted at set-up where
+ * that holds; it pays from about two dozen samples). */
+int32_t projcap_radial_new_many_f(const projcap_cap_f *cap, projcap_radial_f *out);
 int32_t projcap_radial_sample_f(const projcap_radial_f *map, float s, float t, projcap_vec3f *out);
 float projcap_radial_pdf_f(const projcap_radial_f *map, projcap_vec3f direction);
 float projcap_radial_weight_f(const projcap_radial_f *map, projcap_vec3f direction);
@@ -93,6 +96,9 @@ int32_t projcap_parallel_invert_d(const projcap_parallel_d *map, projcap_vec3d d
 int32_t projcap_radial_new_d(const projcap_cap_d *cap, projcap_radial_d *out);
 /* The same map set up for one or a few samples of the cap (no lune set-up evaluations). */
 int32_t projcap_radial_new_single_d(const projcap_cap_d *cap, projcap_radial_d *out);
+/* The same map set up for many samples of the cap (a lune's inverse fitted at set-up where
+ * that holds; it pays from about two dozen samples). */
+int32_t projcap_radial_new_many_d(const projcap_cap_d *cap, projcap_radial_d *out);
 int32_t projcap_radial_sample_d(const projcap_radial_d *map, double s, double t, projcap_vec3d *out);
 double projcap_radial_pdf_d(const projcap_radial_d *map, projcap_vec3d direction);
 double projcap_radial_weight_d(const projcap_radial_d *map, projcap_vec3d direction);

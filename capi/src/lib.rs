@@ -123,6 +123,7 @@ macro_rules! precision {
         parallel: ($pn:ident, $ps:ident, $pp:ident, $pw:ident, $pi:ident),
         radial: ($rn:ident, $rs:ident, $rp:ident, $rw:ident, $ri:ident),
         radial_single: $rns:ident,
+        radial_many: $rnm:ident,
         cone: ($cn:ident, $cs:ident, $cp:ident, $cw:ident, $ci:ident)
     ) => {
         /// A direction or point (x, y, z).
@@ -298,6 +299,23 @@ macro_rules! precision {
                 None => PROJCAP_ERROR_NULL,
             }
         }
+
+        /// The radial map of a cap set up for many samples
+        /// (`RadialMap::for_many_samples`: the same map as the radial `_new`,
+        /// with a lune's inverse fitted at set-up where that holds to f32;
+        /// it pays from about two dozen samples of the cap); sampled,
+        /// inverted and weighted by the radial functions.
+        ///
+        /// # Safety
+        /// The crate's pointer contract (see the crate documentation).
+        #[no_mangle]
+        pub unsafe extern "C" fn $rnm(cap: *const $cap, out: *mut $radial) -> i32 {
+            // SAFETY: the crate's contract (see the crate documentation).
+            match unsafe { load::<Cap<$t>, $cap>(cap) } {
+                Some(c) => store(out, RadialMap::for_many_samples(*c)),
+                None => PROJCAP_ERROR_NULL,
+            }
+        }
     };
     (@sampler $t:ty, $vec3:ident, $cap:ident, $store:ident, $ty:ident, $new:path,
         $n:ident, $s:ident, $p:ident, $w:ident, $i:ident) => {
@@ -393,6 +411,7 @@ precision!(
     radial: (projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_pdf_f,
         projcap_radial_weight_f, projcap_radial_invert_f),
     radial_single: projcap_radial_new_single_f,
+    radial_many: projcap_radial_new_many_f,
     cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_pdf_f,
         projcap_cone_weight_f, projcap_cone_invert_f)
 );
@@ -408,6 +427,7 @@ precision!(
     radial: (projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_pdf_d,
         projcap_radial_weight_d, projcap_radial_invert_d),
     radial_single: projcap_radial_new_single_d,
+    radial_many: projcap_radial_new_many_d,
     cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_pdf_d,
         projcap_cone_weight_d, projcap_cone_invert_d)
 );
@@ -541,7 +561,7 @@ mod header {
         let mut rust: BTreeSet<String> = BTreeSet::new();
         macro_rules! both {
             ($t:ty, $v:ty, $fr:ty, $cap:ty, $par:ty, $rad:ty, $cone:ty,
-             $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident, $rns:ident,
+             $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident, $rns:ident, $rnm:ident,
              $($n:ident, $s:ident, $p:ident, $w:ident, $i:ident, $st:ty);*) => {
                 rust.extend(rust_side!(
                     $fa: F3<$t, $t, *mut $cap, i32>,
@@ -550,6 +570,7 @@ mod header {
                     $ar: F1<*const $cap, $t>,
                     $tw: F2<*const $fr, $v, $v>,
                     $rns: F2<*const $cap, *mut $rad, i32>,
+                    $rnm: F2<*const $cap, *mut $rad, i32>,
                 ));
                 $(rust.extend(rust_side!(
                     $n: F2<*const $cap, *mut $st, i32>,
@@ -564,7 +585,7 @@ mod header {
             projcap_radial_f, projcap_cone_f,
             projcap_cap_from_angles_f, projcap_cap_from_sphere_f, projcap_cap_from_distant_f,
             projcap_cap_projected_solid_angle_f, projcap_frame_to_world_f,
-            projcap_radial_new_single_f,
+            projcap_radial_new_single_f, projcap_radial_new_many_f,
             projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_pdf_f,
             projcap_parallel_weight_f, projcap_parallel_invert_f, projcap_parallel_f;
             projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_pdf_f,
@@ -575,7 +596,7 @@ mod header {
             projcap_radial_d, projcap_cone_d,
             projcap_cap_from_angles_d, projcap_cap_from_sphere_d, projcap_cap_from_distant_d,
             projcap_cap_projected_solid_angle_d, projcap_frame_to_world_d,
-            projcap_radial_new_single_d,
+            projcap_radial_new_single_d, projcap_radial_new_many_d,
             projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_pdf_d,
             projcap_parallel_weight_d, projcap_parallel_invert_d, projcap_parallel_d;
             projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_pdf_d,
@@ -583,7 +604,7 @@ mod header {
             projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_pdf_d,
             projcap_cone_weight_d, projcap_cone_invert_d, projcap_cone_d);
         let header = header_prototypes();
-        assert_eq!(rust.len(), 42);
+        assert_eq!(rust.len(), 44);
         let missing: Vec<_> = rust.difference(&header).collect();
         let extra: Vec<_> = header.difference(&rust).collect();
         assert!(

@@ -48,7 +48,7 @@ static int rows = 0, f64_skipped = 0;
 static double worst_f = 0, worst_d = 0, worst_st_f = 0, worst_st_d = 0;
 
 /* radial: 0 the parallel map, 1 the radial map (_new), 2 the radial map set
- * up for one sample (_new_single). */
+ * up for one sample (_new_single), 3 for many samples (_new_many). */
 static void sample_row(int radial, double alpha, double beta, double s, double t,
                        double x, double y, double z) {
     /* f64: the table's inputs are f32 values, and f32's rounded pi/2 is
@@ -57,7 +57,7 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     projcap_cap_d cap_d;
     int rc = projcap_cap_from_angles_d(alpha, beta, &cap_d);
     if (rc == PROJCAP_ERROR_ELEVATION && fabs(beta) > 1.5707963267948966) {
-        if (radial != 2) f64_skipped++;
+        if (radial < 2) f64_skipped++;
         goto single;
     }
     CHECK(rc == PROJCAP_OK, "cap_d %g %g", alpha, beta);
@@ -66,8 +66,9 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     int r;
     if (radial) {
         projcap_radial_d m;
-        CHECK((radial == 2 ? projcap_radial_new_single_d(&cap_d, &m)
-                           : projcap_radial_new_d(&cap_d, &m)) == PROJCAP_OK, "radial_new_d");
+        CHECK((radial == 3   ? projcap_radial_new_many_d(&cap_d, &m)
+               : radial == 2 ? projcap_radial_new_single_d(&cap_d, &m)
+                             : projcap_radial_new_d(&cap_d, &m)) == PROJCAP_OK, "radial_new_d");
         r = projcap_radial_sample_d(&m, s, t, &d);
         CHECK(r == PROJCAP_OK, "radial_sample_d %d", r);
         CHECK(projcap_radial_invert_d(&m, d, st_d) == PROJCAP_OK, "radial_invert_d");
@@ -97,8 +98,9 @@ single:;
     float st_f[2];
     if (radial) {
         projcap_radial_f m;
-        CHECK((radial == 2 ? projcap_radial_new_single_f(&cap_f, &m)
-                           : projcap_radial_new_f(&cap_f, &m)) == PROJCAP_OK, "radial_new_f");
+        CHECK((radial == 3   ? projcap_radial_new_many_f(&cap_f, &m)
+               : radial == 2 ? projcap_radial_new_single_f(&cap_f, &m)
+                             : projcap_radial_new_f(&cap_f, &m)) == PROJCAP_OK, "radial_new_f");
         CHECK(projcap_radial_sample_f(&m, (float)s, (float)t, &v) == PROJCAP_OK, "radial_sample_f");
         CHECK(projcap_radial_invert_f(&m, v, st_f) == PROJCAP_OK, "radial_invert_f");
     } else {
@@ -113,7 +115,7 @@ single:;
           radial ? "radial" : "parallel", alpha, beta, s, t, e);
     double est_f = fmax(fabs(st_f[0] - (float)s), fabs(st_f[1] - (float)t));
     if (est_f > worst_st_f) worst_st_f = est_f;
-    if (radial != 2) rows++;
+    if (radial < 2) rows++;
 }
 
 static void error_codes(void) {
@@ -137,6 +139,11 @@ static void error_codes(void) {
     CHECK(projcap_cap_projected_solid_angle_d(&hidden) == 0.0, "hidden F");
     CHECK(projcap_parallel_sample_d(NULL, 0.5, 0.5, &d) == PROJCAP_ERROR_NULL, "null map");
     CHECK(projcap_parallel_pdf_d(NULL, d) == 0.0, "null pdf");
+    projcap_radial_d rm;
+    CHECK(projcap_radial_new_many_d(NULL, &rm) == PROJCAP_ERROR_NULL, "null cap, many");
+    CHECK(projcap_radial_new_many_d(&hidden, NULL) == PROJCAP_ERROR_NULL, "null out, many");
+    CHECK(projcap_radial_new_many_d(&hidden, &rm) == PROJCAP_OK, "hidden map, many");
+    CHECK(projcap_radial_sample_d(&rm, 0.5, 0.5, &d) == PROJCAP_NOTHING, "hidden sample, many");
     /* A sphere light: the frame takes a local direction to world space,
      * towards the light. */
     projcap_vec3d od = {0, 0, 0}, nd = {0, 0, 1}, cd = {3, 1, 0.5};
@@ -174,8 +181,11 @@ int main(int argc, char **argv) {
         }
         int radial = strcmp(map, "radial") == 0;
         sample_row(radial, a, b, s, t, x, y, z);
-        /* The radial rows again, with the one-sample set-up. */
-        if (radial) sample_row(2, a, b, s, t, x, y, z);
+        /* The radial rows again, with the one-sample and many-sample set-ups. */
+        if (radial) {
+            sample_row(2, a, b, s, t, x, y, z);
+            sample_row(3, a, b, s, t, x, y, z);
+        }
     }
     fclose(f);
     error_codes();
