@@ -8,16 +8,17 @@
 //!
 //! By default the elementary functions come from the `libm` crate, so that the
 //! same input gives the same output on every platform with the same
-//! arithmetic, in `no_std` too. Two methods differ by target (§17): f32
+//! arithmetic, in `no_std` too. Three methods differ by target (§17): f32
 //! roots of `2φ + sin 2φ = c` are fits evaluated in f64 where f64 is
 //! hardware (`F64_IN_HARDWARE`), a guess and a Halley step in f32
-//! elsewhere, so f32 samples on a Cortex-M or RISC-V microcontroller may
-//! differ from a host's by an ulp (measured by the firmware self-test: at
-//! most 1.2e-7 on a direction component over 2 400 samples, 93 %
-//! bit-identical; README, "One output on every target"); and the f32
-//! lengths and unit vectors of the scene constructors are formed in f64
-//! where it is hardware, by `hypot` elsewhere (§8). f64 is the same
-//! everywhere. With the `std` feature the functions are routed to the
+//! elsewhere; a thin lune's partial areas are its tangent form where f64
+//! is hardware and its series elsewhere (§12); so samples on a Cortex-M or
+//! RISC-V microcontroller may differ from a host's by an ulp in f32
+//! (measured by the firmware self-test: at most 1.2e-7 on a direction
+//! component over 2 688 samples, 84 % bit-identical; README, "One output on
+//! every target") and within the search's tolerance on thin lunes; and the
+//! f32 lengths and unit vectors of the scene constructors are formed in f64
+//! where it is hardware, by `hypot` elsewhere (§8). With the `std` feature the functions are routed to the
 //! standard library (which may use the platform's libm: faster on some
 //! targets, not bit-reproducible across platforms).
 

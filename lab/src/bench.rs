@@ -443,16 +443,18 @@ impl PlanRun {
             }
         }
         // In the order of the plan enums' variants (closed forms first).
-        const ORDER: [&str; 9] = [
+        const ORDER: [&str; 11] = [
             "Hidden",
             "Full",
             "EllipseAndLune",
             "Lune",
+            "TangentLune",
             "ThinLune",
             "LuneTheta",
             "LuneThetaAndTip",
             "LuneChiSeries",
             "LuneWholeTipChart",
+            "LuneFittedTip",
         ];
         groups.sort_by_key(|g| ORDER.iter().position(|&p| p == g.0).unwrap_or(ORDER.len()));
         for (plan, state_bytes, group) in groups {

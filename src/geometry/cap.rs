@@ -7,9 +7,9 @@
 //! tangency points and the projected solid angle F. Every sampler reads from
 //! it.
 
-use super::thin_lune::LuneSeries;
+use super::thin_lune::LuneForm;
 use super::{Frame, Vec3};
-use crate::scalar::{is_at_most_f64, is_f32_class};
+use crate::scalar::{is_at_most_f64, is_f32_class, F64_IN_HARDWARE};
 use crate::special::{segment_area, x_minus_sin};
 use crate::Scalar;
 
@@ -86,6 +86,12 @@ pub enum LuneMethod {
     /// F = (1 − |sin β|)·seg(u) + cos²α |sin β|·seg(u) − (seg(u) − seg(x_l)),
     /// whose terms are each computed without cancellation.
     Regrouped,
+    /// Lune only and thin: the tangent form of §12,
+    /// A(φ) = w₀ y − ½ sin²α K g(sin φ) + ½ (sin³α r(sin φ) − r(y)), whose
+    /// terms are each computed without cancellation and whose sum is well
+    /// conditioned wherever α is not near π/2 (checked at the tip: condition
+    /// number ≤ 4 in f32, ≤ 64 in f64). The maps use its partial areas too.
+    Tangent,
     /// Lune only and thin: 12-point Gauss–Legendre integration of the
     /// cancellation-free chord length of §4 in the variable φ
     /// (y = sin α sin φ). With [`LuneMethod::Regrouped`], the maps evaluate
@@ -183,7 +189,8 @@ pub struct Cap<T> {
     pub(super) lune_method: LuneMethod,
     /// Lune only, thin (not [`LuneMethod::Closed`]): the chord-length
     /// integrand on [0, φ_u] as a Legendre series, when accurate (§9).
-    pub(super) lune_series: Option<LuneSeries<T>>,
+    /// How a thin lune's partial areas are evaluated (§12).
+    pub(super) lune_form: LuneForm<T>,
 }
 
 /// Whether a lune whose closed form failed its test can be shown to fail
@@ -603,7 +610,7 @@ impl<T: Scalar> Cap<T> {
             half_lune: T::ZERO,
             area: T::ZERO,
             lune_method: LuneMethod::Closed,
-            lune_series: None,
+            lune_form: LuneForm::Rule,
         };
         cap.compute_area();
         // A visible cap whose F underflows below the smallest normal number
@@ -614,7 +621,7 @@ impl<T: Scalar> Cap<T> {
             cap.visibility = Visibility::Hidden;
             cap.area = T::ZERO;
             cap.half_lune = T::ZERO;
-            cap.lune_series = None;
+            cap.lune_form = LuneForm::Rule;
         }
         cap
     }
@@ -662,11 +669,23 @@ impl<T: Scalar> Cap<T> {
         } else {
             let (f, method) = cap.lune_area(p, phi_x, phi_u, seg_x, seg_u);
             cap.lune_method = method;
-            let f = if method == LuneMethod::Closed {
+            // A thin lune: the tangent form where it is well conditioned
+            // (no series to fit), else as before. (The form is built only
+            // where f64 is hardware, §12.)
+            let tangent = if method == LuneMethod::Closed || !F64_IN_HARDWARE {
+                None
+            } else {
+                cap.tangent_lune_area()
+            };
+            let f = if let Some((f, form)) = tangent {
+                cap.lune_method = LuneMethod::Tangent;
+                cap.lune_form = form;
+                f
+            } else if method == LuneMethod::Closed {
                 f
             } else {
                 let (half_area, series) = cap.fit_lune_series();
-                cap.lune_series = series;
+                cap.lune_form = series.map_or(LuneForm::Rule, LuneForm::Series);
                 if method == LuneMethod::Quadrature {
                     T::TWO * half_area
                 } else {

@@ -1,13 +1,18 @@
-//! Thin lunes (§9, §12): the projected region's chord length, integrated
-//! without forming a difference of large areas, as a Legendre series in φ
-//! (y = sin α sin φ) fitted once per cap, or by the 12-point rule. Both
-//! maps read a thin lune's partial areas from here: the parallel map as its
-//! partial area, the radial map for the part of a sector below the ray's
-//! ellipse point.
+//! Thin lunes (§9, §12): the projected region's partial area without
+//! forming a difference of large areas, by the tangent form (a sum of the
+//! circle's and the ellipse's gaps to their tangents, well conditioned
+//! wherever α is not near π/2), else by the chord length integrated as a
+//! Legendre series in φ (y = sin α sin φ) fitted once per cap, or by the
+//! 12-point rule. Both maps read a thin lune's partial areas from here: the
+//! parallel map as its partial area, the radial map for the part of a
+//! sector below the ray's ellipse point.
 
 use super::{cos_gap, cos_gap_quotient, Cap, Trig};
-use crate::scalar::SQRT_IN_OWN_PASS;
-use crate::special::{integrate_12, PrimitiveSeries};
+use crate::scalar::{is_at_most_f64, is_f32_class, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
+use crate::special::{
+    integrate_12, sin_cos_quadrant_f32, tangent_gap_rest, tangent_gap_rest_of_angle,
+    PrimitiveSeries,
+};
 use crate::Scalar;
 
 /// The partial area of a thin lune as a polynomial in φ (§9): the
@@ -17,6 +22,20 @@ pub(super) struct LuneSeries<T> {
     pub(super) series: PrimitiveSeries<T>,
     /// 2/φ_u: x = φ · 2/φ_u − 1 ∈ [−1, 1].
     pub(super) scale: T,
+}
+
+/// How a lune's partial areas are evaluated where the closed difference of
+/// §3 is not (§12): the cap's choice, with the data it needs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum LuneForm<T> {
+    /// The closed difference (not a thin lune), or, for a thin lune whose
+    /// series was not kept, the 12-point rule on [0, φ] for each.
+    Rule,
+    /// The tangent form, with its per-cap constants w₀ = 1 − cos(α + β) and
+    /// K = sin α − |sin β| ([`tangent_area`]).
+    Tangent { w0: T, k: T },
+    /// The Legendre series of the chord length.
+    Series(LuneSeries<T>),
 }
 
 impl<T: Scalar> Cap<T> {
@@ -59,6 +78,84 @@ impl<T: Scalar> Cap<T> {
         (half_area, kept)
     }
 
+    /// F of a thin lune by the tangent form of §12 ([`tangent_area`] at the
+    /// tip, doubled), with the form's per-cap constants, where its
+    /// condition number there, Σ|terms| / A(φ_u), is at most 4 in f32-class
+    /// precision and 64 in f64 (the closed form's bounds, §12); `None`
+    /// elsewhere (α near π/2), for wider types than f64, whose fits these
+    /// are not, and on targets without f64 hardware (microcontrollers, GPUs:
+    /// there the series' evaluations, free of divisions, cost less than the
+    /// form's three: on the Cortex-M4F the form took the parallel map's
+    /// instructions at 16 samples a cap from 6.12 to 6.49 cone samples with
+    /// `FastF32`, the performance log, session 17). An f32-class cap
+    /// evaluates it in f64, from its own (f32) values: F then carries the
+    /// rounding of the cap's sines alone, not the sum's.
+    pub(super) fn tangent_lune_area(&self) -> Option<(T, LuneForm<T>)> {
+        if !(F64_IN_HARDWARE && is_at_most_f64::<T>()) {
+            return None;
+        }
+        let limit = if is_f32_class::<T>() { 4.0 } else { 64.0 };
+        let (pu, sp, cp) = (self.phi_u, self.sin_phi_u, self.cos_phi_u);
+        let constants = self.tangent_constants();
+        let (area, terms) = if is_f32_class::<T>() {
+            let t = &self.trig;
+            let wide = |x: T| x.to_f64();
+            let sb = wide(t.sin_b).abs();
+            let cos_sum = wide(self.ellipse.centre_x) + wide(self.ellipse.semi_x);
+            let ss = wide(t.sin_sum);
+            let w0 = ss * ss / (1.0 + cos_sum);
+            let k = ss * wide(t.sin_diff) / (wide(t.sin_a) + sb);
+            let inputs = [wide(t.sin_a), wide(t.cos_a), w0, k];
+            let (a, terms) = tangent_area(inputs, wide(pu), wide(sp), wide(cp));
+            (T::from_f64(a), T::from_f64(terms))
+        } else {
+            let [w0, k] = constants;
+            tangent_area([self.trig.sin_a, self.trig.cos_a, w0, k], pu, sp, cp)
+        };
+        let [w0, k] = constants;
+        (area > T::ZERO && terms <= T::from_f64(limit) * area)
+            .then(|| (T::TWO * area, LuneForm::Tangent { w0, k }))
+    }
+
+    /// The tangent form's per-cap constants (§12): w₀ = 1 − cos(α + β) =
+    /// sin²(α + β)/(1 + cos(α + β)) (cos(α + β) = x_e + a_x on a lune) and
+    /// K = sin α − |sin β| = P²/(sin α + |sin β|), P² = sin(α + β) sin(α − β).
+    #[inline]
+    fn tangent_constants(&self) -> [T; 2] {
+        let Trig {
+            sin_a,
+            sin_b,
+            sin_sum,
+            sin_diff,
+            ..
+        } = self.trig;
+        let cos_sum = self.ellipse.centre_x + self.ellipse.semi_x;
+        [
+            sin_sum * sin_sum / (T::ONE + cos_sum),
+            sin_sum * sin_diff / (sin_a + sin_b.abs()),
+        ]
+    }
+
+    /// The tangent form's partial area of a thin lune below y = sin α sin φ,
+    /// with its first two derivatives in φ (§12), given sin φ and cos φ:
+    /// [`tangent_area`], dA/dφ = w sin α cos φ from the chord w
+    /// ([`Cap::lune_chord_at`]) and d²A/dφ² = sin α (w′ cos φ − w sin φ), with
+    /// w′ = sin α sin φ (sin α cos²α sin²φ / (ρ (ρ + cos φ)) − K),
+    /// K = sin α − |sin β|. Zeros for a cap without the form.
+    #[inline]
+    pub(crate) fn lune_tangent_area(&self, phi: T, sp: T, cp: T) -> (T, T, T) {
+        let LuneForm::Tangent { w0, k } = self.lune_form else {
+            return (T::ZERO, T::ZERO, T::ZERO);
+        };
+        let Trig { sin_a, cos_a, .. } = self.trig;
+        let (area, _) = tangent_area([sin_a, cos_a, w0, k], phi, sp, cp);
+        let rho = cp.hypot_fast(cos_a * sp);
+        let chord = self.lune_chord_at(sp, cp, rho);
+        let y = sin_a * sp;
+        let dw = y * (sin_a * cos_a * cos_a * sp * sp / (rho * (rho + cp)) - k);
+        (area, chord * sin_a * cp, sin_a * (dw * cp - chord * sp))
+    }
+
     /// Area of the upper half of a lune-only region below y = sin α sin φ,
     /// ∫₀^φ w(y(φ')) sin α cos φ' dφ', by 12-point Gauss–Legendre (the thin
     /// lunes of §9: the integrand is the cancellation-free chord length and is
@@ -66,6 +163,16 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     pub(crate) fn lune_area_below(&self, phi: T) -> T {
         self.lune_area_and_density(phi).0
+    }
+
+    /// [`Cap::lune_area_below`] given also sin φ and cos φ, which the tangent
+    /// form reads (§12); the series and the rule need φ alone.
+    #[inline]
+    pub(crate) fn lune_area_below_sc(&self, phi: T, sp: T, cp: T) -> T {
+        match self.lune_form {
+            LuneForm::Tangent { .. } if F64_IN_HARDWARE => self.lune_tangent_area(phi, sp, cp).0,
+            _ => self.lune_area_below(phi),
+        }
     }
 
     /// The thin lune's partial area below y = sin α sin φ and its
@@ -81,21 +188,27 @@ impl<T: Scalar> Cap<T> {
     /// it (for Halley's step, §6).
     #[inline]
     pub(crate) fn lune_area_density_curvature(&self, phi: T) -> (T, T, Option<T>) {
-        match self.lune_series {
-            Some(LuneSeries { series, scale }) => {
-                let (prim, val, slope) = series.eval_curved(phi * scale - T::ONE);
-                (
-                    (prim / scale).max(T::ZERO),
-                    val.max(T::ZERO),
-                    Some(slope * scale),
-                )
-            }
-            None => (
-                integrate_12(T::ZERO, phi, |p| self.parallel_density(p)),
-                self.parallel_density(phi),
-                None,
-            ),
+        if let LuneForm::Series(LuneSeries { series, scale }) = self.lune_form {
+            let (prim, val, slope) = series.eval_curved(phi * scale - T::ONE);
+            return (
+                (prim / scale).max(T::ZERO),
+                val.max(T::ZERO),
+                Some(slope * scale),
+            );
         }
+        // (Only where f64 is hardware: elsewhere the form is never chosen,
+        // and the guard keeps its code out.)
+        if F64_IN_HARDWARE && matches!(self.lune_form, LuneForm::Tangent { .. }) {
+            // φ ∈ [0, φ_u] ⊂ [0, π/2].
+            let (sp, cp) = sin_cos_quadrant_f32(phi);
+            let (a, d, c) = self.lune_tangent_area(phi, sp, cp);
+            return (a, d, Some(c));
+        }
+        (
+            integrate_12(T::ZERO, phi, |p| self.parallel_density(p)),
+            self.parallel_density(phi),
+            None,
+        )
     }
 
     /// Lune only: the height z_ell = sin α cos β cos φ − cos α |sin β| of the
@@ -167,22 +280,115 @@ impl<T: Scalar> Cap<T> {
     /// ρ is given: the form of the set-up's node loop.
     #[inline(always)]
     fn parallel_density_at(&self, sp: T, cp: T, rho: T) -> T {
+        self.lune_chord_at(sp, cp, rho) * self.trig.sin_a * cp
+    }
+
+    /// The chord length w = z_ell² / (ρ + x_ell) at y = sin α sin φ, from
+    /// sin φ, cos φ and ρ (§12, [`Cap::parallel_density`]).
+    #[inline(always)]
+    fn lune_chord_at(&self, sp: T, cp: T, rho: T) -> T {
         let Trig { sin_a, sin_b, .. } = self.trig;
         let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
         let z_ell = self.lune_boundary_height(sp, cp);
         let sum = rho + x_ell;
-        let w = if sum > T::ZERO {
+        if sum > T::ZERO {
             z_ell * z_ell / sum
         } else {
             T::ZERO
-        };
-        w * sin_a * cp
+        }
     }
+}
+
+/// A(φ) = w₀ y − ½ sin²α K g(sin φ) + ½ (sin³α r(sin φ) − r(y)) (§12, the
+/// tangent form), y = sin α sin φ, from `[sin α, cos α, w₀, K]` in the
+/// precision W of the evaluation ([`Cap::tangent_constants`]): g the gap of
+/// [`tangent_gap_rest`] and r its rest beyond v³/3 (g(sin φ) = sin³φ/3 +
+/// r(sin φ); the cubic terms of the circle's and the ellipse's gaps cancel
+/// exactly, so they are never formed), with the sum of the terms' magnitudes
+/// (for the condition number).
+#[inline]
+fn tangent_area<W: Scalar>([sin_a, cos_a, w0, k]: [W; 4], phi: W, sp: W, cp: W) -> (W, W) {
+    let y = sin_a * sp;
+    let rho = cp.hypot_fast(cos_a * sp);
+    let rest_s = tangent_gap_rest_of_angle(phi);
+    let rest_y = tangent_gap_rest(y, rho);
+    let sa2 = sin_a * sin_a;
+    let gap_s = sp * sp * sp * W::from_f64(1.0 / 3.0) + rest_s;
+    let t1 = w0 * y;
+    let t2 = W::HALF * sa2 * k * gap_s;
+    let t3 = W::HALF * sa2 * sin_a * rest_s;
+    let t4 = W::HALF * rest_y;
+    (((t1 + t3) - (t2 + t4)).max(W::ZERO), t1 + t2 + t3 + t4)
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::Cap;
+    use crate::{Cap, LuneMethod};
+
+    /// The tangent form's partial areas (§12) against the integral of the
+    /// chord length it never forms, w(y(φ)) sin α cos φ by composite
+    /// 12-point Gauss–Legendre on 64 panels (the integrand is the
+    /// cancellation-free chord of `parallel_density`): in f64 within 4e-14
+    /// of F (the form is kept where its condition number is at most 64; it is
+    /// 28 at α = 1.4, where the error reads 1.2e-14), in
+    /// f32 against the same f64 truth within 1e-6 of F (condition ≤ 4), on
+    /// lunes from α = 1e-3 to 1.4 and thinness 0.3 down to 1e-6.
+    #[test]
+    fn tangent_form_is_the_integrated_chord() {
+        use crate::special::integrate_12;
+        let mut checked = [0; 2];
+        for a in [1e-3f64, 0.02, 0.3, 0.8, 1.2, 1.4] {
+            for ratio in [0.3, 1e-2, 1e-4, 1e-6] {
+                let b = -a * (1.0 - ratio);
+                let c64 = Cap::<f64>::from_angles(a, b).unwrap();
+                if c64.lune_method != LuneMethod::Tangent {
+                    continue;
+                }
+                let pu = c64.phi_u;
+                let truth = |phi: f64| {
+                    (0..64)
+                        .map(|i| {
+                            let (lo, hi) = (phi * i as f64 / 64.0, phi * (i + 1) as f64 / 64.0);
+                            integrate_12(lo, hi, |p| c64.parallel_density(p))
+                        })
+                        .sum::<f64>()
+                };
+                let f = c64.projected_solid_angle();
+                assert!(
+                    (truth(pu) * 2.0 - f).abs() <= 4e-14 * f,
+                    "F at α={a} β={b}: {} {f}",
+                    truth(pu) * 2.0
+                );
+                let c32 = Cap::<f32>::from_angles(a as f32, b as f32).unwrap();
+                for k in 1..=8 {
+                    let phi = pu * k as f64 / 8.0;
+                    let want = truth(phi);
+                    let got = c64.lune_area_below(phi);
+                    assert!(
+                        (got - want).abs() <= 4e-14 * f,
+                        "f64 α={a} β={b} φ={phi}: {got} {want}"
+                    );
+                    checked[0] += 1;
+                    if c32.lune_method == LuneMethod::Tangent {
+                        // The f32 cap's own angles: its truth is the f64 cap
+                        // of the same (rounded) angles.
+                        let t64 =
+                            Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap();
+                        let phi32 = (c32.phi_u as f64 * k as f64 / 8.0) as f32;
+                        let want32 = t64.lune_area_below(phi32 as f64);
+                        let got32 = c32.lune_area_below(phi32) as f64;
+                        let f32_total = t64.projected_solid_angle();
+                        assert!(
+                            (got32 - want32).abs() <= 1e-6 * f32_total,
+                            "f32 α={a} β={b} φ={phi32}: {got32} {want32}"
+                        );
+                        checked[1] += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked[0] >= 120 && checked[1] >= 60, "checked {checked:?}");
+    }
 
     /// The series' three outputs agree with one another (§9): the area's
     /// derivative is the density and the curvature the density's
@@ -191,12 +397,27 @@ mod tests {
     /// the curvature), at interior angles of [0, φ_u].
     #[test]
     fn lune_series_outputs_are_consistent() {
-        let mut checked = 0;
-        for (a, ratio) in [(0.05f64, 1e-3), (0.3, 1e-4), (1.0, 1e-3), (1.5, 1e-2)] {
+        // [tangent form, series]
+        let mut checked = [0; 2];
+        for (a, ratio) in [
+            (0.05f64, 1e-3),
+            (0.3, 1e-4),
+            (1.0, 1e-3),
+            (1.5, 1e-2),
+            (1.5, 1e-5),
+            (1.55, 1e-3),
+            (1.56, 1e-4),
+            (1.48, 1e-4),
+            (1.49, 1e-6),
+        ] {
             let cap = Cap::<f64>::from_angles(a, -a * (1.0 - ratio)).unwrap();
-            if cap.lune_series.is_none() {
+            let kind = if cap.lune_method == LuneMethod::Tangent {
+                0
+            } else if matches!(cap.lune_form, super::LuneForm::Series(_)) {
+                1
+            } else {
                 continue;
-            }
+            };
             let pu = cap.phi_u;
             for k in 1..10 {
                 let phi = pu * k as f64 / 10.0;
@@ -208,18 +429,22 @@ mod tests {
                 let scale = d0.abs().max(1e-300);
                 assert!(
                     ((ap - am) / (2.0 * h) - d0).abs() <= 1e-6 * scale,
-                    "density at {phi}"
+                    "density at {phi} (α={a}, kind {kind}): {} against {d0}",
+                    (ap - am) / (2.0 * h)
                 );
                 let curv_scale = (d0 / pu).abs();
                 assert!(
                     ((dp - dm) / (2.0 * h) - c0).abs() <= 1e-5 * curv_scale,
-                    "curvature at {phi}: {} against {c0}",
+                    "curvature at {phi} (α={a}, kind {kind}): {} against {c0}",
                     (dp - dm) / (2.0 * h)
                 );
                 assert!(a0 >= 0.0);
-                checked += 1;
+                checked[kind] += 1;
             }
         }
-        assert!(checked >= 18, "only {checked} points had a series");
+        assert!(
+            checked.iter().all(|&n| n >= 18),
+            "points checked (tangent form, series): {checked:?}"
+        );
     }
 }

@@ -194,15 +194,18 @@ fn parallel_ellipse_and_lune_pieces_meet_at_the_tangency_height() {
 
 /// Each lune gets the method its conditioning asks for (§9): the closed
 /// difference where its condition number is within the precision's limit
-/// C (4 in f32, 64 in f64), else the regrouped form where its own is
-/// within 4, else quadrature. The truth is the two tests' ratios written
-/// out in f64 from §3's segments, seg(φ) = φ − sin φ cos φ of φ_x and φ_u,
-/// with d = seg(φ_u) − seg(φ_x) as a plain difference; lunes within 2 % of
-/// either limit are left out, where the crate's own rounding decides.
-fn check_lune_method_choice<T: Scalar>(limit: f64) -> [usize; 3] {
+/// C (4 in f32, 64 in f64); else the tangent form where its condition
+/// number at the tip, Σ|terms| / A(φ_u), is within the same C; else the
+/// regrouped form where its own is within 4, else quadrature. The truth is
+/// the tests' ratios written out in f64: §3's segments,
+/// seg(φ) = φ − sin φ cos φ of φ_x and φ_u, with d = seg(φ_u) − seg(φ_x) as
+/// a plain difference, and the tangent form's four terms with the gap's rest
+/// r(v) = g(v) − v³/3 by its power series (`gap_rest`); lunes within 2 % of
+/// any limit are left out, where the crate's own rounding decides.
+fn check_lune_method_choice<T: Scalar>(limit: f64) -> [usize; 4] {
     let seg = |phi: f64| phi - phi.sin() * phi.cos();
     let r = (limit - 1.0) / (limit + 1.0);
-    let mut seen = [0; 3];
+    let mut seen = [0; 4];
     for i in 0..120 {
         let alpha = T::from_f64(0.02 + 1.55 * i as f64 / 119.0);
         for k in 0..160 {
@@ -217,17 +220,21 @@ fn check_lune_method_choice<T: Scalar>(limit: f64) -> [usize; 3] {
             let (a, b) = (alpha.to_f64(), beta.to_f64());
             let (sa, ca, sb) = (a.sin(), a.cos(), b.sin().abs());
             let p = ((a + b).sin() * (a - b).sin()).sqrt();
-            let (seg_x, seg_u) = (seg(p.atan2(ca)), seg(p.atan2(ca * sb)));
+            let (phi_x, phi_u) = (p.atan2(ca), p.atan2(ca * sb));
+            let (seg_x, seg_u) = (seg(phi_x), seg(phi_u));
             let subtracted = sa * sa * sb * seg_u;
             let kept = (1.0 - sa * sa * sb) * seg_u;
             let d = seg_u - seg_x;
             let closed = subtracted / (r * seg_x);
             let regrouped = d / (0.6 * kept);
+            let tangent = tangent_condition(a, b, phi_u) / limit;
             let want = if closed < 0.98 {
                 LuneMethod::Closed
-            } else if closed > 1.02 && regrouped < 0.98 {
+            } else if closed > 1.02 && tangent < 0.98 {
+                LuneMethod::Tangent
+            } else if closed > 1.02 && tangent > 1.02 && regrouped < 0.98 {
                 LuneMethod::Regrouped
-            } else if closed > 1.02 && regrouped > 1.02 {
+            } else if closed > 1.02 && tangent > 1.02 && regrouped > 1.02 {
                 LuneMethod::Quadrature
             } else {
                 continue;
@@ -235,17 +242,59 @@ fn check_lune_method_choice<T: Scalar>(limit: f64) -> [usize; 3] {
             assert_eq!(
                 cap.lune_method(),
                 want,
-                "{} α = {a}, β = {b}: closed ratio {closed}, regrouped ratio {regrouped}",
+                "{} α = {a}, β = {b}: closed ratio {closed}, tangent ratio {tangent}, \
+                 regrouped ratio {regrouped}",
                 T::NAME
             );
             seen[match want {
                 LuneMethod::Closed => 0,
-                LuneMethod::Regrouped => 1,
-                _ => 2,
+                LuneMethod::Tangent => 1,
+                LuneMethod::Regrouped => 2,
+                _ => 3,
             }] += 1;
         }
     }
     seen
+}
+
+/// r(v) = 2v − asin v − v sqrt(1 − v²) − v³/3 by its power series
+/// Σ_{k≥2} (−aₖ − bₖ) v^(2k+1) (aₖ the series of asin, bₖ that of
+/// v sqrt(1 − v²)), for v < 0.9; the closed form above (which loses at most
+/// a few digits there).
+fn gap_rest(v: f64) -> f64 {
+    if v >= 0.9 {
+        return 2.0 * v - v.asin() - v * (1.0 - v * v).sqrt() - v * v * v / 3.0;
+    }
+    let u = v * v;
+    let (mut a, mut b, mut pow, mut sum) = (1.0f64, 1.0f64, v, 0.0f64);
+    for k in 1..2000u32 {
+        let kf = f64::from(k);
+        a *= (2.0 * kf - 1.0) / (2.0 * kf);
+        b *= (kf - 1.5) / kf;
+        pow *= u;
+        let term = (-a / (2.0 * kf + 1.0) - b) * pow;
+        if k >= 2 {
+            sum += term;
+            if term.abs() < 1e-17 * sum.abs() {
+                break;
+            }
+        }
+    }
+    sum
+}
+
+/// The tangent form's condition number at the tip of the lune (α, β),
+/// Σ|terms| / A(φ_u) (§9), in f64 from the angles.
+fn tangent_condition(a: f64, b: f64, phi_u: f64) -> f64 {
+    let (sa, sb) = (a.sin(), b.sin().abs());
+    let (su, y) = (phi_u.sin(), a.sin() * phi_u.sin());
+    let w0 = 2.0 * ((a + b) * 0.5).sin().powi(2);
+    let k = (a + b).sin() * (a - b).sin() / (sa + sb);
+    let t1 = w0 * y;
+    let t2 = 0.5 * sa * sa * k * (su * su * su / 3.0 + gap_rest(su));
+    let t3 = 0.5 * sa * sa * sa * gap_rest(su);
+    let t4 = 0.5 * gap_rest(y);
+    (t1 + t2 + t3 + t4) / (t1 - t2 + t3 - t4)
 }
 
 #[test]
@@ -254,7 +303,7 @@ fn lunes_take_the_method_their_conditioning_asks_for() {
         ("f32", check_lune_method_choice::<f32>(4.0)),
         ("f64", check_lune_method_choice::<f64>(64.0)),
     ] {
-        std::println!("{name}: closed, regrouped, quadrature {seen:?}");
+        std::println!("{name}: closed, tangent, regrouped, quadrature {seen:?}");
         assert!(
             seen.iter().all(|&n| n >= 50),
             "{name}: too few of a method: {seen:?}"

@@ -80,6 +80,10 @@ impl<T: Scalar> ParallelMap<T> {
                         Some(ddc - T::HALF * dd_two_e),
                     )
                 }
+                LuneArea::Thin if self.tangent_lune() => {
+                    let (a, d, c) = self.cap.lune_tangent_area(phi, sp, cp);
+                    (a, d, Some(c))
+                }
                 LuneArea::Thin => self.cap.lune_area_density_curvature(phi),
             },
         }

@@ -19,6 +19,7 @@
 
 use crate::geometry::Vec3;
 use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
+use crate::scalar::F64_IN_HARDWARE;
 use crate::solve::{
     lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
     solve_monotone_to_floor, RootOptions,
@@ -61,6 +62,9 @@ pub enum ParallelPlan {
     /// A thin lune: its integrated chord length, by Legendre series or the
     /// 12-point rule (§9, §12).
     ThinLune,
+    /// A thin lune by the tangent form of §12: its partial area a sum of
+    /// gaps that is well conditioned (no series, no quadrature).
+    TangentLune,
 }
 
 /// The set-up's plan with exactly the data each case needs (§4).
@@ -93,7 +97,9 @@ enum Plan<T> {
 enum LuneArea {
     /// Circle slice minus ellipse slice, closed form.
     Difference,
-    /// The thin lune's integrated chord ([`Cap::lune_area_density_curvature`]).
+    /// The thin lune's partial area as the cap evaluates it
+    /// ([`Cap::lune_area_density_curvature`]): its tangent form, or its
+    /// integrated chord (§12).
     Thin,
 }
 
@@ -208,8 +214,20 @@ impl<T: Scalar> ParallelMap<T> {
             Plan::Lune {
                 area: LuneArea::Thin,
                 ..
+            } if self.tangent_lune() => ParallelPlan::TangentLune,
+            Plan::Lune {
+                area: LuneArea::Thin,
+                ..
             } => ParallelPlan::ThinLune,
         }
+    }
+
+    /// Whether a thin lune's partial areas are the cap's tangent form (§12),
+    /// which needs sin φ and cos φ. Only where f64 is hardware: elsewhere the
+    /// cap never chooses the form.
+    #[inline(always)]
+    fn tangent_lune(&self) -> bool {
+        F64_IN_HARDWARE && self.cap.lune_method() == LuneMethod::Tangent
     }
 
     /// The largest φ of the sampled region: φ_u for a lune, π/2 where the
@@ -339,9 +357,12 @@ impl<T: Scalar> ParallelMap<T> {
         };
         // The last evaluation's sin φ and cos φ: the root is within one
         // (short) step of it, and a rotation by that step gives its sine and
-        // cosine without another evaluation. A thin lune's area is a
-        // function of φ alone (§9): its evaluations take no sine or cosine,
-        // and the root's pair is formed once, by the caller.
+        // cosine without another evaluation. A thin lune's area is the
+        // cap's (§12): its series takes no sine or cosine, its tangent form
+        // takes its own, and the root's pair is formed once, by the caller
+        // (measured: the tangent form with the rotation instead cost 2 % more
+        // at 16 samples a cap, and moved the Cortex-M4F's code, which never
+        // takes the form, by 1.2 %).
         let thin_lune = matches!(
             self.plan,
             Plan::Lune {

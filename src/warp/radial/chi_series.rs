@@ -235,6 +235,37 @@ mod tests {
         assert!(checked >= 14, "only {checked} points had a series");
     }
 
+    /// The node density with its square roots taken inside
+    /// (`chi_density`, the one-pass loop of targets without a vector unit)
+    /// is the one given them (`chi_density_from_roots`, the host's): bit for
+    /// bit, at interior angles of three lunes, f32 and f64.
+    #[test]
+    fn chi_density_is_one_with_its_roots_given() {
+        fn check<T: crate::Scalar>(a: f64, b: f64) {
+            let map =
+                RadialMap::new(Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap());
+            let sb = map.cap().sin_cos_beta().0.abs();
+            let pu = map.cap().phi_u();
+            for k in 1..12 {
+                let chi = pu * T::from_f64(k as f64 / 12.0);
+                let (sc, cc) = chi.sin_cos();
+                let [n2, r2] = map.ray_scaled_radicands(sc, sb * cc);
+                let one = map.chi_density(sc, cc);
+                let given = map.chi_density_from_roots(sc, cc, [n2.sqrt(), r2.sqrt()]);
+                assert_eq!(
+                    one.to_f64().to_bits(),
+                    given.to_f64().to_bits(),
+                    "α={a} β={b} χ={chi}"
+                );
+                assert!(one > T::ZERO);
+            }
+        }
+        for (a, b) in [(0.3, -0.25), (0.05, -0.045), (1.0, -0.8)] {
+            check::<f32>(a, b);
+            check::<f64>(a, b);
+        }
+    }
+
     /// Lunes whose χ series fails the tail test (f32, α near 1.1–1.3,
     /// |sin β| just above 0.62 sin α, tails of 1 000–1 800 ε; 1 787 of the
     /// 89 401 lunes of a scan with |sin β| ≥ 0.62 sin α): their f32 samples
