@@ -95,7 +95,7 @@ impl<T: Scalar> Cap<T> {
             return None;
         }
         let limit = if is_f32_class::<T>() { 4.0 } else { 64.0 };
-        let (pu, sp, cp) = (self.phi_u, self.sin_phi_u, self.cos_phi_u);
+        let (pu, sp) = (self.phi_u, self.sin_phi_u);
         let constants = self.tangent_constants();
         let (area, terms) = if is_f32_class::<T>() {
             let t = &self.trig;
@@ -105,12 +105,11 @@ impl<T: Scalar> Cap<T> {
             let ss = wide(t.sin_sum);
             let w0 = ss * ss / (1.0 + cos_sum);
             let k = ss * wide(t.sin_diff) / (wide(t.sin_a) + sb);
-            let inputs = [wide(t.sin_a), wide(t.cos_a), w0, k];
-            let (a, terms) = tangent_area(inputs, wide(pu), wide(sp), wide(cp));
+            let (a, terms) = tangent_area([wide(t.sin_a), w0, k], wide(pu), wide(sp));
             (T::from_f64(a), T::from_f64(terms))
         } else {
             let [w0, k] = constants;
-            tangent_area([self.trig.sin_a, self.trig.cos_a, w0, k], pu, sp, cp)
+            tangent_area([self.trig.sin_a, w0, k], pu, sp)
         };
         let [w0, k] = constants;
         (area > T::ZERO && terms <= T::from_f64(limit) * area)
@@ -148,7 +147,7 @@ impl<T: Scalar> Cap<T> {
             return (T::ZERO, T::ZERO, T::ZERO);
         };
         let Trig { sin_a, cos_a, .. } = self.trig;
-        let (area, _) = tangent_area([sin_a, cos_a, w0, k], phi, sp, cp);
+        let (area, _) = tangent_area([sin_a, w0, k], phi, sp);
         let rho = cp.hypot_fast(cos_a * sp);
         let chord = self.lune_chord_at(sp, cp, rho);
         let y = sin_a * sp;
@@ -165,12 +164,14 @@ impl<T: Scalar> Cap<T> {
         self.lune_area_and_density(phi).0
     }
 
-    /// [`Cap::lune_area_below`] given also sin φ and cos φ, which the tangent
-    /// form reads (§12); the series and the rule need φ alone.
+    /// [`Cap::lune_area_below`] given also sin φ, which the tangent form
+    /// reads (§12); the series and the rule need φ alone.
     #[inline]
-    pub(crate) fn lune_area_below_sc(&self, phi: T, sp: T, cp: T) -> T {
+    pub(crate) fn lune_area_below_sc(&self, phi: T, sp: T) -> T {
         match self.lune_form {
-            LuneForm::Tangent { .. } if F64_IN_HARDWARE => self.lune_tangent_area(phi, sp, cp).0,
+            LuneForm::Tangent { w0, k } if F64_IN_HARDWARE => {
+                tangent_area([self.trig.sin_a, w0, k], phi, sp).0
+            }
             _ => self.lune_area_below(phi),
         }
     }
@@ -300,18 +301,19 @@ impl<T: Scalar> Cap<T> {
 }
 
 /// A(φ) = w₀ y − ½ sin²α K g(sin φ) + ½ (sin³α r(sin φ) − r(y)) (§12, the
-/// tangent form), y = sin α sin φ, from `[sin α, cos α, w₀, K]` in the
+/// tangent form), y = sin α sin φ, from `[sin α, w₀, K]` in the
 /// precision W of the evaluation ([`Cap::tangent_constants`]): g the gap of
 /// [`tangent_gap_rest`] and r its rest beyond v³/3 (g(sin φ) = sin³φ/3 +
 /// r(sin φ); the cubic terms of the circle's and the ellipse's gaps cancel
 /// exactly, so they are never formed), with the sum of the terms' magnitudes
 /// (for the condition number).
 #[inline]
-fn tangent_area<W: Scalar>([sin_a, cos_a, w0, k]: [W; 4], phi: W, sp: W, cp: W) -> (W, W) {
+fn tangent_area<W: Scalar>([sin_a, w0, k]: [W; 3], phi: W, sp: W) -> (W, W) {
     let y = sin_a * sp;
-    let rho = cp.hypot_fast(cos_a * sp);
     let rest_s = tangent_gap_rest_of_angle(phi);
-    let rest_y = tangent_gap_rest(y, rho);
+    // sqrt(1 − y²), read only where y > ½ (the form is kept away from
+    // y → 1, where α → π/2).
+    let rest_y = tangent_gap_rest(y, ((W::ONE - y) * (W::ONE + y)).sqrt_pos());
     let sa2 = sin_a * sin_a;
     let gap_s = sp * sp * sp * W::from_f64(1.0 / 3.0) + rest_s;
     let t1 = w0 * y;

@@ -610,6 +610,34 @@ mod tests {
         }
     }
 
+    /// Each thin lune reports the plan it is sampled by: the tangent form
+    /// where the cap chose it (on hosts, for α up to about 0.9 in f32 and
+    /// 1.45 in f64 at any thinness), else the series (α near π/2); a lune
+    /// the closed difference serves is `Lune`. The plan follows the cap's
+    /// method, which `lunes_take_the_method_their_conditioning_asks_for`
+    /// judges against the conditioning written out.
+    #[test]
+    fn thin_lunes_report_their_plan() {
+        fn check<T: crate::Scalar>(a: f64, rel: f64, want: ParallelPlan) {
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(-a * (1.0 - rel))).unwrap();
+            assert_eq!(
+                ParallelMap::new(cap).plan(),
+                want,
+                "{} α={a} (α+β)/α={rel}",
+                T::NAME
+            );
+        }
+        for (a, rel) in [(0.01, 1e-3), (0.3, 0.1), (0.5, 1e-5)] {
+            check::<f32>(a, rel, ParallelPlan::TangentLune);
+        }
+        for (a, rel) in [(0.01, 1e-4), (0.3, 1e-3), (1.2, 1e-6)] {
+            check::<f64>(a, rel, ParallelPlan::TangentLune);
+        }
+        check::<f32>(1.55, 1e-3, ParallelPlan::ThinLune);
+        check::<f64>(1.56, 1e-4, ParallelPlan::ThinLune);
+        check::<f32>(0.3, 0.9, ParallelPlan::Lune);
+    }
+
     /// The lune model's Taylor data against the independent integral: the
     /// slope at φ = 0 (from the chord there), the third derivative (a
     /// central difference of the integrand) and the tip's cubic closure

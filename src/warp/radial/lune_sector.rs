@@ -96,17 +96,13 @@ impl<T: Scalar> RadialMap<T> {
         let rho_c = ((T::ONE - y_c) * (T::ONE + y_c)).sqrt_pos();
         // φ_e = asin(y_e / sin α): by the polynomial of `asin_minus_x` where
         // y_e ≤ ½ sin α (no arctangent), else as atan2(y_e, sqrt(sin²α − y_e²)).
-        // Its sine is the ratio and its cosine the same root (the tangent
-        // form reads both, §12).
         let ratio = if sa > T::ZERO { y_e / sa } else { T::ZERO };
-        let (phi_e, cos_e) = if ratio <= T::HALF {
-            let cos_e = ((T::ONE - ratio) * (T::ONE + ratio)).sqrt_pos();
-            (ratio + asin_minus_x(ratio, cos_e), cos_e)
+        let phi_e = if ratio <= T::HALF {
+            ratio + asin_minus_x(ratio, ((T::ONE - ratio) * (T::ONE + ratio)).sqrt_pos())
         } else {
-            let root = ((sa - y_e) * (sa + y_e)).sqrt_pos();
-            (y_e.atan2(root), root / sa)
+            y_e.atan2(((sa - y_e) * (sa + y_e)).sqrt_pos())
         };
-        let base = self.cap.lune_area_below_sc(phi_e, ratio, cos_e);
+        let base = self.cap.lune_area_below_sc(phi_e, ratio);
         let wedge = integrate_4(T::ZERO, T::ONE, |v| {
             let y = y_c - h * v;
             let rho = ((T::ONE - y) * (T::ONE + y)).sqrt_pos();
