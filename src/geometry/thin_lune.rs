@@ -112,7 +112,10 @@ impl<T: Scalar> Cap<T> {
             tangent_area([self.trig.sin_a, w0, k], pu, sp)
         };
         let [w0, k] = constants;
-        (area > T::ZERO && terms <= T::from_f64(limit) * area)
+        // Finite terms too: a cap from inconsistent sines (`from_sin_cos`
+        // accepts pairs within 4 ulps of unit length) can carry a
+        // sin(α + β) far above 1, whose square overflows (a fuzzed input).
+        (area > T::ZERO && terms.is_finite() && terms <= T::from_f64(limit) * area)
             .then(|| (T::TWO * area, LuneForm::Tangent { w0, k }))
     }
 

@@ -214,3 +214,24 @@ fn fitted_lune_inverse_holds_near_the_last_ray() {
         assert!((st[1] - f64::from(t)).abs() <= 1e-6, "t = {t}: {}", st[1]);
     }
 }
+
+/// `cap_from_angles` (session 17): sines within 4 ulps of unit length that
+/// `from_sin_cos` keeps as they are, (1.0000001, 4e-45) and (−1e-45, −0)
+/// (α = π/2, β = −π/2), give a lune whose sin(α + β), from
+/// (sin α − sin β)(sin α + sin β)/sin(α − β), is 5.7e37; the tangent form's
+/// w₀ = sin²(α + β)/(1 + cos(α + β)) then overflowed, and F was ∞. The form
+/// now requires finite terms, and this cap keeps its former F (0: hidden).
+#[test]
+fn inconsistent_sines_give_a_finite_area() {
+    let cap = Cap::<f32>::from_sin_cos(1.000_000_1, 4e-45, -1e-45, -0.0).unwrap();
+    let f = cap.projected_solid_angle();
+    assert!(f.is_finite() && f >= 0.0, "F = {f:?}");
+    for m in all_samplers(cap) {
+        for u in [[0.0, 0.0], [0.5, 0.5], [1.0, 1.0]] {
+            if let Some(s) = m.sample(u) {
+                assert!(s.direction.is_finite());
+                assert!(m.pdf(s.direction).is_finite());
+            }
+        }
+    }
+}
