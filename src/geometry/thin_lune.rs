@@ -112,10 +112,13 @@ impl<T: Scalar> Cap<T> {
             tangent_area([self.trig.sin_a, w0, k], pu, sp)
         };
         let [w0, k] = constants;
-        // Finite terms too: a cap from inconsistent sines (`from_sin_cos`
-        // accepts pairs within 4 ulps of unit length) can carry a
-        // sin(α + β) far above 1, whose square overflows (a fuzzed input).
-        (area > T::ZERO && terms.is_finite() && terms <= T::from_f64(limit) * area)
+        // A lune's own sines only: a cap from inconsistent ones
+        // (`from_sin_cos` keeps pairs within 4 ulps of unit length as they
+        // are) can carry a sin(α + β) far above 1, from which the form's
+        // terms overflow or its F exceeds π (two fuzzed inputs); those keep
+        // the other methods.
+        let lune = self.trig.sin_sum <= T::ONE && terms.is_finite();
+        (lune && area > T::ZERO && terms <= T::from_f64(limit) * area)
             .then(|| (T::TWO * area, LuneForm::Tangent { w0, k }))
     }
 

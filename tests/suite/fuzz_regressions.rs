@@ -216,21 +216,31 @@ fn fitted_lune_inverse_holds_near_the_last_ray() {
 }
 
 /// `cap_from_angles` (session 17): sines within 4 ulps of unit length that
-/// `from_sin_cos` keeps as they are, (1.0000001, 4e-45) and (−1e-45, −0)
-/// (α = π/2, β = −π/2), give a lune whose sin(α + β), from
-/// (sin α − sin β)(sin α + sin β)/sin(α − β), is 5.7e37; the tangent form's
-/// w₀ = sin²(α + β)/(1 + cos(α + β)) then overflowed, and F was ∞. The form
-/// now requires finite terms, and this cap keeps its former F (0: hidden).
+/// `from_sin_cos` keeps as they are, at α = π/2 and β = −π/2, give a lune
+/// whose sin(α + β), from (sin α − sin β)(sin α + sin β)/sin(α − β), is far
+/// above 1: 5.7e37 for (1.0000001, 4e-45, −1e-45, −0), where the tangent
+/// form's w₀ = sin²(α + β)/(1 + cos(α + β)) overflowed and F was ∞, and
+/// 3.8e7 for (1.0000004, 1.87e-14, −1, 0), where F was 1.5e15. The form now
+/// takes a lune's own sines only (sin(α + β) ≤ 1, finite terms), and these
+/// caps keep their former F (0 and 5.5e-28), at most π.
 #[test]
-fn inconsistent_sines_give_a_finite_area() {
-    let cap = Cap::<f32>::from_sin_cos(1.000_000_1, 4e-45, -1e-45, -0.0).unwrap();
-    let f = cap.projected_solid_angle();
-    assert!(f.is_finite() && f >= 0.0, "F = {f:?}");
-    for m in all_samplers(cap) {
-        for u in [[0.0, 0.0], [0.5, 0.5], [1.0, 1.0]] {
-            if let Some(s) = m.sample(u) {
-                assert!(s.direction.is_finite());
-                assert!(m.pdf(s.direction).is_finite());
+fn inconsistent_sines_give_a_bounded_area() {
+    for (sa, ca, sb, cb) in [
+        (1.000_000_1f32, 4e-45, -1e-45, -0.0),
+        (1.000_000_4, 1.873_138_5e-14, -1.0, 0.0),
+    ] {
+        let cap = Cap::<f32>::from_sin_cos(sa, ca, sb, cb).unwrap();
+        let f = cap.projected_solid_angle();
+        assert!(
+            f.is_finite() && (0.0..=core::f32::consts::PI).contains(&f),
+            "F = {f:?}"
+        );
+        for m in all_samplers(cap) {
+            for u in [[0.0, 0.0], [0.5, 0.5], [1.0, 1.0]] {
+                if let Some(s) = m.sample(u) {
+                    assert!(s.direction.is_finite());
+                    assert!(m.pdf(s.direction).is_finite());
+                }
             }
         }
     }
