@@ -7,7 +7,7 @@
 //! parallel map as its partial area, the radial map for the part of a
 //! sector below the ray's ellipse point.
 
-use super::{cos_gap, cos_gap_quotient, Cap, Trig};
+use super::{cos_gap, cos_gap_quotient, Cap, Ellipse, Trig};
 use crate::scalar::{is_at_most_f64, is_f32_class, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::special::{
     integrate_12, sin_cos_quadrant_f32, tangent_gap_rest, tangent_gap_rest_of_angle,
@@ -96,16 +96,12 @@ impl<T: Scalar> Cap<T> {
         }
         let limit = if is_f32_class::<T>() { 4.0 } else { 64.0 };
         let (pu, sp) = (self.phi_u, self.sin_phi_u);
-        let constants = self.tangent_constants();
+        let inputs = self.tangent_inputs();
+        let constants = tangent_constants(inputs);
         let (area, terms) = if is_f32_class::<T>() {
-            let t = &self.trig;
-            let wide = |x: T| x.to_f64();
-            let sb = wide(t.sin_b).abs();
-            let cos_sum = wide(self.ellipse.centre_x) + wide(self.ellipse.semi_x);
-            let ss = wide(t.sin_sum);
-            let w0 = ss * ss / (1.0 + cos_sum);
-            let k = ss * wide(t.sin_diff) / (wide(t.sin_a) + sb);
-            let (a, terms) = tangent_area([wide(t.sin_a), w0, k], wide(pu), wide(sp));
+            let [w0, k] = tangent_constants(inputs.map(|x| x.to_f64()));
+            let wide = [self.trig.sin_a.to_f64(), w0, k];
+            let (a, terms) = tangent_area(wide, pu.to_f64(), sp.to_f64());
             (T::from_f64(a), T::from_f64(terms))
         } else {
             let [w0, k] = constants;
@@ -122,11 +118,11 @@ impl<T: Scalar> Cap<T> {
             .then(|| (T::TWO * area, LuneForm::Tangent { w0, k }))
     }
 
-    /// The tangent form's per-cap constants (§12): w₀ = 1 − cos(α + β) =
-    /// sin²(α + β)/(1 + cos(α + β)) (cos(α + β) = x_e + a_x on a lune) and
-    /// K = sin α − |sin β| = P²/(sin α + |sin β|), P² = sin(α + β) sin(α − β).
+    /// The cap's values the tangent form's constants are made of:
+    /// [sin α, |sin β|, sin(α + β), sin(α − β), x_e, a_x], for
+    /// [`tangent_constants`] in T or in f64.
     #[inline]
-    fn tangent_constants(&self) -> [T; 2] {
+    fn tangent_inputs(&self) -> [T; 6] {
         let Trig {
             sin_a,
             sin_b,
@@ -134,11 +130,10 @@ impl<T: Scalar> Cap<T> {
             sin_diff,
             ..
         } = self.trig;
-        let cos_sum = self.ellipse.centre_x + self.ellipse.semi_x;
-        [
-            sin_sum * sin_sum / (T::ONE + cos_sum),
-            sin_sum * sin_diff / (sin_a + sin_b.abs()),
-        ]
+        let Ellipse {
+            centre_x, semi_x, ..
+        } = self.ellipse;
+        [sin_a, sin_b.abs(), sin_sum, sin_diff, centre_x, semi_x]
     }
 
     /// The tangent form's partial area of a thin lune below y = sin α sin φ,
@@ -306,9 +301,22 @@ impl<T: Scalar> Cap<T> {
     }
 }
 
+/// The tangent form's per-cap constants (§12), in the precision W of the
+/// evaluation, from `Cap::tangent_inputs`: w₀ = 1 − cos(α + β) =
+/// sin²(α + β)/(1 + cos(α + β)) (cos(α + β) = x_e + a_x on a lune) and
+/// K = sin α − |sin β| = P²/(sin α + |sin β|), P² = sin(α + β) sin(α − β).
+#[inline]
+fn tangent_constants<W: Scalar>([sin_a, sb, sin_sum, sin_diff, x_e, a_x]: [W; 6]) -> [W; 2] {
+    let cos_sum = x_e + a_x;
+    [
+        sin_sum * sin_sum / (W::ONE + cos_sum),
+        sin_sum * sin_diff / (sin_a + sb),
+    ]
+}
+
 /// A(φ) = w₀ y − ½ sin²α K g(sin φ) + ½ (sin³α r(sin φ) − r(y)) (§12, the
 /// tangent form), y = sin α sin φ, from `[sin α, w₀, K]` in the
-/// precision W of the evaluation ([`Cap::tangent_constants`]): g the gap of
+/// precision W of the evaluation ([`tangent_constants`]): g the gap of
 /// [`tangent_gap_rest`] and r its rest beyond v³/3 (g(sin φ) = sin³φ/3 +
 /// r(sin φ); the cubic terms of the circle's and the ellipse's gaps cancel
 /// exactly, so they are never formed), with the sum of the terms' magnitudes

@@ -125,30 +125,9 @@ pub fn tangent_gap_rest_of_angle<T: Scalar>(theta: T) -> T {
 mod tests {
     use super::{tangent_gap_rest, tangent_gap_rest_of_angle};
 
-    /// r(v) by its power series, from the series of asin and of
-    /// v·sqrt(1 − v²), summed in f64 to convergence (independent of the
-    /// fits): r = Σ_{k≥2} (−aₖ − bₖ) v^(2k+1), aₖ = (2k)!/(4ᵏ (k!)² (2k+1))
-    /// the asin coefficients, bₖ = (−1)ᵏ C(½, k) those of sqrt(1 − v²).
+    /// r(v) by its power series (the testkit's, independent of the fits).
     fn series(v: f64) -> f64 {
-        let u = v * v;
-        let (mut a, mut b) = (1.0f64, 1.0f64); // a₀, b₀ (before the 1/(2k+1))
-        let mut pow = v;
-        let mut sum = 0.0;
-        for k in 1..4000u32 {
-            let kf = k as f64;
-            // (2k)!/(4ᵏ (k!)²) from k − 1; binomial (½ choose k)(−1)ᵏ from k − 1.
-            a *= (2.0 * kf - 1.0) / (2.0 * kf);
-            b *= (kf - 1.5) / kf;
-            pow *= u;
-            let term = (-a / (2.0 * kf + 1.0) - b) * pow;
-            if k >= 2 {
-                sum += term;
-                if term.abs() < 1e-19 * sum.abs() {
-                    break;
-                }
-            }
-        }
-        sum
+        projcap_testkit::oracle::tangent_gap_rest_series(v)
     }
 
     #[test]

@@ -257,30 +257,14 @@ fn check_lune_method_choice<T: Scalar>(limit: f64) -> [usize; 4] {
     seen
 }
 
-/// r(v) = 2v − asin v − v sqrt(1 − v²) − v³/3 by its power series
-/// Σ_{k≥2} (−aₖ − bₖ) v^(2k+1) (aₖ the series of asin, bₖ that of
-/// v sqrt(1 − v²)), for v < 0.9; the closed form above (which loses at most
-/// a few digits there).
+/// r(v) = 2v − asin v − v sqrt(1 − v²) − v³/3 by its power series (the
+/// testkit's) for v < 0.9; at and above, the closed form (which loses at
+/// most a few digits there).
 fn gap_rest(v: f64) -> f64 {
     if v >= 0.9 {
         return 2.0 * v - v.asin() - v * (1.0 - v * v).sqrt() - v * v * v / 3.0;
     }
-    let u = v * v;
-    let (mut a, mut b, mut pow, mut sum) = (1.0f64, 1.0f64, v, 0.0f64);
-    for k in 1..2000u32 {
-        let kf = f64::from(k);
-        a *= (2.0 * kf - 1.0) / (2.0 * kf);
-        b *= (kf - 1.5) / kf;
-        pow *= u;
-        let term = (-a / (2.0 * kf + 1.0) - b) * pow;
-        if k >= 2 {
-            sum += term;
-            if term.abs() < 1e-17 * sum.abs() {
-                break;
-            }
-        }
-    }
-    sum
+    projcap_testkit::oracle::tangent_gap_rest_series(v)
 }
 
 /// The tangent form's condition number at the tip of the lune (α, β),
