@@ -198,6 +198,32 @@ pub fn area_left_of(alpha: f64, beta: f64, c: f64) -> f64 {
     2.0 * sum
 }
 
+/// r(v) = 2v − asin v − v·sqrt(1 − v²) − v³/3, the rest of the unit circle's
+/// gap to its tangent beyond its cubic (docs/math.md §12), by its power
+/// series summed in f64 to convergence, independent of the crate's fits:
+/// r = Σ_{k≥2} (−aₖ − bₖ) v^(2k+1), with aₖ = (2k)!/(4ᵏ (k!)² (2k+1)) the
+/// series of asin and bₖ = (−1)ᵏ C(½, k) that of sqrt(1 − v²). For
+/// 0 ≤ v < 1 (it converges like v^(2k) k^(−3/2): slowly near 1).
+pub fn tangent_gap_rest_series(v: f64) -> f64 {
+    let u = v * v;
+    // (2k)!/(4ᵏ (k!)²) and (½ choose k)(−1)ᵏ, each from its k − 1.
+    let (mut a, mut b, mut pow, mut sum) = (1.0f64, 1.0f64, v, 0.0f64);
+    for k in 1..4000u32 {
+        let kf = f64::from(k);
+        a *= (2.0 * kf - 1.0) / (2.0 * kf);
+        b *= (kf - 1.5) / kf;
+        pow *= u;
+        let term = (-a / (2.0 * kf + 1.0) - b) * pow;
+        if k >= 2 {
+            sum += term;
+            if term.abs() < 1e-19 * sum.abs() {
+                break;
+            }
+        }
+    }
+    sum
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -229,30 +255,4 @@ mod tests {
         assert!(check_direction((ca, sb, cb), [b.cos(), 0.0, b.sin()], 1e-16, true).is_ok());
         assert!(check_direction((ca, sb, cb), far, 1e-16, true).is_err());
     }
-}
-
-/// r(v) = 2v − asin v − v·sqrt(1 − v²) − v³/3, the rest of the unit circle's
-/// gap to its tangent beyond its cubic (docs/math.md §12), by its power
-/// series summed in f64 to convergence, independent of the crate's fits:
-/// r = Σ_{k≥2} (−aₖ − bₖ) v^(2k+1), with aₖ = (2k)!/(4ᵏ (k!)² (2k+1)) the
-/// series of asin and bₖ = (−1)ᵏ C(½, k) that of sqrt(1 − v²). For
-/// 0 ≤ v < 1 (it converges like v^(2k) k^(−3/2): slowly near 1).
-pub fn tangent_gap_rest_series(v: f64) -> f64 {
-    let u = v * v;
-    // (2k)!/(4ᵏ (k!)²) and (½ choose k)(−1)ᵏ, each from its k − 1.
-    let (mut a, mut b, mut pow, mut sum) = (1.0f64, 1.0f64, v, 0.0f64);
-    for k in 1..4000u32 {
-        let kf = f64::from(k);
-        a *= (2.0 * kf - 1.0) / (2.0 * kf);
-        b *= (kf - 1.5) / kf;
-        pow *= u;
-        let term = (-a / (2.0 * kf + 1.0) - b) * pow;
-        if k >= 2 {
-            sum += term;
-            if term.abs() < 1e-19 * sum.abs() {
-                break;
-            }
-        }
-    }
-    sum
 }
