@@ -41,6 +41,7 @@ mod tip_chart;
 
 use chi_series::ChiSeries;
 use fitted_tip::FittedTip;
+use kepler::KeplerCardano;
 use rays::{EllipseRay, Ray};
 use tip_chart::{TipChart, TipFrame, WholeTipChart};
 
@@ -123,6 +124,19 @@ struct EllipseLunePlan<T> {
     psi_max: T,
     /// The area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l).
     k: T,
+    /// How `solve_circle_angle` forms its first guess.
+    start: KeplerStart,
+}
+
+/// The first guess of Kepler's equation for an ellipse + lune (§14).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum KeplerStart {
+    /// `kepler_guess` from the cap's x_e per sample: f64 caps, targets
+    /// without f64 hardware, and x_e < 10⁻³ (the linear guess).
+    PerSample,
+    /// An f32 cap on f64 hardware: Cardano's per-cap constants in f64
+    /// (`KeplerCardano`), so that a sample's guess is one division.
+    Cardano(KeplerCardano),
 }
 
 /// Lune only (§5).
@@ -305,6 +319,8 @@ impl<T: Scalar> RadialMap<T> {
                 tangency,
                 psi_max: psi_l,
                 k: self.circle_angle_eval(psi_l, sp, cp).0,
+                start: KeplerCardano::for_cap::<T>(one_minus_xe, e.centre_x)
+                    .map_or(KeplerStart::PerSample, KeplerStart::Cardano),
             });
             return;
         }
