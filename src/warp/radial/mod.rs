@@ -724,7 +724,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::kepler::kepler_guess;
+    use super::kepler::{kepler_guess, KeplerCardano};
     use super::*;
 
     /// The plan's parts the tests look into.
@@ -1019,6 +1019,31 @@ mod tests {
                 worst = worst.max((g - psi).abs() / psi);
             }
             assert!(worst <= 1.5e-3 * e, "e = {e}: {worst}");
+        }
+    }
+
+    /// The per-cap Cardano guess of an f32 cap (`KeplerCardano`, f64
+    /// hardware) is `kepler_guess`'s root: within 1.5e-3·e of ψ by
+    /// bisection's truth, as that guess, and within 1e-9 of ψ of
+    /// `kepler_guess` evaluated in f64 (its division-free cube root after
+    /// three steps, 2.6e-10); no constants below e = 10⁻³, nor for f64 caps.
+    #[test]
+    fn kepler_cardano_is_the_guess_per_sample() {
+        assert!(KeplerCardano::for_cap(1.0f32 - 9.99e-4, 9.99e-4).is_none());
+        assert!(KeplerCardano::for_cap(0.5f64, 0.5).is_none());
+        for &e in &[1e-3f64, 2e-3, 0.3, 0.7, 0.9, 0.99, 0.9999, 1.0 - 1e-7] {
+            let c = KeplerCardano::for_cap((1.0 - e) as f32, e as f32).unwrap();
+            let (omx, e) = ((1.0 - e) as f32 as f64, e as f32 as f64);
+            let (mut to_truth, mut to_guess) = (0.0f64, 0.0f64);
+            for k in 1..=400 {
+                let psi = core::f64::consts::FRAC_PI_2 * k as f64 / 400.0;
+                let m = psi * omx + e * (psi - psi.sin());
+                let g = c.guess(m);
+                to_truth = to_truth.max((g - psi).abs() / psi);
+                to_guess = to_guess.max((g - kepler_guess(m, omx, e)).abs() / psi);
+            }
+            assert!(to_truth <= 1.5e-3 * e, "e = {e}: {to_truth}");
+            assert!(to_guess <= 1e-9, "e = {e}: {to_guess} from kepler_guess");
         }
     }
 
