@@ -45,11 +45,11 @@ pub(super) fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
 /// f64, for an f32 cap on f64 hardware (§14): with p = 6(1 − e)/e and
 /// q = 6m/e, ψ = q/(w² + p/3 + (p/3)²/w²), w³ = q/2 + sqrt(q²/4 + (p/3)³).
 /// A sample's guess is then one product for q, one square root and one
-/// division: w is taken as x·y and 1/w² as y², y ≈ x^(−1/3) for
+/// division: w² is taken as x·y and 1/w² as y², y ≈ x^(−1/3) for
 /// x = w³ (three division-free Newton steps, as in the ellipse slice's
-/// cube root), where `kepler_guess` waits on three divisions and libm's
-/// `cbrtf` (two more) in turn. The same Newton step on the series to ψ⁷
-/// follows, in f64.
+/// cube root), where `kepler_guess` takes five divisions and libm's
+/// `cbrtf` (two more, in f64). The same Newton step on the series to ψ⁷
+/// follows, in f64 (its one division).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct KeplerCardano {
     /// 1 − e, the series' linear coefficient.
@@ -97,12 +97,10 @@ impl KeplerCardano {
         for _ in 0..3 {
             y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
         }
+        // den ≥ p/3 > 0, finite: 1 − x_e > 0 on every visible cap, and
+        // x ≥ (p/3)^(3/2).
         let den = x * y + self.third + self.third_squared * (y * y);
-        let psi = if den > 0.0 && den.is_finite() {
-            q / den
-        } else {
-            0.0
-        };
+        let psi = q / den;
         let (omx, e) = (self.one_minus_e, self.e);
         let x2 = psi * psi;
         let odd = x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0)));
