@@ -5,8 +5,10 @@
 //! ns_per_sample = (set-up + 16 samples) / 16. A path tracer draws one sample
 //! per shading point, so the cost of a cap with a single sample (set-up and
 //! one sample, timed as such) is measured too. The radial map is measured
-//! with each of its set-ups (`RadialMap::new` and
-//! `RadialMap::for_single_sample`), each a record of its own. Each figure is the minimum
+//! with each of its set-ups (`RadialMap::new`, `RadialMap::for_single_sample`
+//! and `RadialMap::for_many_samples`) and with `new`'s samples drawn by
+//! `Sampler::sample_batch` (a cap's 16 at once), each a record of its own.
+//! Each figure is the minimum
 //! over several rounds of a loop over a fixed set of caps and sample points.
 
 use crate::query::MapKind;
@@ -45,6 +47,9 @@ pub enum SetUp {
     SingleSample,
     /// `RadialMap::for_many_samples`: for n × n sets of 64 and more.
     ManySamples,
+    /// `RadialMap::new`, its samples drawn by `Sampler::sample_batch` (a
+    /// cap's 16 at once, or its one): the n × n stratified set of a cap.
+    Batch,
 }
 
 impl SetUp {
@@ -53,6 +58,7 @@ impl SetUp {
             SetUp::New => "new",
             SetUp::SingleSample => "for_single_sample",
             SetUp::ManySamples => "for_many_samples",
+            SetUp::Batch => "new, sample_batch",
         }
     }
 }
@@ -126,6 +132,7 @@ pub fn mode_name(k: MapKind, set_up: SetUp) -> String {
         SetUp::New => sampler_name(k).to_string(),
         SetUp::SingleSample => format!("{} (one-sample set-up)", sampler_name(k)),
         SetUp::ManySamples => format!("{} (many-sample set-up)", sampler_name(k)),
+        SetUp::Batch => format!("{} (sample_batch)", sampler_name(k)),
     }
 }
 
@@ -240,6 +247,10 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
                 &RadialMap::for_many_samples(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
+            MapKind::Radial if set_up == SetUp::Batch => run_batch::<T, _, PER_CAP>(
+                &RadialMap::new(Cap::from_angles(a, b).expect("valid")),
+                pts,
+            ),
             MapKind::Radial => {
                 run_samples(&RadialMap::new(Cap::from_angles(a, b).expect("valid")), pts)
             }
@@ -261,12 +272,23 @@ pub fn run_samples<T: Scalar, S: Sampler<T>>(s: &S, pts: &[[T; 2]]) -> T {
     acc
 }
 
+/// The sum of a batch's z (`Sampler::sample_batch` of `pts`, N of them).
+#[inline]
+pub fn run_batch<T: Scalar, S: Sampler<T>, const N: usize>(s: &S, pts: &[[T; 2]]) -> T {
+    let mut out = [None; N];
+    s.sample_batch(black_box(pts), &mut out);
+    out.iter()
+        .flatten()
+        .fold(T::ZERO, |acc, smp| acc + smp.direction.z)
+}
+
 /// The projected maps and their set-ups, as the bench times them.
-pub const MAPS: [(MapKind, SetUp); 4] = [
+pub const MAPS: [(MapKind, SetUp); 5] = [
     (MapKind::Parallel, SetUp::New),
     (MapKind::Radial, SetUp::New),
     (MapKind::Radial, SetUp::SingleSample),
     (MapKind::Radial, SetUp::ManySamples),
+    (MapKind::Radial, SetUp::Batch),
 ];
 
 /// The bench's inputs: caps per distribution, rounds, and the sample
@@ -366,7 +388,7 @@ fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usi
             format!("{:?}", RadialMap::for_single_sample(cap).plan()),
             size_of::<RadialMap<T>>(),
         ),
-        (MapKind::Radial, SetUp::New) => (
+        (MapKind::Radial, SetUp::New | SetUp::Batch) => (
             format!("{:?}", RadialMap::new(cap).plan()),
             size_of::<RadialMap<T>>(),
         ),

@@ -68,4 +68,21 @@ pub trait Sampler<T: Scalar> {
     /// `pdf`).
     #[must_use]
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]>;
+
+    /// [`Sampler::sample`] of each point of `us`, into `out`, for as many
+    /// points as both slices hold; returns that count. `out[i]` is
+    /// `self.sample(us[i])`, bit for bit: a batch changes how the work is
+    /// laid out, not its result. For the n × n stratified set of one cap
+    /// (§2); the radial map's fully visible cap computes a batch in passes
+    /// that the compiler can vectorise, the other cases sample one by one.
+    ///
+    /// See also [`crate::stratified::jittered`] for the points.
+    fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
+        let mut n = 0;
+        for (o, &u) in out.iter_mut().zip(us) {
+            *o = self.sample(u);
+            n += 1;
+        }
+        n
+    }
 }

@@ -1170,3 +1170,92 @@ fn the_single_sample_set_up_is_the_same_map() {
         "{n64} {n32} lune samples judged"
     );
 }
+
+/// `sample_batch` is `sample`, bit for bit, for every sampler and case
+/// (fully visible caps, where the radial map computes whole batches in
+/// passes, and the others, sampled one by one), for batch lengths around
+/// the radial batch's 16, slices of unequal lengths, and points outside
+/// the square (clamped) — in both precisions. The count returned is the
+/// shorter slice's length, and `out` past it is left as it was.
+#[test]
+fn sample_batch_is_sample_bit_for_bit() {
+    fn same<T: Scalar>(a: &Option<projcap::Sample<T>>, b: &Option<projcap::Sample<T>>) -> bool {
+        match (a, b) {
+            (None, None) => true,
+            (Some(a), Some(b)) => {
+                to_f64(a.direction).map(f64::to_bits) == to_f64(b.direction).map(f64::to_bits)
+                    && a.iterations == b.iterations
+                    && a.converged == b.converged
+            }
+            _ => false,
+        }
+    }
+    fn check<T: Scalar>() {
+        let mut rng = Rng(18);
+        let edges = [0.0, 1.0, -0.5, 2.0, f64::NAN, 0.5];
+        let mut us: Vec<[T; 2]> = Vec::new();
+        for i in 0..70 {
+            let (a, b) = if i < 12 {
+                (edges[i % 6], edges[(i / 6 + 3) % 6])
+            } else {
+                (rng.uniform(), rng.uniform())
+            };
+            us.push([T::from_f64(a), T::from_f64(b)]);
+        }
+        let mut caps = Vec::new();
+        for _ in 0..60 {
+            let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
+            let b = match caps.len() % 4 {
+                0 => a + (HALF_PI - a) * rng.uniform(),
+                1 => a * rng.uniform(),
+                2 => -a * rng.uniform(),
+                _ => -a - 0.1 * rng.uniform(),
+            };
+            caps.push((a, b.clamp(-HALF_PI, HALF_PI)));
+        }
+        let mut batches = 0;
+        for (a, b) in caps {
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            let samplers: [Box<dyn Sampler<T>>; 5] = [
+                Box::new(ConeSampler::new(cap)),
+                Box::new(ParallelMap::new(cap)),
+                Box::new(RadialMap::new(cap)),
+                Box::new(RadialMap::for_single_sample(cap)),
+                Box::new(RadialMap::for_many_samples(cap)),
+            ];
+            for m in &samplers {
+                for (n_us, n_out) in [
+                    (0, 0),
+                    (1, 1),
+                    (15, 15),
+                    (16, 16),
+                    (17, 17),
+                    (40, 33),
+                    (33, 40),
+                    (70, 70),
+                ] {
+                    let marker = Some(projcap::Sample {
+                        direction: Vec3::new(T::from_f64(9.0), T::ZERO, T::ZERO),
+                        iterations: 99,
+                        converged: false,
+                    });
+                    let mut out = vec![marker; n_out];
+                    let n = m.sample_batch(&us[..n_us], &mut out);
+                    assert_eq!(n, n_us.min(n_out), "{} ({a}, {b})", T::NAME);
+                    for (i, o) in out.iter().enumerate() {
+                        let want = if i < n { m.sample(us[i]) } else { marker };
+                        assert!(
+                            same(o, &want),
+                            "{} ({a}, {b}) {n_us}/{n_out} point {i}: {o:?} against {want:?}",
+                            T::NAME
+                        );
+                    }
+                    batches += 1;
+                }
+            }
+        }
+        assert!(batches > 0);
+    }
+    check::<f32>();
+    check::<f64>();
+}

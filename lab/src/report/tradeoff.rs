@@ -7,7 +7,7 @@
 //! at the returned direction.
 
 use super::svg;
-use crate::bench::{caps, run_samples, Caps, Rng, SAMPLES_PER_CAP};
+use crate::bench::{caps, run_batch, run_samples, Caps, Rng, SAMPLES_PER_CAP};
 use projcap::{
     Cap, ConeSampler, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
 };
@@ -43,7 +43,8 @@ fn settings() -> Vec<(String, RootOptions)> {
 }
 
 /// The sampler of a mode: "parallel", "radial", "radial-single" or
-/// "radial-many" (the radial map's one-sample and many-sample set-ups).
+/// "radial-many" (the radial map's one-sample and many-sample set-ups);
+/// "radial-batch" is `radial` drawn by `sample_batch`.
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
     match map {
         "parallel" => Box::new(ParallelMap::new(cap).with_root_options(o)),
@@ -94,6 +95,9 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
                 "radial-many" => {
                     acc += run_samples(&RadialMap::for_many_samples(cap).with_root_options(o), p)
                 }
+                "radial-batch" => {
+                    acc += run_batch::<T, _, PER_CAP>(&RadialMap::new(cap).with_root_options(o), p)
+                }
                 _ => acc += run_samples(&RadialMap::new(cap).with_root_options(o), p),
             }
         }
@@ -128,9 +132,17 @@ fn accuracy<T: Scalar>(
                 (ct.projected_solid_angle().to_f64() / c64.projected_solid_angle() - 1.0).abs(),
             );
         }
-        let Some(s) =
-            sampler(map, ct, o).sample([T::from_f64(u[0] as f64), T::from_f64(u[1] as f64)])
-        else {
+        let ut = [T::from_f64(u[0] as f64), T::from_f64(u[1] as f64)];
+        let m = sampler(map, ct, o);
+        // A batch mode's sample is the batch's own (of one point).
+        let mut one = [None];
+        let s = if map == "radial-batch" {
+            m.sample_batch(&[ut], &mut one);
+            one[0]
+        } else {
+            m.sample(ut)
+        };
+        let Some(s) = s else {
             continue;
         };
         let exact: Box<dyn Sampler<f64>> = if map == "parallel" {
@@ -251,6 +263,12 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
             5,
             "many-sample set-up (fitted lune inverse)",
         ),
+        (
+            "radial-batch",
+            "sample_batch",
+            6,
+            "sample_batch (exact, sample's bits)",
+        ),
     ] {
         let ns = time_both(mode, o, &capset, &pts, rounds);
         let acc = accuracy::<f32>(mode, o, &acc_caps);
@@ -289,5 +307,5 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
 
 /// Number of progress ticks of [`run`].
 pub fn ticks() -> u64 {
-    2 * (settings().len() as u64 + 1) + 2
+    2 * (settings().len() as u64 + 1) + 3
 }

@@ -3,7 +3,6 @@
 //! ψ − x_e sin ψ = 2A (§5, §14).
 
 use super::*;
-use crate::scalar::F64_IN_HARDWARE;
 
 /// The first guess of ψ with ψ − e sin ψ = m, e = x_e ∈ [0, 1] given with
 /// 1 − e (§5, §6; see `RadialMap::solve_circle_angle`): Cardano's
@@ -38,79 +37,6 @@ pub(super) fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
         (psi - f / df).max(T::ZERO)
     } else {
         psi
-    }
-}
-
-/// [`kepler_guess`]'s Cardano root with its per-cap parts formed once, in
-/// f64, for an f32 cap on f64 hardware (§14): with p = 6(1 − e)/e and
-/// q = 6m/e, ψ = q/(w² + p/3 + (p/3)²/w²), w³ = q/2 + sqrt(q²/4 + (p/3)³).
-/// A sample's guess is then one product for q, one square root and one
-/// division: w² is taken as x·y and 1/w² as y², y ≈ x^(−1/3) for
-/// x = w³ (three division-free Newton steps, as in the ellipse slice's
-/// cube root), where `kepler_guess` takes five divisions and libm's
-/// `cbrtf` (two more, in f64). The same Newton step on the series to ψ⁷
-/// follows, in f64 (its one division).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct KeplerCardano {
-    /// 1 − e, the series' linear coefficient.
-    one_minus_e: f64,
-    /// e, the series' cubic and higher coefficients' factor.
-    e: f64,
-    /// 6/e: q = m · 6/e.
-    six_over_e: f64,
-    /// p/3 = 2(1 − e)/e.
-    third: f64,
-    /// (p/3)² and (p/3)³.
-    third_squared: f64,
-    third_cubed: f64,
-}
-
-impl KeplerCardano {
-    /// The constants where they serve: T of f32 class on f64 hardware and
-    /// e ≥ 10⁻³ (`kepler_guess`'s Cardano branch); `None` elsewhere.
-    pub(super) fn for_cap<T: Scalar>(one_minus_e: T, e: T) -> Option<Self> {
-        if !(F64_IN_HARDWARE && is_f32_class::<T>() && e >= T::from_f64(1e-3)) {
-            return None;
-        }
-        let (one_minus_e, e) = (one_minus_e.to_f64(), e.to_f64());
-        let third = 2.0 * one_minus_e / e;
-        Some(Self {
-            one_minus_e,
-            e,
-            six_over_e: 6.0 / e,
-            third,
-            third_squared: third * third,
-            third_cubed: third * third * third,
-        })
-    }
-
-    /// The first guess of ψ with ψ − e sin ψ = m (see the type).
-    #[inline]
-    pub(super) fn guess(&self, m: f64) -> f64 {
-        let q = m * self.six_over_e;
-        let half_q = 0.5 * q;
-        let x = half_q + (half_q * half_q + self.third_cubed).sqrt();
-        // y ≈ x^(−1/3): a third of x's bits from a constant (within 3.5 %),
-        // then y ← y (4 − x y³)/3, each step squaring the error (3.5 % →
-        // 2.4e-3 → 1.1e-5 → 2.6e-10).
-        let mut y = f64::from_bits(0x553E_F0FF_289D_D796_u64.wrapping_sub(x.to_bits() / 3));
-        for _ in 0..3 {
-            y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
-        }
-        // den ≥ p/3 > 0, finite: 1 − x_e > 0 on every visible cap, and
-        // x ≥ (p/3)^(3/2).
-        let den = x * y + self.third + self.third_squared * (y * y);
-        let psi = q / den;
-        let (omx, e) = (self.one_minus_e, self.e);
-        let x2 = psi * psi;
-        let odd = x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0)));
-        let f = psi * (omx + e * odd) - m;
-        let df = omx + e * x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0)));
-        if df > 0.0 {
-            (psi - f / df).max(0.0)
-        } else {
-            psi
-        }
     }
 }
 
@@ -185,12 +111,7 @@ impl<T: Scalar> RadialMap<T> {
         let xe = self.cap.ellipse().centre_x;
         let omx = self.cap.one_minus_xe();
         let m = T::TWO * target.max(T::ZERO);
-        let guess = match &plan.start {
-            // (The f64 arm is compiled only where f64 is hardware.)
-            KeplerStart::Cardano(c) if F64_IN_HARDWARE => T::from_f64(c.guess(m.to_f64())),
-            KeplerStart::Cardano(_) | KeplerStart::PerSample => kepler_guess(m, omx, xe),
-        }
-        .clamp_to(T::ZERO, plan.psi_max);
+        let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, plan.psi_max);
         let mut last = (T::ZERO, T::ZERO, T::ONE);
         let root = solve_monotone_to_floor(
             self.options,

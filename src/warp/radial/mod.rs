@@ -41,9 +41,12 @@ mod tip_chart;
 
 use chi_series::ChiSeries;
 use fitted_tip::FittedTip;
-use kepler::KeplerCardano;
 use rays::{EllipseRay, Ray};
 use tip_chart::{TipChart, TipFrame, WholeTipChart};
+
+/// Points a fully visible cap's batch computes together (`full_batch`):
+/// sixteen, a 4 × 4 stratified set, four vectors of four f32.
+const BATCH: usize = 16;
 
 /// Area-preserving map of the unit square onto the projected cap with radial
 /// t-isocurves through the ellipse centre (§5).
@@ -124,19 +127,6 @@ struct EllipseLunePlan<T> {
     psi_max: T,
     /// The area of the lune sector θ ∈ [0, φ_l], K = A_rC(φ_l).
     k: T,
-    /// How `solve_circle_angle` forms its first guess.
-    start: KeplerStart,
-}
-
-/// The first guess of Kepler's equation for an ellipse + lune (§14).
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum KeplerStart {
-    /// `kepler_guess` from the cap's x_e per sample: f64 caps, targets
-    /// without f64 hardware, and x_e < 10⁻³ (the linear guess).
-    PerSample,
-    /// An f32 cap on f64 hardware: Cardano's per-cap constants in f64
-    /// (`KeplerCardano`), so that a sample's guess is one division.
-    Cardano(KeplerCardano),
 }
 
 /// Lune only (§5).
@@ -319,8 +309,6 @@ impl<T: Scalar> RadialMap<T> {
                 tangency,
                 psi_max: psi_l,
                 k: self.circle_angle_eval(psi_l, sp, cp).0,
-                start: KeplerCardano::for_cap::<T>(one_minus_xe, e.centre_x)
-                    .map_or(KeplerStart::PerSample, KeplerStart::Cardano),
             });
             return;
         }
@@ -472,6 +460,16 @@ impl<T: Scalar> RadialMap<T> {
     /// 1 − r' = (1 − s)/(1 + r').
     #[inline(always)]
     fn full_point(&self, s: T, t: T, tp: T) -> Vec3<T> {
+        let (x, y, z2) = self.full_point_before_roots(s, t, tp, s.sqrt());
+        Vec3::new(x, y, z2.sqrt_pos())
+    }
+
+    /// [`RadialMap::full_point`] given r' = sqrt(s), up to z's square root:
+    /// (x, y, z²). The batch takes the two roots in passes of their own
+    /// (libm's `sqrtf` is an instruction the vectoriser cannot widen), so
+    /// that the rest of the closed form runs as vector arithmetic.
+    #[inline(always)]
+    fn full_point_before_roots(&self, s: T, t: T, tp: T, rp: T) -> (T, T, T) {
         let g = tp.abs();
         // 1 − |t'| = 2 min(t, 1 − t), exact: cos(χ/2) keeps its digits near π.
         let one_minus_g = T::TWO * t.min(T::ONE - t);
@@ -482,16 +480,34 @@ impl<T: Scalar> RadialMap<T> {
         let e = self.cap.ellipse();
         let (sa, _) = self.cap.sin_cos_alpha();
         let (_, cb) = self.cap.sin_cos_beta();
-        let rp = s.sqrt();
         let one_minus_s = T::ONE - s;
         let one_minus_rc = one_minus_s / (T::ONE + rp) + rp * one_minus_cos_chi;
         let zd = (-self.cap.sin_diff()).max(T::ZERO) + sa * cb * one_minus_rc;
-        let z = (zd * zd + sa * sa * one_minus_s).sqrt_pos();
-        Vec3::new(
+        (
             e.centre_x + e.semi_x * rp * cos_chi,
             (e.semi_y * rp * sin_chi).copysign(tp),
-            z,
+            zd * zd + sa * sa * one_minus_s,
         )
+    }
+
+    /// [`Sampler::sample_batch`] of a fully visible cap, [`BATCH`] points
+    /// at a time in three passes: the square roots of s, the closed form
+    /// of [`RadialMap::full_point`] up to z², then z's roots. The same
+    /// operations as `full_point`'s, so the same bits.
+    fn full_batch(&self, us: &[[T; 2]; BATCH], out: &mut [Option<Sample<T>>]) {
+        let st = us.map(|u| (u[0].clamp01(), u[1].clamp01()));
+        let roots = st.map(|(s, _)| s.sqrt());
+        let mut xyz = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
+        for ((p, &(s, t)), &rp) in xyz.iter_mut().zip(st.iter()).zip(roots.iter()) {
+            *p = self.full_point_before_roots(s, t, T::TWO * t - T::ONE, rp);
+        }
+        for (o, &(x, y, z2)) in out.iter_mut().zip(xyz.iter()) {
+            *o = Some(Sample {
+                direction: Vec3::new(x, y, z2.sqrt_pos()),
+                iterations: 0,
+                converged: true,
+            });
+        }
     }
 
     /// A point of the ellipse part of an ellipse + lune (§5) in
@@ -620,6 +636,30 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         }
     }
 
+    /// A fully visible cap's points in batches of [`BATCH`] through the
+    /// closed form in passes (`full_batch`); the rest, and every other
+    /// case, by `sample`. Bit for bit `sample`'s.
+    fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
+        let n = us.len().min(out.len());
+        let (us, out) = (
+            us.get(..n).unwrap_or(&[]),
+            out.get_mut(..n).unwrap_or(&mut []),
+        );
+        let mut done = 0;
+        if matches!(self.plan, Plan::Full) {
+            for (u, o) in us.chunks_exact(BATCH).zip(out.chunks_exact_mut(BATCH)) {
+                if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                    self.full_batch(u, o);
+                    done += BATCH;
+                }
+            }
+        }
+        for (o, &u) in out.iter_mut().zip(us).skip(done) {
+            *o = self.sample(u);
+        }
+        n
+    }
+
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).
     fn pdf(&self, direction: Vec3<T>) -> T {
         self.cap.projected_map_pdf(direction)
@@ -724,7 +764,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::kepler::{kepler_guess, KeplerCardano};
+    use super::kepler::kepler_guess;
     use super::*;
 
     /// The plan's parts the tests look into.
@@ -1019,31 +1059,6 @@ mod tests {
                 worst = worst.max((g - psi).abs() / psi);
             }
             assert!(worst <= 1.5e-3 * e, "e = {e}: {worst}");
-        }
-    }
-
-    /// The per-cap Cardano guess of an f32 cap (`KeplerCardano`, f64
-    /// hardware) is `kepler_guess`'s root: within 1.5e-3·e of ψ by
-    /// bisection's truth, as that guess, and within 1e-9 of ψ of
-    /// `kepler_guess` evaluated in f64 (its division-free cube root after
-    /// three steps, 2.6e-10); no constants below e = 10⁻³, nor for f64 caps.
-    #[test]
-    fn kepler_cardano_is_the_guess_per_sample() {
-        assert!(KeplerCardano::for_cap(1.0f32 - 9.99e-4, 9.99e-4).is_none());
-        assert!(KeplerCardano::for_cap(0.5f64, 0.5).is_none());
-        for &e in &[1e-3f64, 2e-3, 0.3, 0.7, 0.9, 0.99, 0.9999, 1.0 - 1e-7] {
-            let c = KeplerCardano::for_cap((1.0 - e) as f32, e as f32).unwrap();
-            let (omx, e) = ((1.0 - e) as f32 as f64, e as f32 as f64);
-            let (mut to_truth, mut to_guess) = (0.0f64, 0.0f64);
-            for k in 1..=400 {
-                let psi = core::f64::consts::FRAC_PI_2 * k as f64 / 400.0;
-                let m = psi * omx + e * (psi - psi.sin());
-                let g = c.guess(m);
-                to_truth = to_truth.max((g - psi).abs() / psi);
-                to_guess = to_guess.max((g - kepler_guess(m, omx, e)).abs() / psi);
-            }
-            assert!(to_truth <= 1.5e-3 * e, "e = {e}: {to_truth}");
-            assert!(to_guess <= 1e-9, "e = {e}: {to_guess} from kepler_guess");
         }
     }
 

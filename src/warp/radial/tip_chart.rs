@@ -415,17 +415,15 @@ impl<T: Scalar> TipKnots<T> {
     /// `place`), clamped to the interval's ends.
     #[inline]
     pub(crate) fn guess(&self, q: T) -> T {
-        // The last interval whose start is below q (the first if none),
-        // by its index: arithmetic on the comparisons, not a branch on each
-        // (which piece a sample falls in is data).
-        let idx = self
-            .pieces
-            .iter()
-            .enumerate()
-            .skip(1)
-            .fold(0, |idx, (k, p)| idx.max(k * usize::from(q > p[0])));
-        let piece = self.pieces.get(idx).copied().unwrap_or([T::ZERO; 6]);
-        let hi = self.pieces.get(idx + 1).map_or(self.width, |next| next[2]);
+        let mut hi = self.width;
+        let mut piece = [T::ZERO; 6];
+        // The last interval whose start is below q (the first if none).
+        for (k, p) in self.pieces.iter().enumerate() {
+            if k == 0 || q > p[0] {
+                piece = *p;
+                hi = self.pieces.get(k + 1).map_or(self.width, |next| next[2]);
+            }
+        }
         let [q0, inv_h, c0, c1, c2, c3] = piece;
         let t = ((q - q0) * inv_h).clamp01();
         (c0 + t * (c1 + t * (c2 + t * c3))).clamp_to(c0.min(hi), hi.max(c0))
