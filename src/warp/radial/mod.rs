@@ -636,7 +636,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         }
     }
 
-    /// A fully visible cap's points in batches of [`BATCH`] through the
+    /// A fully visible cap's points in batches of 16 through the
     /// closed form in passes (`full_batch`); the rest, and every other
     /// case, by `sample`. Bit for bit `sample`'s.
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
