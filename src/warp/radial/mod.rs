@@ -645,16 +645,25 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             us.get(..n).unwrap_or(&[]),
             out.get_mut(..n).unwrap_or(&mut []),
         );
-        let mut done = 0;
-        if matches!(self.plan, Plan::Full) {
-            for (u, o) in us.chunks_exact(BATCH).zip(out.chunks_exact_mut(BATCH)) {
-                if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                    self.full_batch(u, o);
-                    done += BATCH;
-                }
+        if !matches!(self.plan, Plan::Full) {
+            for (o, &u) in out.iter_mut().zip(us) {
+                *o = self.sample(u);
+            }
+            return n;
+        }
+        let mut u_chunks = us.chunks_exact(BATCH);
+        let mut o_chunks = out.chunks_exact_mut(BATCH);
+        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                self.full_batch(u, o);
             }
         }
-        for (o, &u) in out.iter_mut().zip(us).skip(done) {
+        // The last n mod 16 points, one by one.
+        for (o, &u) in o_chunks
+            .into_remainder()
+            .iter_mut()
+            .zip(u_chunks.remainder())
+        {
             *o = self.sample(u);
         }
         n
