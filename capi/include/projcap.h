@@ -19,6 +19,7 @@
 #ifndef PROJCAP_H
 #define PROJCAP_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -51,6 +52,10 @@ projcap_vec3f projcap_frame_to_world_f(const projcap_frame_f *frame, projcap_vec
 
 int32_t projcap_parallel_new_f(const projcap_cap_f *cap, projcap_parallel_f *out);
 int32_t projcap_parallel_sample_f(const projcap_parallel_f *map, float s, float t, projcap_vec3f *out);
+/* n points (s, t) = (st[2i], st[2i + 1]) into out[0..n], each bit for bit the _sample
+ * function's; PROJCAP_NOTHING (nothing written) for a hidden cap. The radial map computes a
+ * fully visible cap's points 16 at a time. */
+int32_t projcap_parallel_sample_batch_f(const projcap_parallel_f *map, const float *st, size_t n, projcap_vec3f *out);
 float projcap_parallel_pdf_f(const projcap_parallel_f *map, projcap_vec3f direction);
 float projcap_parallel_weight_f(const projcap_parallel_f *map, projcap_vec3f direction);
 int32_t projcap_parallel_invert_f(const projcap_parallel_f *map, projcap_vec3f direction, float out_st[2]);
@@ -62,12 +67,14 @@ int32_t projcap_radial_new_single_f(const projcap_cap_f *cap, projcap_radial_f *
  * that holds; it pays from about two dozen samples). */
 int32_t projcap_radial_new_many_f(const projcap_cap_f *cap, projcap_radial_f *out);
 int32_t projcap_radial_sample_f(const projcap_radial_f *map, float s, float t, projcap_vec3f *out);
+int32_t projcap_radial_sample_batch_f(const projcap_radial_f *map, const float *st, size_t n, projcap_vec3f *out);
 float projcap_radial_pdf_f(const projcap_radial_f *map, projcap_vec3f direction);
 float projcap_radial_weight_f(const projcap_radial_f *map, projcap_vec3f direction);
 int32_t projcap_radial_invert_f(const projcap_radial_f *map, projcap_vec3f direction, float out_st[2]);
 
 int32_t projcap_cone_new_f(const projcap_cap_f *cap, projcap_cone_f *out);
 int32_t projcap_cone_sample_f(const projcap_cone_f *map, float s, float t, projcap_vec3f *out);
+int32_t projcap_cone_sample_batch_f(const projcap_cone_f *map, const float *st, size_t n, projcap_vec3f *out);
 float projcap_cone_pdf_f(const projcap_cone_f *map, projcap_vec3f direction);
 float projcap_cone_weight_f(const projcap_cone_f *map, projcap_vec3f direction);
 int32_t projcap_cone_invert_f(const projcap_cone_f *map, projcap_vec3f direction, float out_st[2]);
@@ -89,6 +96,7 @@ projcap_vec3d projcap_frame_to_world_d(const projcap_frame_d *frame, projcap_vec
 
 int32_t projcap_parallel_new_d(const projcap_cap_d *cap, projcap_parallel_d *out);
 int32_t projcap_parallel_sample_d(const projcap_parallel_d *map, double s, double t, projcap_vec3d *out);
+int32_t projcap_parallel_sample_batch_d(const projcap_parallel_d *map, const double *st, size_t n, projcap_vec3d *out);
 double projcap_parallel_pdf_d(const projcap_parallel_d *map, projcap_vec3d direction);
 double projcap_parallel_weight_d(const projcap_parallel_d *map, projcap_vec3d direction);
 int32_t projcap_parallel_invert_d(const projcap_parallel_d *map, projcap_vec3d direction, double out_st[2]);
@@ -100,12 +108,14 @@ int32_t projcap_radial_new_single_d(const projcap_cap_d *cap, projcap_radial_d *
  * that holds; it pays from about two dozen samples). */
 int32_t projcap_radial_new_many_d(const projcap_cap_d *cap, projcap_radial_d *out);
 int32_t projcap_radial_sample_d(const projcap_radial_d *map, double s, double t, projcap_vec3d *out);
+int32_t projcap_radial_sample_batch_d(const projcap_radial_d *map, const double *st, size_t n, projcap_vec3d *out);
 double projcap_radial_pdf_d(const projcap_radial_d *map, projcap_vec3d direction);
 double projcap_radial_weight_d(const projcap_radial_d *map, projcap_vec3d direction);
 int32_t projcap_radial_invert_d(const projcap_radial_d *map, projcap_vec3d direction, double out_st[2]);
 
 int32_t projcap_cone_new_d(const projcap_cap_d *cap, projcap_cone_d *out);
 int32_t projcap_cone_sample_d(const projcap_cone_d *map, double s, double t, projcap_vec3d *out);
+int32_t projcap_cone_sample_batch_d(const projcap_cone_d *map, const double *st, size_t n, projcap_vec3d *out);
 double projcap_cone_pdf_d(const projcap_cone_d *map, projcap_vec3d direction);
 double projcap_cone_weight_d(const projcap_cone_d *map, projcap_vec3d direction);
 int32_t projcap_cone_invert_d(const projcap_cone_d *map, projcap_vec3d direction, double out_st[2]);

@@ -1,6 +1,7 @@
 //! The C ABI of projcap: caps from angles, spheres and distant lights, and
 //! the parallel map, the radial map and the cone sampler (construction,
-//! sample, pdf, weight and invert), in `f32` (suffix `_f`) and `f64` (`_d`).
+//! sample, a batch of samples, pdf, weight and invert), in `f32` (suffix
+//! `_f`) and `f64` (`_d`).
 //! The header is `include/projcap.h`; `tests/header.rs` checks it against
 //! this file so that the two cannot drift.
 //!
@@ -120,11 +121,11 @@ macro_rules! precision {
         $cone:ident [$cone_words:expr],
         from_angles: $from_angles:ident, from_sphere: $from_sphere:ident,
         from_distant: $from_distant:ident, area: $area:ident, to_world: $to_world:ident,
-        parallel: ($pn:ident, $ps:ident, $pp:ident, $pw:ident, $pi:ident),
-        radial: ($rn:ident, $rs:ident, $rp:ident, $rw:ident, $ri:ident),
+        parallel: ($pn:ident, $ps:ident, $pb:ident, $pp:ident, $pw:ident, $pi:ident),
+        radial: ($rn:ident, $rs:ident, $rb:ident, $rp:ident, $rw:ident, $ri:ident),
         radial_single: $rns:ident,
         radial_many: $rnm:ident,
-        cone: ($cn:ident, $cs:ident, $cp:ident, $cw:ident, $ci:ident)
+        cone: ($cn:ident, $cs:ident, $cb:ident, $cp:ident, $cw:ident, $ci:ident)
     ) => {
         /// A direction or point (x, y, z).
         #[repr(C)]
@@ -278,11 +279,11 @@ macro_rules! precision {
         }
 
         precision!(@sampler $t, $vec3, $cap, $parallel, ParallelMap, ParallelMap::new,
-            $pn, $ps, $pp, $pw, $pi);
+            $pn, $ps, $pb, $pp, $pw, $pi);
         precision!(@sampler $t, $vec3, $cap, $radial, RadialMap, RadialMap::new,
-            $rn, $rs, $rp, $rw, $ri);
+            $rn, $rs, $rb, $rp, $rw, $ri);
         precision!(@sampler $t, $vec3, $cap, $cone, ConeSampler, ConeSampler::new,
-            $cn, $cs, $cp, $cw, $ci);
+            $cn, $cs, $cb, $cp, $cw, $ci);
 
         /// The radial map of a cap set up for one or a few samples
         /// (`RadialMap::for_single_sample`: the same map as the radial
@@ -318,7 +319,7 @@ macro_rules! precision {
         }
     };
     (@sampler $t:ty, $vec3:ident, $cap:ident, $store:ident, $ty:ident, $new:path,
-        $n:ident, $s:ident, $p:ident, $w:ident, $i:ident) => {
+        $n:ident, $s:ident, $b:ident, $p:ident, $w:ident, $i:ident) => {
         /// The sampler of a cap.
         ///
         /// # Safety
@@ -350,6 +351,51 @@ macro_rules! precision {
                 Some(sample) => put(out, sample.direction.into()),
                 None => PROJCAP_NOTHING,
             }
+        }
+
+        /// The directions (local frame) of `n` points of the unit square,
+        /// (s, t) = (`st[2i]`, `st[2i + 1]`), into `out[0..n]`: each bit
+        /// for bit the `_sample` function's (`Sampler::sample_batch`; the
+        /// radial map computes a fully visible cap's points 16 at a time).
+        /// `PROJCAP_NOTHING` for a hidden cap, with nothing written; `st`
+        /// and `out` may be null when `n` is 0.
+        ///
+        /// # Safety
+        /// The crate's pointer contract (see the crate documentation), and
+        /// `st` holds 2n values, `out` room for n.
+        #[no_mangle]
+        pub unsafe extern "C" fn $b(map: *const $store, st: *const $t, n: usize, out: *mut $vec3) -> i32 {
+            // SAFETY: the crate's contract (see the crate documentation).
+            let Some(m) = (unsafe { load::<$ty<$t>, $store>(map) }) else {
+                return PROJCAP_ERROR_NULL;
+            };
+            if n == 0 {
+                return PROJCAP_OK;
+            }
+            if st.is_null() || out.is_null() {
+                return PROJCAP_ERROR_NULL;
+            }
+            // SAFETY: non-null, and by the caller's contract 2n readable
+            // values of $t (a [$t; 2] has $t's alignment) and n writable
+            // vectors, which do not overlap them (distinct C types).
+            let (us, dirs) = unsafe {
+                (
+                    core::slice::from_raw_parts(st.cast::<[$t; 2]>(), n),
+                    core::slice::from_raw_parts_mut(out, n),
+                )
+            };
+            // A map samples nothing exactly when its cap is hidden.
+            if us.first().and_then(|&u| m.sample(u)).is_none() {
+                return PROJCAP_NOTHING;
+            }
+            let mut batch = [None; 64];
+            for (u, d) in us.chunks(64).zip(dirs.chunks_mut(64)) {
+                let k = m.sample_batch(u, &mut batch);
+                for (d, smp) in d.iter_mut().zip(batch.iter().take(k)) {
+                    *d = smp.map_or_else($vec3::default, |x| x.direction.into());
+                }
+            }
+            PROJCAP_OK
         }
 
         /// The density of a direction with respect to solid angle; 0
@@ -406,13 +452,13 @@ precision!(
     from_angles: projcap_cap_from_angles_f, from_sphere: projcap_cap_from_sphere_f,
     from_distant: projcap_cap_from_distant_f, area: projcap_cap_projected_solid_angle_f,
     to_world: projcap_frame_to_world_f,
-    parallel: (projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_pdf_f,
+    parallel: (projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_sample_batch_f, projcap_parallel_pdf_f,
         projcap_parallel_weight_f, projcap_parallel_invert_f),
-    radial: (projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_pdf_f,
+    radial: (projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_sample_batch_f, projcap_radial_pdf_f,
         projcap_radial_weight_f, projcap_radial_invert_f),
     radial_single: projcap_radial_new_single_f,
     radial_many: projcap_radial_new_many_f,
-    cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_pdf_f,
+    cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f, projcap_cone_pdf_f,
         projcap_cone_weight_f, projcap_cone_invert_f)
 );
 
@@ -422,13 +468,13 @@ precision!(
     from_angles: projcap_cap_from_angles_d, from_sphere: projcap_cap_from_sphere_d,
     from_distant: projcap_cap_from_distant_d, area: projcap_cap_projected_solid_angle_d,
     to_world: projcap_frame_to_world_d,
-    parallel: (projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_pdf_d,
+    parallel: (projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_sample_batch_d, projcap_parallel_pdf_d,
         projcap_parallel_weight_d, projcap_parallel_invert_d),
-    radial: (projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_pdf_d,
+    radial: (projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_sample_batch_d, projcap_radial_pdf_d,
         projcap_radial_weight_d, projcap_radial_invert_d),
     radial_single: projcap_radial_new_single_d,
     radial_many: projcap_radial_new_many_d,
-    cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_pdf_d,
+    cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d, projcap_cone_pdf_d,
         projcap_cone_weight_d, projcap_cone_invert_d)
 );
 
@@ -460,7 +506,7 @@ mod header {
         )*};
     }
     named!(
-        f32 => "float", f64 => "double", i32 => "int32_t",
+        f32 => "float", f64 => "double", i32 => "int32_t", usize => "size_t",
         [f32; 2] => "float[2]", [f64; 2] => "double[2]",
         projcap_vec3f => "projcap_vec3f", projcap_vec3d => "projcap_vec3d",
         projcap_frame_f => "projcap_frame_f", projcap_frame_d => "projcap_frame_d",
@@ -562,7 +608,7 @@ mod header {
         macro_rules! both {
             ($t:ty, $v:ty, $fr:ty, $cap:ty, $par:ty, $rad:ty, $cone:ty,
              $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident, $rns:ident, $rnm:ident,
-             $($n:ident, $s:ident, $p:ident, $w:ident, $i:ident, $st:ty);*) => {
+             $($n:ident, $s:ident, $b:ident, $p:ident, $w:ident, $i:ident, $st:ty);*) => {
                 rust.extend(rust_side!(
                     $fa: F3<$t, $t, *mut $cap, i32>,
                     $fs: F6<$v, $v, $v, $t, *mut $cap, *mut $fr, i32>,
@@ -575,6 +621,7 @@ mod header {
                 $(rust.extend(rust_side!(
                     $n: F2<*const $cap, *mut $st, i32>,
                     $s: F4<*const $st, $t, $t, *mut $v, i32>,
+                    $b: F4<*const $st, *const $t, usize, *mut $v, i32>,
                     $p: F2<*const $st, $v, $t>,
                     $w: F2<*const $st, $v, $t>,
                     $i: F3<*const $st, $v, *mut [$t; 2], i32>,
@@ -586,25 +633,31 @@ mod header {
             projcap_cap_from_angles_f, projcap_cap_from_sphere_f, projcap_cap_from_distant_f,
             projcap_cap_projected_solid_angle_f, projcap_frame_to_world_f,
             projcap_radial_new_single_f, projcap_radial_new_many_f,
-            projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_pdf_f,
+            projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_sample_batch_f,
+            projcap_parallel_pdf_f,
             projcap_parallel_weight_f, projcap_parallel_invert_f, projcap_parallel_f;
-            projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_pdf_f,
+            projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_sample_batch_f,
+            projcap_radial_pdf_f,
             projcap_radial_weight_f, projcap_radial_invert_f, projcap_radial_f;
-            projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_pdf_f,
+            projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f,
+            projcap_cone_pdf_f,
             projcap_cone_weight_f, projcap_cone_invert_f, projcap_cone_f);
         both!(f64, projcap_vec3d, projcap_frame_d, projcap_cap_d, projcap_parallel_d,
             projcap_radial_d, projcap_cone_d,
             projcap_cap_from_angles_d, projcap_cap_from_sphere_d, projcap_cap_from_distant_d,
             projcap_cap_projected_solid_angle_d, projcap_frame_to_world_d,
             projcap_radial_new_single_d, projcap_radial_new_many_d,
-            projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_pdf_d,
+            projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_sample_batch_d,
+            projcap_parallel_pdf_d,
             projcap_parallel_weight_d, projcap_parallel_invert_d, projcap_parallel_d;
-            projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_pdf_d,
+            projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_sample_batch_d,
+            projcap_radial_pdf_d,
             projcap_radial_weight_d, projcap_radial_invert_d, projcap_radial_d;
-            projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_pdf_d,
+            projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d,
+            projcap_cone_pdf_d,
             projcap_cone_weight_d, projcap_cone_invert_d, projcap_cone_d);
         let header = header_prototypes();
-        assert_eq!(rust.len(), 44);
+        assert_eq!(rust.len(), 50);
         let missing: Vec<_> = rust.difference(&header).collect();
         let extra: Vec<_> = header.difference(&rust).collect();
         assert!(

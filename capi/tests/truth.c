@@ -160,6 +160,59 @@ static void error_codes(void) {
     CHECK(fabs(cosang - 1.0) < 1e-12, "cone centre %g", cosang);
 }
 
+/* The batch functions against the single-sample ones, bit for bit, for
+ * every sampler and precision on a fully visible cap (the radial map's
+ * batches of 16, and a tail), an ellipse + lune and a lune; their error
+ * codes; a hidden cap writes nothing. */
+#define BATCH_CASE(T, V, MAP, NEW, SAMPLE, BATCHFN, CAP)                          \
+    do {                                                                       \
+        MAP m;                                                                 \
+        CHECK(NEW(&(CAP), &m) == PROJCAP_OK, #NEW);                            \
+        V out[37];                                                             \
+        CHECK(BATCHFN(&m, st_##T, 37, out) == PROJCAP_OK, #BATCHFN);           \
+        for (int i = 0; i < 37; i++) {                                         \
+            V one;                                                             \
+            CHECK(SAMPLE(&m, st_##T[2 * i], st_##T[2 * i + 1], &one) == PROJCAP_OK, #SAMPLE); \
+            CHECK(memcmp(&one, &out[i], sizeof one) == 0, "%s point %d", #BATCHFN, i);     \
+        }                                                                      \
+        CHECK(BATCHFN(&m, NULL, 0, NULL) == PROJCAP_OK, "%s empty", #BATCHFN);  \
+        CHECK(BATCHFN(&m, NULL, 3, out) == PROJCAP_ERROR_NULL, "%s null st", #BATCHFN); \
+        CHECK(BATCHFN(&m, st_##T, 3, NULL) == PROJCAP_ERROR_NULL, "%s null out", #BATCHFN); \
+        CHECK(BATCHFN(NULL, st_##T, 3, out) == PROJCAP_ERROR_NULL, "%s null map", #BATCHFN); \
+    } while (0)
+
+static void batches(void) {
+    float st_f[74];
+    double st_d[74];
+    unsigned long long x = 18;
+    for (int i = 0; i < 74; i++) {
+        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
+        st_f[i] = (float)st_d[i];
+    }
+    const double angles[3][2] = {{0.3, 1.0}, {0.3, 0.1}, {0.3, -0.1}};
+    for (int k = 0; k < 3; k++) {
+        projcap_cap_f cf;
+        projcap_cap_d cd;
+        CHECK(projcap_cap_from_angles_f((float)angles[k][0], (float)angles[k][1], &cf) == PROJCAP_OK, "batch cap_f");
+        CHECK(projcap_cap_from_angles_d(angles[k][0], angles[k][1], &cd) == PROJCAP_OK, "batch cap_d");
+        BATCH_CASE(f, projcap_vec3f, projcap_parallel_f, projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_sample_batch_f, cf);
+        BATCH_CASE(f, projcap_vec3f, projcap_radial_f, projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_sample_batch_f, cf);
+        BATCH_CASE(f, projcap_vec3f, projcap_cone_f, projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f, cf);
+        BATCH_CASE(d, projcap_vec3d, projcap_parallel_d, projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_sample_batch_d, cd);
+        BATCH_CASE(d, projcap_vec3d, projcap_radial_d, projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_sample_batch_d, cd);
+        BATCH_CASE(d, projcap_vec3d, projcap_cone_d, projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d, cd);
+    }
+    /* A hidden cap: nothing to sample, nothing written. */
+    projcap_cap_f hidden;
+    CHECK(projcap_cap_from_angles_f(0.1f, -0.2f, &hidden) == PROJCAP_OK, "batch hidden cap");
+    projcap_radial_f rm;
+    CHECK(projcap_radial_new_f(&hidden, &rm) == PROJCAP_OK, "batch hidden map");
+    projcap_vec3f marker[2] = {{9, 9, 9}, {9, 9, 9}};
+    CHECK(projcap_radial_sample_batch_f(&rm, st_f, 2, marker) == PROJCAP_NOTHING, "batch hidden");
+    CHECK(marker[0].x == 9 && marker[1].z == 9, "batch hidden wrote");
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: %s SAMPLE_TRUTH.csv\n", argv[0]);
@@ -189,6 +242,7 @@ int main(int argc, char **argv) {
     }
     fclose(f);
     error_codes();
+    batches();
     CHECK(worst_st_f <= TOL_ST_F && worst_st_d <= TOL_ST_D, "round trip");
     CHECK(rows > 5000 && f64_skipped <= 180, "%d rows, %d outside f64's domain", rows, f64_skipped);
     printf("capi: %d truth rows (%d in f32 alone); worst direction error %.2e (f32) %.2e (f64), "
