@@ -384,13 +384,14 @@ macro_rules! precision {
                     core::slice::from_raw_parts_mut(out, n),
                 )
             };
-            // A map samples nothing exactly when its cap is hidden.
-            if us.first().and_then(|&u| m.sample(u)).is_none() {
-                return PROJCAP_NOTHING;
-            }
             let mut batch = [None; 64];
-            for (u, d) in us.chunks(64).zip(dirs.chunks_mut(64)) {
+            for (chunk, (u, d)) in us.chunks(64).zip(dirs.chunks_mut(64)).enumerate() {
                 let k = m.sample_batch(u, &mut batch);
+                // A map samples nothing exactly when its cap is hidden: seen
+                // in the first chunk, before anything is written.
+                if chunk == 0 && batch.first().is_some_and(Option::is_none) {
+                    return PROJCAP_NOTHING;
+                }
                 for (d, smp) in d.iter_mut().zip(batch.iter().take(k)) {
                     *d = smp.map_or_else($vec3::default, |x| x.direction.into());
                 }

@@ -78,11 +78,23 @@ pub trait Sampler<T: Scalar> {
     ///
     /// See also [`crate::stratified::jittered`] for the points.
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
-        let mut n = 0;
-        for (o, &u) in out.iter_mut().zip(us) {
-            *o = self.sample(u);
-            n += 1;
-        }
-        n
+        sample_one_by_one(self, us, out)
     }
+}
+
+/// [`Sampler::sample`] of each point of `us` into `out`, for as many points
+/// as both slices hold; returns that count. The default `sample_batch`,
+/// and the radial map's for the cases it does not batch.
+#[inline]
+pub(crate) fn sample_one_by_one<T: Scalar, S: Sampler<T> + ?Sized>(
+    sampler: &S,
+    us: &[[T; 2]],
+    out: &mut [Option<Sample<T>>],
+) -> usize {
+    let mut n = 0;
+    for (o, &u) in out.iter_mut().zip(us) {
+        *o = sampler.sample(u);
+        n += 1;
+    }
+    n
 }

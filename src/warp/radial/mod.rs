@@ -28,7 +28,7 @@ use crate::special::{
     asin_minus_x, integrate_4, sin_cos_quadrant_f32, sin_cos_quarter_turns, x_minus_sin,
     PrimitiveSeries,
 };
-use crate::warp::{Sample, Sampler};
+use crate::warp::{sample_one_by_one, Sample, Sampler};
 use crate::Scalar;
 
 mod chi_series;
@@ -646,10 +646,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             out.get_mut(..n).unwrap_or(&mut []),
         );
         if !matches!(self.plan, Plan::Full) {
-            for (o, &u) in out.iter_mut().zip(us) {
-                *o = self.sample(u);
-            }
-            return n;
+            return sample_one_by_one(self, us, out);
         }
         let mut u_chunks = us.chunks_exact(BATCH);
         let mut o_chunks = out.chunks_exact_mut(BATCH);
@@ -659,13 +656,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             }
         }
         // The last n mod 16 points, one by one.
-        for (o, &u) in o_chunks
-            .into_remainder()
-            .iter_mut()
-            .zip(u_chunks.remainder())
-        {
-            *o = self.sample(u);
-        }
+        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
         n
     }
 
