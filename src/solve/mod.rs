@@ -164,42 +164,133 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
     guess: T,
     floor: T,
 ) -> Root<T> {
-    let mut lo = lo;
-    let mut hi = hi.max(lo);
-    let (lo0, hi0) = (lo, hi);
-    let budget = options.max_iterations.min(T::MAX_ROOT_ITERATIONS);
-    let tol = T::from_f64(options.tolerance_ulps.max(1) as f64) * T::EPSILON;
-    let mut x = if guess >= lo && guess <= hi {
-        guess
-    } else {
-        (lo + hi) * T::HALF
+    let mut search = match Search::start(options, target, lo, hi, guess, floor) {
+        Ok(search) => search,
+        Err(root) => return root,
     };
-    if budget == 0 {
-        return Root {
-            x,
-            iterations: 0,
-            converged: false,
-        };
+    // `advance` ends the search by its budget (at most
+    // `T::MAX_ROOT_ITERATIONS` evaluations), so the loop's own bound is
+    // never reached.
+    for _ in 0..T::MAX_ROOT_ITERATIONS {
+        if let Some(root) = search.advance(g(search.x())) {
+            return root;
+        }
     }
-    let mut iterations = 0;
-    // Length of the previous Newton step (0: the previous step bisected).
-    let mut last_newton = T::ZERO;
-    while iterations < budget {
-        iterations += 1;
-        let (value, slope, curvature) = g(x);
-        let r = value - target;
-        if r.abs() <= floor {
-            return Root {
+    search.give_up()
+}
+
+/// One evaluation of a search's G at x: (G(x), G'(x), G''(x) or `None`).
+pub(crate) type Evaluation<T> = (T, T, Option<T>);
+
+/// [`solve_monotone_to_floor`] as a state between evaluations: the
+/// bracket, the iterate and the previous step (§6). The caller evaluates
+/// G at [`Search::x`] and hands the result to [`Search::advance`], which
+/// either ends the search or moves x; so a batch can advance several
+/// searches in lockstep, one evaluation each a round, with the same
+/// operations, hence the same bits, as the function (§18).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Search<T> {
+    /// The bracket, narrowed by the sign of each residual.
+    lo: T,
+    hi: T,
+    /// The initial bracket (the distance to its ends judges a step).
+    lo0: T,
+    hi0: T,
+    /// Evaluations allowed, and made.
+    budget: u32,
+    iterations: u32,
+    /// Relative tolerance on x, and the residual floor.
+    tol: T,
+    floor: T,
+    target: T,
+    /// The iterate: where G is evaluated next.
+    x: T,
+    /// Length of the previous Newton step (0: the previous step bisected).
+    last_newton: T,
+}
+
+impl<T: Scalar> Search<T> {
+    /// The search of `target` on [`lo`, `hi`] from `guess` (the midpoint
+    /// if it is outside); `Err` with the guess unrefined when the budget
+    /// is 0.
+    #[inline(always)]
+    pub(crate) fn start(
+        options: RootOptions,
+        target: T,
+        lo: T,
+        hi: T,
+        guess: T,
+        floor: T,
+    ) -> Result<Self, Root<T>> {
+        let hi = hi.max(lo);
+        let budget = options.max_iterations.min(T::MAX_ROOT_ITERATIONS);
+        let x = if guess >= lo && guess <= hi {
+            guess
+        } else {
+            (lo + hi) * T::HALF
+        };
+        if budget == 0 {
+            return Err(Root {
+                x,
+                iterations: 0,
+                converged: false,
+            });
+        }
+        Ok(Self {
+            lo,
+            hi,
+            lo0: lo,
+            hi0: hi,
+            budget,
+            iterations: 0,
+            tol: T::from_f64(options.tolerance_ulps.max(1) as f64) * T::EPSILON,
+            floor,
+            target,
+            x,
+            last_newton: T::ZERO,
+        })
+    }
+
+    /// Where G is to be evaluated next.
+    #[inline(always)]
+    pub(crate) fn x(&self) -> T {
+        self.x
+    }
+
+    /// The budget spent: the iterate, in the bracket, not converged (§6's
+    /// fallback).
+    #[inline(always)]
+    pub(crate) fn give_up(&self) -> Root<T> {
+        Root {
+            x: self.x.clamp_to(self.lo, self.hi),
+            iterations: self.iterations,
+            converged: false,
+        }
+    }
+
+    /// One evaluation (G(x), G'(x), G''(x) or `None`) at [`Search::x`]:
+    /// the root when the search ends (converged, or the budget spent),
+    /// `None` when x has moved and G is to be evaluated there.
+    #[inline(always)]
+    pub(crate) fn advance(&mut self, (value, slope, curvature): Evaluation<T>) -> Option<Root<T>> {
+        let x = self.x;
+        let (lo0, hi0, tol) = (self.lo0, self.hi0, self.tol);
+        self.iterations += 1;
+        let iterations = self.iterations;
+        let r = value - self.target;
+        if r.abs() <= self.floor {
+            return Some(Root {
                 x,
                 iterations,
                 converged: true,
-            };
+            });
         }
         if r < T::ZERO {
-            lo = x;
+            self.lo = x;
         } else if r > T::ZERO {
-            hi = x;
+            self.hi = x;
         }
+        let (lo, hi) = (self.lo, self.hi);
         // The choice, the step and the acceptance test below are unchanged
         // when r, G′ and G″ are scaled by one factor: where G′² is not a
         // normal number they are taken in units of |G′| (a tiny cap's areas
@@ -236,11 +327,11 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         // step may round onto the bracket's end it just set, which would
         // otherwise send the iteration to bisection).
         if step_len.abs() <= tol * x.abs() + T::MIN_POSITIVE {
-            return Root {
+            return Some(Root {
                 x: newton.clamp_to(lo, hi),
                 iterations,
                 converged: true,
-            };
+            });
         }
         let is_newton = newton > lo && newton < hi;
         let next = if is_newton {
@@ -249,14 +340,15 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
             lo + (hi - lo) * T::HALF
         };
         let step = (next - x).abs();
-        x = next;
+        let x = next;
+        self.x = x;
         let scale = tol * x.abs() + T::MIN_POSITIVE;
         if step <= scale || hi - lo <= scale {
-            return Root {
+            return Some(Root {
                 x,
                 iterations,
                 converged: true,
-            };
+            });
         }
         // A Halley step short against the distance L to the bracket's ends
         // (where the area functions are singular, §6) whose error estimate
@@ -274,11 +366,11 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
             && (d2 * d2 * dist * dist + T::from_f64(16.0) * slope2) * step * step * step
                 <= T::from_f64(4.0) * slope2 * scale * dist * dist
         {
-            return Root {
+            return Some(Root {
                 x,
                 iterations,
                 converged: true,
-            };
+            });
         }
         // Two Newton steps in a row that shrink superlinearly
         // (|δₙ| ≤ |δₙ₋₁|/64: far below the 2/3 ratio of Newton on a cubic
@@ -287,26 +379,24 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         // |δₙ|³/|δₙ₋₁|²: when that is below the tolerance, accept it without
         // another evaluation.
         if is_newton {
+            let last_newton = self.last_newton;
             if last_newton > T::ZERO
                 && step * T::from_f64(64.0) <= last_newton
                 && last_newton * T::from_f64(16.0) <= (x - lo0).min(hi0 - x)
                 && step * step * step <= scale * last_newton * last_newton
             {
-                return Root {
+                return Some(Root {
                     x,
                     iterations,
                     converged: true,
-                };
+                });
             }
-            last_newton = step;
+            self.last_newton = step;
         } else {
-            last_newton = T::ZERO;
+            self.last_newton = T::ZERO;
         }
-    }
-    Root {
-        x: x.clamp_to(lo, hi),
-        iterations,
-        converged: false,
+        // The budget spent: the deterministic fallback.
+        (iterations >= self.budget).then(|| self.give_up())
     }
 }
 

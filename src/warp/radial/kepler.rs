@@ -108,25 +108,62 @@ impl<T: Scalar> RadialMap<T> {
         plan: &EllipseLunePlan<T>,
         target: T,
     ) -> (Ray<T>, u32, bool) {
+        let mut last = (T::ZERO, T::ZERO, T::ONE);
+        let root = match self.circle_angle_search(plan, target) {
+            Ok(mut search) => {
+                let mut root = None;
+                // `advance` ends the search within its budget.
+                for _ in 0..T::MAX_ROOT_ITERATIONS {
+                    let (value, at) = self.circle_angle_at(search.x());
+                    last = at;
+                    root = search.advance(value);
+                    if root.is_some() {
+                        break;
+                    }
+                }
+                root.unwrap_or_else(|| search.give_up())
+            }
+            Err(root) => root,
+        };
+        self.circle_angle_ray(last, root)
+    }
+
+    /// [`RadialMap::solve_circle_angle`]'s search of `target`, set up from
+    /// its first guess; `Err` with the guess at budget 0.
+    #[inline]
+    pub(super) fn circle_angle_search(
+        &self,
+        plan: &EllipseLunePlan<T>,
+        target: T,
+    ) -> Result<Search<T>, Root<T>> {
         let xe = self.cap.ellipse().centre_x;
         let omx = self.cap.one_minus_xe();
         let m = T::TWO * target.max(T::ZERO);
         let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, plan.psi_max);
-        let mut last = (T::ZERO, T::ZERO, T::ONE);
-        let root = solve_monotone_to_floor(
+        Search::start(
             self.options,
-            |psi| {
-                // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair in f32.
-                let (sp, cp) = sin_cos_quadrant_f32(psi);
-                last = (psi, sp, cp);
-                self.circle_angle_eval(psi, sp, cp)
-            },
             target,
             T::ZERO,
             plan.psi_max,
             guess,
             self.options.floor(plan.k),
-        );
+        )
+    }
+
+    /// One evaluation of [`RadialMap::solve_circle_angle`]'s search at ψ,
+    /// with (ψ, sin ψ, cos ψ) for the ray.
+    #[inline]
+    pub(super) fn circle_angle_at(&self, psi: T) -> (Evaluation<T>, (T, T, T)) {
+        // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair in f32.
+        let (sp, cp) = sin_cos_quadrant_f32(psi);
+        (self.circle_angle_eval(psi, sp, cp), (psi, sp, cp))
+    }
+
+    /// The ray of [`RadialMap::solve_circle_angle`]'s root, from the last
+    /// evaluation's (ψ, sin ψ, cos ψ) rotated to it, with the root's
+    /// evaluations and convergence.
+    #[inline]
+    pub(super) fn circle_angle_ray(&self, last: (T, T, T), root: Root<T>) -> (Ray<T>, u32, bool) {
         let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant_f32(root.x));
         (
             self.ray_to_circle_point(sp, cp),

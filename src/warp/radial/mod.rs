@@ -22,7 +22,8 @@ use crate::geometry::{Cap, LuneMethod, Visibility};
 use crate::scalar::is_f32_class;
 use crate::solve::{
     cubic_end_guess, cubic_end_model, lune_end_guess, lune_end_model, odd_quintic_guess,
-    odd_quintic_model, rotate_small, solve_monotone_to_floor, RootOptions,
+    odd_quintic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root, RootOptions,
+    Search,
 };
 use crate::special::{
     asin_minus_x, integrate_4, sin_cos_quadrant_f32, sin_cos_quarter_turns, x_minus_sin,
@@ -47,6 +48,19 @@ use tip_chart::{TipChart, TipFrame, WholeTipChart};
 /// Points a fully visible cap's batch computes together (`full_batch`):
 /// sixteen, a 4 × 4 stratified set, four vectors of four f32.
 const BATCH: usize = 16;
+
+/// A batch's point in the lune part of an ellipse + lune
+/// (`ellipse_lune_batch`): its place in the batch, its s and t', its
+/// Kepler search (`Ok`) or root (`Err`), and the search's last
+/// (ψ, sin ψ, cos ψ).
+#[derive(Clone, Copy)]
+struct CircleLane<T> {
+    index: usize,
+    s: T,
+    tp: T,
+    state: Result<Search<T>, Root<T>>,
+    last: (T, T, T),
+}
 
 /// Area-preserving map of the unit square onto the projected cap with radial
 /// t-isocurves through the ellipse centre (§5).
@@ -553,8 +567,6 @@ impl<T: Scalar> RadialMap<T> {
     fn sample_partial(&self, s: T, t: T, tp: T) -> Option<Sample<T>> {
         let g = tp.abs();
         let half_f = self.cap.projected_solid_angle() * T::HALF;
-        let e = self.cap.ellipse();
-        let axay = e.semi_x * e.semi_y;
         let done = |direction, iterations, converged| {
             Some(Sample {
                 direction,
@@ -567,24 +579,11 @@ impl<T: Scalar> RadialMap<T> {
             Plan::Full => done(self.full_point(s, t, tp), 0, true),
             Plan::EllipseAndLune(plan) => {
                 let target = g * half_f;
-                if target <= plan.k || !(axay > T::ZERO) {
+                if self.in_circle_part(plan, target) {
                     let (ray, it, ok) = self.solve_circle_angle(plan, target);
-                    let rs = s.sqrt();
-                    let r = rs * ray.r_c;
-                    let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
-                    done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
+                    done(self.circle_part_point(ray, s, tp), it, ok)
                 } else {
-                    // Area past the ray, measured from the end (χ = π) with
-                    // 1 − |t'| = 2 min(t, 1 − t), exact: F/2 − target =
-                    // (1 − |t'|) F/2 = ½ a_x a_y (π − χ). Subtracting from
-                    // K instead would lose the digits of a small ellipse.
-                    let pu = self.cap.phi_u();
-                    let one_minus_g = T::TWO * t.min(T::ONE - t);
-                    let zeta = (one_minus_g * self.cap.projected_solid_angle() / axay)
-                        .clamp_to(T::ZERO, T::PI - pu);
-                    // χ = π − ζ.
-                    let (sz, cz) = zeta.sin_cos();
-                    done(self.ellipse_point(zeta, sz, cz, s, tp), 0, true)
+                    done(self.ellipse_part_point(s, t, tp), 0, true)
                 }
             }
             Plan::Lune(plan) => {
@@ -598,6 +597,138 @@ impl<T: Scalar> RadialMap<T> {
                 let r = (r_e * r_e + s * span).sqrt_pos();
                 let rc_minus_r = (T::ONE - s) * span / (ray.r_c + r);
                 done(self.ray_point(ray, r, rc_minus_r, tp), it, ok)
+            }
+        }
+    }
+
+    /// Whether an ellipse + lune's point of sector area `target` is in its
+    /// lune part (θ ≤ φ_l, area up to K), searched by Kepler's equation
+    /// (§14); the rest is the ellipse part's closed form. A degenerate
+    /// ellipse leaves only the lune part.
+    #[inline(always)]
+    fn in_circle_part(&self, plan: &EllipseLunePlan<T>, target: T) -> bool {
+        let e = self.cap.ellipse();
+        (target <= plan.k) | !(e.semi_x * e.semi_y > T::ZERO)
+    }
+
+    /// The lune part's point of an ellipse + lune on the ray of
+    /// [`RadialMap::solve_circle_angle`] (§5): r = sqrt(s) r_C, with
+    /// r_C − r = r_C (1 − s)/(1 + sqrt(s)).
+    #[inline(always)]
+    fn circle_part_point(&self, ray: Ray<T>, s: T, tp: T) -> Vec3<T> {
+        let rs = s.sqrt();
+        let r = rs * ray.r_c;
+        let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
+        self.ray_point(ray, r, rc_minus_r, tp)
+    }
+
+    /// The ellipse part's point of an ellipse + lune (§5), closed form: the
+    /// area past the ray, measured from the end (χ = π) with
+    /// 1 − |t'| = 2 min(t, 1 − t), exact: F/2 − target = (1 − |t'|) F/2 =
+    /// ½ a_x a_y (π − χ). Subtracting from K instead would lose the digits
+    /// of a small ellipse.
+    #[inline(always)]
+    fn ellipse_part_point(&self, s: T, t: T, tp: T) -> Vec3<T> {
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        let pu = self.cap.phi_u();
+        let one_minus_g = T::TWO * t.min(T::ONE - t);
+        let zeta =
+            (one_minus_g * self.cap.projected_solid_angle() / axay).clamp_to(T::ZERO, T::PI - pu);
+        // χ = π − ζ.
+        let (sz, cz) = zeta.sin_cos();
+        self.ellipse_point(zeta, sz, cz, s, tp)
+    }
+
+    /// [`Sampler::sample_batch`] of an ellipse + lune, [`BATCH`] points at
+    /// a time, in passes: the points sorted into the two parts without a
+    /// branch; the ellipse part's points in closed form; the lune part's
+    /// Kepler searches (§14) in lockstep, one evaluation of every
+    /// unfinished search a round; then their points. A search is a chain
+    /// of dependent operations; side by side, the chains of several
+    /// samples overlap (§18). The same operations as `sample`'s, so the
+    /// same bits.
+    fn ellipse_lune_batch(
+        &self,
+        plan: &EllipseLunePlan<T>,
+        us: &[[T; 2]; BATCH],
+        out: &mut [Option<Sample<T>>],
+    ) {
+        let half_f = self.cap.projected_solid_angle() * T::HALF;
+        let unsolved = Err(Root {
+            x: T::ZERO,
+            iterations: 0,
+            converged: false,
+        });
+        let mut lanes = [CircleLane {
+            index: 0,
+            s: T::ZERO,
+            tp: T::ZERO,
+            state: unsolved,
+            last: (T::ZERO, T::ZERO, T::ONE),
+        }; BATCH];
+        let mut targets = [T::ZERO; BATCH];
+        let mut ellipse = [(0, T::ZERO, T::ZERO, T::ZERO); BATCH];
+        let (mut n_circle, mut n_ellipse) = (0, 0);
+        // Each point is written to both lists and counted in one: no
+        // branch on which part it is in.
+        for (index, u) in us.iter().enumerate() {
+            let (s, t) = (u[0].clamp01(), u[1].clamp01());
+            let tp = T::TWO * t - T::ONE;
+            let target = tp.abs() * half_f;
+            if let (Some(lane), Some(g)) = (lanes.get_mut(n_circle), targets.get_mut(n_circle)) {
+                (lane.index, lane.s, lane.tp, *g) = (index, s, tp, target);
+            }
+            if let Some(e) = ellipse.get_mut(n_ellipse) {
+                *e = (index, s, t, tp);
+            }
+            let circle = usize::from(self.in_circle_part(plan, target));
+            n_circle += circle;
+            n_ellipse += 1 - circle;
+        }
+        let lanes = lanes.get_mut(..n_circle).unwrap_or(&mut []);
+        for &(index, s, t, tp) in ellipse.get(..n_ellipse).unwrap_or(&[]) {
+            if let Some(o) = out.get_mut(index) {
+                *o = Some(Sample {
+                    direction: self.ellipse_part_point(s, t, tp),
+                    iterations: 0,
+                    converged: true,
+                });
+            }
+        }
+        for (lane, &target) in lanes.iter_mut().zip(targets.iter()) {
+            lane.state = self.circle_angle_search(plan, target);
+        }
+        // One evaluation of each unfinished search a round; `advance` ends
+        // every search within its budget.
+        for _ in 0..T::MAX_ROOT_ITERATIONS {
+            let mut searching = false;
+            for lane in lanes.iter_mut() {
+                if let Ok(search) = &mut lane.state {
+                    let (value, at) = self.circle_angle_at(search.x());
+                    lane.last = at;
+                    match search.advance(value) {
+                        Some(root) => lane.state = Err(root),
+                        None => searching = true,
+                    }
+                }
+            }
+            if !searching {
+                break;
+            }
+        }
+        for lane in lanes.iter() {
+            let root = match lane.state {
+                Ok(search) => search.give_up(),
+                Err(root) => root,
+            };
+            let (ray, iterations, converged) = self.circle_angle_ray(lane.last, root);
+            if let Some(o) = out.get_mut(lane.index) {
+                *o = Some(Sample {
+                    direction: self.circle_part_point(ray, lane.s, lane.tp),
+                    iterations,
+                    converged,
+                });
             }
         }
     }
@@ -645,15 +776,24 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
             us.get(..n).unwrap_or(&[]),
             out.get_mut(..n).unwrap_or(&mut []),
         );
-        if !matches!(self.plan, Plan::Full) {
-            return sample_one_by_one(self, us, out);
-        }
         let mut u_chunks = us.chunks_exact(BATCH);
         let mut o_chunks = out.chunks_exact_mut(BATCH);
-        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                self.full_batch(u, o);
+        match &self.plan {
+            Plan::Full => {
+                for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+                    if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                        self.full_batch(u, o);
+                    }
+                }
             }
+            Plan::EllipseAndLune(plan) => {
+                for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+                    if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                        self.ellipse_lune_batch(plan, u, o);
+                    }
+                }
+            }
+            _ => return sample_one_by_one(self, us, out),
         }
         // The last n mod 16 points, one by one.
         sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
