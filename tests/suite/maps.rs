@@ -6,7 +6,9 @@
 use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
+use projcap::{
+    Cap, ConeSampler, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3, Visibility,
+};
 use proptest::prelude::*;
 use testkit::{in_cap, to_f64, Rng};
 
@@ -1173,10 +1175,13 @@ fn the_single_sample_set_up_is_the_same_map() {
 
 /// `sample_batch` is `sample`, bit for bit, for every sampler and case
 /// (fully visible caps, where the radial map computes whole batches in
-/// passes, and the others, sampled one by one), for batch lengths around
-/// the radial batch's 16, slices of unequal lengths, and points outside
-/// the square (clamped) — in both precisions. The count returned is the
-/// shorter slice's length, and `out` past it is left as it was.
+/// passes; ellipse + lunes, whose batch runs its Kepler searches in
+/// lockstep; the others, sampled one by one), with the exact search and
+/// with budgets of 0, 1 and 2 evaluations (the searches' fallbacks), for
+/// batch lengths around the radial batch's 16, slices of unequal lengths,
+/// and points outside the square (clamped) — in both precisions. The count
+/// returned is the shorter slice's length, and `out` past it is left as it
+/// was.
 #[test]
 fn sample_batch_is_sample_bit_for_bit() {
     fn same<T: Scalar>(a: &Option<projcap::Sample<T>>, b: &Option<projcap::Sample<T>>) -> bool {
@@ -1216,12 +1221,19 @@ fn sample_batch_is_sample_bit_for_bit() {
         let mut batches = 0;
         for (a, b) in caps {
             let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
-            let samplers: [Box<dyn Sampler<T>>; 5] = [
+            let budget = |max_iterations| RootOptions {
+                max_iterations,
+                tolerance_ulps: 4,
+            };
+            let samplers: [Box<dyn Sampler<T>>; 8] = [
                 Box::new(ConeSampler::new(cap)),
                 Box::new(ParallelMap::new(cap)),
                 Box::new(RadialMap::new(cap)),
                 Box::new(RadialMap::for_single_sample(cap)),
                 Box::new(RadialMap::for_many_samples(cap)),
+                Box::new(RadialMap::new(cap).with_root_options(budget(0))),
+                Box::new(RadialMap::new(cap).with_root_options(budget(1))),
+                Box::new(RadialMap::new(cap).with_root_options(budget(2))),
             ];
             for m in &samplers {
                 for (n_us, n_out) in [
