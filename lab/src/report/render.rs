@@ -17,6 +17,9 @@
 //!   shading point, the sampler's own work (set-up and samples) and the
 //!   scene's shadow rays apart, so that the report can add a modelled
 //!   production ray cost.
+//! - **Samples drawn as a renderer draws an n × n set**: a light's points
+//!   16 at a time through `Sampler::sample_batch` (bit for bit `sample`'s,
+//!   so the images do not depend on it; the timings see the batch).
 //!
 //! f32 throughout, as a renderer would.
 
@@ -560,29 +563,50 @@ impl Scene {
             };
             let mut sum = 0.0f32;
             let mut rng = stream(seed, sp.pixel, l);
-            light_points(m, stratification, &mut rng, |u| {
-                let Some(s) = sampler.sample(u) else { return };
-                // F for the maps; Ω·max(cos θ, 0) for the cone, whose
-                // samples below the horizon need no ray.
-                let weight = sampler.weight(s.direction);
-                if weight.is_nan() || weight <= 0.0 {
-                    return;
-                }
-                let w = s.world_direction(&frame);
-                if TRACE {
-                    out.rays += 1;
-                    if self.shadow_ray(sp, l, w) == Ray::Visible {
-                        sum += weight;
+            // The light's points are drawn by `sample_batch`, 16 at a time,
+            // as a renderer draws an n × n set (its samples are `sample`'s
+            // bit for bit).
+            let mut samples = [None; CHUNK];
+            let mut shade_chunk = |points: &[[f32; 2]]| {
+                let n = sampler.sample_batch(points, &mut samples);
+                for s in samples[..n].iter().flatten() {
+                    // F for the maps; Ω·max(cos θ, 0) for the cone, whose
+                    // samples below the horizon need no ray.
+                    let weight = sampler.weight(s.direction);
+                    if weight.is_nan() || weight <= 0.0 {
+                        continue;
                     }
-                } else {
-                    sum += weight * (w.x + w.y + w.z);
+                    let w = s.world_direction(&frame);
+                    if TRACE {
+                        out.rays += 1;
+                        if self.shadow_ray(sp, l, w) == Ray::Visible {
+                            sum += weight;
+                        }
+                    } else {
+                        sum += weight * (w.x + w.y + w.z);
+                    }
+                }
+            };
+            let mut chunk = [[0.0f32; 2]; CHUNK];
+            let mut filled = 0;
+            light_points(m, stratification, &mut rng, |u| {
+                chunk[filled] = u;
+                filled += 1;
+                if filled == CHUNK {
+                    shade_chunk(&chunk);
+                    filled = 0;
                 }
             });
+            shade_chunk(&chunk[..filled]);
             out.value += sum * light.radiance() * brdf / (m * m) as f32;
         }
         out
     }
 }
+
+/// Points a shading point's light is sampled by at a time
+/// (`Sampler::sample_batch`): the radial map's batch.
+const CHUNK: usize = 16;
 
 /// Shades the points `which` of `view` with `kind`, m² samples per light,
 /// on every core. Returns one [`Shade`] per index of `which`.

@@ -45,8 +45,9 @@ use fitted_tip::FittedTip;
 use rays::{EllipseRay, Ray};
 use tip_chart::{TipChart, TipFrame, WholeTipChart};
 
-/// Points a fully visible cap's batch computes together (`full_batch`):
-/// sixteen, a 4 × 4 stratified set, four vectors of four f32.
+/// Points a batch computes together (`full_batch`, `ellipse_lune_batch`):
+/// sixteen, a 4 × 4 stratified set; four vectors of four f32 for a fully
+/// visible cap.
 const BATCH: usize = 16;
 
 /// A batch's point in the lune part of an ellipse + lune
