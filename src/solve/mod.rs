@@ -74,6 +74,13 @@ pub struct RootOptions {
 }
 
 impl RootOptions {
+    /// The evaluations a search may make in `T`: `max_iterations`, at
+    /// most [`Scalar::MAX_ROOT_ITERATIONS`].
+    #[inline]
+    pub(crate) fn budget<T: Scalar>(&self) -> u32 {
+        self.max_iterations.min(T::MAX_ROOT_ITERATIONS)
+    }
+
     /// The residual below which a sampler's search stops: the tolerance in
     /// ulps of `whole`, the total of the area being inverted (see
     /// `solve_monotone_to_floor`).
@@ -168,10 +175,7 @@ pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>
         Ok(search) => search,
         Err(root) => return root,
     };
-    // `advance` ends the search by its budget (at most
-    // `T::MAX_ROOT_ITERATIONS` evaluations), so the loop's own bound is
-    // never reached.
-    for _ in 0..T::MAX_ROOT_ITERATIONS {
+    for _ in 0..search.budget() {
         if let Some(root) = search.advance(g(search.x())) {
             return root;
         }
@@ -223,7 +227,7 @@ impl<T: Scalar> Search<T> {
         floor: T,
     ) -> Result<Self, Root<T>> {
         let hi = hi.max(lo);
-        let budget = options.max_iterations.min(T::MAX_ROOT_ITERATIONS);
+        let budget = options.budget::<T>();
         let x = if guess >= lo && guess <= hi {
             guess
         } else {
@@ -251,6 +255,13 @@ impl<T: Scalar> Search<T> {
         })
     }
 
+    /// The evaluations this search may make: the caller's loop makes at
+    /// most that many, then takes [`Search::give_up`].
+    #[inline(always)]
+    pub(crate) fn budget(&self) -> u32 {
+        self.budget
+    }
+
     /// Where G is to be evaluated next.
     #[inline(always)]
     pub(crate) fn x(&self) -> T {
@@ -269,8 +280,9 @@ impl<T: Scalar> Search<T> {
     }
 
     /// One evaluation (G(x), G'(x), G''(x) or `None`) at [`Search::x`]:
-    /// the root when the search ends (converged, or the budget spent),
-    /// `None` when x has moved and G is to be evaluated there.
+    /// the root when the search has converged, `None` when x has moved and
+    /// G is to be evaluated there (once the caller has made
+    /// [`Search::budget`] evaluations, it takes [`Search::give_up`]).
     #[inline(always)]
     pub(crate) fn advance(&mut self, (value, slope, curvature): Evaluation<T>) -> Option<Root<T>> {
         let x = self.x;
@@ -395,8 +407,7 @@ impl<T: Scalar> Search<T> {
         } else {
             self.last_newton = T::ZERO;
         }
-        // The budget spent: the deterministic fallback.
-        (iterations >= self.budget).then(|| self.give_up())
+        None
     }
 }
 

@@ -112,8 +112,7 @@ impl<T: Scalar> RadialMap<T> {
         let root = match self.circle_angle_search(plan, target) {
             Ok(mut search) => {
                 let mut root = None;
-                // `advance` ends the search within its budget.
-                for _ in 0..T::MAX_ROOT_ITERATIONS {
+                for _ in 0..search.budget() {
                     let (value, at) = self.circle_angle_at(search.x());
                     last = at;
                     root = search.advance(value);

@@ -700,9 +700,10 @@ impl<T: Scalar> RadialMap<T> {
         for (lane, &target) in lanes.iter_mut().zip(targets.iter()) {
             lane.state = self.circle_angle_search(plan, target);
         }
-        // One evaluation of each unfinished search a round; `advance` ends
-        // every search within its budget.
-        for _ in 0..T::MAX_ROOT_ITERATIONS {
+        // One evaluation of each unfinished search a round, for as many
+        // rounds as a search may make evaluations; then the fallback of
+        // those left (§6).
+        for _ in 0..self.options.budget::<T>() {
             let mut searching = false;
             for lane in lanes.iter_mut() {
                 if let Ok(search) = &mut lane.state {
