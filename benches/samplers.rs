@@ -1,6 +1,7 @@
 //! Criterion benches: each sampler × visibility case × precision, with the
 //! per-cap set-up and the per-sample cost measured separately (issue
-//! "Performance"). Caps: α uniform in [0.01, 0.5] and β uniform over the
+//! "Performance"), the samples drawn one by one (`sample/…`) and a cap's
+//! 16 at a time (`batch/…`, `Sampler::sample_batch`). Caps: α uniform in [0.01, 0.5] and β uniform over the
 //! case's range of elevations (§1), 256 caps, 16 points per cap.
 //!
 //! `cargo bench --bench samplers` (add a filter such as `sample/parallel` to
@@ -89,6 +90,25 @@ fn bench_sampler<T: Scalar, S: Sampler<T>>(
                     if let Some(smp) = s.sample(black_box(u)) {
                         acc += smp.direction.z;
                     }
+                }
+            }
+            black_box(acc)
+        })
+    });
+    group.finish();
+    // The same samples drawn a cap's 16 at a time (`Sampler::sample_batch`,
+    // bit for bit `sample`'s).
+    let mut group = c.benchmark_group(format!("batch/{name}/{}/{precision}", case.name()));
+    group.throughput(Throughput::Elements((CAPS * SAMPLES_PER_CAP) as u64));
+    group.bench_function("per_sample", |bch| {
+        let mut out = [None; SAMPLES_PER_CAP];
+        bch.iter(|| {
+            let mut acc = T::ZERO;
+            for (i, s) in samplers.iter().enumerate() {
+                let us = &pts[i * SAMPLES_PER_CAP..(i + 1) * SAMPLES_PER_CAP];
+                let n = s.sample_batch(black_box(us), &mut out);
+                for smp in out[..n].iter().flatten() {
+                    acc += smp.direction.z;
                 }
             }
             black_box(acc)
