@@ -164,23 +164,17 @@ pub fn solve_monotone_curved_with<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
 /// area, so that the stop costs at most that fraction of t.
 pub(crate) fn solve_monotone_to_floor<T: Scalar, G: FnMut(T) -> (T, T, Option<T>)>(
     options: RootOptions,
-    mut g: G,
+    g: G,
     target: T,
     lo: T,
     hi: T,
     guess: T,
     floor: T,
 ) -> Root<T> {
-    let mut search = match Search::start(options, target, lo, hi, guess, floor) {
-        Ok(search) => search,
-        Err(root) => return root,
-    };
-    for _ in 0..search.budget() {
-        if let Some(root) = search.advance(g(search.x())) {
-            return root;
-        }
+    match Search::start(options, target, lo, hi, guess, floor) {
+        Ok(search) => search.run(g),
+        Err(root) => root,
     }
-    search.give_up()
 }
 
 /// One evaluation of a search's G at x: (G(x), G'(x), G''(x) or `None`).
@@ -255,17 +249,23 @@ impl<T: Scalar> Search<T> {
         })
     }
 
-    /// The evaluations this search may make: the caller's loop makes at
-    /// most that many, then takes [`Search::give_up`].
-    #[inline(always)]
-    pub(crate) fn budget(&self) -> u32 {
-        self.budget
-    }
-
     /// Where G is to be evaluated next.
     #[inline(always)]
     pub(crate) fn x(&self) -> T {
         self.x
+    }
+
+    /// The search run to its end by evaluations of `g` at x: at most the
+    /// budget's, then [`Search::give_up`] (the loop of
+    /// [`solve_monotone_to_floor`]).
+    #[inline(always)]
+    pub(crate) fn run<G: FnMut(T) -> Evaluation<T>>(mut self, mut g: G) -> Root<T> {
+        for _ in 0..self.budget {
+            if let Some(root) = self.advance(g(self.x)) {
+                return root;
+            }
+        }
+        self.give_up()
     }
 
     /// The budget spent: the iterate, in the bracket, not converged (§6's
@@ -281,8 +281,8 @@ impl<T: Scalar> Search<T> {
 
     /// One evaluation (G(x), G'(x), G''(x) or `None`) at [`Search::x`]:
     /// the root when the search has converged, `None` when x has moved and
-    /// G is to be evaluated there (once the caller has made
-    /// [`Search::budget`] evaluations, it takes [`Search::give_up`]).
+    /// G is to be evaluated there (once the caller has made the budget's
+    /// evaluations, [`RootOptions::budget`], it takes [`Search::give_up`]).
     #[inline(always)]
     pub(crate) fn advance(&mut self, (value, slope, curvature): Evaluation<T>) -> Option<Root<T>> {
         let x = self.x;

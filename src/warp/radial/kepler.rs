@@ -110,18 +110,11 @@ impl<T: Scalar> RadialMap<T> {
     ) -> (Ray<T>, u32, bool) {
         let mut last = (T::ZERO, T::ZERO, T::ONE);
         let root = match self.circle_angle_search(plan, target) {
-            Ok(mut search) => {
-                let mut root = None;
-                for _ in 0..search.budget() {
-                    let (value, at) = self.circle_angle_at(search.x());
-                    last = at;
-                    root = search.advance(value);
-                    if root.is_some() {
-                        break;
-                    }
-                }
-                root.unwrap_or_else(|| search.give_up())
-            }
+            Ok(search) => search.run(|psi| {
+                let (value, at) = self.circle_angle_at(psi);
+                last = at;
+                value
+            }),
             Err(root) => root,
         };
         self.circle_angle_ray(last, root)
