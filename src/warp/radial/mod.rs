@@ -769,33 +769,28 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         }
     }
 
-    /// A fully visible cap's points in batches of 16 through the
-    /// closed form in passes (`full_batch`); the rest, and every other
-    /// case, by `sample`. Bit for bit `sample`'s.
+    /// A fully visible cap's and an ellipse + lune's points in batches of
+    /// 16 (`full_batch`, `ellipse_lune_batch`); the last n mod 16, and every
+    /// other case, by `sample`. Bit for bit `sample`'s (§18).
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
         let n = us.len().min(out.len());
         let (us, out) = (
             us.get(..n).unwrap_or(&[]),
             out.get_mut(..n).unwrap_or(&mut []),
         );
+        // Every other case, one by one.
+        if !matches!(self.plan, Plan::Full | Plan::EllipseAndLune(_)) {
+            return sample_one_by_one(self, us, out);
+        }
         let mut u_chunks = us.chunks_exact(BATCH);
         let mut o_chunks = out.chunks_exact_mut(BATCH);
-        match &self.plan {
-            Plan::Full => {
-                for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-                    if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                        self.full_batch(u, o);
-                    }
+        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                match &self.plan {
+                    Plan::EllipseAndLune(plan) => self.ellipse_lune_batch(plan, u, o),
+                    _ => self.full_batch(u, o),
                 }
             }
-            Plan::EllipseAndLune(plan) => {
-                for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-                    if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                        self.ellipse_lune_batch(plan, u, o);
-                    }
-                }
-            }
-            _ => return sample_one_by_one(self, us, out),
         }
         // The last n mod 16 points, one by one.
         sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
