@@ -74,7 +74,9 @@ pub use fast_f32::FastF32;
 pub use geometry::{Cap, CapError, Ellipse, Frame, LuneMethod, Vec3, Visibility};
 pub use scalar::Scalar;
 pub use solve::RootOptions;
-pub use warp::{ConeSampler, ParallelMap, ParallelPlan, RadialMap, RadialPlan, Sample, Sampler};
+pub use warp::{
+    AutoMap, ConeSampler, ParallelMap, ParallelPlan, RadialMap, RadialPlan, Sample, Sampler,
+};
 
 /// The README's code blocks, compiled and run as doc tests.
 #[cfg(doctest)]

@@ -6,7 +6,7 @@
 //! (β = ±α, β = 0), of the ends of [0, 1] for s and t, or raw bits.
 
 use projcap::{
-    Cap, CapError, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility,
+    AutoMap, Cap, CapError, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility,
 };
 
 /// A reader of fuzz bytes.
@@ -190,17 +190,34 @@ pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
 
 /// The samplers of `which` (0 parallel, 1 radial, 2 cone): each map with
 /// every set-up it offers (the radial map's `new`, `for_single_sample` and
-/// `for_many_samples`).
+/// `for_many_samples`), and `AutoMap` where it chooses that map.
 pub fn samplers<T: Scalar>(cap: Cap<T>, which: u8) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
-    match which % 3 {
-        0 => vec![("parallel", Box::new(ParallelMap::new(cap)) as Box<dyn Sampler<T>>)],
+    // `AutoMap` is judged with the map it chooses for this cap (§19): the
+    // parallel map's on a lune, the radial map's elsewhere.
+    let lune = cap.visibility() == Visibility::Lune;
+    let kind = which % 3;
+    let mut out = match kind {
+        0 => vec![(
+            "parallel",
+            Box::new(ParallelMap::new(cap)) as Box<dyn Sampler<T>>,
+        )],
         1 => vec![
-            ("radial", Box::new(RadialMap::new(cap)) as Box<dyn Sampler<T>>),
+            (
+                "radial",
+                Box::new(RadialMap::new(cap)) as Box<dyn Sampler<T>>,
+            ),
             ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
             ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
         ],
-        _ => vec![("cone", Box::new(ConeSampler::new(cap)) as Box<dyn Sampler<T>>)],
+        _ => vec![(
+            "cone",
+            Box::new(ConeSampler::new(cap)) as Box<dyn Sampler<T>>,
+        )],
+    };
+    if (kind == 0 && lune) || (kind == 1 && !lune) {
+        out.push(("auto", Box::new(AutoMap::new(cap))));
     }
+    out
 }
 
 /// Sample one map at (s, t), with each of its set-ups, and check the whole

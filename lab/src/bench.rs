@@ -7,12 +7,13 @@
 //! one sample, timed as such) is measured too. The radial map is measured
 //! with each of its set-ups (`RadialMap::new`, `RadialMap::for_single_sample`
 //! and `RadialMap::for_many_samples`) and with `new`'s samples drawn by
-//! `Sampler::sample_batch` (a cap's 16 at once), each a record of its own.
+//! `Sampler::sample_batch` (a cap's 16 at once), each a record of its own;
+//! so is `AutoMap` (§19), by `sample` and by `sample_batch`.
 //! Each figure is the minimum
 //! over several rounds of a loop over a fixed set of caps and sample points.
 
 use crate::query::MapKind;
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
+use projcap::{AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
 use serde_json::{json, Value};
 use std::hint::black_box;
 use std::time::Instant;
@@ -140,6 +141,7 @@ pub fn sampler_name(k: MapKind) -> &'static str {
     match k {
         MapKind::Parallel => "parallel",
         MapKind::Radial => "radial",
+        MapKind::Auto => "auto",
         MapKind::Cone => "cone",
     }
 }
@@ -206,6 +208,11 @@ fn time_kind<T: Scalar>(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
                     ));
                 }
+                MapKind::Auto => {
+                    black_box(AutoMap::new(
+                        Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
+                    ));
+                }
             }
         }
         best_setup = best_setup.min(start.elapsed().as_secs_f64());
@@ -254,6 +261,13 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
             MapKind::Radial => {
                 run_samples(&RadialMap::new(Cap::from_angles(a, b).expect("valid")), pts)
             }
+            MapKind::Auto if set_up == SetUp::Batch => run_batch::<T, _, PER_CAP>(
+                &AutoMap::new(Cap::from_angles(a, b).expect("valid")),
+                pts,
+            ),
+            MapKind::Auto => {
+                run_samples(&AutoMap::new(Cap::from_angles(a, b).expect("valid")), pts)
+            }
         };
     }
     black_box(acc);
@@ -283,12 +297,14 @@ pub fn run_batch<T: Scalar, S: Sampler<T>, const N: usize>(s: &S, pts: &[[T; 2]]
 }
 
 /// The projected maps and their set-ups, as the bench times them.
-pub const MAPS: [(MapKind, SetUp); 5] = [
+pub const MAPS: [(MapKind, SetUp); 7] = [
     (MapKind::Parallel, SetUp::New),
     (MapKind::Radial, SetUp::New),
     (MapKind::Radial, SetUp::SingleSample),
     (MapKind::Radial, SetUp::ManySamples),
     (MapKind::Radial, SetUp::Batch),
+    (MapKind::Auto, SetUp::New),
+    (MapKind::Auto, SetUp::Batch),
 ];
 
 /// The bench's inputs: caps per distribution, rounds, and the sample
@@ -395,6 +411,13 @@ fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usi
         (MapKind::Radial, SetUp::ManySamples) => (
             format!("{:?}", RadialMap::for_many_samples(cap).plan()),
             size_of::<RadialMap<T>>(),
+        ),
+        (MapKind::Auto, _) => (
+            match AutoMap::new(cap) {
+                AutoMap::Radial(m) => format!("Radial {:?}", m.plan()),
+                AutoMap::Parallel(m) => format!("Parallel {:?}", m.plan()),
+            },
+            size_of::<AutoMap<T>>(),
         ),
         (MapKind::Cone, _) => ("Cone".into(), size_of::<ConeSampler<T>>()),
     }
@@ -594,8 +617,12 @@ mod tests {
                         .collect();
                     let total: f64 = mine.iter().map(|r| r.share).sum();
                     assert!((total - 1.0).abs() < 1e-12, "{kind:?} {set_up:?}: {total}");
-                    let share =
-                        |p: &str| mine.iter().find(|r| r.plan == p).map_or(0.0, |r| r.share);
+                    // (`AutoMap`'s plans are named with their map first.)
+                    let share = |p: &str| {
+                        mine.iter()
+                            .find(|r| r.plan.rsplit(' ').next() == Some(p))
+                            .map_or(0.0, |r| r.share)
+                    };
                     // f32 rounding of (α, β) may move a cap across β = α.
                     let slack = if precision == "f32" {
                         2.0 / c.len() as f64

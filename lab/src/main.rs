@@ -20,8 +20,8 @@ fn usage() -> &'static str {
     "usage:
   projcap-lab [report] [--out DIR] [--quick]
   projcap-lab query area --precision f32|f64             (stdin: alpha beta)
-  projcap-lab query sample --map parallel|radial|cone --precision f32|f64   (stdin: alpha beta s t)
-  projcap-lab query invert --map parallel|radial|cone --precision f32|f64   (stdin: alpha beta x y z)
+  projcap-lab query sample --map parallel|radial|auto|cone --precision f32|f64   (stdin: alpha beta s t)
+  projcap-lab query invert --map parallel|radial|auto|cone --precision f32|f64   (stdin: alpha beta x y z)
   projcap-lab bench --json [--quick]
   projcap-lab inverse-fit [--caps N]"
 }

@@ -7,7 +7,7 @@
 //! starting with `error:` and processing continues; the exit status is 0
 //! unless I/O fails.
 
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3};
+use projcap::{AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3};
 use std::fmt::Debug;
 use std::io::{BufRead, BufWriter, Write};
 use std::str::FromStr;
@@ -26,18 +26,23 @@ pub enum MapKind {
     Parallel,
     /// The radial map (§5).
     Radial,
+    /// The map chosen per cap (§19): radial, parallel on lunes.
+    Auto,
     /// Uniform cone sampling (§7).
     Cone,
 }
 
 impl MapKind {
-    /// Parses `parallel`, `radial` or `cone`.
+    /// Parses `parallel`, `radial`, `auto` or `cone`.
     pub fn parse(s: &str) -> Result<Self, String> {
         match s {
             "parallel" => Ok(Self::Parallel),
             "radial" => Ok(Self::Radial),
+            "auto" => Ok(Self::Auto),
             "cone" => Ok(Self::Cone),
-            _ => Err(format!("unknown map {s:?} (parallel, radial or cone)")),
+            _ => Err(format!(
+                "unknown map {s:?} (parallel, radial, auto or cone)"
+            )),
         }
     }
 }
@@ -50,7 +55,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let precision = crate::flag_value(args, "--precision").unwrap_or("f64");
     let map = || -> Result<MapKind, String> {
         MapKind::parse(
-            crate::flag_value(args, "--map").ok_or("--map parallel|radial|cone is required")?,
+            crate::flag_value(args, "--map")
+                .ok_or("--map parallel|radial|auto|cone is required")?,
         )
     };
     let job = match kind {
@@ -138,6 +144,7 @@ pub fn sampler_for<T: Scalar>(kind: MapKind, cap: Cap<T>) -> Box<dyn Sampler<T>>
     match kind {
         MapKind::Parallel => Box::new(ParallelMap::new(cap)),
         MapKind::Radial => Box::new(RadialMap::new(cap)),
+        MapKind::Auto => Box::new(AutoMap::new(cap)),
         MapKind::Cone => Box::new(ConeSampler::new(cap)),
     }
 }

@@ -1,10 +1,12 @@
 //! The shape shared by the three samplers: per-cap set-up once, then
 //! `sample`, `pdf` and `invert` (§2).
 
+mod auto;
 mod cone;
 mod parallel;
 mod radial;
 
+pub use auto::AutoMap;
 pub use cone::ConeSampler;
 pub use parallel::{ParallelMap, ParallelPlan};
 pub use radial::{RadialMap, RadialPlan};

@@ -7,7 +7,8 @@ use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
 use projcap::{
-    Cap, ConeSampler, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3, Visibility,
+    AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
+    Visibility,
 };
 use proptest::prelude::*;
 use testkit::{in_cap, to_f64, Rng};
@@ -41,9 +42,10 @@ fn unit_strategy() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 5] {
+fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 6] {
     [
         ("parallel", Box::new(ParallelMap::new(cap))),
+        ("auto", Box::new(AutoMap::new(cap))),
         ("radial", Box::new(RadialMap::new(cap))),
         ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
         ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
@@ -1225,8 +1227,9 @@ fn sample_batch_is_sample_bit_for_bit() {
                 max_iterations,
                 tolerance_ulps: 4,
             };
-            let samplers: [Box<dyn Sampler<T>>; 8] = [
+            let samplers: [Box<dyn Sampler<T>>; 9] = [
                 Box::new(ConeSampler::new(cap)),
+                Box::new(AutoMap::new(cap)),
                 Box::new(ParallelMap::new(cap)),
                 Box::new(RadialMap::new(cap)),
                 Box::new(RadialMap::for_single_sample(cap)),

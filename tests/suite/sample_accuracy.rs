@@ -6,10 +6,11 @@
 use projcap_testkit as testkit;
 
 use projcap::stratified::jittered;
-use projcap::{Cap, ParallelMap, RadialMap, Sampler, Scalar};
+use projcap::{AutoMap, Cap, ParallelMap, RadialMap, Sampler, Scalar};
 
 /// The sampler a test's map name stands for: "parallel", "radial", or
-/// "radial-single" (the radial map set up for one sample,
+/// "auto" (`AutoMap`, judged on each row by the truth of the map it
+/// chooses for that row's cap), "radial-single" (the radial map set up for one sample,
 /// `RadialMap::for_single_sample`, judged by the radial map's truth), or
 /// "radial-many" (set up for many, `RadialMap::for_many_samples`, judged
 /// the same way).
@@ -17,6 +18,7 @@ fn sampler<T: Scalar>(map: &str, cap: Cap<T>) -> Box<dyn Sampler<T>> {
     match map {
         "parallel" => Box::new(ParallelMap::new(cap)),
         "radial" => Box::new(RadialMap::new(cap)),
+        "auto" => Box::new(AutoMap::new(cap)),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
         "radial-many" => Box::new(RadialMap::for_many_samples(cap)),
         _ => panic!("no map {map}"),
@@ -28,6 +30,17 @@ fn table_name(map: &str) -> &str {
     map.strip_suffix("-single")
         .or_else(|| map.strip_suffix("-many"))
         .unwrap_or(map)
+}
+
+/// Whether a truth row judges a test's map: its table's, or for "auto"
+/// the table of the map §19 gives the row's cap (the parallel map's on a
+/// lune, β < 0; the radial map's elsewhere).
+fn judges(map: &str, r: &testkit::SampleRow) -> bool {
+    if map == "auto" {
+        r.map == if r.beta < 0.0 { "parallel" } else { "radial" }
+    } else {
+        r.map == table_name(map)
+    }
 }
 
 struct Worst {
@@ -53,7 +66,7 @@ fn measure_rows<T: Scalar>(map_name: &str, keep: impl Fn(&testkit::SampleRow) ->
     let mut total_iterations = 0u64;
     for r in testkit::sample_table()
         .iter()
-        .filter(|r| r.map == table_name(map_name) && keep(r))
+        .filter(|r| judges(map_name, r) && keep(r))
     {
         let Ok(cap) = Cap::<T>::from_angles(T::from_f64(r.alpha), T::from_f64(r.beta)) else {
             assert_eq!(
@@ -135,6 +148,16 @@ fn radial_map_f64_within_1e_12_in_s_and_t() {
 }
 
 #[test]
+fn auto_map_f32_within_1e_5_in_s_and_t() {
+    check::<f32>("auto", 1e-5);
+}
+
+#[test]
+fn auto_map_f64_within_1e_12_in_s_and_t() {
+    check::<f64>("auto", 1e-12);
+}
+
+#[test]
 fn radial_map_for_one_sample_f32_within_1e_5_in_s_and_t() {
     check::<f32>("radial-single", 1e-5);
 }
@@ -167,7 +190,7 @@ fn thinnest_lunes_hold_both_claims() {
         .map(|r| (r.alpha + r.beta) / r.alpha)
         .fold(1.0f64, f64::min);
     assert!(thinnest < 1e-7, "thinnest lune of the table: {thinnest:e}");
-    for map in ["parallel", "radial", "radial-single", "radial-many"] {
+    for map in ["parallel", "radial", "auto", "radial-single", "radial-many"] {
         let w = measure_rows::<f64>(map, thin);
         assert!(w.n >= 200, "{map}: {} thin samples", w.n);
         assert!(

@@ -25,7 +25,7 @@
 
 use crate::query::MapKind;
 use projcap::stratified::{jittered, SplitMix64};
-use projcap::{Cap, ConeSampler, Frame, ParallelMap, RadialMap, Sampler, Vec3};
+use projcap::{AutoMap, Cap, ConeSampler, Frame, ParallelMap, RadialMap, Sampler, Vec3};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -157,6 +157,12 @@ impl FromLight for RadialMap<f32> {
     }
 }
 
+impl FromLight for AutoMap<f32> {
+    fn from_light(light: &Light, p: V, n: V, _samples: usize) -> Option<(Self, Frame<f32>)> {
+        light.cap(p, n).map(|(c, f)| (AutoMap::new(c), f))
+    }
+}
+
 impl FromLight for ConeSampler<f32> {
     fn from_light(light: &Light, p: V, n: V, _samples: usize) -> Option<(Self, Frame<f32>)> {
         match *light {
@@ -183,6 +189,10 @@ macro_rules! with_kind {
             }
             MapKind::Radial => {
                 type $S = RadialMap<f32>;
+                $body
+            }
+            MapKind::Auto => {
+                type $S = AutoMap<f32>;
                 $body
             }
             MapKind::Cone => {

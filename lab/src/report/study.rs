@@ -31,6 +31,7 @@ fn colour(kind: MapKind) -> &'static str {
         MapKind::Parallel => svg::PALETTE[0],
         MapKind::Radial => svg::PALETTE[1],
         MapKind::Cone => svg::PALETTE[2],
+        MapKind::Auto => svg::PALETTE[3],
     }
 }
 
@@ -661,7 +662,7 @@ pub fn run(out: &Path, config: &Config, mut tick: impl FnMut()) -> Result<Output
         let twin = match best {
             MapKind::Parallel => Some(MapKind::Radial),
             MapKind::Radial => Some(MapKind::Parallel),
-            MapKind::Cone => None,
+            MapKind::Cone | MapKind::Auto => None,
         };
         match twin {
             Some(t)

@@ -1,7 +1,9 @@
 //! The speed–accuracy trade-off of the root finder: each map sampled with a
 //! smaller iteration budget or a looser tolerance (`RootOptions`, opt-in),
 //! with the radial map's one-sample and many-sample set-ups
-//! (`RadialMap::for_single_sample`, `RadialMap::for_many_samples`) and with
+//! (`RadialMap::for_single_sample`, `RadialMap::for_many_samples`), with
+//! `AutoMap` (the map chosen per cap, §19, by `sample` and by
+//! `sample_batch`), and with
 //! the `FastF32` scalar, timed on the mixed cap distribution in f32
 //! at 16 samples a cap and at one, and judged by the exact inverse map (f64)
 //! at the returned direction.
@@ -9,7 +11,7 @@
 use super::svg;
 use crate::bench::{caps, run_batch, run_samples, Caps, Rng, SAMPLES_PER_CAP};
 use projcap::{
-    Cap, ConeSampler, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
+    AutoMap, Cap, ConeSampler, FastF32, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
 };
 use serde_json::{json, Value};
 use std::hint::black_box;
@@ -43,11 +45,13 @@ fn settings() -> Vec<(String, RootOptions)> {
 }
 
 /// The sampler of a mode: "parallel", "radial", "radial-single" or
-/// "radial-many" (the radial map's one-sample and many-sample set-ups);
-/// "radial-batch" is `radial` drawn by `sample_batch`.
+/// "radial-many" (the radial map's one-sample and many-sample set-ups),
+/// "auto" (`AutoMap`); "radial-batch" and "auto-batch" are `radial` and
+/// `auto` drawn by `sample_batch`.
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
     match map {
         "parallel" => Box::new(ParallelMap::new(cap).with_root_options(o)),
+        "auto" | "auto-batch" => Box::new(AutoMap::new(cap).with_root_options(o)),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap).with_root_options(o)),
         "radial-many" => Box::new(RadialMap::for_many_samples(cap).with_root_options(o)),
         _ => Box::new(RadialMap::new(cap).with_root_options(o)),
@@ -98,6 +102,10 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
                 "radial-batch" => {
                     acc += run_batch::<T, _, PER_CAP>(&RadialMap::new(cap).with_root_options(o), p)
                 }
+                "auto" => acc += run_samples(&AutoMap::new(cap).with_root_options(o), p),
+                "auto-batch" => {
+                    acc += run_batch::<T, _, PER_CAP>(&AutoMap::new(cap).with_root_options(o), p)
+                }
                 _ => acc += run_samples(&RadialMap::new(cap).with_root_options(o), p),
             }
         }
@@ -136,7 +144,7 @@ fn accuracy<T: Scalar>(
         let m = sampler(map, ct, o);
         // A batch mode's sample is the batch's own (of one point).
         let mut one = [None];
-        let s = if map == "radial-batch" {
+        let s = if map.ends_with("-batch") {
             m.sample_batch(&[ut], &mut one);
             one[0]
         } else {
@@ -147,6 +155,9 @@ fn accuracy<T: Scalar>(
         };
         let exact: Box<dyn Sampler<f64>> = if map == "parallel" {
             Box::new(ParallelMap::new(c64))
+        } else if map.starts_with("auto") {
+            // The map it chose, judged by the same map in f64.
+            Box::new(AutoMap::new(c64))
         } else {
             Box::new(RadialMap::new(c64))
         };
@@ -280,6 +291,25 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         );
         row("radial", "f32", setting, o, ns, acc);
     }
+    // The map chosen per cap (§19), exact: by `sample` and by `sample_batch`.
+    for (mode, label, setting) in [
+        ("auto", "auto f32", "exact (default)"),
+        (
+            "auto-batch",
+            "auto f32 sample_batch",
+            "sample_batch (exact, sample's bits)",
+        ),
+    ] {
+        let ns = time_both(mode, o, &capset, &pts, rounds);
+        let acc = accuracy::<f32>(mode, o, &acc_caps);
+        tick();
+        point(
+            label.to_string(),
+            svg::PALETTE[7],
+            vec![(ns.0, ns.1, acc.0.max(1e-12))],
+        );
+        row("auto", "f32", setting, o, ns, acc);
+    }
     let chart = svg::line_chart(
         "speed against accuracy, mixed caps, 16 samples a cap",
         "ns per sample",
@@ -307,5 +337,5 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
 
 /// Number of progress ticks of [`run`].
 pub fn ticks() -> u64 {
-    2 * (settings().len() as u64 + 1) + 3
+    2 * (settings().len() as u64 + 1) + 5
 }

@@ -1,0 +1,120 @@
+//! The exact map that costs least for a cap's case (§19).
+
+use super::{ParallelMap, RadialMap, Sample, Sampler};
+use crate::geometry::{Cap, Vec3, Visibility};
+use crate::solve::RootOptions;
+use crate::Scalar;
+
+/// Area-preserving map of the unit square onto the projected cap, chosen
+/// once per cap by its case for speed (§19): the radial map where the cap's
+/// centre is above the horizon (a fully visible cap, an ellipse + lune, and
+/// a hidden cap), the parallel map on a lune.
+///
+/// Both maps are exact and sample the same density (cos θ / F), so the
+/// choice moves only the cost and the shape of the strata; a cap's n × n
+/// set is stratified by one map. The choice is a jump across β = 0: a
+/// renderer that needs the map to move continuously with the shading point
+/// (a shift mapping between neighbouring paths) should keep one map.
+///
+/// The variants are the maps themselves: match on them for a map's own
+/// plan or methods. See also [`RadialMap`], [`ParallelMap`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AutoMap<T> {
+    /// The radial map (§5): fully visible caps, ellipse + lunes and hidden
+    /// caps.
+    Radial(RadialMap<T>),
+    /// The parallel map (§4): lunes (−α < β < 0).
+    Parallel(ParallelMap<T>),
+}
+
+impl<T: Scalar> AutoMap<T> {
+    /// Set-up for one cap, for any number of samples: [`RadialMap::new`]
+    /// or [`ParallelMap::new`] by the cap's [`Visibility`] (§19). (For the
+    /// cases it gives the radial map, `RadialMap::for_single_sample` plans
+    /// as `new` does, so one set-up serves one sample a cap and many.)
+    #[inline(always)]
+    #[must_use]
+    pub fn new(cap: Cap<T>) -> Self {
+        match cap.visibility() {
+            Visibility::Lune => Self::Parallel(ParallelMap::new(cap)),
+            _ => Self::Radial(RadialMap::new(cap)),
+        }
+    }
+
+    /// The same map with other root-finder settings (an opt-in speed for
+    /// accuracy trade; the default is exact, §6).
+    #[must_use]
+    pub fn with_root_options(self, options: RootOptions) -> Self {
+        match self {
+            Self::Radial(m) => Self::Radial(m.with_root_options(options)),
+            Self::Parallel(m) => Self::Parallel(m.with_root_options(options)),
+        }
+    }
+
+    /// The cap this map samples.
+    #[inline]
+    #[must_use]
+    pub fn cap(&self) -> &Cap<T> {
+        match self {
+            Self::Radial(m) => m.cap(),
+            Self::Parallel(m) => m.cap(),
+        }
+    }
+
+    /// Density with respect to projected solid angle: 1/F inside the visible
+    /// cap, 0 elsewhere (§2).
+    #[must_use]
+    pub fn projected_pdf(&self, direction: Vec3<T>) -> T {
+        match self {
+            Self::Radial(m) => m.projected_pdf(direction),
+            Self::Parallel(m) => m.projected_pdf(direction),
+        }
+    }
+}
+
+impl<T: Scalar> Sampler<T> for AutoMap<T> {
+    /// The chosen map's [`Sampler::sample`].
+    #[inline]
+    fn sample(&self, u: [T; 2]) -> Option<Sample<T>> {
+        match self {
+            Self::Radial(m) => m.sample(u),
+            Self::Parallel(m) => m.sample(u),
+        }
+    }
+
+    /// The chosen map's [`Sampler::pdf`]: cos θ / F inside the visible cap.
+    #[inline]
+    fn pdf(&self, direction: Vec3<T>) -> T {
+        match self {
+            Self::Radial(m) => m.pdf(direction),
+            Self::Parallel(m) => m.pdf(direction),
+        }
+    }
+
+    /// The chosen map's [`Sampler::weight`]: F.
+    #[inline]
+    fn weight(&self, direction: Vec3<T>) -> T {
+        match self {
+            Self::Radial(m) => m.weight(direction),
+            Self::Parallel(m) => m.weight(direction),
+        }
+    }
+
+    /// Inverse of the chosen map's `sample`.
+    #[inline]
+    fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
+        match self {
+            Self::Radial(m) => m.invert(direction),
+            Self::Parallel(m) => m.invert(direction),
+        }
+    }
+
+    /// The chosen map's [`Sampler::sample_batch`], bit for bit its `sample`
+    /// (§18).
+    fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
+        match self {
+            Self::Radial(m) => m.sample_batch(us, out),
+            Self::Parallel(m) => m.sample_batch(us, out),
+        }
+    }
+}
