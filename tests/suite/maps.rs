@@ -1212,10 +1212,12 @@ fn sample_batch_is_sample_bit_for_bit() {
         let mut caps = Vec::new();
         for _ in 0..60 {
             let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
-            let b = match caps.len() % 4 {
+            let b = match caps.len() % 5 {
                 0 => a + (HALF_PI - a) * rng.uniform(),
                 1 => a * rng.uniform(),
                 2 => -a * rng.uniform(),
+                // Thin lunes (their areas' own forms, §12).
+                3 => -a * (1.0 - 1e-3 * rng.uniform()),
                 _ => -a - 0.1 * rng.uniform(),
             };
             caps.push((a, b.clamp(-HALF_PI, HALF_PI)));
@@ -1227,7 +1229,7 @@ fn sample_batch_is_sample_bit_for_bit() {
                 max_iterations,
                 tolerance_ulps: 4,
             };
-            let samplers: [Box<dyn Sampler<T>>; 9] = [
+            let samplers: [Box<dyn Sampler<T>>; 12] = [
                 Box::new(ConeSampler::new(cap)),
                 Box::new(AutoMap::new(cap)),
                 Box::new(ParallelMap::new(cap)),
@@ -1237,6 +1239,9 @@ fn sample_batch_is_sample_bit_for_bit() {
                 Box::new(RadialMap::new(cap).with_root_options(budget(0))),
                 Box::new(RadialMap::new(cap).with_root_options(budget(1))),
                 Box::new(RadialMap::new(cap).with_root_options(budget(2))),
+                Box::new(ParallelMap::new(cap).with_root_options(budget(0))),
+                Box::new(ParallelMap::new(cap).with_root_options(budget(1))),
+                Box::new(ParallelMap::new(cap).with_root_options(budget(2))),
             ];
             for m in &samplers {
                 for (n_us, n_out) in [

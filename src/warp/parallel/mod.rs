@@ -22,10 +22,10 @@ use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::scalar::F64_IN_HARDWARE;
 use crate::solve::{
     lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
-    solve_monotone_to_floor, RootOptions,
+    solve_monotone_to_floor, Root, RootOptions, Search,
 };
 use crate::special::{asin_minus_x, sin_cos_quadrant_f32, x_plus_sin_root, x_plus_sin_root_guess};
-use crate::warp::{Sample, Sampler};
+use crate::warp::{sample_one_by_one, Sample, Sampler};
 use crate::Scalar;
 
 mod area;
@@ -430,6 +430,117 @@ impl<T: Scalar> ParallelMap<T> {
     }
 }
 
+/// Points a lune's batch takes at a time (§18).
+const BATCH: usize = 16;
+
+/// One lune point of a batch: its place, (s, t'), its search (or its root)
+/// and the search's last evaluation point with its sine and cosine.
+#[derive(Clone, Copy, Debug)]
+struct LuneLane<T> {
+    s: T,
+    tp: T,
+    at_end: bool,
+    state: Result<Search<T>, Root<T>>,
+    last: (T, T, T),
+}
+
+impl<T: Scalar> ParallelMap<T> {
+    /// A lune's batch: every point's search in lockstep (§18).
+    fn lune_batch(&self, model: [T; 5], us: &[[T; 2]; BATCH], out: &mut [Option<Sample<T>>]) {
+        let half_f = self.cap.projected_solid_angle() * T::HALF;
+        let pu = self.cap.phi_u();
+        let floor = self.options.floor(half_f);
+        let thin_lune = matches!(
+            self.plan,
+            Plan::Lune {
+                area: LuneArea::Thin,
+                ..
+            }
+        );
+        let mut lanes = [LuneLane {
+            s: T::ZERO,
+            tp: T::ZERO,
+            at_end: false,
+            state: Err(Root {
+                x: T::ZERO,
+                iterations: 0,
+                converged: false,
+            }),
+            last: (T::ZERO, T::ZERO, T::ONE),
+        }; BATCH];
+        for (lane, u) in lanes.iter_mut().zip(us) {
+            let (s, t) = (u[0].clamp01(), u[1].clamp01());
+            let tp = T::TWO * t - T::ONE;
+            let g = tp.abs();
+            let target = g * half_f;
+            let remaining = half_f - target;
+            lane.s = s;
+            lane.tp = tp;
+            lane.at_end = !(remaining > T::ZERO);
+            lane.state = if lane.at_end {
+                Err(Root {
+                    x: pu,
+                    iterations: 0,
+                    converged: true,
+                })
+            } else {
+                Search::start(
+                    self.options,
+                    target,
+                    T::ZERO,
+                    pu,
+                    self.lune_guess(model, g),
+                    floor,
+                )
+            };
+        }
+        for _ in 0..self.options.budget::<T>() {
+            let mut searching = false;
+            for lane in lanes.iter_mut() {
+                if let Ok(search) = &mut lane.state {
+                    let phi = search.x();
+                    let value = if thin_lune {
+                        self.cap.lune_area_density_curvature(phi)
+                    } else {
+                        let (sp, cp) = sin_cos_quadrant_f32(phi);
+                        lane.last = (phi, sp, cp);
+                        self.area_and_density_sc(phi, sp, cp)
+                    };
+                    match search.advance(value) {
+                        Some(root) => lane.state = Err(root),
+                        None => searching = true,
+                    }
+                }
+            }
+            if !searching {
+                break;
+            }
+        }
+        for (lane, o) in lanes.iter().zip(out.iter_mut()) {
+            let root = match lane.state {
+                Ok(search) => search.give_up(),
+                Err(root) => root,
+            };
+            let sin_cos = if lane.at_end {
+                Some(self.cap.sin_cos_phi_u())
+            } else if thin_lune {
+                None
+            } else {
+                rotate_small(lane.last, root.x)
+            };
+            let (sp, cp) = match sin_cos {
+                Some(sc) => sc,
+                None => sin_cos_quadrant_f32(root.x),
+            };
+            *o = Some(Sample {
+                direction: self.partial_point(sp, cp, lane.s, lane.tp),
+                iterations: root.iterations,
+                converged: root.converged,
+            });
+        }
+    }
+}
+
 /// The solution of `solve_phi`.
 #[derive(Clone, Copy, Debug)]
 struct Solved<T> {
@@ -477,6 +588,29 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
             }
             _ => self.sample_partial(s, tp),
         }
+    }
+
+    /// A lune's points in batches of 16 (`lune_batch`, its searches in
+    /// lockstep); the last n mod 16, and every other case, by `sample`. Bit
+    /// for bit `sample`'s (§18).
+    fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
+        let n = us.len().min(out.len());
+        let (us, out) = (
+            us.get(..n).unwrap_or(&[]),
+            out.get_mut(..n).unwrap_or(&mut []),
+        );
+        let Plan::Lune { model, .. } = self.plan else {
+            return sample_one_by_one(self, us, out);
+        };
+        let mut u_chunks = us.chunks_exact(BATCH);
+        let mut o_chunks = out.chunks_exact_mut(BATCH);
+        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                self.lune_batch(model, u, o);
+            }
+        }
+        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
+        n
     }
 
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).
