@@ -9,6 +9,9 @@ rustup target add thumbv7em-none-eabihf >/dev/null
 if ! command -v qemu-system-arm >/dev/null; then
   apt-get update -qq && apt-get install -y -qq qemu-system-arm >/dev/null
 fi
-cargo build -q --release --bin icount --features micromath
-timeout 300 qemu-system-arm -cpu cortex-m4 -machine mps2-an386 -nographic -icount shift=0 \
-  -semihosting-config enable=on,target=native -kernel target/thumbv7em-none-eabihf/release/icount
+# The two maps, then AutoMap in a build of its own (see src/bin/icount.rs).
+for features in micromath micromath,auto; do
+  cargo build -q --release --bin icount --features "$features"
+  timeout 300 qemu-system-arm -cpu cortex-m4 -machine mps2-an386 -nographic -icount shift=0 \
+    -semihosting-config enable=on,target=native -kernel target/thumbv7em-none-eabihf/release/icount
+done

@@ -14,6 +14,8 @@ use cortex_m::peripheral::{syst::SystClkSource, SYST};
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use projcap::stratified::SplitMix64;
+#[cfg(feature = "auto")]
+use projcap::AutoMap;
 use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
 
 #[panic_handler]
@@ -67,6 +69,12 @@ fn run<T: Scalar>(partial: bool, kind: u8) -> u32 {
                     sum(&ParallelMap::new(c))
                 }
             }
+            #[cfg(feature = "auto")]
+            3 => {
+                if let Ok(c) = Cap::from_angles(a, b) {
+                    sum(&AutoMap::new(c))
+                }
+            }
             _ => {
                 if let Ok(c) = Cap::from_angles(a, b) {
                     sum(&RadialMap::new(c))
@@ -78,6 +86,27 @@ fn run<T: Scalar>(partial: bool, kind: u8) -> u32 {
     total
 }
 
+/// `AutoMap` against the cone, in a build of its own (feature `auto`): a
+/// third call site in the same binary moves the inlining of the other two
+/// maps, and so their counts.
+#[cfg(feature = "auto")]
+fn report<T: Scalar>(name: &str) {
+    for partial in [false, true] {
+        let cone = run::<T>(partial, 0).max(1);
+        let auto = run::<T>(partial, 3);
+        hprintln!(
+            "icount {} {}: cone 1, auto {}.{:02} (ticks {} {})",
+            name,
+            if partial { "partial" } else { "mixed" },
+            auto / cone,
+            (auto % cone) * 100 / cone,
+            cone,
+            auto
+        );
+    }
+}
+
+#[cfg(not(feature = "auto"))]
 fn report<T: Scalar>(name: &str) {
     for partial in [false, true] {
         let cone = run::<T>(partial, 0).max(1);
