@@ -3,7 +3,9 @@
  *
  * Sampling spherical and distant lights in proportion to projected solid
  * angle (Urena & Georgiev, EGSR 2018): caps from angles, from a sphere and
- * from a distant light, the parallel and radial maps and the cone sampler,
+ * from a distant light, the parallel and radial maps, the map chosen per cap
+ * between them for speed (auto: the radial map, the parallel map on lunes;
+ * the one to reach for) and the cone sampler,
  * in float (suffix _f) and double (suffix _d). Directions are in the local
  * frame of the cap (z = the surface normal); projcap_frame_to_world_* maps
  * them to world space.
@@ -42,6 +44,7 @@ typedef struct { projcap_vec3f x, y, z; } projcap_frame_f;
 typedef struct { uint64_t opaque[24]; } projcap_cap_f;
 typedef struct { uint64_t opaque[32]; } projcap_parallel_f;
 typedef struct { uint64_t opaque[64]; } projcap_radial_f;
+typedef struct { uint64_t opaque[64]; } projcap_auto_f;
 typedef struct { uint64_t opaque[4]; } projcap_cone_f;
 
 int32_t projcap_cap_from_angles_f(float alpha, float beta, projcap_cap_f *out);
@@ -54,7 +57,7 @@ int32_t projcap_parallel_new_f(const projcap_cap_f *cap, projcap_parallel_f *out
 int32_t projcap_parallel_sample_f(const projcap_parallel_f *map, float s, float t, projcap_vec3f *out);
 /* n points (s, t) = (st[2i], st[2i + 1]) into out[0..n], each bit for bit the _sample
  * function's; PROJCAP_NOTHING (nothing written) for a hidden cap. The radial map computes a
- * fully visible cap's points 16 at a time. */
+ * fully visible cap's points 16 at a time, the parallel map a lune's searches side by side. */
 int32_t projcap_parallel_sample_batch_f(const projcap_parallel_f *map, const float *st, size_t n, projcap_vec3f *out);
 float projcap_parallel_pdf_f(const projcap_parallel_f *map, projcap_vec3f direction);
 float projcap_parallel_weight_f(const projcap_parallel_f *map, projcap_vec3f direction);
@@ -72,6 +75,14 @@ float projcap_radial_pdf_f(const projcap_radial_f *map, projcap_vec3f direction)
 float projcap_radial_weight_f(const projcap_radial_f *map, projcap_vec3f direction);
 int32_t projcap_radial_invert_f(const projcap_radial_f *map, projcap_vec3f direction, float out_st[2]);
 
+/* The radial map or, on a lune, the parallel map: the cheaper exact map for the cap's case. */
+int32_t projcap_auto_new_f(const projcap_cap_f *cap, projcap_auto_f *out);
+int32_t projcap_auto_sample_f(const projcap_auto_f *map, float s, float t, projcap_vec3f *out);
+int32_t projcap_auto_sample_batch_f(const projcap_auto_f *map, const float *st, size_t n, projcap_vec3f *out);
+float projcap_auto_pdf_f(const projcap_auto_f *map, projcap_vec3f direction);
+float projcap_auto_weight_f(const projcap_auto_f *map, projcap_vec3f direction);
+int32_t projcap_auto_invert_f(const projcap_auto_f *map, projcap_vec3f direction, float out_st[2]);
+
 int32_t projcap_cone_new_f(const projcap_cap_f *cap, projcap_cone_f *out);
 int32_t projcap_cone_sample_f(const projcap_cone_f *map, float s, float t, projcap_vec3f *out);
 int32_t projcap_cone_sample_batch_f(const projcap_cone_f *map, const float *st, size_t n, projcap_vec3f *out);
@@ -86,6 +97,7 @@ typedef struct { projcap_vec3d x, y, z; } projcap_frame_d;
 typedef struct { uint64_t opaque[48]; } projcap_cap_d;
 typedef struct { uint64_t opaque[64]; } projcap_parallel_d;
 typedef struct { uint64_t opaque[128]; } projcap_radial_d;
+typedef struct { uint64_t opaque[128]; } projcap_auto_d;
 typedef struct { uint64_t opaque[8]; } projcap_cone_d;
 
 int32_t projcap_cap_from_angles_d(double alpha, double beta, projcap_cap_d *out);
@@ -112,6 +124,14 @@ int32_t projcap_radial_sample_batch_d(const projcap_radial_d *map, const double 
 double projcap_radial_pdf_d(const projcap_radial_d *map, projcap_vec3d direction);
 double projcap_radial_weight_d(const projcap_radial_d *map, projcap_vec3d direction);
 int32_t projcap_radial_invert_d(const projcap_radial_d *map, projcap_vec3d direction, double out_st[2]);
+
+/* The radial map or, on a lune, the parallel map: the cheaper exact map for the cap's case. */
+int32_t projcap_auto_new_d(const projcap_cap_d *cap, projcap_auto_d *out);
+int32_t projcap_auto_sample_d(const projcap_auto_d *map, double s, double t, projcap_vec3d *out);
+int32_t projcap_auto_sample_batch_d(const projcap_auto_d *map, const double *st, size_t n, projcap_vec3d *out);
+double projcap_auto_pdf_d(const projcap_auto_d *map, projcap_vec3d direction);
+double projcap_auto_weight_d(const projcap_auto_d *map, projcap_vec3d direction);
+int32_t projcap_auto_invert_d(const projcap_auto_d *map, projcap_vec3d direction, double out_st[2]);
 
 int32_t projcap_cone_new_d(const projcap_cap_d *cap, projcap_cone_d *out);
 int32_t projcap_cone_sample_d(const projcap_cone_d *map, double s, double t, projcap_vec3d *out);

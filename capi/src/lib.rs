@@ -1,5 +1,6 @@
 //! The C ABI of projcap: caps from angles, spheres and distant lights, and
-//! the parallel map, the radial map and the cone sampler (construction,
+//! the parallel map, the radial map, `AutoMap` (the map chosen per cap)
+//! and the cone sampler (construction,
 //! sample, a batch of samples, pdf, weight and invert), in `f32` (suffix
 //! `_f`) and `f64` (`_d`).
 //! The header is `include/projcap.h`; `tests/header.rs` checks it against
@@ -21,7 +22,7 @@
 #![allow(non_camel_case_types)]
 
 use core::mem::{align_of, size_of};
-use projcap::{Cap, CapError, ConeSampler, Frame, ParallelMap, RadialMap, Sampler, Vec3};
+use projcap::{AutoMap, Cap, CapError, ConeSampler, Frame, ParallelMap, RadialMap, Sampler, Vec3};
 
 /// Success.
 pub const PROJCAP_OK: i32 = 0;
@@ -118,13 +119,14 @@ macro_rules! precision {
     (
         $t:ty, $vec3:ident, $frame:ident, $cap:ident [$cap_words:expr],
         $parallel:ident [$par_words:expr], $radial:ident [$rad_words:expr],
-        $cone:ident [$cone_words:expr],
+        $auto:ident [$auto_words:expr], $cone:ident [$cone_words:expr],
         from_angles: $from_angles:ident, from_sphere: $from_sphere:ident,
         from_distant: $from_distant:ident, area: $area:ident, to_world: $to_world:ident,
         parallel: ($pn:ident, $ps:ident, $pb:ident, $pp:ident, $pw:ident, $pi:ident),
         radial: ($rn:ident, $rs:ident, $rb:ident, $rp:ident, $rw:ident, $ri:ident),
         radial_single: $rns:ident,
         radial_many: $rnm:ident,
+        auto: ($an:ident, $as:ident, $ab:ident, $ap:ident, $aw:ident, $ai:ident),
         cone: ($cn:ident, $cs:ident, $cb:ident, $cp:ident, $cw:ident, $ci:ident)
     ) => {
         /// A direction or point (x, y, z).
@@ -167,6 +169,14 @@ macro_rules! precision {
             pub opaque: [u64; $rad_words],
         }
 
+        /// Opaque storage of an `AutoMap` (the map chosen per cap, §19 of
+        /// docs/math.md).
+        #[repr(C)]
+        #[derive(Clone, Copy)]
+        pub struct $auto {
+            pub opaque: [u64; $auto_words],
+        }
+
         /// Opaque storage of a cone sampler.
         #[repr(C)]
         #[derive(Clone, Copy)]
@@ -177,6 +187,7 @@ macro_rules! precision {
         const _: () = assert!(fits::<Cap<$t>, $cap>());
         const _: () = assert!(fits::<ParallelMap<$t>, $parallel>());
         const _: () = assert!(fits::<RadialMap<$t>, $radial>());
+        const _: () = assert!(fits::<AutoMap<$t>, $auto>());
         const _: () = assert!(fits::<ConeSampler<$t>, $cone>());
 
         impl From<$vec3> for Vec3<$t> {
@@ -282,6 +293,8 @@ macro_rules! precision {
             $pn, $ps, $pb, $pp, $pw, $pi);
         precision!(@sampler $t, $vec3, $cap, $radial, RadialMap, RadialMap::new,
             $rn, $rs, $rb, $rp, $rw, $ri);
+        precision!(@sampler $t, $vec3, $cap, $auto, AutoMap, AutoMap::new,
+            $an, $as, $ab, $ap, $aw, $ai);
         precision!(@sampler $t, $vec3, $cap, $cone, ConeSampler, ConeSampler::new,
             $cn, $cs, $cb, $cp, $cw, $ci);
 
@@ -355,8 +368,9 @@ macro_rules! precision {
 
         /// The directions (local frame) of `n` points of the unit square,
         /// (s, t) = (`st[2i]`, `st[2i + 1]`), into `out[0..n]`: each bit
-        /// for bit the `_sample` function's (`Sampler::sample_batch`; the
-        /// radial map computes a fully visible cap's points 16 at a time).
+        /// for bit the `_sample` function's (`Sampler::sample_batch`: the
+        /// radial map computes a fully visible cap's points 16 at a time, the
+        /// parallel map a lune's searches side by side).
         /// `PROJCAP_NOTHING` for a hidden cap, with nothing written; `st`
         /// and `out` may be null when `n` is 0.
         ///
@@ -449,7 +463,8 @@ macro_rules! precision {
 
 precision!(
     f32, projcap_vec3f, projcap_frame_f, projcap_cap_f[24],
-    projcap_parallel_f[32], projcap_radial_f[64], projcap_cone_f[4],
+    projcap_parallel_f[32], projcap_radial_f[64], projcap_auto_f[64],
+    projcap_cone_f[4],
     from_angles: projcap_cap_from_angles_f, from_sphere: projcap_cap_from_sphere_f,
     from_distant: projcap_cap_from_distant_f, area: projcap_cap_projected_solid_angle_f,
     to_world: projcap_frame_to_world_f,
@@ -459,13 +474,16 @@ precision!(
         projcap_radial_weight_f, projcap_radial_invert_f),
     radial_single: projcap_radial_new_single_f,
     radial_many: projcap_radial_new_many_f,
+    auto: (projcap_auto_new_f, projcap_auto_sample_f, projcap_auto_sample_batch_f, projcap_auto_pdf_f,
+        projcap_auto_weight_f, projcap_auto_invert_f),
     cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f, projcap_cone_pdf_f,
         projcap_cone_weight_f, projcap_cone_invert_f)
 );
 
 precision!(
     f64, projcap_vec3d, projcap_frame_d, projcap_cap_d[48],
-    projcap_parallel_d[64], projcap_radial_d[128], projcap_cone_d[8],
+    projcap_parallel_d[64], projcap_radial_d[128], projcap_auto_d[128],
+    projcap_cone_d[8],
     from_angles: projcap_cap_from_angles_d, from_sphere: projcap_cap_from_sphere_d,
     from_distant: projcap_cap_from_distant_d, area: projcap_cap_projected_solid_angle_d,
     to_world: projcap_frame_to_world_d,
@@ -475,6 +493,8 @@ precision!(
         projcap_radial_weight_d, projcap_radial_invert_d),
     radial_single: projcap_radial_new_single_d,
     radial_many: projcap_radial_new_many_d,
+    auto: (projcap_auto_new_d, projcap_auto_sample_d, projcap_auto_sample_batch_d, projcap_auto_pdf_d,
+        projcap_auto_weight_d, projcap_auto_invert_d),
     cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d, projcap_cone_pdf_d,
         projcap_cone_weight_d, projcap_cone_invert_d)
 );
@@ -514,6 +534,7 @@ mod header {
         projcap_cap_f => "projcap_cap_f", projcap_cap_d => "projcap_cap_d",
         projcap_parallel_f => "projcap_parallel_f", projcap_parallel_d => "projcap_parallel_d",
         projcap_radial_f => "projcap_radial_f", projcap_radial_d => "projcap_radial_d",
+        projcap_auto_f => "projcap_auto_f", projcap_auto_d => "projcap_auto_d",
         projcap_cone_f => "projcap_cone_f", projcap_cone_d => "projcap_cone_d",
     );
     impl<T: CType> CType for *mut T {
@@ -640,6 +661,9 @@ mod header {
             projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_sample_batch_f,
             projcap_radial_pdf_f,
             projcap_radial_weight_f, projcap_radial_invert_f, projcap_radial_f;
+            projcap_auto_new_f, projcap_auto_sample_f, projcap_auto_sample_batch_f,
+            projcap_auto_pdf_f,
+            projcap_auto_weight_f, projcap_auto_invert_f, projcap_auto_f;
             projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f,
             projcap_cone_pdf_f,
             projcap_cone_weight_f, projcap_cone_invert_f, projcap_cone_f);
@@ -654,11 +678,14 @@ mod header {
             projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_sample_batch_d,
             projcap_radial_pdf_d,
             projcap_radial_weight_d, projcap_radial_invert_d, projcap_radial_d;
+            projcap_auto_new_d, projcap_auto_sample_d, projcap_auto_sample_batch_d,
+            projcap_auto_pdf_d,
+            projcap_auto_weight_d, projcap_auto_invert_d, projcap_auto_d;
             projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d,
             projcap_cone_pdf_d,
             projcap_cone_weight_d, projcap_cone_invert_d, projcap_cone_d);
         let header = header_prototypes();
-        assert_eq!(rust.len(), 50);
+        assert_eq!(rust.len(), 62);
         let missing: Vec<_> = rust.difference(&header).collect();
         let extra: Vec<_> = header.difference(&rust).collect();
         assert!(
@@ -687,10 +714,12 @@ mod header {
             projcap_cap_f,
             projcap_parallel_f,
             projcap_radial_f,
+            projcap_auto_f,
             projcap_cone_f,
             projcap_cap_d,
             projcap_parallel_d,
             projcap_radial_d,
+            projcap_auto_d,
             projcap_cone_d
         );
         assert!(HEADER.contains("typedef struct { float x, y, z; } projcap_vec3f;"));

@@ -48,7 +48,8 @@ static int rows = 0, f64_skipped = 0;
 static double worst_f = 0, worst_d = 0, worst_st_f = 0, worst_st_d = 0;
 
 /* radial: 0 the parallel map, 1 the radial map (_new), 2 the radial map set
- * up for one sample (_new_single), 3 for many samples (_new_many). */
+ * up for one sample (_new_single), 3 for many samples (_new_many), 4 the
+ * auto map (on the rows of the map it chooses for the cap). */
 static void sample_row(int radial, double alpha, double beta, double s, double t,
                        double x, double y, double z) {
     /* f64: the table's inputs are f32 values, and f32's rounded pi/2 is
@@ -64,7 +65,17 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     projcap_vec3d d;
     double st_d[2];
     int r;
-    if (radial) {
+    if (radial == 4) {
+        projcap_auto_d m;
+        CHECK(projcap_auto_new_d(&cap_d, &m) == PROJCAP_OK, "auto_new_d");
+        r = projcap_auto_sample_d(&m, s, t, &d);
+        CHECK(r == PROJCAP_OK, "auto_sample_d %d", r);
+        CHECK(projcap_auto_invert_d(&m, d, st_d) == PROJCAP_OK, "auto_invert_d");
+        double f = projcap_cap_projected_solid_angle_d(&cap_d);
+        double pdf = projcap_auto_pdf_d(&m, d);
+        CHECK(fabs(pdf * f / d.z - 1.0) < 1e-9 || d.z < 1e-300, "auto pdf_d %g", pdf);
+        CHECK(projcap_auto_weight_d(&m, d) == f, "auto weight_d");
+    } else if (radial) {
         projcap_radial_d m;
         CHECK((radial == 3   ? projcap_radial_new_many_d(&cap_d, &m)
                : radial == 2 ? projcap_radial_new_single_d(&cap_d, &m)
@@ -87,7 +98,7 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     double e = dist(d.x, d.y, d.z, x, y, z);
     if (e > worst_d) worst_d = e;
     CHECK(e <= TOL_DIR_D, "f64 %s alpha=%.17g beta=%.17g s=%g t=%g: off by %g",
-          radial ? "radial" : "parallel", alpha, beta, s, t, e);
+          radial == 4 ? "auto" : radial ? "radial" : "parallel", alpha, beta, s, t, e);
     double est = fmax(fabs(st_d[0] - s), fabs(st_d[1] - t));
     if (est > worst_st_d) worst_st_d = est;
 single:;
@@ -96,7 +107,12 @@ single:;
     CHECK(projcap_cap_from_angles_f((float)alpha, (float)beta, &cap_f) == PROJCAP_OK, "cap_f");
     projcap_vec3f v;
     float st_f[2];
-    if (radial) {
+    if (radial == 4) {
+        projcap_auto_f m;
+        CHECK(projcap_auto_new_f(&cap_f, &m) == PROJCAP_OK, "auto_new_f");
+        CHECK(projcap_auto_sample_f(&m, (float)s, (float)t, &v) == PROJCAP_OK, "auto_sample_f");
+        CHECK(projcap_auto_invert_f(&m, v, st_f) == PROJCAP_OK, "auto_invert_f");
+    } else if (radial) {
         projcap_radial_f m;
         CHECK((radial == 3   ? projcap_radial_new_many_f(&cap_f, &m)
                : radial == 2 ? projcap_radial_new_single_f(&cap_f, &m)
@@ -112,7 +128,7 @@ single:;
     e = dist(v.x, v.y, v.z, x, y, z);
     if (e > worst_f) worst_f = e;
     CHECK(e <= TOL_DIR_F, "f32 %s alpha=%.9g beta=%.9g s=%g t=%g: off by %g",
-          radial ? "radial" : "parallel", alpha, beta, s, t, e);
+          radial == 4 ? "auto" : radial ? "radial" : "parallel", alpha, beta, s, t, e);
     double est_f = fmax(fabs(st_f[0] - (float)s), fabs(st_f[1] - (float)t));
     if (est_f > worst_st_f) worst_st_f = est_f;
     if (radial < 2) rows++;
@@ -162,7 +178,8 @@ static void error_codes(void) {
 
 /* The batch functions against the single-sample ones, bit for bit, for
  * every sampler and precision on a fully visible cap (the radial map's
- * batches of 16, and a tail), an ellipse + lune and a lune; their error
+ * batches of 16, and a tail), an ellipse + lune, a lune and a thin lune
+ * (the parallel map's batches of 16); their error
  * codes; a hidden cap writes nothing. */
 #define BATCH_CASE(T, V, MAP, NEW, SAMPLE, BATCHFN, CAP)                          \
     do {                                                                       \
@@ -190,17 +207,19 @@ static void batches(void) {
         st_d[i] = (double)(x >> 11) / 9007199254740992.0;
         st_f[i] = (float)st_d[i];
     }
-    const double angles[3][2] = {{0.3, 1.0}, {0.3, 0.1}, {0.3, -0.1}};
-    for (int k = 0; k < 3; k++) {
+    const double angles[4][2] = {{0.3, 1.0}, {0.3, 0.1}, {0.3, -0.1}, {0.3, -0.2999}};
+    for (int k = 0; k < 4; k++) {
         projcap_cap_f cf;
         projcap_cap_d cd;
         CHECK(projcap_cap_from_angles_f((float)angles[k][0], (float)angles[k][1], &cf) == PROJCAP_OK, "batch cap_f");
         CHECK(projcap_cap_from_angles_d(angles[k][0], angles[k][1], &cd) == PROJCAP_OK, "batch cap_d");
         BATCH_CASE(f, projcap_vec3f, projcap_parallel_f, projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_sample_batch_f, cf);
         BATCH_CASE(f, projcap_vec3f, projcap_radial_f, projcap_radial_new_f, projcap_radial_sample_f, projcap_radial_sample_batch_f, cf);
+        BATCH_CASE(f, projcap_vec3f, projcap_auto_f, projcap_auto_new_f, projcap_auto_sample_f, projcap_auto_sample_batch_f, cf);
         BATCH_CASE(f, projcap_vec3f, projcap_cone_f, projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f, cf);
         BATCH_CASE(d, projcap_vec3d, projcap_parallel_d, projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_sample_batch_d, cd);
         BATCH_CASE(d, projcap_vec3d, projcap_radial_d, projcap_radial_new_d, projcap_radial_sample_d, projcap_radial_sample_batch_d, cd);
+        BATCH_CASE(d, projcap_vec3d, projcap_auto_d, projcap_auto_new_d, projcap_auto_sample_d, projcap_auto_sample_batch_d, cd);
         BATCH_CASE(d, projcap_vec3d, projcap_cone_d, projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d, cd);
     }
     /* A hidden cap: nothing to sample, nothing written. */
@@ -211,6 +230,10 @@ static void batches(void) {
     projcap_vec3f marker[2] = {{9, 9, 9}, {9, 9, 9}};
     CHECK(projcap_radial_sample_batch_f(&rm, st_f, 2, marker) == PROJCAP_NOTHING, "batch hidden");
     CHECK(marker[0].x == 9 && marker[1].z == 9, "batch hidden wrote");
+    projcap_auto_f am;
+    CHECK(projcap_auto_new_f(&hidden, &am) == PROJCAP_OK, "batch hidden auto map");
+    CHECK(projcap_auto_sample_batch_f(&am, st_f, 2, marker) == PROJCAP_NOTHING, "batch hidden auto");
+    CHECK(marker[0].x == 9 && marker[1].z == 9, "batch hidden auto wrote");
 }
 
 int main(int argc, char **argv) {
@@ -239,6 +262,9 @@ int main(int argc, char **argv) {
             sample_row(2, a, b, s, t, x, y, z);
             sample_row(3, a, b, s, t, x, y, z);
         }
+        /* The auto map on the rows of the map it chooses (a lune: the
+         * parallel map; else the radial map). */
+        if (radial == (b >= 0.0)) sample_row(4, a, b, s, t, x, y, z);
     }
     fclose(f);
     error_codes();
