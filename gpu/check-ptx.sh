@@ -25,7 +25,7 @@ import re, sys
 # Local memory per thread (the largest stack frame of a function: the
 # set-up's arrays, the 12-node batch and the tip chart's knots), bytes.
 LOCAL_BOUND = {"f32": 1024, "f64": 2048}
-ENTRIES = {"f32": ["projcap_parallel_f32", "projcap_radial_f32", "projcap_radial_single_f32"], "f64": ["projcap_parallel_f64"]}
+ENTRIES = {"f32": ["projcap_parallel_f32", "projcap_radial_f32", "projcap_radial_single_f32", "projcap_auto_f32"], "f64": ["projcap_parallel_f64"]}
 bad = 0
 for prec in ("f32", "f64"):
     text = open(f"target/ptx/projcap_{prec}.ptx").read()

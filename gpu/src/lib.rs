@@ -15,9 +15,9 @@
 #![feature(abi_ptx, stdarch_nvptx)]
 
 use core::arch::nvptx;
-use projcap::{Cap, ParallelMap, Sampler, Scalar};
 #[cfg(feature = "f32")]
-use projcap::{FastF32, RadialMap};
+use projcap::{AutoMap, FastF32, RadialMap};
+use projcap::{Cap, ParallelMap, Sampler, Scalar};
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
@@ -53,15 +53,44 @@ unsafe fn sample_cap<T: Scalar, M: Sampler<T>>(
     make: impl Fn(Cap<T>) -> M,
 ) {
     // SAFETY: this function's contract.
+    let Some((i, cap)) = (unsafe { cap_of(caps, n_caps) }) else {
+        return;
+    };
+    // SAFETY: this function's contract.
+    unsafe { write_samples(i, n, dirs, pdfs, cap.map(make).as_ref()) }
+}
+
+/// This thread's cap index and its cap (`Err` out of the domain); `None`
+/// past the last cap.
+///
+/// # Safety
+/// The buffers have the sizes the module documentation states.
+#[inline(always)]
+unsafe fn cap_of<T: Scalar>(caps: *const T, n_caps: u32) -> Option<(usize, Option<Cap<T>>)> {
+    // SAFETY: this function's contract.
     let i = unsafe { thread_index() };
     if i >= n_caps as usize {
-        return;
+        return None;
     }
-    let n = n as usize;
-    let per = n * n;
     // SAFETY: i < n_caps, and `caps` holds 2 n_caps values.
     let (alpha, beta) = unsafe { (*caps.add(2 * i), *caps.add(2 * i + 1)) };
-    let map = Cap::from_angles(alpha, beta).ok().map(make);
+    Some((i, Cap::from_angles(alpha, beta).ok()))
+}
+
+/// Cap `i`'s n² samples by `map` (zeros for `None`) into the buffers.
+///
+/// # Safety
+/// The buffers have the sizes the module documentation states.
+#[inline(always)]
+unsafe fn write_samples<T: Scalar, M: Sampler<T>>(
+    i: usize,
+    n: u32,
+    dirs: *mut T,
+    pdfs: *mut T,
+    map: Option<&M>,
+) {
+    let n = n as usize;
+    let per = n * n;
     // The cell centres, counted in T (no integer-to-f64 conversion).
     let mut n_t = T::ZERO;
     for _ in 0..n {
@@ -76,7 +105,7 @@ unsafe fn sample_cap<T: Scalar, M: Sampler<T>>(
             col = T::HALF;
             row = row + T::ONE;
         }
-        let (d, p) = match map.as_ref().and_then(|m| m.sample([s, t]).map(|x| (m, x))) {
+        let (d, p) = match map.and_then(|m| m.sample([s, t]).map(|x| (m, x))) {
             Some((m, x)) => (x.direction, m.pdf(x.direction)),
             None => (projcap::Vec3::new(T::ZERO, T::ZERO, T::ZERO), T::ZERO),
         };
@@ -89,6 +118,24 @@ unsafe fn sample_cap<T: Scalar, M: Sampler<T>>(
             *pdfs.add(at) = p;
         }
     }
+}
+
+/// [`write_samples`] as a function of its own (its frame apart from the
+/// caller's).
+///
+/// # Safety
+/// The buffers have the sizes the module documentation states.
+#[cfg(feature = "f32")]
+#[inline(never)]
+unsafe fn write_samples_apart<M: Sampler<FastF32>>(
+    i: usize,
+    n: u32,
+    dirs: *mut FastF32,
+    pdfs: *mut FastF32,
+    map: Option<&M>,
+) {
+    // SAFETY: forwarded contract.
+    unsafe { write_samples(i, n, dirs, pdfs, map) }
 }
 
 /// The parallel map in f32 (`FastF32`): see the module documentation.
@@ -143,6 +190,38 @@ pub unsafe extern "ptx-kernel" fn projcap_radial_single_f32(
 ) {
     // SAFETY: forwarded contract.
     unsafe { sample_cap(caps, n_caps, n, dirs, pdfs, RadialMap::for_single_sample) }
+}
+
+/// `AutoMap` in f32 (`FastF32`): the radial map, the parallel map on
+/// lunes, chosen per cap (§19 of docs/math.md); see the module
+/// documentation. A kernel of its own, like the one-sample set-up's.
+#[cfg(feature = "f32")]
+///
+/// # Safety
+/// The buffers have the sizes the module documentation states.
+#[no_mangle]
+pub unsafe extern "ptx-kernel" fn projcap_auto_f32(
+    caps: *const FastF32,
+    n_caps: u32,
+    n: u32,
+    dirs: *mut FastF32,
+    pdfs: *mut FastF32,
+) {
+    // Each map's loop a function of its own: one loop over the enum took
+    // the frame to 1 304 bytes, and both loops inlined to 1 152, past the
+    // bound of `check-ptx.sh`.
+    // SAFETY: forwarded contract.
+    let Some((i, cap)) = (unsafe { cap_of(caps, n_caps) }) else {
+        return;
+    };
+    // SAFETY: forwarded contract.
+    unsafe {
+        match cap.map(AutoMap::new) {
+            Some(AutoMap::Parallel(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
+            Some(AutoMap::Radial(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
+            None => write_samples::<FastF32, RadialMap<FastF32>>(i, n, dirs, pdfs, None),
+        }
+    }
 }
 
 /// The parallel map in f64: see the module documentation.
