@@ -12,7 +12,7 @@ text() {
 printf '| linked | opt-level "s" | opt-level "3" |\n|---|---|---|\n'
 base_s=$(text s ""); base_3=$(text 3 "")
 printf '| baseline (runtime only) | %s | %s |\n' "$base_s" "$base_3"
-for f in cone parallel radial "cone,parallel,radial"; do
+for f in cone parallel radial auto "cone,parallel,radial"; do
   s=$(text s "$f"); t=$(text 3 "$f")
   printf '| + %s | +%s | +%s |\n' "$f" $((s - base_s)) $((t - base_3))
 done

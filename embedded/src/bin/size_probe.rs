@@ -36,7 +36,7 @@ fn main() -> ! {
             acc += x.direction.z;
         }
     }
-    #[cfg(any(feature = "parallel", feature = "radial"))]
+    #[cfg(any(feature = "parallel", feature = "radial", feature = "auto"))]
     {
         use projcap::{Cap, Sampler};
         if let Ok(cap) = Cap::<f32>::from_angles(a, b) {
@@ -46,6 +46,10 @@ fn main() -> ! {
             }
             #[cfg(feature = "radial")]
             if let Some(x) = projcap::RadialMap::new(cap).sample([s, t]) {
+                acc += x.direction.z;
+            }
+            #[cfg(feature = "auto")]
+            if let Some(x) = projcap::AutoMap::new(cap).sample([s, t]) {
                 acc += x.direction.z;
             }
         }
