@@ -9,7 +9,7 @@
 //! run; these give per-case figures with confidence intervals.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
+use projcap::{AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
 
 const CAPS: usize = 256;
 const SAMPLES_PER_CAP: usize = 16;
@@ -127,6 +127,9 @@ fn bench_precision<T: Scalar>(c: &mut Criterion, precision: &str) {
         });
         bench_sampler(c, "radial", precision, case, |a: T, b: T| {
             RadialMap::new(Cap::from_angles(a, b).expect("valid cap"))
+        });
+        bench_sampler(c, "auto", precision, case, |a: T, b: T| {
+            AutoMap::new(Cap::from_angles(a, b).expect("valid cap"))
         });
     }
 }
