@@ -1279,3 +1279,68 @@ fn sample_batch_is_sample_bit_for_bit() {
     check::<f32>();
     check::<f64>();
 }
+
+/// `AutoMap` is the map §19 gives the cap's case, read from the angles (a
+/// lune, −α < β < 0: the parallel map; else the radial map): the same
+/// samples, inverses and root-finder settings bit for bit, and its weight
+/// and densities those of §2 for the cap's F (F, 1/F, cos θ / F).
+#[test]
+fn auto_map_is_the_map_its_case_asks_for() {
+    fn check<T: Scalar>() {
+        let mut rng = Rng(20);
+        let budget0 = RootOptions {
+            max_iterations: 0,
+            tolerance_ulps: 4,
+        };
+        let mut seen = [0usize; 2];
+        for i in 0..200 {
+            let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
+            let b = match i % 5 {
+                0 => a + (HALF_PI - a) * rng.uniform(),
+                1 => a * rng.uniform(),
+                2 => -a * rng.uniform(),
+                3 => -a * (1.0 - 1e-3 * rng.uniform()),
+                _ => -a - 0.1 * rng.uniform(),
+            };
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b.max(-HALF_PI))).unwrap();
+            let f = cap.projected_solid_angle();
+            let lune = b < 0.0 && f > T::ZERO;
+            let auto = AutoMap::new(cap);
+            assert_eq!(matches!(auto, AutoMap::Parallel(_)), lune, "α={a} β={b}");
+            seen[usize::from(lune)] += 1;
+            assert_eq!(auto.cap(), &cap);
+            let chosen: Box<dyn Sampler<T>> = if lune {
+                Box::new(ParallelMap::new(cap))
+            } else {
+                Box::new(RadialMap::new(cap))
+            };
+            let chosen0: Box<dyn Sampler<T>> = if lune {
+                Box::new(ParallelMap::new(cap).with_root_options(budget0))
+            } else {
+                Box::new(RadialMap::new(cap).with_root_options(budget0))
+            };
+            let auto0 = auto.with_root_options(budget0);
+            for _ in 0..4 {
+                let u = [T::from_f64(rng.uniform()), T::from_f64(rng.uniform())];
+                assert_eq!(auto.sample(u), chosen.sample(u), "α={a} β={b}");
+                assert_eq!(auto0.sample(u), chosen0.sample(u), "α={a} β={b}, budget 0");
+                let Some(s) = auto.sample(u) else {
+                    assert!(!(f > T::ZERO), "α={a} β={b}: None for F = {f:?}");
+                    continue;
+                };
+                let d = s.direction;
+                assert_eq!(auto.invert(d), chosen.invert(d));
+                assert_eq!(auto.weight(d), f);
+                let eps = T::EPSILON.to_f64();
+                let (pdf, ppdf) = (auto.pdf(d).to_f64(), auto.projected_pdf(d).to_f64());
+                let f = f.to_f64();
+                let z = d.z.to_f64().max(0.0);
+                assert!((ppdf * f - 1.0).abs() <= 4.0 * eps, "projected pdf {ppdf} F {f}");
+                assert!((pdf * f - z).abs() <= 8.0 * eps * z.max(f64::MIN_POSITIVE), "pdf {pdf}");
+            }
+        }
+        assert!(seen[0] > 50 && seen[1] > 50, "{seen:?}");
+    }
+    check::<f32>();
+    check::<f64>();
+}

@@ -22,7 +22,7 @@ pub const RAY_COSTS_NS: [f64; 4] = [0.0, 100.0, 300.0, 1000.0];
 pub const ANSWER_RAY_COST_NS: f64 = 300.0;
 /// Equal time means the time the cone takes at this many spp.
 const BUDGET_SPP: usize = 64;
-const KINDS: [MapKind; 3] = [MapKind::Cone, MapKind::Parallel, MapKind::Radial];
+const KINDS: [MapKind; 4] = [MapKind::Cone, MapKind::Parallel, MapKind::Radial, MapKind::Auto];
 /// Relative RMSE below this is f32 rounding, not sampling error: no slope.
 const ROUNDING_LEVEL: f64 = 1e-5;
 
@@ -482,7 +482,7 @@ pub fn run(out: &Path, config: &Config, mut tick: impl FnMut()) -> Result<Output
                         "ray_cost_ns": c, "budget_seconds": budget, "rmse": rmse}));
                 }
             }
-            for kind in [MapKind::Parallel, MapKind::Radial] {
+            for kind in [MapKind::Parallel, MapKind::Radial, MapKind::Auto] {
                 break_even.push(json!({"scene": scene.name, "sampler": sampler_name(kind), "class": class.name(),
                     "ray_cost_ns": study.break_even(scene.name, kind, class, &spps)}));
             }
@@ -594,13 +594,15 @@ pub fn run(out: &Path, config: &Config, mut tick: impl FnMut()) -> Result<Output
         *KINDS
             .iter()
             .min_by(|&&a, &&b| score(a).total_cmp(&score(b)))
-            .expect("three samplers")
+            .expect("four samplers")
     };
     let what = |k: MapKind| {
         if k == MapKind::Cone {
             "cone sampler"
         } else if k == MapKind::Parallel {
             "parallel map"
+        } else if k == MapKind::Auto {
+            "auto map (AutoMap: the radial map, the parallel map on lunes)"
         } else {
             "radial map"
         }
@@ -833,7 +835,7 @@ pub fn run(out: &Path, config: &Config, mut tick: impl FnMut()) -> Result<Output
             }
         }
         html.push_str("</table><table><tr><th>break-even ray cost against the cone</th><th>unoccluded</th><th>penumbra</th><th>all</th></tr>");
-        for kind in [MapKind::Parallel, MapKind::Radial] {
+        for kind in [MapKind::Parallel, MapKind::Radial, MapKind::Auto] {
             let _ = write!(html, "<tr><td>{}</td>", sampler_name(kind));
             for class in Class::EACH {
                 let b = break_even.iter().find(|b| {
