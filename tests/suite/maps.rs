@@ -1325,7 +1325,7 @@ fn auto_map_is_the_map_its_case_asks_for() {
                 assert_eq!(auto.sample(u), chosen.sample(u), "α={a} β={b}");
                 assert_eq!(auto0.sample(u), chosen0.sample(u), "α={a} β={b}, budget 0");
                 let Some(s) = auto.sample(u) else {
-                    assert!(!(f > T::ZERO), "α={a} β={b}: None for F = {f:?}");
+                    assert_eq!(f, T::ZERO, "α={a} β={b}: None for a visible cap");
                     continue;
                 };
                 let d = s.direction;
@@ -1335,8 +1335,14 @@ fn auto_map_is_the_map_its_case_asks_for() {
                 let (pdf, ppdf) = (auto.pdf(d).to_f64(), auto.projected_pdf(d).to_f64());
                 let f = f.to_f64();
                 let z = d.z.to_f64().max(0.0);
-                assert!((ppdf * f - 1.0).abs() <= 4.0 * eps, "projected pdf {ppdf} F {f}");
-                assert!((pdf * f - z).abs() <= 8.0 * eps * z.max(f64::MIN_POSITIVE), "pdf {pdf}");
+                assert!(
+                    (ppdf * f - 1.0).abs() <= 4.0 * eps,
+                    "projected pdf {ppdf} F {f}"
+                );
+                assert!(
+                    (pdf * f - z).abs() <= 8.0 * eps * z.max(f64::MIN_POSITIVE),
+                    "pdf {pdf}"
+                );
             }
         }
         assert!(seen[0] > 50 && seen[1] > 50, "{seen:?}");

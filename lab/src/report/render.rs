@@ -923,7 +923,12 @@ mod tests {
                 which.len()
             );
             assert!(!view.class(Class::Penumbra).is_empty());
-            for kind in [MapKind::Parallel, MapKind::Radial, MapKind::Auto, MapKind::Cone] {
+            for kind in [
+                MapKind::Parallel,
+                MapKind::Radial,
+                MapKind::Auto,
+                MapKind::Cone,
+            ] {
                 let shades = render(
                     &scene,
                     &view,

@@ -22,7 +22,12 @@ pub const RAY_COSTS_NS: [f64; 4] = [0.0, 100.0, 300.0, 1000.0];
 pub const ANSWER_RAY_COST_NS: f64 = 300.0;
 /// Equal time means the time the cone takes at this many spp.
 const BUDGET_SPP: usize = 64;
-const KINDS: [MapKind; 4] = [MapKind::Cone, MapKind::Parallel, MapKind::Radial, MapKind::Auto];
+const KINDS: [MapKind; 4] = [
+    MapKind::Cone,
+    MapKind::Parallel,
+    MapKind::Radial,
+    MapKind::Auto,
+];
 /// Relative RMSE below this is f32 rounding, not sampling error: no slope.
 const ROUNDING_LEVEL: f64 = 1e-5;
 
