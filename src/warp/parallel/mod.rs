@@ -22,7 +22,7 @@ use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::scalar::F64_IN_HARDWARE;
 use crate::solve::{
     lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
-    solve_monotone_to_floor, Root, RootOptions, Search,
+    solve_monotone_to_floor, Evaluation, Root, RootOptions, Search,
 };
 use crate::special::{asin_minus_x, sin_cos_quadrant_f32, x_plus_sin_root, x_plus_sin_root_guess};
 use crate::warp::{sample_one_by_one, Sample, Sampler};
@@ -345,49 +345,71 @@ impl<T: Scalar> ParallelMap<T> {
             // The lune's end (t = 0 or 1, target = F/2): φ_u, where the
             // area's slope vanishes and a search would only bisect towards
             // it (§6).
-            Plan::Lune { .. } if !(remaining > T::ZERO) => {
-                return Solved {
-                    phi: pu,
-                    sin_cos: Some(self.cap.sin_cos_phi_u()),
-                    iterations: 0,
-                    converged: true,
-                };
-            }
+            Plan::Lune { .. } if !(remaining > T::ZERO) => return self.lune_end(),
             Plan::Lune { model, .. } => (T::ZERO, pu, self.lune_guess(model, g)),
         };
-        // The last evaluation's sin φ and cos φ: the root is within one
-        // (short) step of it, and a rotation by that step gives its sine and
-        // cosine without another evaluation. A thin lune's area is the
-        // cap's (§12): its series takes no sine or cosine, its tangent form
-        // takes its own, and the root's pair is formed once, by the caller
-        // (measured: the tangent form with the rotation instead cost 2 % more
-        // at 16 samples a cap, and moved the Cortex-M4F's code, which never
-        // takes the form, by 1.2 %).
-        let thin_lune = matches!(
-            self.plan,
-            Plan::Lune {
-                area: LuneArea::Thin,
-                ..
-            }
-        );
-        let mut last = (T::ZERO, T::ZERO, T::ONE);
+        let thin_lune = self.thin_lune();
+        let mut last = Self::NO_EVALUATION;
         let root = solve_monotone_to_floor(
             self.options,
-            |phi| {
-                if thin_lune {
-                    return self.cap.lune_area_density_curvature(phi);
-                }
-                // φ ∈ [0, φ_u] ⊂ [0, π/2]: one polynomial pair in f32.
-                let (sp, cp) = sin_cos_quadrant_f32(phi);
-                last = (phi, sp, cp);
-                self.area_and_density_sc(phi, sp, cp)
-            },
+            |phi| self.search_evaluation(phi, thin_lune, &mut last),
             target,
             lo,
             hi,
             guess,
             self.options.floor(half_f),
         );
+        Self::solved(root, thin_lune, last)
+    }
+
+    /// A lune's end (t = 0 or 1, target = F/2): φ_u, where the area's slope
+    /// vanishes and a search would only bisect towards it (§6).
+    #[inline(always)]
+    fn lune_end(&self) -> Solved<T> {
+        Solved {
+            phi: self.cap.phi_u(),
+            sin_cos: Some(self.cap.sin_cos_phi_u()),
+            iterations: 0,
+            converged: true,
+        }
+    }
+
+    /// Whether the searched area is a thin lune's, which the cap evaluates
+    /// (§12).
+    #[inline(always)]
+    fn thin_lune(&self) -> bool {
+        matches!(
+            self.plan,
+            Plan::Lune {
+                area: LuneArea::Thin,
+                ..
+            }
+        )
+    }
+
+    /// One evaluation of the search at φ (§6): the cap's thin lune, or the
+    /// area of §4 from one polynomial pair in f32 (φ ∈ [0, φ_u] ⊂ [0, π/2]),
+    /// whose φ, sin φ and cos φ are kept in `last` for [`Self::solved`].
+    #[inline(always)]
+    fn search_evaluation(&self, phi: T, thin_lune: bool, last: &mut (T, T, T)) -> Evaluation<T> {
+        if thin_lune {
+            return self.cap.lune_area_density_curvature(phi);
+        }
+        let (sp, cp) = sin_cos_quadrant_f32(phi);
+        *last = (phi, sp, cp);
+        self.area_and_density_sc(phi, sp, cp)
+    }
+
+    /// The search's root with its sine and cosine where the last evaluation
+    /// gives them: the root is within one (short) step of it, and a
+    /// rotation by that step gives them without another evaluation. A thin
+    /// lune's area is the cap's (§12): its series takes no sine or cosine,
+    /// its tangent form takes its own, and the root's pair is formed once,
+    /// by the caller (measured: the tangent form with the rotation instead
+    /// cost 2 % more at 16 samples a cap, and moved the Cortex-M4F's code,
+    /// which never takes the form, by 1.2 %).
+    #[inline(always)]
+    fn solved(root: Root<T>, thin_lune: bool, last: (T, T, T)) -> Solved<T> {
         Solved {
             phi: root.x,
             sin_cos: if thin_lune {
@@ -407,11 +429,7 @@ impl<T: Scalar> ParallelMap<T> {
         let g = tp.abs();
         let target = g * (self.cap.projected_solid_angle() * T::HALF);
         let solved = self.solve_phi(target, g);
-        let (iterations, converged) = (solved.iterations, solved.converged);
-        let (sp, cp) = match solved.sin_cos {
-            Some(sc) => sc,
-            None => sin_cos_quadrant_f32(solved.phi),
-        };
+        let (sp, cp) = solved.sin_cos();
         let below_tangency = match self.plan {
             Plan::Lune { .. } => true,
             Plan::EllipseAndLune { .. } => solved.phi < self.cap.phi_u(),
@@ -424,8 +442,8 @@ impl<T: Scalar> ParallelMap<T> {
         };
         Some(Sample {
             direction,
-            iterations,
-            converged,
+            iterations: solved.iterations,
+            converged: solved.converged,
         })
     }
 }
@@ -433,81 +451,64 @@ impl<T: Scalar> ParallelMap<T> {
 /// Points a lune's batch takes at a time (§18).
 const BATCH: usize = 16;
 
-/// One lune point of a batch: its place, (s, t'), its search (or its root)
-/// and the search's last evaluation point with its sine and cosine.
+/// One lune point of a batch: (s, t'), its search or, once it has ended,
+/// its solution, and the search's last evaluation point with its sine and
+/// cosine.
 #[derive(Clone, Copy, Debug)]
 struct LuneLane<T> {
     s: T,
     tp: T,
-    at_end: bool,
-    state: Result<Search<T>, Root<T>>,
+    state: Result<Search<T>, Solved<T>>,
     last: (T, T, T),
 }
 
 impl<T: Scalar> ParallelMap<T> {
-    /// A lune's batch: every point's search in lockstep (§18).
+    /// A search's `last` before any evaluation (φ = 0: the root's rotation
+    /// from it fails unless the root is within a step of 0, where it is
+    /// exact).
+    const NO_EVALUATION: (T, T, T) = (T::ZERO, T::ZERO, T::ONE);
+
+    /// [`Sampler::sample_batch`] of a lune, [`BATCH`] points: every point's
+    /// search started from its guess (`lune_guess`), then rounds in which
+    /// each unfinished search makes one evaluation, then the points. A
+    /// search is a chain of dependent operations; side by side, the chains
+    /// of several samples overlap (§18). The same operations as `sample`'s
+    /// (`solve_phi`, `sample_partial`), so the same bits.
     fn lune_batch(&self, model: [T; 5], us: &[[T; 2]; BATCH], out: &mut [Option<Sample<T>>]) {
         let half_f = self.cap.projected_solid_angle() * T::HALF;
         let pu = self.cap.phi_u();
         let floor = self.options.floor(half_f);
-        let thin_lune = matches!(
-            self.plan,
-            Plan::Lune {
-                area: LuneArea::Thin,
-                ..
-            }
-        );
+        let thin_lune = self.thin_lune();
         let mut lanes = [LuneLane {
             s: T::ZERO,
             tp: T::ZERO,
-            at_end: false,
-            state: Err(Root {
-                x: T::ZERO,
-                iterations: 0,
-                converged: false,
-            }),
-            last: (T::ZERO, T::ZERO, T::ONE),
+            state: Err(self.lune_end()),
+            last: Self::NO_EVALUATION,
         }; BATCH];
         for (lane, u) in lanes.iter_mut().zip(us) {
             let (s, t) = (u[0].clamp01(), u[1].clamp01());
             let tp = T::TWO * t - T::ONE;
             let g = tp.abs();
             let target = g * half_f;
-            let remaining = half_f - target;
-            lane.s = s;
-            lane.tp = tp;
-            lane.at_end = !(remaining > T::ZERO);
-            lane.state = if lane.at_end {
-                Err(Root {
-                    x: pu,
-                    iterations: 0,
-                    converged: true,
-                })
+            (lane.s, lane.tp) = (s, tp);
+            lane.state = if !(half_f - target > T::ZERO) {
+                Err(self.lune_end())
             } else {
-                Search::start(
-                    self.options,
-                    target,
-                    T::ZERO,
-                    pu,
-                    self.lune_guess(model, g),
-                    floor,
-                )
+                let guess = self.lune_guess(model, g);
+                Search::start(self.options, target, T::ZERO, pu, guess, floor)
+                    .map_err(|root| Self::solved(root, thin_lune, Self::NO_EVALUATION))
             };
         }
+        // One evaluation of each unfinished search a round, for as many
+        // rounds as a search may make evaluations; then the fallback of
+        // those left (§6).
         for _ in 0..self.options.budget::<T>() {
             let mut searching = false;
             for lane in lanes.iter_mut() {
                 if let Ok(search) = &mut lane.state {
-                    let phi = search.x();
-                    let value = if thin_lune {
-                        self.cap.lune_area_density_curvature(phi)
-                    } else {
-                        let (sp, cp) = sin_cos_quadrant_f32(phi);
-                        lane.last = (phi, sp, cp);
-                        self.area_and_density_sc(phi, sp, cp)
-                    };
+                    let value = self.search_evaluation(search.x(), thin_lune, &mut lane.last);
                     match search.advance(value) {
-                        Some(root) => lane.state = Err(root),
+                        Some(root) => lane.state = Err(Self::solved(root, thin_lune, lane.last)),
                         None => searching = true,
                     }
                 }
@@ -517,25 +518,19 @@ impl<T: Scalar> ParallelMap<T> {
             }
         }
         for (lane, o) in lanes.iter().zip(out.iter_mut()) {
-            let root = match lane.state {
-                Ok(search) => search.give_up(),
-                Err(root) => root,
+            let solved = match lane.state {
+                Ok(search) => Self::solved(search.give_up(), thin_lune, lane.last),
+                Err(solved) => solved,
             };
-            let sin_cos = if lane.at_end {
-                Some(self.cap.sin_cos_phi_u())
-            } else if thin_lune {
-                None
-            } else {
-                rotate_small(lane.last, root.x)
-            };
-            let (sp, cp) = match sin_cos {
-                Some(sc) => sc,
-                None => sin_cos_quadrant_f32(root.x),
-            };
+            // A lune's chords all start on the circle (`sample_partial`'s
+            // below-tangency case, written out: with `sample_partial`'s
+            // choice here too, the ellipse chord's point was no longer
+            // inlined into `sample`, +1.5 % instructions on its lunes).
+            let (sp, cp) = solved.sin_cos();
             *o = Some(Sample {
                 direction: self.partial_point(sp, cp, lane.s, lane.tp),
-                iterations: root.iterations,
-                converged: root.converged,
+                iterations: solved.iterations,
+                converged: solved.converged,
             });
         }
     }
@@ -549,6 +544,18 @@ struct Solved<T> {
     sin_cos: Option<(T, T)>,
     iterations: u32,
     converged: bool,
+}
+
+impl<T: Scalar> Solved<T> {
+    /// sin φ and cos φ: the solver's, else one polynomial pair in f32
+    /// (φ ∈ [0, π/2]).
+    #[inline(always)]
+    fn sin_cos(&self) -> (T, T) {
+        match self.sin_cos {
+            Some(sc) => sc,
+            None => sin_cos_quadrant_f32(self.phi),
+        }
+    }
 }
 
 /// sin²(x/2).
