@@ -281,7 +281,7 @@ impl Config {
 
     /// How many ticks `run` makes.
     pub fn ticks(&self) -> u64 {
-        2 * (1 + 3 * (2 * self.ms.len() + 1)) as u64
+        2 * (1 + KINDS.len() * (2 * self.ms.len() + 1)) as u64
     }
 }
 
@@ -1035,7 +1035,8 @@ mod tests {
         }
         assert_eq!(checked, 6);
         let classes = out.json["classes"].as_array().unwrap();
-        assert_eq!(classes.len(), 2 * 3 * 2 * 2 * 3);
+        // scenes × samplers × stratifications × ms × classes
+        assert_eq!(classes.len(), 2 * KINDS.len() * 2 * 2 * 3);
         for r in classes
             .iter()
             .filter(|r| r["spp"] == 1 && r["stratification"] == "stratified")
