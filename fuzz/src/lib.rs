@@ -225,6 +225,47 @@ pub fn samplers<T: Scalar>(cap: Cap<T>, which: u8) -> Vec<(&'static str, Box<dyn
 pub fn check_map<T: Scalar>(cap: Cap<T>, which: u8, u: [T; 2]) {
     for (name, sampler) in samplers(cap, which) {
         check_sampler(&cap, name, sampler.as_ref(), u);
+        check_batch(name, sampler.as_ref(), u);
+    }
+}
+
+/// `sample_batch` of 17 points spread from (s, t) over the square (one
+/// batch of 16 and a remainder of one) is `sample` of each, bit for bit
+/// (§18).
+fn check_batch<T: Scalar>(name: &str, sampler: &dyn Sampler<T>, u: [T; 2]) {
+    let (s0, t0) = (u[0].to_f64(), u[1].to_f64());
+    let mut us = [[T::ZERO; 2]; 17];
+    for (i, p) in us.iter_mut().enumerate() {
+        // The input first, then a golden-ratio walk from it.
+        let k = i as f64;
+        let wrap = |x: f64| if x.is_finite() { x - x.floor() } else { x };
+        *p = if i == 0 {
+            u
+        } else {
+            [
+                T::from_f64(wrap(s0 + 0.618_033_988_749_894_9 * k)),
+                T::from_f64(wrap(t0 + 0.754_877_666_246_692_7 * k)),
+            ]
+        };
+    }
+    let mut out = [None; 17];
+    assert_eq!(
+        sampler.sample_batch(&us, &mut out),
+        17,
+        "{name}: batch count"
+    );
+    for (i, (&p, got)) in us.iter().zip(&out).enumerate() {
+        let want = sampler.sample(p);
+        let bits = |x: &Option<projcap::Sample<T>>| {
+            x.map(|x| {
+                (
+                    projcap_testkit::to_f64(x.direction).map(f64::to_bits),
+                    x.iterations,
+                    x.converged,
+                )
+            })
+        };
+        assert_eq!(bits(got), bits(&want), "{name}: batch point {i} at {p:?}");
     }
 }
 
