@@ -13,8 +13,9 @@ pub struct Series {
 }
 
 /// Colours for series, in order.
-pub const PALETTE: [&str; 8] = [
+pub const PALETTE: [&str; 10] = [
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2",
+    "#bcbd22", "#7f7f7f",
 ];
 
 fn esc(s: &str) -> String {
@@ -100,7 +101,15 @@ pub fn line_chart(
     log_x: bool,
     log_y: bool,
 ) -> String {
-    let (w, h, ml, mr, mt, mb) = (640.0, 400.0, 70.0, 170.0, 30.0, 50.0);
+    // The legend's margin from the longest name (about 6.6 px a character
+    // at 12 px), so that none is cut at the right edge.
+    let longest = series
+        .iter()
+        .map(|s| s.name.chars().count())
+        .max()
+        .unwrap_or(0);
+    let mr = (40.0 + 6.6 * longest as f64).max(170.0);
+    let (w, h, ml, mt, mb) = (470.0 + mr, 400.0, 70.0, 30.0, 50.0);
     let xa = Axis::new(
         series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
         log_x,
@@ -216,7 +225,11 @@ pub fn bar_chart(
     rows: &[(String, f64, &'static str)],
     reference: Option<f64>,
 ) -> String {
-    let (w, bar_h, ml, mr, mt) = (640.0, 18.0, 190.0, 60.0, 30.0);
+    // The labels' margin from the longest label (about 6.6 px a character
+    // at 12 px), so that none is cut at the left edge.
+    let longest = rows.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    let ml = (16.0 + 6.6 * longest as f64).max(190.0);
+    let (w, bar_h, mr, mt) = (450.0 + ml, 18.0, 60.0, 30.0);
     let h = mt + bar_h * rows.len() as f64 + 50.0;
     let max = rows
         .iter()

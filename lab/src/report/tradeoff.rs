@@ -292,11 +292,12 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         row("radial", "f32", setting, o, ns, acc);
     }
     // The map chosen per cap (§19), exact: by `sample` and by `sample_batch`.
-    for (mode, label, setting) in [
-        ("auto", "auto f32", "exact (default)"),
+    for (mode, label, colour, setting) in [
+        ("auto", "auto f32", 7, "exact (default)"),
         (
             "auto-batch",
             "auto f32 sample_batch",
+            8,
             "sample_batch (exact, sample's bits)",
         ),
     ] {
@@ -305,7 +306,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         tick();
         point(
             label.to_string(),
-            svg::PALETTE[7],
+            svg::PALETTE[colour],
             vec![(ns.0, ns.1, acc.0.max(1e-12))],
         );
         row("auto", "f32", setting, o, ns, acc);
