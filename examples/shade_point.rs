@@ -1,9 +1,10 @@
 //! Shade one point of a diffuse floor lit by a sphere light that is cut by
-//! the floor's horizon, with the parallel map and with the cone baseline.
+//! the floor's horizon, with `AutoMap` (the map to reach for, its 16
+//! samples drawn as one batch), both maps and the cone baseline.
 //!
 //! Run: `cargo run --example shade_point`
 
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Vec3};
+use projcap::{AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Vec3};
 
 fn main() {
     let albedo = 0.8f32;
@@ -50,8 +51,20 @@ fn main() {
             cone += cone_sampler.weight(s.direction) * radiance * albedo / core::f32::consts::PI;
         }
     }
+    // The same strata through `AutoMap` (here a lune: the parallel map),
+    // drawn as one batch: `sample_batch` is `sample` of each point.
+    let us: Vec<[f32; 2]> = (0..n * n).map(|k| strata(k / n, k % n)).collect();
+    let mut out = vec![None; us.len()];
+    let auto = AutoMap::new(cap);
+    let drawn = auto.sample_batch(&us, &mut out);
+    let auto_estimate = out[..drawn]
+        .iter()
+        .flatten()
+        .map(|s| auto.weight(s.direction) * radiance * albedo / core::f32::consts::PI)
+        .sum::<f32>();
     let m = (n * n) as f32;
     println!("exact      {exact:.6e}");
+    println!("auto       {:.6e}", auto_estimate / m);
     println!("parallel   {:.6e}", projected / m);
     println!("radial     {:.6e}", radial / m);
     println!(
