@@ -219,6 +219,7 @@ pub unsafe extern "ptx-kernel" fn projcap_auto_f32(
         match cap.map(AutoMap::new) {
             Some(AutoMap::Parallel(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
             Some(AutoMap::Radial(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
+            Some(other) => write_samples_apart(i, n, dirs, pdfs, Some(&other)),
             None => write_samples::<FastF32, RadialMap<FastF32>>(i, n, dirs, pdfs, None),
         }
     }

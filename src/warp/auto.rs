@@ -17,8 +17,10 @@ use crate::Scalar;
 /// (a shift mapping between neighbouring paths) should keep one map.
 ///
 /// The variants are the maps themselves: match on them for a map's own
-/// plan or methods. See also [`RadialMap`], [`ParallelMap`].
+/// plan or methods (non-exhaustive: a later map may join them). See also
+/// [`RadialMap`], [`ParallelMap`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum AutoMap<T> {
     /// The radial map (§5): fully visible caps, ellipse + lunes and hidden
     /// caps.
