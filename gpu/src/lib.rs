@@ -207,9 +207,10 @@ pub unsafe extern "ptx-kernel" fn projcap_auto_f32(
     dirs: *mut FastF32,
     pdfs: *mut FastF32,
 ) {
-    // Each map's loop a function of its own: one loop over the enum took
-    // the frame to 1 304 bytes, and both loops inlined to 1 152, past the
-    // bound of `check-ptx.sh`.
+    // Each map's loop a function of its own, so that the kernel's frame
+    // is the larger of the two maps', within `check-ptx.sh`'s bound (one
+    // loop over the enum, or both inlined, is not: the performance log,
+    // session 20).
     // SAFETY: forwarded contract.
     let Some((i, cap)) = (unsafe { cap_of(caps, n_caps) }) else {
         return;

@@ -405,9 +405,8 @@ impl<T: Scalar> ParallelMap<T> {
     /// rotation by that step gives them without another evaluation. A thin
     /// lune's area is the cap's (§12): its series takes no sine or cosine,
     /// its tangent form takes its own, and the root's pair is formed once,
-    /// by the caller (measured: the tangent form with the rotation instead
-    /// cost 2 % more at 16 samples a cap, and moved the Cortex-M4F's code,
-    /// which never takes the form, by 1.2 %).
+    /// by the caller (the rotation there cost more than it saved: the
+    /// performance log, session 17).
     #[inline(always)]
     fn solved(root: Root<T>, thin_lune: bool, last: (T, T, T)) -> Solved<T> {
         Solved {
@@ -522,10 +521,10 @@ impl<T: Scalar> ParallelMap<T> {
                 Ok(search) => Self::solved(search.give_up(), thin_lune, lane.last),
                 Err(solved) => solved,
             };
-            // A lune's chords all start on the circle (`sample_partial`'s
-            // below-tangency case, written out: with `sample_partial`'s
-            // choice here too, the ellipse chord's point was no longer
-            // inlined into `sample`, +1.5 % instructions on its lunes).
+            // A lune's chords all start on the circle: `sample_partial`'s
+            // below-tangency case, written out, so that the ellipse chord's
+            // point keeps its one call site and stays inlined into `sample`
+            // (the performance log, session 20).
             let (sp, cp) = solved.sin_cos();
             *o = Some(Sample {
                 direction: self.partial_point(sp, cp, lane.s, lane.tp),
