@@ -65,36 +65,36 @@ static void sample_row(int radial, double alpha, double beta, double s, double t
     projcap_vec3d d;
     double st_d[2];
     int r;
+    double pdf, weight;
     if (radial == 4) {
         projcap_auto_d m;
         CHECK(projcap_auto_new_d(&cap_d, &m) == PROJCAP_OK, "auto_new_d");
         r = projcap_auto_sample_d(&m, s, t, &d);
-        CHECK(r == PROJCAP_OK, "auto_sample_d %d", r);
         CHECK(projcap_auto_invert_d(&m, d, st_d) == PROJCAP_OK, "auto_invert_d");
-        double f = projcap_cap_projected_solid_angle_d(&cap_d);
-        double pdf = projcap_auto_pdf_d(&m, d);
-        CHECK(fabs(pdf * f / d.z - 1.0) < 1e-9 || d.z < 1e-300, "auto pdf_d %g", pdf);
-        CHECK(projcap_auto_weight_d(&m, d) == f, "auto weight_d");
+        pdf = projcap_auto_pdf_d(&m, d);
+        weight = projcap_auto_weight_d(&m, d);
     } else if (radial) {
         projcap_radial_d m;
         CHECK((radial == 3   ? projcap_radial_new_many_d(&cap_d, &m)
                : radial == 2 ? projcap_radial_new_single_d(&cap_d, &m)
                              : projcap_radial_new_d(&cap_d, &m)) == PROJCAP_OK, "radial_new_d");
         r = projcap_radial_sample_d(&m, s, t, &d);
-        CHECK(r == PROJCAP_OK, "radial_sample_d %d", r);
         CHECK(projcap_radial_invert_d(&m, d, st_d) == PROJCAP_OK, "radial_invert_d");
-        CHECK(projcap_radial_pdf_d(&m, d) > 0.0, "radial_pdf_d");
+        pdf = projcap_radial_pdf_d(&m, d);
+        weight = projcap_radial_weight_d(&m, d);
     } else {
         projcap_parallel_d m;
         CHECK(projcap_parallel_new_d(&cap_d, &m) == PROJCAP_OK, "parallel_new_d");
         r = projcap_parallel_sample_d(&m, s, t, &d);
-        CHECK(r == PROJCAP_OK, "parallel_sample_d %d", r);
         CHECK(projcap_parallel_invert_d(&m, d, st_d) == PROJCAP_OK, "parallel_invert_d");
-        double f = projcap_cap_projected_solid_angle_d(&cap_d);
-        double pdf = projcap_parallel_pdf_d(&m, d);
-        CHECK(fabs(pdf * f / d.z - 1.0) < 1e-9 || d.z < 1e-300, "pdf_d %g", pdf);
-        CHECK(projcap_parallel_weight_d(&m, d) == f, "weight_d");
+        pdf = projcap_parallel_pdf_d(&m, d);
+        weight = projcap_parallel_weight_d(&m, d);
     }
+    /* Every map: pdf = cos(theta) / F and weight = F (section 2). */
+    CHECK(r == PROJCAP_OK, "sample_d %d", r);
+    double f = projcap_cap_projected_solid_angle_d(&cap_d);
+    CHECK(fabs(pdf * f / d.z - 1.0) < 1e-9 || d.z < 1e-300, "pdf_d %g", pdf);
+    CHECK(weight == f, "weight_d");
     double e = dist(d.x, d.y, d.z, x, y, z);
     if (e > worst_d) worst_d = e;
     CHECK(e <= TOL_DIR_D, "f64 %s alpha=%.17g beta=%.17g s=%g t=%g: off by %g",

@@ -258,43 +258,36 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         );
         row(map, "f32-micromath", "exact (default)", o, ns, acc);
     }
-    // The radial map's other set-ups, exact: a point each (the one-sample
-    // set-up, and the many-sample one with its fitted lune inverse).
+    // The radial map's other set-ups and the map chosen per cap (§19),
+    // exact: a point each (the one-sample set-up, the many-sample one with
+    // its fitted lune inverse, the radial batch; `AutoMap` by `sample` and
+    // by `sample_batch`). (map, mode, point's name, colour, setting.)
     let o = RootOptions::default();
-    for (mode, label, colour, setting) in [
+    for (map, mode, label, colour, setting) in [
         (
+            "radial",
             "radial-single",
-            "one-sample",
+            "radial f32 one-sample",
             2,
             "one-sample set-up (exact)",
         ),
         (
+            "radial",
             "radial-many",
-            "many-sample",
+            "radial f32 many-sample",
             5,
             "many-sample set-up (fitted lune inverse)",
         ),
         (
+            "radial",
             "radial-batch",
-            "sample_batch",
+            "radial f32 sample_batch",
             6,
             "sample_batch (exact, sample's bits)",
         ),
-    ] {
-        let ns = time_both(mode, o, &capset, &pts, rounds);
-        let acc = accuracy::<f32>(mode, o, &acc_caps);
-        tick();
-        point(
-            format!("radial f32 {label}"),
-            svg::PALETTE[colour],
-            vec![(ns.0, ns.1, acc.0.max(1e-12))],
-        );
-        row("radial", "f32", setting, o, ns, acc);
-    }
-    // The map chosen per cap (§19), exact: by `sample` and by `sample_batch`.
-    for (mode, label, colour, setting) in [
-        ("auto", "auto f32", 7, "exact (default)"),
+        ("auto", "auto", "auto f32", 7, "exact (default)"),
         (
+            "auto",
             "auto-batch",
             "auto f32 sample_batch",
             8,
@@ -309,7 +302,7 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
             svg::PALETTE[colour],
             vec![(ns.0, ns.1, acc.0.max(1e-12))],
         );
-        row("auto", "f32", setting, o, ns, acc);
+        row(map, "f32", setting, o, ns, acc);
     }
     let chart = svg::line_chart(
         "speed against accuracy, mixed caps, 16 samples a cap",
