@@ -101,11 +101,12 @@ impl<T: Scalar> Cap<T> {
         let (area, terms) = if is_f32_class::<T>() {
             let [w0, k] = tangent_constants(inputs.map(|x| x.to_f64()));
             let wide = [self.trig.sin_a.to_f64(), w0, k];
-            let (a, terms) = tangent_area(wide, pu.to_f64(), sp.to_f64());
+            let (a, terms) =
+                tangent_area(wide, pu.to_f64(), sp.to_f64(), tangent_gap_rest_of_height);
             (T::from_f64(a), T::from_f64(terms))
         } else {
             let [w0, k] = constants;
-            tangent_area([self.trig.sin_a, w0, k], pu, sp)
+            tangent_area([self.trig.sin_a, w0, k], pu, sp, tangent_gap_rest_of_height)
         };
         let [w0, k] = constants;
         // A lune's own sines only: a cap from inconsistent ones
@@ -144,12 +145,27 @@ impl<T: Scalar> Cap<T> {
     /// K = sin α − |sin β|. Zeros for a cap without the form.
     #[inline]
     pub(crate) fn lune_tangent_area(&self, phi: T, sp: T, cp: T) -> (T, T, T) {
+        let rho = cp.hypot_fast(self.trig.cos_a * sp);
+        self.lune_tangent_parts(phi, sp, cp, rho, tangent_gap_rest_of_height)
+    }
+
+    /// [`Cap::lune_tangent_area`] given ρ = hypot(cos φ, cos α sin φ) and
+    /// the gap's rest r(y) (`rest`: [`tangent_gap_rest`] or, where y ≤ ½ in
+    /// every lane of a batch, its polynomial alone, §18).
+    #[inline(always)]
+    pub(crate) fn lune_tangent_parts(
+        &self,
+        phi: T,
+        sp: T,
+        cp: T,
+        rho: T,
+        rest: impl Fn(T) -> T,
+    ) -> (T, T, T) {
         let LuneForm::Tangent { w0, k } = self.lune_form else {
             return (T::ZERO, T::ZERO, T::ZERO);
         };
         let Trig { sin_a, cos_a, .. } = self.trig;
-        let (area, _) = tangent_area([sin_a, w0, k], phi, sp);
-        let rho = cp.hypot_fast(cos_a * sp);
+        let (area, _) = tangent_area([sin_a, w0, k], phi, sp, rest);
         let chord = self.lune_chord_at(sp, cp, rho);
         let y = sin_a * sp;
         let dw = y * (sin_a * cos_a * cos_a * sp * sp / (rho * (rho + cp)) - k);
@@ -171,7 +187,13 @@ impl<T: Scalar> Cap<T> {
     pub(crate) fn lune_area_below_sc(&self, phi: T, sp: T) -> T {
         match self.lune_form {
             LuneForm::Tangent { w0, k } if F64_IN_HARDWARE => {
-                tangent_area([self.trig.sin_a, w0, k], phi, sp).0
+                tangent_area(
+                    [self.trig.sin_a, w0, k],
+                    phi,
+                    sp,
+                    tangent_gap_rest_of_height,
+                )
+                .0
             }
             _ => self.lune_area_below(phi),
         }
@@ -322,12 +344,10 @@ fn tangent_constants<W: Scalar>([sin_a, sb, sin_sum, sin_diff, x_e, a_x]: [W; 6]
 /// exactly, so they are never formed), with the sum of the terms' magnitudes
 /// (for the condition number).
 #[inline]
-fn tangent_area<W: Scalar>([sin_a, w0, k]: [W; 3], phi: W, sp: W) -> (W, W) {
+fn tangent_area<W: Scalar>([sin_a, w0, k]: [W; 3], phi: W, sp: W, rest: impl Fn(W) -> W) -> (W, W) {
     let y = sin_a * sp;
     let rest_s = tangent_gap_rest_of_angle(phi);
-    // sqrt(1 − y²), read only where y > ½ (the form is kept away from
-    // y → 1, where α → π/2).
-    let rest_y = tangent_gap_rest(y, ((W::ONE - y) * (W::ONE + y)).sqrt_pos());
+    let rest_y = rest(y);
     let sa2 = sin_a * sin_a;
     let gap_s = sp * sp * sp * W::from_f64(1.0 / 3.0) + rest_s;
     let t1 = w0 * y;
@@ -335,6 +355,13 @@ fn tangent_area<W: Scalar>([sin_a, w0, k]: [W; 3], phi: W, sp: W) -> (W, W) {
     let t3 = W::HALF * sa2 * sin_a * rest_s;
     let t4 = W::HALF * rest_y;
     (((t1 + t3) - (t2 + t4)).max(W::ZERO), t1 + t2 + t3 + t4)
+}
+
+/// r(y) by [`tangent_gap_rest`], with sqrt(1 − y²), which it reads only
+/// where y > ½ (the form is kept away from y → 1, where α → π/2).
+#[inline(always)]
+fn tangent_gap_rest_of_height<W: Scalar>(y: W) -> W {
+    tangent_gap_rest(y, ((W::ONE - y) * (W::ONE + y)).sqrt_pos())
 }
 
 #[cfg(test)]

@@ -73,22 +73,39 @@ pub(crate) fn cubic_end_model<T: Scalar>(k: T) -> [T; 5] {
 /// cube root. Two steps, not three: a third would sit on every sample's
 /// critical path (every later operation waits on it) to save an evaluation
 /// only rarely (the performance log's "measured and not kept").
+///
+/// The two halves, [`lune_end_start`] and [`lune_end_refine`], are the
+/// passes of a batch (§18).
 #[inline]
-pub(crate) fn lune_end_guess<T: Scalar>(g: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
+pub(crate) fn lune_end_guess<T: Scalar>(g: T, model: [T; 5]) -> T {
+    lune_end_refine(g, lune_end_start(g), model)
+}
+
+/// The pure closure's v = 1 − (1 − g)^(1/3), [`lune_end_guess`]'s start:
+/// its one cube root, which the compiler cannot see into (a batch takes
+/// it in a pass of its own, so that the steps' pass is vectorised).
+#[inline(always)]
+pub(crate) fn lune_end_start<T: Scalar>(g: T) -> T {
+    T::ONE - (T::ONE - g.clamp01()).cbrt()
+}
+
+/// [`lune_end_guess`]'s two Newton steps from `v` (its
+/// [`lune_end_start`]), branch-free: each step is formed and kept only
+/// where the model decreases, so that a batch's lanes run as one vector.
+#[inline(always)]
+pub(crate) fn lune_end_refine<T: Scalar>(g: T, mut v: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
     let target = T::ONE - g.clamp01();
     let three = T::from_f64(3.0);
     let four = T::from_f64(4.0);
     let five = T::from_f64(5.0);
-    let mut v = T::ONE - target.cbrt();
     for _ in 0..2 {
         let w = T::ONE - v;
         let p = T::ONE + v * (p1 + v * (p2 + v * (p3 + v * (p4 + v * p5))));
         let dp = p1 + v * (T::TWO * p2 + v * (three * p3 + v * (four * p4 + v * five * p5)));
         let f = w * w * w * p - target;
         let df = w * w * (w * dp - three * p);
-        if df < T::ZERO {
-            v = (v - f / df).clamp_to(T::ZERO, T::ONE);
-        }
+        let step = (v - f / df).clamp_to(T::ZERO, T::ONE);
+        v = if df < T::ZERO { step } else { v };
     }
     v
 }

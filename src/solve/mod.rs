@@ -40,8 +40,8 @@
 mod first_guess;
 
 pub(crate) use first_guess::{
-    cubic_end_guess, cubic_end_model, lune_end_guess, lune_end_model, odd_quartic_guess,
-    odd_quartic_model, odd_quintic_guess, odd_quintic_model,
+    cubic_end_guess, cubic_end_model, lune_end_guess, lune_end_model, lune_end_refine,
+    lune_end_start, odd_quartic_guess, odd_quartic_model, odd_quintic_guess, odd_quintic_model,
 };
 
 use crate::Scalar;

@@ -63,15 +63,23 @@ pub fn asin_minus_x<T: Scalar>(y: T, x: T) -> T {
     // Wider types than f64 (the lab's double-double truth) take the
     // arctangent path: the polynomials are fitted to f64's rounding.
     if y <= T::HALF && is_at_most_f64::<T>() {
-        let u = y * y;
-        let poly = if is_f32_class::<T>() {
-            COEFFS_5.horner(u)
-        } else {
-            COEFFS_12.horner(u)
-        };
-        return y * u * poly;
+        return asin_minus_x_to_half(y);
     }
     x_minus_sin(y.atan2(x.max(T::ZERO)))
+}
+
+/// [`asin_minus_x`] where 0 < y ≤ ½ (f32 and f64 only): the polynomial
+/// alone, with no branch, so that a batch's lanes run as one vector (§18).
+/// Its bits are `asin_minus_x`'s there.
+#[inline(always)]
+pub(crate) fn asin_minus_x_to_half<T: Scalar>(y: T) -> T {
+    let u = y * y;
+    let poly = if is_f32_class::<T>() {
+        COEFFS_5.horner(u)
+    } else {
+        COEFFS_12.horner(u)
+    };
+    y * u * poly
 }
 
 #[cfg(test)]

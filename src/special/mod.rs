@@ -26,11 +26,13 @@ mod x_plus_sin_inverse;
 mod x_plus_sin_root;
 
 pub use asin_minus_x::asin_minus_x;
+pub(crate) use asin_minus_x::asin_minus_x_to_half;
 pub(crate) use gauss_legendre::node_sin_cos_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
 pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
 pub(crate) use sin_cos_quadrant::{sin_cos_quadrant, sin_cos_quadrant_f32, sin_cos_quarter_turns};
+pub(crate) use tangent_gap::tangent_gap_rest_to_half;
 pub use tangent_gap::{tangent_gap_rest, tangent_gap_rest_of_angle};
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;

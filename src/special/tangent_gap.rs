@@ -91,16 +91,24 @@ pub fn tangent_gap_rest<T: Scalar>(v: T, x: T) -> T {
     }
     /* v ≤ ½ */
     if v <= T::HALF {
-        let u = v * v;
-        let poly = if is_f32_class::<T>() {
-            ON_SINE_5.horner(u)
-        } else {
-            ON_SINE_13.horner(u)
-        };
-        return v * (u * u) * poly;
+        return tangent_gap_rest_to_half(v);
     }
     /* ½ < v ≤ 1: by the angle */
     tangent_gap_rest_of_angle(v.atan2(x.max(T::ZERO)))
+}
+
+/// [`tangent_gap_rest`] where 0 < v ≤ ½: the polynomial alone, with no
+/// branch, so that a batch's lanes run as one vector (§18). Its bits are
+/// `tangent_gap_rest`'s there.
+#[inline(always)]
+pub(crate) fn tangent_gap_rest_to_half<T: Scalar>(v: T) -> T {
+    let u = v * v;
+    let poly = if is_f32_class::<T>() {
+        ON_SINE_5.horner(u)
+    } else {
+        ON_SINE_13.horner(u)
+    };
+    v * (u * u) * poly
 }
 
 /// r(sin θ) = 2 sin θ − θ − sin θ cos θ − sin³θ/3 for θ ∈ [0, π/2]

@@ -19,12 +19,16 @@
 
 use crate::geometry::Vec3;
 use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
-use crate::scalar::F64_IN_HARDWARE;
+use crate::scalar::{is_at_most_f64, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::solve::{
-    lune_end_guess, lune_end_model, odd_quartic_guess, odd_quartic_model, rotate_small,
-    solve_monotone_to_floor, Evaluation, Root, RootOptions, Search,
+    lune_end_guess, lune_end_model, lune_end_refine, lune_end_start, odd_quartic_guess,
+    odd_quartic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root, RootOptions,
+    Search,
 };
-use crate::special::{asin_minus_x, sin_cos_quadrant_f32, x_plus_sin_root, x_plus_sin_root_guess};
+use crate::special::{
+    asin_minus_x, asin_minus_x_to_half, sin_cos_quadrant_f32, tangent_gap_rest_to_half,
+    x_plus_sin_root, x_plus_sin_root_guess,
+};
 use crate::warp::{sample_one_by_one, Sample, Sampler};
 use crate::Scalar;
 
@@ -484,24 +488,61 @@ impl<T: Scalar> ParallelMap<T> {
             state: Err(self.lune_end()),
             last: Self::NO_EVALUATION,
         }; BATCH];
-        for (lane, u) in lanes.iter_mut().zip(us) {
+        // The guesses in passes over the lanes (`lune_guess`'s operations):
+        // the cube roots alone, then the model's steps, which vectorise.
+        let mut g = [T::ZERO; BATCH];
+        for ((lane, g), u) in lanes.iter_mut().zip(&mut g).zip(us) {
             let (s, t) = (u[0].clamp01(), u[1].clamp01());
-            let tp = T::TWO * t - T::ONE;
-            let g = tp.abs();
+            (lane.s, lane.tp) = (s, T::TWO * t - T::ONE);
+            *g = lane.tp.abs();
+        }
+        let mut guess = [T::ZERO; BATCH];
+        for (v, &g) in guess.iter_mut().zip(&g) {
+            *v = lune_end_start(g);
+        }
+        for (v, &g) in guess.iter_mut().zip(&g) {
+            *v = lune_end_refine(g, *v, model) * pu;
+        }
+        for ((lane, &g), &guess) in lanes.iter_mut().zip(&g).zip(&guess) {
             let target = g * half_f;
-            (lane.s, lane.tp) = (s, tp);
             lane.state = if !(half_f - target > T::ZERO) {
                 Err(self.lune_end())
             } else {
-                let guess = self.lune_guess(model, g);
                 Search::start(self.options, target, T::ZERO, pu, guess, floor)
                     .map_err(|root| Self::solved(root, thin_lune, Self::NO_EVALUATION))
             };
         }
+        // The first round's evaluations as one vector where they can be
+        // (`first_round_in_lanes`).
+        let budget = self.options.budget::<T>();
+        let mut rounds = 0..budget;
+        let form = if budget > 0 {
+            self.first_round_in_lanes()
+        } else {
+            None
+        };
+        if let Some(form) = form {
+            rounds = 1..budget;
+            let xs = lanes.map(|lane| lane.state.map_or(T::ZERO, |search| search.x()));
+            let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
+            let mut last = [Self::NO_EVALUATION; BATCH];
+            match form {
+                LuneArea::Difference => self.difference_lanes(&xs, &mut values, &mut last),
+                LuneArea::Thin => self.tangent_lanes(&xs, &mut values),
+            }
+            for ((lane, &(a, d, dd)), &last) in lanes.iter_mut().zip(&values).zip(&last) {
+                if let Ok(search) = &mut lane.state {
+                    lane.last = last;
+                    if let Some(root) = search.advance((a, d, Some(dd))) {
+                        lane.state = Err(Self::solved(root, thin_lune, last));
+                    }
+                }
+            }
+        }
         // One evaluation of each unfinished search a round, for as many
         // rounds as a search may make evaluations; then the fallback of
         // those left (§6).
-        for _ in 0..self.options.budget::<T>() {
+        for _ in rounds {
             let mut searching = false;
             for lane in lanes.iter_mut() {
                 if let Ok(search) = &mut lane.state {
@@ -531,6 +572,76 @@ impl<T: Scalar> ParallelMap<T> {
                 iterations: solved.iterations,
                 converged: solved.converged,
             });
+        }
+    }
+}
+
+impl<T: Scalar> ParallelMap<T> {
+    /// The area form whose evaluations a lune batch's first round makes as
+    /// one vector (§18), if any: a closed lune (the area difference, f32 or
+    /// f64) or a thin lune's tangent form, with sin α ≤ ½, so that
+    /// y = sin α sin φ ≤ ½ in every lane and asin y − y and the gap's rest
+    /// r(y) are their polynomials alone; on a host whose vector unit the
+    /// compiler targets (elsewhere the passes' stores cost more than they
+    /// save). A thin lune's series (microcontrollers) and its 12-point rule
+    /// stay one by one.
+    #[inline(always)]
+    fn first_round_in_lanes(&self) -> Option<LuneArea> {
+        let Plan::Lune { area, .. } = self.plan else {
+            return None;
+        };
+        let in_lanes = match area {
+            LuneArea::Difference => is_at_most_f64::<T>(),
+            LuneArea::Thin => self.tangent_lune(),
+        };
+        (SQRT_IN_OWN_PASS && in_lanes && self.cap.sin_cos_alpha().0 <= T::HALF).then_some(area)
+    }
+
+    /// A closed lune's A, A′ and A″ at every lane's φ (`search_evaluation`'s
+    /// operations, so its bits) in passes: the sines and cosines, the square
+    /// roots alone (libm's, which the compiler cannot see into), then the
+    /// areas. `last` gets each lane's φ, sin φ and cos φ.
+    #[inline(always)]
+    fn difference_lanes(
+        &self,
+        xs: &[T; BATCH],
+        values: &mut [(T, T, T); BATCH],
+        last: &mut [(T, T, T); BATCH],
+    ) {
+        let (_, ca) = self.cap.sin_cos_alpha();
+        for (last, &x) in last.iter_mut().zip(xs) {
+            let (sp, cp) = sin_cos_quadrant_f32(x);
+            *last = (x, sp, cp);
+        }
+        let mut rho = [T::ZERO; BATCH];
+        for (rho, &(_, sp, cp)) in rho.iter_mut().zip(last.iter()) {
+            *rho = cp.hypot_fast(ca * sp);
+        }
+        for ((value, &(x, sp, cp)), &rho) in values.iter_mut().zip(last.iter()).zip(&rho) {
+            let circle = self.circle_parts(sp, cp, rho, |y, _| asin_minus_x_to_half(y));
+            *value = self.difference_parts(x, sp, cp, circle);
+        }
+    }
+
+    /// A thin lune's tangent-form A, A′ and A″ at every lane's φ
+    /// (`search_evaluation`'s operations, so its bits: the cap's
+    /// [`Cap::lune_area_density_curvature`]) in passes, as
+    /// [`Self::difference_lanes`].
+    #[inline(always)]
+    fn tangent_lanes(&self, xs: &[T; BATCH], values: &mut [(T, T, T); BATCH]) {
+        let (_, ca) = self.cap.sin_cos_alpha();
+        let mut sin_cos = [(T::ZERO, T::ONE); BATCH];
+        for (sc, &x) in sin_cos.iter_mut().zip(xs) {
+            *sc = sin_cos_quadrant_f32(x);
+        }
+        let mut rho = [T::ZERO; BATCH];
+        for (rho, &(sp, cp)) in rho.iter_mut().zip(&sin_cos) {
+            *rho = cp.hypot_fast(ca * sp);
+        }
+        for (((value, &x), &(sp, cp)), &rho) in values.iter_mut().zip(xs).zip(&sin_cos).zip(&rho) {
+            *value = self
+                .cap
+                .lune_tangent_parts(x, sp, cp, rho, tangent_gap_rest_to_half);
         }
     }
 }
