@@ -90,8 +90,9 @@ pub(crate) fn lune_end_start<T: Scalar>(g: T) -> T {
 }
 
 /// [`lune_end_guess`]'s two Newton steps from `v` (its
-/// [`lune_end_start`]), branch-free: each step is formed and kept only
-/// where the model decreases, so that a batch's lanes run as one vector.
+/// [`lune_end_start`]); with no call in them, a batch's lanes run as one
+/// vector (the compiler forms each step and keeps it where the model
+/// decreases).
 #[inline(always)]
 pub(crate) fn lune_end_refine<T: Scalar>(g: T, mut v: T, [p1, p2, p3, p4, p5]: [T; 5]) -> T {
     let target = T::ONE - g.clamp01();
@@ -104,8 +105,9 @@ pub(crate) fn lune_end_refine<T: Scalar>(g: T, mut v: T, [p1, p2, p3, p4, p5]: [
         let dp = p1 + v * (T::TWO * p2 + v * (three * p3 + v * (four * p4 + v * five * p5)));
         let f = w * w * w * p - target;
         let df = w * w * (w * dp - three * p);
-        let step = (v - f / df).clamp_to(T::ZERO, T::ONE);
-        v = if df < T::ZERO { step } else { v };
+        if df < T::ZERO {
+            v = (v - f / df).clamp_to(T::ZERO, T::ONE);
+        }
     }
     v
 }

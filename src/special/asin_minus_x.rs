@@ -71,7 +71,7 @@ pub fn asin_minus_x<T: Scalar>(y: T, x: T) -> T {
 /// [`asin_minus_x`] where 0 < y ≤ ½ (f32 and f64 only): the polynomial
 /// alone, with no branch, so that a batch's lanes run as one vector (§18).
 /// Its bits are `asin_minus_x`'s there.
-#[inline(always)]
+#[inline]
 pub(crate) fn asin_minus_x_to_half<T: Scalar>(y: T) -> T {
     let u = y * y;
     let poly = if is_f32_class::<T>() {

@@ -100,7 +100,7 @@ pub fn tangent_gap_rest<T: Scalar>(v: T, x: T) -> T {
 /// [`tangent_gap_rest`] where 0 < v ≤ ½: the polynomial alone, with no
 /// branch, so that a batch's lanes run as one vector (§18). Its bits are
 /// `tangent_gap_rest`'s there.
-#[inline(always)]
+#[inline]
 pub(crate) fn tangent_gap_rest_to_half<T: Scalar>(v: T) -> T {
     let u = v * v;
     let poly = if is_f32_class::<T>() {
