@@ -68,9 +68,20 @@ impl<T: Scalar> ParallelMap<T> {
     /// relative precision near the horizon (§4, §9), with one square root
     /// and no chord angles.
     pub(super) fn partial_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
+        let (_, ca) = self.cap.sin_cos_alpha();
+        let rho = cp.hypot_fast(ca * sp);
+        let (x, y, z2) = self.partial_point_parts(sp, cp, s, sign, rho);
+        Vec3::new(x, y, z2.sqrt_pos())
+    }
+
+    /// [`Self::partial_point`] given ρ, but for its last square root: x, y
+    /// and z². (The split measured neutral on hosts and moved the
+    /// firmware's ticks back to session 20's: the performance log,
+    /// session 21.)
+    #[inline(always)]
+    fn partial_point_parts(&self, sp: T, cp: T, s: T, sign: T, rho: T) -> (T, T, T) {
         let (sa, ca) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
-        let rho = cp.hypot_fast(ca * sp);
         let x_ell = self.cap.ellipse().centre_x - sa * sb * cp;
         let z_ell = if sb >= T::ZERO {
             ca * sb + sa * cb * cp
@@ -88,7 +99,10 @@ impl<T: Scalar> ParallelMap<T> {
         let x = x_ell + s * gap;
         let rho_minus_x = (T::ONE - s) * gap;
         let rho_plus_x = sum + s * gap;
-        let z = (rho_minus_x * rho_plus_x).sqrt_pos();
-        Vec3::new(x.min(rho), (sa * sp).copysign(sign), z)
+        (
+            x.min(rho),
+            (sa * sp).copysign(sign),
+            rho_minus_x * rho_plus_x,
+        )
     }
 }
