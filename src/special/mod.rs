@@ -31,7 +31,9 @@ pub(crate) use gauss_legendre::node_sin_cos_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
 pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
-pub(crate) use sin_cos_quadrant::{sin_cos_quadrant, sin_cos_quadrant_f32, sin_cos_quarter_turns};
+pub(crate) use sin_cos_quadrant::{
+    sin_cos_half_turn_f32, sin_cos_quadrant, sin_cos_quadrant_f32, sin_cos_quarter_turns,
+};
 pub(crate) use tangent_gap::tangent_gap_rest_to_half;
 pub use tangent_gap::{tangent_gap_rest, tangent_gap_rest_of_angle};
 pub use x_minus_sin::x_minus_sin;

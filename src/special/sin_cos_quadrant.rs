@@ -121,6 +121,33 @@ pub(crate) fn sin_cos_quadrant_f32<T: Scalar>(x: T) -> (T, T) {
     }
 }
 
+/// (sin x, cos x) for x ∈ [0, π]: [`sin_cos_quadrant_f32`] of x, or past
+/// π/2 of d = x − π/2 with the pair turned (sin x = cos d,
+/// cos x = −sin d), d formed exactly (x − π/2 in T is exact for
+/// x ∈ [π/4, π], then π/2's rest); a select, not a branch, so that a
+/// batch's lanes run as one vector (§18). `Scalar::sin_cos` outside the
+/// f32 class. *Error bound:* that of [`sin_cos_quadrant`].
+#[inline(always)]
+pub(crate) fn sin_cos_half_turn_f32<T: Scalar>(x: T) -> (T, T) {
+    if !is_f32_class::<T>() || T::CHEAP_SIN_COS {
+        return x.sin_cos();
+    }
+    let pio2_lo =
+        T::from_f64((core::f64::consts::FRAC_PI_2 - T::FRAC_PI_2.to_f64()) + PIO2_F64_REST);
+    let past = x > T::FRAC_PI_2;
+    let d = if past {
+        (x - T::FRAC_PI_2) - pio2_lo
+    } else {
+        x
+    };
+    let (s, c) = sin_cos_quadrant(d);
+    if past {
+        (c, -s)
+    } else {
+        (s, c)
+    }
+}
+
 /// (sin x, cos x) for x = g·π/2, g ∈ [0, 1] given with its complement
 /// 1 − g (both exact, so that x near π/2 keeps its relative digits in the
 /// cosine): g quarter turns. The half angle of the radial map's closed form
@@ -186,6 +213,39 @@ mod tests {
         }
         assert!(worst <= 1.5, "worst {worst} ε");
         assert_eq!(sin_cos_quadrant(0.0f32), (0.0, 1.0));
+    }
+
+    /// The half turn [0, π] in f32: against libm's f64 sin_cos at the same
+    /// f32 angle (exact to f32's precision), relative to the larger of the
+    /// pair (past π/2 the cosine is −sin d, and near π/2 it is the small
+    /// one of the pair: its error is judged against 1 there, as the
+    /// callers use it), on a grid that straddles π/2 and reaches π.
+    #[test]
+    fn half_turn_f32_within_one_and_a_quarter_eps() {
+        let n = 200_000;
+        let mut worst = 0.0f64;
+        let pi = core::f64::consts::PI as f32;
+        let mut xs: std::vec::Vec<f32> = (0..=n).map(|i| pi * (i as f32 / n as f32)).collect();
+        let pio2 = core::f64::consts::FRAC_PI_2 as f32;
+        xs.extend([
+            pio2,
+            f32::from_bits(pio2.to_bits() + 1),
+            f32::from_bits(pio2.to_bits() - 1),
+            pi,
+        ]);
+        for x in xs {
+            let (s, c) = super::sin_cos_half_turn_f32(x);
+            let (ws, wc) = (x as f64).sin_cos();
+            let eps = f32::EPSILON as f64;
+            let scale = ws.abs().max(wc.abs());
+            worst = worst
+                .max((s as f64 - ws).abs() / (eps * scale))
+                .max((c as f64 - wc).abs() / (eps * scale));
+        }
+        std::println!("half turn: worst {worst} ε");
+        // Measured 0.95 ε.
+        assert!(worst <= 1.25, "worst {worst} ε");
+        assert_eq!(super::sin_cos_half_turn_f32(0.0f32), (0.0, 1.0));
     }
 
     /// g quarter turns from g and 1 − g: against libm's f64 sin_cos of

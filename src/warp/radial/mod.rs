@@ -26,8 +26,8 @@ use crate::solve::{
     Search,
 };
 use crate::special::{
-    asin_minus_x, integrate_4, sin_cos_quadrant_f32, sin_cos_quarter_turns, x_minus_sin,
-    PrimitiveSeries,
+    asin_minus_x, integrate_4, sin_cos_half_turn_f32, sin_cos_quadrant_f32, sin_cos_quarter_turns,
+    x_minus_sin, PrimitiveSeries,
 };
 use crate::warp::{sample_one_by_one, Sample, Sampler};
 use crate::Scalar;
@@ -537,11 +537,27 @@ impl<T: Scalar> RadialMap<T> {
     /// angles in [0, π/2] there, one polynomial pair each in f32
     /// ([`sin_cos_quadrant_f32`]), and χ − φ_u = (π − φ_u) − ζ.
     fn ellipse_point(&self, zeta: T, sin_zeta: T, cos_zeta: T, s: T, sign: T) -> Vec3<T> {
+        let (x, y, z2) = self.ellipse_point_parts(zeta, sin_zeta, cos_zeta, s, sign, s.sqrt());
+        Vec3::new(x, y, z2.sqrt_pos())
+    }
+
+    /// [`RadialMap::ellipse_point`] given r' = sqrt(s), but for its last
+    /// square root: x, y and z² (a batch takes the square roots in passes
+    /// of their own, §18).
+    #[inline(always)]
+    fn ellipse_point_parts(
+        &self,
+        zeta: T,
+        sin_zeta: T,
+        cos_zeta: T,
+        s: T,
+        sign: T,
+        rp: T,
+    ) -> (T, T, T) {
         let (sin_chi, cos_chi) = (sin_zeta, -cos_zeta);
         let e = self.cap.ellipse();
         let (sa, ca) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
-        let rp = s.sqrt();
         let one_minus_rp = (T::ONE - s) / (T::ONE + rp);
         let zd = if cos_chi <= T::ZERO {
             ca * sb - sa * cb * rp * cos_chi
@@ -553,11 +569,10 @@ impl<T: Scalar> RadialMap<T> {
             let gap = T::TWO * sin_mid * sin_half_gap;
             sa * cb * (gap.max(T::ZERO) + cos_chi * one_minus_rp)
         };
-        let z = (zd * zd + sa * sa * (T::ONE - s)).sqrt_pos();
-        Vec3::new(
+        (
             e.centre_x + e.semi_x * rp * cos_chi,
             (e.semi_y * rp * sin_chi).copysign(sign),
-            z,
+            zd * zd + sa * sa * (T::ONE - s),
         )
     }
 
@@ -630,15 +645,20 @@ impl<T: Scalar> RadialMap<T> {
     /// of a small ellipse.
     #[inline(always)]
     fn ellipse_part_point(&self, s: T, t: T, tp: T) -> Vec3<T> {
+        let zeta = self.ellipse_part_angle(t);
+        let (sz, cz) = sin_cos_half_turn_f32(zeta);
+        self.ellipse_point(zeta, sz, cz, s, tp)
+    }
+
+    /// The ellipse part's ζ = π − χ ∈ [0, π − φ_u] at t (§5, see
+    /// [`RadialMap::ellipse_part_point`]).
+    #[inline(always)]
+    fn ellipse_part_angle(&self, t: T) -> T {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
         let pu = self.cap.phi_u();
         let one_minus_g = T::TWO * t.min(T::ONE - t);
-        let zeta =
-            (one_minus_g * self.cap.projected_solid_angle() / axay).clamp_to(T::ZERO, T::PI - pu);
-        // χ = π − ζ.
-        let (sz, cz) = zeta.sin_cos();
-        self.ellipse_point(zeta, sz, cz, s, tp)
+        (one_minus_g * self.cap.projected_solid_angle() / axay).clamp_to(T::ZERO, T::PI - pu)
     }
 
     /// [`Sampler::sample_batch`] of an ellipse + lune, [`BATCH`] points at
@@ -688,10 +708,30 @@ impl<T: Scalar> RadialMap<T> {
             n_ellipse += 1 - circle;
         }
         let lanes = lanes.get_mut(..n_circle).unwrap_or(&mut []);
-        for &(index, s, t, tp) in ellipse.get(..n_ellipse).unwrap_or(&[]) {
+        // The ellipse part's closed forms (`ellipse_part_point`'s
+        // operations) in passes: the angles with their polynomial sines
+        // and cosines, and the square roots alone.
+        let ellipse = ellipse.get(..n_ellipse).unwrap_or(&[]);
+        let mut angles = [(T::ZERO, T::ZERO, T::ONE); BATCH];
+        for (angle, &(_, _, t, _)) in angles.iter_mut().zip(ellipse) {
+            let zeta = self.ellipse_part_angle(t);
+            let (sz, cz) = sin_cos_half_turn_f32(zeta);
+            *angle = (zeta, sz, cz);
+        }
+        let mut rp = [T::ZERO; BATCH];
+        for (rp, &(_, s, ..)) in rp.iter_mut().zip(ellipse) {
+            *rp = s.sqrt();
+        }
+        let mut points = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
+        for (((point, &(zeta, sz, cz)), &rp), &(_, s, _, tp)) in
+            points.iter_mut().zip(&angles).zip(&rp).zip(ellipse)
+        {
+            *point = self.ellipse_point_parts(zeta, sz, cz, s, tp, rp);
+        }
+        for (&(x, y, z2), &(index, ..)) in points.iter().zip(ellipse) {
             if let Some(o) = out.get_mut(index) {
                 *o = Some(Sample {
-                    direction: self.ellipse_part_point(s, t, tp),
+                    direction: Vec3::new(x, y, z2.sqrt_pos()),
                     iterations: 0,
                     converged: true,
                 });
