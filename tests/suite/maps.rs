@@ -1280,6 +1280,65 @@ fn sample_batch_is_sample_bit_for_bit() {
     check::<f64>();
 }
 
+/// The parallel lune batch's lanes (§18: where sin α ≤ ½ its guesses, its
+/// first round's evaluations and its first steps are vectors, with the
+/// branches of `Search::advance` as selects) against `sample`, bit for bit
+/// with the evaluations made: 600 lunes of the bench's apertures
+/// (α ∈ [0.01, 0.52], β ∈ (−α, 0), a third of them thin: the closed form,
+/// the tangent form and, where that is not kept, the series), 64 points
+/// each, at the exact budget and budgets 1 and 2, in both precisions.
+#[test]
+fn lune_batch_lanes_are_sample_bit_for_bit() {
+    fn check<T: Scalar>() -> usize {
+        let mut rng = Rng(21);
+        let us: Vec<[T; 2]> = (0..64)
+            .map(|_| [T::from_f64(rng.uniform()), T::from_f64(rng.uniform())])
+            .collect();
+        let mut compared = 0;
+        for i in 0..600 {
+            let a = 0.01 + 0.51 * rng.uniform();
+            let b = if i % 3 == 0 {
+                -a * (1.0 - 10f64.powf(-1.0 - 5.0 * rng.uniform()))
+            } else {
+                -a * rng.uniform()
+            };
+            let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b)).unwrap();
+            for budget in [None, Some(1), Some(2)] {
+                let mut m = ParallelMap::new(cap);
+                if let Some(max_iterations) = budget {
+                    m = m.with_root_options(RootOptions {
+                        max_iterations,
+                        tolerance_ulps: 4,
+                    });
+                }
+                let mut out = vec![None; us.len()];
+                m.sample_batch(&us, &mut out);
+                for (u, o) in us.iter().zip(&out) {
+                    let want = m.sample(*u);
+                    let same = match (o, &want) {
+                        (Some(a), Some(b)) => {
+                            to_f64(a.direction).map(f64::to_bits)
+                                == to_f64(b.direction).map(f64::to_bits)
+                                && a.iterations == b.iterations
+                                && a.converged == b.converged
+                        }
+                        (None, None) => true,
+                        _ => false,
+                    };
+                    assert!(
+                        same,
+                        "{} α={a} β={b} {budget:?} {u:?}: {o:?} against {want:?}",
+                        T::NAME
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        compared
+    }
+    assert_eq!(check::<f32>() + check::<f64>(), 2 * 600 * 3 * 64);
+}
+
 /// `AutoMap` is the map §19 gives the cap's case, read from the angles (a
 /// lune, −α < β < 0: the parallel map; else the radial map): the same
 /// samples, inverses and root-finder settings bit for bit, and its weight
