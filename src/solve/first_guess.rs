@@ -83,20 +83,25 @@ pub(crate) fn lune_end_guess<T: Scalar>(g: T, model: [T; 5]) -> T {
     lune_end_refine(g, lune_end_start(g), model)
 }
 
-/// The pure closure's v = 1 − (1 − g)^(1/3), [`lune_end_guess`]'s start.
-/// In f32 on hosts with f64 hardware its cube root is
-/// [`cbrt_of_f32`]: libm's `cbrtf` bit for bit, as arithmetic that a
-/// batch's pass vectorises. Elsewhere `Scalar::cbrt` (`FastF32`'s own, or
-/// libm's, which the compiler cannot see into: a batch takes it in a pass
-/// of its own, so that the steps' pass is vectorised).
+/// The pure closure's v = 1 − (1 − g)^(1/3), [`lune_end_guess`]'s start,
+/// by [`guess_cbrt`] (where that is libm's, which the compiler cannot see
+/// into, a batch takes it in a pass of its own, so that the steps' pass is
+/// vectorised).
 #[inline(always)]
 pub(crate) fn lune_end_start<T: Scalar>(g: T) -> T {
-    let x = T::ONE - g.clamp01();
-    // (`FastF32`, whose trigonometry is its own, keeps its own cube root.)
+    T::ONE - guess_cbrt(T::ONE - g.clamp01())
+}
+
+/// The first guesses' cube root of x ≥ 0: in f32 where f64 is hardware
+/// [`cbrt_of_f32`], libm's `cbrtf` bit for bit as arithmetic that a
+/// batch's pass vectorises; elsewhere `Scalar::cbrt` (`FastF32`, whose
+/// trigonometry is its own, keeps its own cube root).
+#[inline(always)]
+fn guess_cbrt<T: Scalar>(x: T) -> T {
     if F64_IN_HARDWARE && is_f32_class::<T>() && !T::CHEAP_SIN_COS {
-        return T::ONE - T::from_f64(cbrt_of_f32(x.to_f64()));
+        return T::from_f64(cbrt_of_f32(x.to_f64()));
     }
-    T::ONE - x.cbrt()
+    x.cbrt()
 }
 
 /// [`lune_end_guess`]'s two Newton steps from `v` (its

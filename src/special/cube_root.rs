@@ -13,7 +13,8 @@
 //! below checks the guess's domain [2⁻²⁴, 1] exhaustively and the rest by a
 //! stride).
 //!
-//! *Special cases.* x ≤ 0 and NaN give 0 (callers pass [0, 1]).
+//! *Special cases.* x ≤ 0 and NaN give 0, +∞ gives +∞ (the callers pass
+//! finite x ≥ 0).
 
 /// ∛x for x the value of an f32 (see the module documentation), in f64.
 #[inline(always)]
@@ -23,10 +24,12 @@ pub(crate) fn cbrt_of_f32(x: f64) -> f64 {
     let y = f64::from_bits(x.to_bits() / 3 + SEED_BIAS);
     let y = y * (y * y * y + 2.0 * x) / (2.0 * y * y * y + x);
     let y = y * (y * y * y + 2.0 * x) / (2.0 * y * y * y + x);
-    if x > 0.0 {
-        y
-    } else {
+    if !(x > 0.0) {
         0.0
+    } else if x == f64::INFINITY {
+        x
+    } else {
+        y
     }
 }
 
@@ -56,6 +59,7 @@ mod tests {
         assert!(same(f32::MAX) && same(f32::MIN_POSITIVE));
         assert_eq!(cbrt_of_f32(0.0), 0.0);
         assert_eq!(cbrt_of_f32(f64::NAN), 0.0);
+        assert_eq!(cbrt_of_f32(f64::INFINITY), f64::INFINITY);
         assert!(checked > 230_000_000);
     }
 }
