@@ -195,6 +195,25 @@ mod tests {
     use super::*;
     use std::vec::Vec;
 
+    /// The guesses' cube root is each type's own where that is exact to
+    /// its precision: f64 libm's `cbrt`, f32 libm's `cbrtf` (by
+    /// `cbrt_of_f32` on hosts, the same bits), `FastF32` its own; against
+    /// the libm functions and `FastF32::cbrt` directly.
+    #[test]
+    fn guess_cbrt_is_each_types_own() {
+        for i in 0..=1000 {
+            let x = i as f64 / 1000.0;
+            assert_eq!(guess_cbrt(x).to_bits(), libm::cbrt(x).to_bits(), "{x}");
+            let x32 = x as f32;
+            assert_eq!(guess_cbrt(x32).to_bits(), libm::cbrtf(x32).to_bits(), "{x}");
+            #[cfg(feature = "micromath")]
+            {
+                let f = crate::FastF32(x32);
+                assert_eq!(guess_cbrt(f).0.to_bits(), f.cbrt().0.to_bits(), "{x}");
+            }
+        }
+    }
+
     /// Σ cᵢ vⁱ and its derivative, written out here (not the code's Horner
     /// forms).
     fn poly(c: &[f64], v: f64) -> (f64, f64) {
