@@ -75,9 +75,9 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// [`Self::partial_point`] given ρ, but for its last square root: x, y
-    /// and z². (The split measured neutral on hosts and moved the
-    /// firmware's ticks back to session 20's: the performance log,
-    /// session 21.)
+    /// and z² (§4). Split off so that the firmware build inlines the
+    /// chord's point as it did before the lune batch's lanes (the
+    /// performance log has the ticks).
     #[inline(always)]
     fn partial_point_parts(&self, sp: T, cp: T, s: T, sign: T, rho: T) -> (T, T, T) {
         let (sa, ca) = self.cap.sin_cos_alpha();
