@@ -248,6 +248,31 @@ mod tests {
         assert_eq!(super::sin_cos_half_turn_f32(0.0f32), (0.0, 1.0));
     }
 
+    /// Which pair the half turn takes: up to π/2 in f32 the quadrant's
+    /// polynomial pair itself, outside the f32 class `Scalar::sin_cos` (f64
+    /// libm), bit for bit, against each directly.
+    #[test]
+    fn half_turn_is_the_quadrant_pair_in_f32_and_libm_in_f64() {
+        for i in 0..=1000 {
+            let x = core::f64::consts::FRAC_PI_2 * (i as f64 / 1000.0);
+            let (s, c) = super::sin_cos_half_turn_f32(x as f32);
+            let (qs, qc) = sin_cos_quadrant(x as f32);
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (qs.to_bits(), qc.to_bits()),
+                "{x}"
+            );
+            let y = 2.0 * x;
+            let (s, c) = super::sin_cos_half_turn_f32(y);
+            let (ls, lc) = <f64 as crate::Scalar>::sin_cos(y);
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (ls.to_bits(), lc.to_bits()),
+                "{y}"
+            );
+        }
+    }
+
     /// g quarter turns from g and 1 − g: against libm's f64 sin_cos of
     /// g·π/2 (an independent evaluation; for f32 exact at its precision),
     /// both precisions, on a grid of g that includes the ends and values
