@@ -44,6 +44,7 @@ pub(crate) use first_guess::{
     lune_end_start, odd_quartic_guess, odd_quartic_model, odd_quintic_guess, odd_quintic_model,
 };
 
+use crate::scalar::is_f32_class;
 use crate::Scalar;
 
 /// The result of a root search.
@@ -411,12 +412,35 @@ impl<T: Scalar> Search<T> {
     }
 }
 
-/// sin x and cos x from (x₀, sin x₀, cos x₀) when δ = x − x₀ is at most
-/// 2e-6: sin δ = δ and cos δ = 1 − δ²/2 to within δ³/6 ≤ 1.4e-18 (below f64
-/// rounding of numbers near 1); `None` for a longer step.
+/// sin x and cos x from the last evaluation's (x₀, sin x₀, cos x₀), x₀
+/// and x in [0, π/2], by the rotation sin x = s₀ cos δ + c₀ sin δ,
+/// cos x = c₀ cos δ − s₀ sin δ, δ = x − x₀ (§6, the root's sine and
+/// cosine); `None` for a longer step.
+///
+/// - f32 (and [`crate::FastF32`]): |δ| ≤ 1/64, and |δ| ≤ ¼ min(s₀, c₀)
+///   so that neither sum cancels (x keeps ¾ of x₀'s distance from 0 and
+///   π/2); a search's last, accepted Halley step nearly always is.
+///   cos δ = 1 − δ²/2 and sin δ = δ (1 − δ²/6), within δ⁴/24 ≤ 2.5e-9
+///   (0.04 ulp at 1); the product form, as δ³ would go subnormal for the
+///   tiny steps of a converged search (from |δ| < 5e-13, at hundreds of
+///   cycles an operation). Each sum is the kept value plus a small
+///   correction. The pair's own error is carried over: within 3 ulps of
+///   each value, 2 of the larger of it and its value at x₀ (the test).
+/// - Else |δ| ≤ 2e-6 with sin δ = δ and cos δ = 1 − δ²/2, within
+///   δ³/6 ≤ 1.4e-18 (below f64 rounding of numbers near 1).
 #[inline]
 pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
     let d = x - x0;
+    if is_f32_class::<T>() {
+        let ad = d.abs();
+        if ad <= T::from_f64(0.015625 /* 1/64 */) && T::from_f64(4.0) * ad <= s0.min(c0) {
+            let d2 = d * d;
+            let h = T::HALF * d2;
+            let sd = d * (T::ONE - d2 * T::from_f64(1.0 / 6.0));
+            return Some((s0 + (c0 * sd - s0 * h), c0 - (s0 * sd + c0 * h)));
+        }
+        return None;
+    }
     if d.abs() <= T::from_f64(2.0e-6) {
         let k = T::ONE - T::HALF * d * d;
         Some((s0 * k + c0 * d, (c0 * k - s0 * d).max(T::ZERO)))
@@ -717,8 +741,57 @@ mod tests {
         );
     }
 
-    /// `rotate_small` against libm's sine and cosine of the rotated angle,
-    /// and its refusal beyond a step of 2e-6.
+    /// f32's `rotate_small` from the polynomial pair at x₀ against f64's
+    /// sine and cosine at x: within 3 ulps of each (f32's ulp of the true
+    /// value; measured 2.73), and within 2 of the larger of it and its
+    /// value at x₀ (measured 1.86): the pair's own error is carried over,
+    /// and doubles in ulps where x falls in the binade below x₀'s. And its
+    /// refusal past a step of 1/64 or a quarter of min(sin x₀, cos x₀).
+    #[test]
+    fn rotate_small_f32_within_three_ulps() {
+        use crate::special::sin_cos_quadrant_f32;
+        let ulp = |want: f64| {
+            let w = want as f32;
+            (f32::from_bits(w.to_bits() + 1) - w) as f64
+        };
+        let (mut worst, mut worst_larger, mut rotated) = (0.0f64, 0.0f64, 0usize);
+        for i in 0..=4096 {
+            let x0 = i as f32 * (core::f32::consts::FRAC_PI_2 / 4096.0);
+            let (s0, c0) = sin_cos_quadrant_f32(x0);
+            let x0f = x0 as f64;
+            for j in -20..=20 {
+                for d in [j as f32 / 1024.0, j as f32 * 3.1e-7, j as f32 * 1.7e-9] {
+                    let x = x0 + d;
+                    let d = x - x0;
+                    match rotate_small((x0, s0, c0), x) {
+                        Some((s, c)) => {
+                            rotated += 1;
+                            let xf = x as f64;
+                            for (got, want, at_x0) in
+                                [(s, xf.sin(), x0f.sin()), (c, xf.cos(), x0f.cos())]
+                            {
+                                let e = (got as f64 - want).abs();
+                                worst = worst.max(e / ulp(want));
+                                worst_larger = worst_larger.max(e / ulp(want.max(at_x0)));
+                            }
+                        }
+                        None => assert!(
+                            d.abs() > 1.0 / 64.0 || 4.0 * d.abs() > s0.min(c0),
+                            "refused a short step {d} at {x0}"
+                        ),
+                    }
+                }
+            }
+        }
+        assert!(rotated > 300_000, "{rotated}");
+        assert!(
+            worst <= 3.0 && worst_larger <= 2.0,
+            "{worst}, {worst_larger} ulp"
+        );
+    }
+
+    /// f64's `rotate_small` against libm's sine and cosine of the rotated
+    /// angle, and its refusal beyond a step of 2e-6.
     #[test]
     fn rotate_small_matches_libm() {
         let mut worst = 0.0f64;

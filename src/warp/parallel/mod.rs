@@ -363,7 +363,7 @@ impl<T: Scalar> ParallelMap<T> {
             guess,
             self.options.floor(half_f),
         );
-        Self::solved(root, thin_lune, last)
+        Self::solved(root, last)
     }
 
     /// A lune's end (t = 0 or 1, target = F/2): φ_u, where the area's slope
@@ -391,35 +391,35 @@ impl<T: Scalar> ParallelMap<T> {
         )
     }
 
-    /// One evaluation of the search at φ (§6): the cap's thin lune, or the
-    /// area of §4 from one polynomial pair in f32 (φ ∈ [0, φ_u] ⊂ [0, π/2]),
-    /// whose φ, sin φ and cos φ are kept in `last` for [`Self::solved`].
+    /// One evaluation of the search at φ (§6): the cap's thin lune (§12),
+    /// or the area of §4; both from one polynomial pair in f32
+    /// (φ ∈ [0, φ_u] ⊂ [0, π/2]), whose φ, sin φ and cos φ are kept in
+    /// `last` for [`Self::solved`]. A thin lune's series takes no sine or
+    /// cosine, and leaves `last` as it is.
     #[inline(always)]
     fn search_evaluation(&self, phi: T, thin_lune: bool, last: &mut (T, T, T)) -> Evaluation<T> {
-        if thin_lune {
+        if thin_lune && !self.tangent_lune() {
             return self.cap.lune_area_density_curvature(phi);
         }
         let (sp, cp) = sin_cos_quadrant_f32(phi);
         *last = (phi, sp, cp);
+        if thin_lune {
+            let (a, d, c) = self.cap.lune_tangent_area(phi, sp, cp);
+            return (a, d, Some(c));
+        }
         self.area_and_density_sc(phi, sp, cp)
     }
 
     /// The search's root with its sine and cosine where the last evaluation
     /// gives them: the root is within one (short) step of it, and a
-    /// rotation by that step gives them without another evaluation. A thin
-    /// lune's area is the cap's (§12): its series takes no sine or cosine,
-    /// its tangent form takes its own, and the root's pair is formed once,
-    /// by the caller (the rotation there cost more than it saved: the
-    /// performance log, session 17).
+    /// rotation by that step gives them without another evaluation
+    /// (`rotate_small`, §6). Without an evaluation (`NO_EVALUATION`) only a
+    /// root at 0 is rotated, exactly.
     #[inline(always)]
-    fn solved(root: Root<T>, thin_lune: bool, last: (T, T, T)) -> Solved<T> {
+    fn solved(root: Root<T>, last: (T, T, T)) -> Solved<T> {
         Solved {
             phi: root.x,
-            sin_cos: if thin_lune {
-                None
-            } else {
-                rotate_small(last, root.x)
-            },
+            sin_cos: rotate_small(last, root.x),
             iterations: root.iterations,
             converged: root.converged,
         }
@@ -509,7 +509,7 @@ impl<T: Scalar> ParallelMap<T> {
                 Err(self.lune_end())
             } else {
                 Search::start(self.options, target, T::ZERO, pu, guess, floor)
-                    .map_err(|root| Self::solved(root, thin_lune, Self::NO_EVALUATION))
+                    .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
             };
         }
         // The first round's evaluations as one vector where they can be
@@ -528,13 +528,13 @@ impl<T: Scalar> ParallelMap<T> {
             let mut last = [Self::NO_EVALUATION; BATCH];
             match form {
                 LuneArea::Difference => self.difference_lanes(&xs, &mut values, &mut last),
-                LuneArea::Thin => self.tangent_lanes(&xs, &mut values),
+                LuneArea::Thin => self.tangent_lanes(&xs, &mut values, &mut last),
             }
             for ((lane, &(a, d, dd)), &last) in lanes.iter_mut().zip(&values).zip(&last) {
                 if let Ok(search) = &mut lane.state {
                     lane.last = last;
                     if let Some(root) = search.advance((a, d, Some(dd))) {
-                        lane.state = Err(Self::solved(root, thin_lune, last));
+                        lane.state = Err(Self::solved(root, last));
                     }
                 }
             }
@@ -548,7 +548,7 @@ impl<T: Scalar> ParallelMap<T> {
                 if let Ok(search) = &mut lane.state {
                     let value = self.search_evaluation(search.x(), thin_lune, &mut lane.last);
                     match search.advance(value) {
-                        Some(root) => lane.state = Err(Self::solved(root, thin_lune, lane.last)),
+                        Some(root) => lane.state = Err(Self::solved(root, lane.last)),
                         None => searching = true,
                     }
                 }
@@ -559,7 +559,7 @@ impl<T: Scalar> ParallelMap<T> {
         }
         for (lane, o) in lanes.iter().zip(out.iter_mut()) {
             let solved = match lane.state {
-                Ok(search) => Self::solved(search.give_up(), thin_lune, lane.last),
+                Ok(search) => Self::solved(search.give_up(), lane.last),
                 Err(solved) => solved,
             };
             // A lune's chords all start on the circle: `sample_partial`'s
@@ -625,20 +625,25 @@ impl<T: Scalar> ParallelMap<T> {
 
     /// A thin lune's tangent-form A, A′ and A″ at every lane's φ
     /// (`search_evaluation`'s operations, so its bits: the cap's
-    /// [`Cap::lune_area_density_curvature`]) in passes, as
+    /// [`Cap::lune_tangent_area`]) in passes, as
     /// [`Self::difference_lanes`].
     #[inline(always)]
-    fn tangent_lanes(&self, xs: &[T; BATCH], values: &mut [(T, T, T); BATCH]) {
+    fn tangent_lanes(
+        &self,
+        xs: &[T; BATCH],
+        values: &mut [(T, T, T); BATCH],
+        last: &mut [(T, T, T); BATCH],
+    ) {
         let (_, ca) = self.cap.sin_cos_alpha();
-        let mut sin_cos = [(T::ZERO, T::ONE); BATCH];
-        for (sc, &x) in sin_cos.iter_mut().zip(xs) {
-            *sc = sin_cos_quadrant_f32(x);
+        for (last, &x) in last.iter_mut().zip(xs) {
+            let (sp, cp) = sin_cos_quadrant_f32(x);
+            *last = (x, sp, cp);
         }
         let mut rho = [T::ZERO; BATCH];
-        for (rho, &(sp, cp)) in rho.iter_mut().zip(&sin_cos) {
+        for (rho, &(_, sp, cp)) in rho.iter_mut().zip(last.iter()) {
             *rho = cp.hypot_fast(ca * sp);
         }
-        for (((value, &x), &(sp, cp)), &rho) in values.iter_mut().zip(xs).zip(&sin_cos).zip(&rho) {
+        for ((value, &(x, sp, cp)), &rho) in values.iter_mut().zip(last.iter()).zip(&rho) {
             *value = self
                 .cap
                 .lune_tangent_parts(x, sp, cp, rho, tangent_gap_rest_to_half);
