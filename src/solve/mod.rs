@@ -417,16 +417,17 @@ impl<T: Scalar> Search<T> {
 /// cos x = c₀ cos δ − s₀ sin δ, δ = x − x₀ (§6, the root's sine and
 /// cosine); `None` for a longer step.
 ///
-/// - f32 (and [`crate::FastF32`]): |δ| ≤ 1/64, and |δ| ≤ ¼ min(s₀, c₀)
+/// - f32 (and [`crate::FastF32`]): |δ| ≤ 1/64 and |δ| ≤ ¼ min(s₀, c₀),
 ///   so that neither sum cancels (x keeps ¾ of x₀'s distance from 0 and
-///   π/2); a search's last, accepted Halley step nearly always is.
-///   cos δ = 1 − δ²/2 and sin δ = δ (1 − δ²/6), within δ⁴/24 ≤ 2.5e-9
-///   (0.04 ulp at 1); the product form, as δ³ would go subnormal for the
-///   tiny steps of a converged search (from |δ| < 5e-13, at hundreds of
-///   cycles an operation). Each sum is the kept value plus a small
-///   correction. The pair's own error is carried over: within 3 ulps of
-///   each value, 2 of the larger of it and its value at x₀ (the test).
-/// - Else |δ| ≤ 2e-6 with sin δ = δ and cos δ = 1 − δ²/2, within
+///   π/2); a search's last, accepted Halley step nearly always is within
+///   both. cos δ = 1 − δ²/2 and sin δ = δ (1 − δ²/6), within
+///   δ⁴/24 ≤ 2.5e-9 (0.04 ulp at 1); the product form, as δ³ would go
+///   subnormal for the tiny steps of a converged search (from
+///   |δ| < 5e-13, at hundreds of cycles an operation). Each sum is the
+///   kept value plus a small correction. The pair's own error is carried
+///   over: within 3 ulps of each value, 2 of the larger of it and its
+///   value at x₀ (the test).
+/// - Else (f64) |δ| ≤ 2e-6 with sin δ = δ and cos δ = 1 − δ²/2, within
 ///   δ³/6 ≤ 1.4e-18 (below f64 rounding of numbers near 1).
 #[inline]
 pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(T, T)> {
