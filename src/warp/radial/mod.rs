@@ -125,12 +125,11 @@ enum Plan<T> {
 }
 
 /// The last ray of the lune part, through the tangency point: its angle
-/// φ_l, tan φ_l = P/(cos α sin²β), and π/2 − φ_l as its own arctangent (not
-/// as a difference) (§3, §5).
+/// φ_l, tan φ_l = P/(cos α sin²β) (§3, §5). (Its complement, which the
+/// inverse needs, is formed there: [`RadialMap::tangency_complement`].)
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct TangencyRay<T> {
     theta_max: T,
-    theta_max_complement: T,
 }
 
 /// Ellipse + lune (§5, §14).
@@ -287,7 +286,17 @@ impl<T: Scalar> RadialMap<T> {
         }
     }
 
-    /// The partially visible cap's plan: φ_l and its complement; for an
+    /// π/2 − φ_l, the tangency ray's complement, as its own arctangent
+    /// atan2(cos α sin²β, P) (not as a difference, which loses it where φ_l
+    /// is near π/2: a small cap on the horizon) (§3, §5). Formed where the
+    /// inverse needs it, not at set-up, which samples do not.
+    fn tangency_complement(&self) -> T {
+        let (_, ca) = self.cap.sin_cos_alpha();
+        let (sb, _) = self.cap.sin_cos_beta();
+        (ca * sb * sb).atan2(self.cap.tangency_p())
+    }
+
+    /// The partially visible cap's plan: φ_l; for an
     /// ellipse + lune ψ_l and the area K of the lune sector; for a lune its
     /// chart, with the slopes at the chart ends and the first-guess models
     /// of `solve_lune` (for one sample, `SINGLE`, no chart that needs
@@ -298,13 +307,11 @@ impl<T: Scalar> RadialMap<T> {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
-        // tan φ_l = P / (cos α sin²β), P = cos β y_l: the complement is
-        // atan2(cos α sin²β, P).
+        // tan φ_l = P / (cos α sin²β), P = cos β y_l.
         let p = cap.tangency_p();
         let q = ca * sb * sb;
         let tangency = TangencyRay {
             theta_max: p.atan2(q),
-            theta_max_complement: q.atan2(p),
         };
         let e = cap.ellipse();
         let one_minus_xe = cap.one_minus_xe();
@@ -873,9 +880,8 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         // round to the one f32 value next to π/2. The last ray's sine and
         // cosine come from its complement (§5).
         let (past, (sin_l, cos_l)) = match &self.plan {
-            Plan::EllipseAndLune(EllipseLunePlan { tangency, .. })
-            | Plan::Lune(LunePlan { tangency, .. }) => {
-                let (cos_l, sin_l) = tangency.theta_max_complement.sin_cos();
+            Plan::EllipseAndLune(_) | Plan::Lune(_) => {
+                let (cos_l, sin_l) = self.tangency_complement().sin_cos();
                 (ay * cos_l - dx * sin_l > T::ZERO, (sin_l, cos_l))
             }
             Plan::Hidden | Plan::Full => (false, (T::ZERO, T::ONE)),
