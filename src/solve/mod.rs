@@ -412,6 +412,107 @@ impl<T: Scalar> Search<T> {
     }
 }
 
+/// The first rounds of searches side by side: [`Search::advance`] of each
+/// lane's first evaluation, for searches started by [`Search::start`] on
+/// one bracket, tolerance and floor (`shared`'s), with every test formed
+/// and each outcome selected in place of `advance`'s branches, so that the
+/// lanes run as one vector (§18). The same operations as `advance` on a
+/// search with no Newton step yet (whose superlinear test cannot pass), so
+/// the same bits; `advance_first_in_lanes_is_advance_bit_for_bit` holds it
+/// to `advance` over every branch. Each lane gets whether its search ended
+/// and, in `next`, the root or the next iterate with its bracket and
+/// Newton step, for [`Search::after_first_round`].
+#[inline(always)]
+pub(crate) fn advance_first_in_lanes<T: Scalar, const N: usize>(
+    shared: &Search<T>,
+    xs: &[T; N],
+    targets: &[T; N],
+    values: &[(T, T, T); N],
+    ended: &mut [bool; N],
+    next: &mut [(T, T, T, T); N],
+) {
+    let (lo0, hi0, tol, floor) = (shared.lo0, shared.hi0, shared.tol, shared.floor);
+    let sixteen = T::from_f64(16.0);
+    let four = T::from_f64(4.0);
+    for ((((ended, next), &x), &target), &(value, slope, d2)) in ended
+        .iter_mut()
+        .zip(next.iter_mut())
+        .zip(xs)
+        .zip(targets)
+        .zip(values)
+    {
+        // `advance`'s steps, in its order (its comments say why).
+        let r = value - target;
+        let on_floor = r.abs() <= floor;
+        let lo = if r < T::ZERO { x } else { lo0 };
+        let hi = if r > T::ZERO { x } else { hi0 };
+        let s2 = slope * slope;
+        let normal = (s2 >= T::MIN_POSITIVE) & (s2 <= T::MAX) | !(slope.abs() > T::ZERO);
+        let inv = T::ONE / slope.abs();
+        let (r, slope, d2) = if normal {
+            (r, slope, d2)
+        } else {
+            (r * inv, slope * inv, d2 * inv)
+        };
+        let slope2 = slope * slope;
+        let halley = ((r * d2).abs() <= slope2) & (slope2 >= T::MIN_POSITIVE) & (slope2 <= T::MAX);
+        let step_len = if halley {
+            T::TWO * r * slope / (T::TWO * slope2 - r * d2)
+        } else {
+            r / slope
+        };
+        let newton = x - step_len;
+        let short = step_len.abs() <= tol * x.abs() + T::MIN_POSITIVE;
+        let is_newton = (newton > lo) & (newton < hi);
+        let x1 = if is_newton {
+            newton
+        } else {
+            lo + (hi - lo) * T::HALF
+        };
+        let step = (x1 - x).abs();
+        let scale = tol * x1.abs() + T::MIN_POSITIVE;
+        let small = (step <= scale) | (hi - lo <= scale);
+        let dist = (x1 - lo0).min(hi0 - x1);
+        let accepted = is_newton
+            & halley
+            & (d2 != T::ZERO)
+            & (step * sixteen <= dist)
+            & ((d2 * d2 * dist * dist + sixteen * slope2) * step * step * step
+                <= four * slope2 * scale * dist * dist);
+        *ended = on_floor | short | small | accepted;
+        let root = if short { newton.clamp_to(lo, hi) } else { x1 };
+        *next = (
+            if on_floor { x } else { root },
+            lo,
+            hi,
+            if is_newton { step } else { T::ZERO },
+        );
+    }
+}
+
+impl<T: Scalar> Search<T> {
+    /// A lane's [`advance_first_in_lanes`] applied to its search (started,
+    /// with no evaluation yet): the root, or the search moved to its next
+    /// iterate, as [`Search::advance`] would have left it.
+    #[inline(always)]
+    pub(crate) fn after_first_round(
+        &mut self,
+        ended: bool,
+        (x, lo, hi, last_newton): (T, T, T, T),
+    ) -> Option<Root<T>> {
+        self.iterations += 1;
+        if ended {
+            return Some(Root {
+                x,
+                iterations: self.iterations,
+                converged: true,
+            });
+        }
+        (self.lo, self.hi, self.x, self.last_newton) = (lo, hi, x, last_newton);
+        None
+    }
+}
+
 /// sin x and cos x from the last evaluation's (x₀, sin x₀, cos x₀), x₀
 /// and x in [0, π/2], by the rotation sin x = s₀ cos δ + c₀ sin δ,
 /// cos x = c₀ cos δ − s₀ sin δ, δ = x − x₀ (§6, the root's sine and
@@ -740,6 +841,130 @@ mod tests {
             r.converged && (r.x - 0.5).abs() <= 4.0 * f64::EPSILON,
             "{r:?}"
         );
+    }
+
+    /// `advance_first_in_lanes` then `after_first_round` against
+    /// `Search::advance` on the same fresh searches, bit for bit (the root,
+    /// or else the whole state left for the next round, compared by their
+    /// `Debug` text, which tells NaNs and signed zeros apart): 400 000
+    /// lanes in each precision, of random and of special values, so that
+    /// every branch of `advance` is taken (on the floor, a step below the
+    /// tolerance, a bracket below it, the Halley acceptance, bisection,
+    /// slopes whose square is not a normal number, zero or NaN input).
+    #[test]
+    fn advance_first_in_lanes_is_advance_bit_for_bit() {
+        fn check<T: Scalar + core::fmt::Debug>() {
+            let mut state = 0x9e37_79b9_7f4a_7c15u64;
+            let mut u = move || {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let hi = T::from_f64(1.25);
+            let floor = T::from_f64(4.0) * T::EPSILON;
+            let options = RootOptions::default();
+            let special = [
+                0.0,
+                -0.0,
+                1e-30,
+                1e-20,
+                1e-12,
+                1e30,
+                1e20,
+                f64::INFINITY,
+                f64::NAN,
+                -1.0,
+            ];
+            // A value near the target (on the floor, a short step, a
+            // Halley step) or anywhere; slopes and curvatures of every size.
+            let (mut ended, mut moved, mut bisected, mut odd_slopes) = (0, 0, 0, 0);
+            for _ in 0..25_000 {
+                let mut xs = [T::ZERO; 16];
+                let mut targets = [T::ZERO; 16];
+                let mut values = [(T::ZERO, T::ZERO, T::ZERO); 16];
+                for k in 0..16 {
+                    let x = match (u() * 8.0) as u32 {
+                        0 => 0.0,
+                        1 => 1.25 * u() * 1e-6,
+                        _ => 1.25 * u(),
+                    };
+                    let target = u();
+                    let pick = |u: f64, v: f64| special[((u * 10.0) as usize).min(9)] * v;
+                    let slope = match (u() * 6.0) as u32 {
+                        0 => pick(u(), 1.0),
+                        1 => 10f64.powf(-40.0 * u()),
+                        _ => 0.1 + 2.0 * u(),
+                    };
+                    let gap = match (u() * 6.0) as u32 {
+                        0 => 0.0,
+                        1 => 1e-9 * (u() - 0.5),
+                        2 => 1e-5 * (u() - 0.5),
+                        3 => 1e-2 * (u() - 0.5),
+                        4 => pick(u(), 1.0),
+                        _ => u() - 0.5,
+                    };
+                    let curvature = match (u() * 5.0) as u32 {
+                        0 => 0.0,
+                        1 => pick(u(), u() - 0.5),
+                        _ => 4.0 * (u() - 0.5),
+                    };
+                    xs[k] = T::from_f64(x);
+                    targets[k] = T::from_f64(target);
+                    values[k] = (
+                        T::from_f64(target + gap),
+                        T::from_f64(slope),
+                        T::from_f64(curvature),
+                    );
+                    let s = T::from_f64(slope);
+                    let s2 = s * s;
+                    if !(s2 >= T::MIN_POSITIVE && s2 <= T::MAX) {
+                        odd_slopes += 1;
+                    }
+                }
+                let Ok(shared) = Search::start(options, T::ZERO, T::ZERO, hi, T::ZERO, floor)
+                else {
+                    panic!("a search with a budget");
+                };
+                let mut lane_ended = [false; 16];
+                let mut next = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); 16];
+                advance_first_in_lanes(&shared, &xs, &targets, &values, &mut lane_ended, &mut next);
+                for k in 0..16 {
+                    let Ok(fresh) = Search::start(options, targets[k], T::ZERO, hi, xs[k], floor)
+                    else {
+                        panic!("a search with a budget");
+                    };
+                    let (mut want, mut got) = (fresh, fresh);
+                    let (v, s, c) = values[k];
+                    let want_root = want.advance((v, s, Some(c)));
+                    let got_root = got.after_first_round(lane_ended[k], next[k]);
+                    // An ended search's state is not read again.
+                    let text = |root: Option<Root<T>>, search: Search<T>| match root {
+                        Some(root) => std::format!("{root:?}"),
+                        None => std::format!("{search:?}"),
+                    };
+                    assert_eq!(
+                        text(want_root, want),
+                        text(got_root, got),
+                        "x {:?} target {:?} values {:?}",
+                        xs[k],
+                        targets[k],
+                        values[k]
+                    );
+                    match want_root {
+                        Some(_) => ended += 1,
+                        None if want.x() == (want.lo + want.hi) * T::HALF => bisected += 1,
+                        None => moved += 1,
+                    }
+                }
+            }
+            assert!(
+                ended > 60_000 && moved > 60_000 && bisected > 30_000 && odd_slopes > 15_000,
+                "{ended} {moved} {bisected} {odd_slopes}"
+            );
+        }
+        check::<f32>();
+        check::<f64>();
     }
 
     /// f32's `rotate_small` from the polynomial pair at x₀ against f64's

@@ -21,9 +21,9 @@ use crate::geometry::Vec3;
 use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::scalar::{is_at_most_f64, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::solve::{
-    lune_end_guess, lune_end_model, lune_end_refine, lune_end_start, odd_quartic_guess,
-    odd_quartic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root, RootOptions,
-    Search,
+    advance_first_in_lanes, lune_end_guess, lune_end_model, lune_end_refine, lune_end_start,
+    odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root,
+    RootOptions, Search,
 };
 use crate::special::{
     asin_minus_x, asin_minus_x_to_half, sin_cos_quadrant_f32, tangent_gap_rest_to_half,
@@ -503,8 +503,11 @@ impl<T: Scalar> ParallelMap<T> {
         for (v, &g) in guess.iter_mut().zip(&g) {
             *v = lune_end_refine(g, *v, model) * pu;
         }
-        for ((lane, &g), &guess) in lanes.iter_mut().zip(&g).zip(&guess) {
-            let target = g * half_f;
+        let mut targets = [T::ZERO; BATCH];
+        for (((lane, &g), &guess), target) in lanes.iter_mut().zip(&g).zip(&guess).zip(&mut targets)
+        {
+            *target = g * half_f;
+            let target = *target;
             lane.state = if !(half_f - target > T::ZERO) {
                 Err(self.lune_end())
             } else {
@@ -521,7 +524,9 @@ impl<T: Scalar> ParallelMap<T> {
         } else {
             None
         };
-        if let Some(form) = form {
+        // Every search's bracket, tolerance and floor, for the first step.
+        let shared = Search::start(self.options, T::ZERO, T::ZERO, pu, T::ZERO, floor);
+        if let (Some(form), Ok(shared)) = (form, shared) {
             rounds = 1..budget;
             let xs = lanes.map(|lane| lane.state.map_or(T::ZERO, |search| search.x()));
             let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
@@ -530,10 +535,17 @@ impl<T: Scalar> ParallelMap<T> {
                 LuneArea::Difference => self.difference_lanes(&xs, &mut values, &mut last),
                 LuneArea::Thin => self.tangent_lanes(&xs, &mut values, &mut last),
             }
-            for ((lane, &(a, d, dd)), &last) in lanes.iter_mut().zip(&values).zip(&last) {
+            // Then every lane's first step as one vector
+            // (`advance_first_in_lanes`), applied to the searches one by one.
+            let mut ended = [false; BATCH];
+            let mut next = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); BATCH];
+            advance_first_in_lanes(&shared, &xs, &targets, &values, &mut ended, &mut next);
+            for (((lane, &ended), &next), &last) in
+                lanes.iter_mut().zip(&ended).zip(&next).zip(&last)
+            {
                 if let Ok(search) = &mut lane.state {
                     lane.last = last;
-                    if let Some(root) = search.advance((a, d, Some(dd))) {
+                    if let Some(root) = search.after_first_round(ended, next) {
                         lane.state = Err(Self::solved(root, last));
                     }
                 }
