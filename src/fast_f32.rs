@@ -38,6 +38,7 @@
 //! still apply); atan2 follows IEEE 754 for zeros and infinities (±0, ±π,
 //! ±π/4, ±3π/4); sin and cos of ±∞ are micromath's.
 
+use crate::special::cbrt_f32;
 use crate::Scalar;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 use micromath::F32Ext;
@@ -137,31 +138,6 @@ fn hypot_f32(x: f32, y: f32) -> f32 {
     }
     let r = lo / hi;
     hi * libm::sqrtf(1.0 + r * r)
-}
-
-/// The cube root in plain f32: a seed from the exponent bits (within 6 %),
-/// then two Halley steps y ← y (y³ + 2a)/(2y³ + a), each cubing the
-/// relative error, to within 2 ulps (subnormals are scaled by 2²⁴ first).
-/// libm's cbrtf works in f64 inside. Special cases: ±0, ±∞ and NaN are
-/// returned as they are.
-fn cbrt_f32(x: f32) -> f32 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    let a = x.abs();
-    // 2^24 and its cube root 2^8 (exact scalings of a subnormal).
-    let (a, unscale) = if a < f32::MIN_POSITIVE {
-        (a * 16_777_216.0, 1.0 / 256.0)
-    } else {
-        (a, 1.0)
-    };
-    // bits/3 plus a third of the exponent bias, tuned (0x2a5137a0).
-    let mut y = f32::from_bits(a.to_bits() / 3 + 0x2a51_37a0);
-    for _ in 0..2 {
-        let y3 = y * y * y;
-        y *= (y3 + 2.0 * a) / (2.0 * y3 + a);
-    }
-    (y * unscale).copysign(x)
 }
 
 /// atan2(y, x) from atan of the ratio of the smaller to the larger of |y|

@@ -4,8 +4,8 @@
 //! built once per cap (the `*_model` functions) and evaluated per sample
 //! (the `*_guess` functions).
 
-use crate::scalar::{is_f32_class, F64_IN_HARDWARE};
-use crate::special::cbrt_of_f32;
+use crate::scalar::is_f32_class;
+use crate::special::cbrt_f32;
 use crate::Scalar;
 
 /// The first guess for an area that closes cubically at its end and is odd
@@ -92,14 +92,14 @@ pub(crate) fn lune_end_start<T: Scalar>(g: T) -> T {
     T::ONE - guess_cbrt(T::ONE - g.clamp01())
 }
 
-/// The first guesses' cube root of x ≥ 0: in f32 where f64 is hardware
-/// [`cbrt_of_f32`], libm's `cbrtf` bit for bit as arithmetic that a
-/// batch's pass vectorises; elsewhere `Scalar::cbrt` (`FastF32`, whose
-/// trigonometry is its own, keeps its own cube root).
+/// The first guesses' cube root of x ≥ 0: in f32-class precision
+/// [`cbrt_f32`] (within 2 ulps, `FastF32`'s own; arithmetic that a batch's
+/// pass vectorises, and that a microcontroller does not emulate in f64, as
+/// libm's `cbrtf` is); elsewhere `Scalar::cbrt`.
 #[inline(always)]
-fn guess_cbrt<T: Scalar>(x: T) -> T {
-    if F64_IN_HARDWARE && is_f32_class::<T>() && !T::CHEAP_SIN_COS {
-        return T::from_f64(cbrt_of_f32(x.to_f64()));
+pub(crate) fn guess_cbrt<T: Scalar>(x: T) -> T {
+    if is_f32_class::<T>() {
+        return T::from_f64(cbrt_f32(x.to_f64() as f32) as f64);
     }
     x.cbrt()
 }
@@ -195,17 +195,15 @@ mod tests {
     use super::*;
     use std::vec::Vec;
 
-    /// The guesses' cube root is each type's own where that is exact to
-    /// its precision: f64 libm's `cbrt`, f32 libm's `cbrtf` (by
-    /// `cbrt_of_f32` on hosts, the same bits), `FastF32` its own; against
-    /// the libm functions and `FastF32::cbrt` directly.
+    /// The guesses' cube root: f64 libm's `cbrt`, f32 and `FastF32`
+    /// `special::cbrt_f32` (`FastF32::cbrt`), bit for bit.
     #[test]
     fn guess_cbrt_is_each_types_own() {
         for i in 0..=1000 {
             let x = i as f64 / 1000.0;
             assert_eq!(guess_cbrt(x).to_bits(), libm::cbrt(x).to_bits(), "{x}");
             let x32 = x as f32;
-            assert_eq!(guess_cbrt(x32).to_bits(), libm::cbrtf(x32).to_bits(), "{x}");
+            assert_eq!(guess_cbrt(x32).to_bits(), cbrt_f32(x32).to_bits(), "{x}");
             #[cfg(feature = "micromath")]
             {
                 let f = crate::FastF32(x32);

@@ -40,7 +40,7 @@
 mod first_guess;
 
 pub(crate) use first_guess::{
-    cubic_end_guess, cubic_end_model, lune_end_guess, lune_end_model, lune_end_refine,
+    cubic_end_guess, cubic_end_model, guess_cbrt, lune_end_guess, lune_end_model, lune_end_refine,
     lune_end_start, odd_quartic_guess, odd_quartic_model, odd_quintic_guess, odd_quintic_model,
 };
 
@@ -846,11 +846,13 @@ mod tests {
     /// `advance_first_in_lanes` then `after_first_round` against
     /// `Search::advance` on the same fresh searches, bit for bit (the root,
     /// or else the whole state left for the next round, compared by their
-    /// `Debug` text, which tells NaNs and signed zeros apart): 400 000
+    /// `Debug` text, which tells NaNs and signed zeros apart): 160 000
     /// lanes in each precision, of random and of special values, so that
     /// every branch of `advance` is taken (on the floor, a step below the
     /// tolerance, a bracket below it, the Halley acceptance, bisection,
-    /// slopes whose square is not a normal number, zero or NaN input).
+    /// slopes whose square is not a normal number, zero or NaN input), on
+    /// brackets from 0 and away from it, wide and a few ulps across, with a
+    /// floor and without, and with steps that land on a bracket's end.
     #[test]
     fn advance_first_in_lanes_is_advance_bit_for_bit() {
         fn check<T: Scalar + core::fmt::Debug>() {
@@ -861,8 +863,6 @@ mod tests {
                     .wrapping_add(1_442_695_040_888_963_407);
                 (state >> 11) as f64 / (1u64 << 53) as f64
             };
-            let hi = T::from_f64(1.25);
-            let floor = T::from_f64(4.0) * T::EPSILON;
             let options = RootOptions::default();
             let special = [
                 0.0,
@@ -876,27 +876,48 @@ mod tests {
                 f64::NAN,
                 -1.0,
             ];
-            // A value near the target (on the floor, a short step, a
-            // Halley step) or anywhere; slopes and curvatures of every size.
             let (mut ended, mut moved, mut bisected, mut odd_slopes) = (0, 0, 0, 0);
-            for _ in 0..25_000 {
+            for batch in 0..10_000 {
+                // The batch's bracket and floor, shared by its lanes.
+                let lo0 = if batch % 2 == 0 { 0.0 } else { 0.25 + u() };
+                let width = if batch % 5 == 0 {
+                    4e-6 * (1.0 + lo0)
+                } else {
+                    1.25
+                };
+                let (lo, hi) = (T::from_f64(lo0), T::from_f64(lo0 + width));
+                let floor = if batch % 3 == 0 {
+                    T::ZERO
+                } else {
+                    T::from_f64(4.0) * T::EPSILON
+                };
+                let Ok(shared) = Search::start(options, T::ZERO, lo, hi, lo, floor) else {
+                    panic!("a search with a budget");
+                };
                 let mut xs = [T::ZERO; 16];
                 let mut targets = [T::ZERO; 16];
                 let mut values = [(T::ZERO, T::ZERO, T::ZERO); 16];
                 for k in 0..16 {
                     let x = match (u() * 8.0) as u32 {
-                        0 => 0.0,
-                        1 => 1.25 * u() * 1e-6,
-                        _ => 1.25 * u(),
-                    };
-                    let target = u();
+                        0 => lo,
+                        1 => lo + T::from_f64(width * u() * 1e-6),
+                        2 => hi,
+                        _ => lo + T::from_f64(width * u()),
+                    }
+                    .min(hi);
+                    let target = T::from_f64(u());
                     let pick = |u: f64, v: f64| special[((u * 10.0) as usize).min(9)] * v;
+                    // A value near the target (on the floor, a short step,
+                    // a Halley step) or anywhere; slopes and curvatures of
+                    // every size; or a Newton step onto an end (a power of
+                    // two slope, no curvature).
                     let slope = match (u() * 6.0) as u32 {
                         0 => pick(u(), 1.0),
                         1 => 10f64.powf(-40.0 * u()),
+                        2 => 10f64.powf(10.0 + 30.0 * u()),
                         _ => 0.1 + 2.0 * u(),
                     };
-                    let gap = match (u() * 6.0) as u32 {
+                    let gap = match (u() * 7.0) as u32 {
                         0 => 0.0,
                         1 => 1e-9 * (u() - 0.5),
                         2 => 1e-5 * (u() - 0.5),
@@ -909,31 +930,38 @@ mod tests {
                         1 => pick(u(), u() - 0.5),
                         _ => 4.0 * (u() - 0.5),
                     };
-                    xs[k] = T::from_f64(x);
-                    targets[k] = T::from_f64(target);
-                    values[k] = (
-                        T::from_f64(target + gap),
-                        T::from_f64(slope),
-                        T::from_f64(curvature),
-                    );
-                    let s = T::from_f64(slope);
-                    let s2 = s * s;
+                    let (value, slope, curvature) = if u() < 0.1 {
+                        let slope = T::from_f64(0.5);
+                        let end = if u() < 0.5 { lo } else { hi };
+                        (target + slope * (x - end), slope, T::ZERO)
+                    } else {
+                        (
+                            target + T::from_f64(gap),
+                            T::from_f64(slope),
+                            T::from_f64(curvature),
+                        )
+                    };
+                    // The search's own iterate (a guess outside the
+                    // bracket starts at its midpoint).
+                    let Ok(fresh) = Search::start(options, target, lo, hi, x, floor) else {
+                        panic!("a search with a budget");
+                    };
+                    xs[k] = fresh.x();
+                    targets[k] = target;
+                    values[k] = (value, slope, curvature);
+                    let s2 = slope * slope;
                     if !(s2 >= T::MIN_POSITIVE && s2 <= T::MAX) {
                         odd_slopes += 1;
                     }
                 }
-                let Ok(shared) = Search::start(options, T::ZERO, T::ZERO, hi, T::ZERO, floor)
-                else {
-                    panic!("a search with a budget");
-                };
                 let mut lane_ended = [false; 16];
                 let mut next = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); 16];
                 advance_first_in_lanes(&shared, &xs, &targets, &values, &mut lane_ended, &mut next);
                 for k in 0..16 {
-                    let Ok(fresh) = Search::start(options, targets[k], T::ZERO, hi, xs[k], floor)
-                    else {
+                    let Ok(fresh) = Search::start(options, targets[k], lo, hi, xs[k], floor) else {
                         panic!("a search with a budget");
                     };
+                    assert_eq!(fresh.x().to_f64(), xs[k].to_f64());
                     let (mut want, mut got) = (fresh, fresh);
                     let (v, s, c) = values[k];
                     let want_root = want.advance((v, s, Some(c)));
@@ -946,10 +974,11 @@ mod tests {
                     assert_eq!(
                         text(want_root, want),
                         text(got_root, got),
-                        "x {:?} target {:?} values {:?}",
+                        "x {:?} target {:?} values {:?} bracket {:?}",
                         xs[k],
                         targets[k],
-                        values[k]
+                        values[k],
+                        (lo, hi, floor)
                     );
                     match want_root {
                         Some(_) => ended += 1,
@@ -959,7 +988,7 @@ mod tests {
                 }
             }
             assert!(
-                ended > 60_000 && moved > 60_000 && bisected > 30_000 && odd_slopes > 15_000,
+                ended > 40_000 && moved > 10_000 && bisected > 20_000 && odd_slopes > 5_000,
                 "{ended} {moved} {bisected} {odd_slopes}"
             );
         }

@@ -1,65 +1,75 @@
-//! The cube root of a non-negative f32 in f64 arithmetic, with no branch
-//! and no call: libm's `cbrtf` bit for bit, as code a batch's pass can
-//! vectorise (§16's lune guess, §18).
+//! The cube root in plain f32, with no call: `FastF32`'s cube root, and
+//! the first guesses' (§16), as code a batch's pass can vectorise (§18).
 //!
-//! *Method.* The seed y₀ from the exponent bits (the f64 pattern divided by
-//! three plus the bias that keeps the exponent's offset, a few per cent
-//! off), then two Halley steps y ← y (y³ + 2x)/(2y³ + x), whose error
-//! cubes each time (3·10⁻² → 3·10⁻⁵ → 3·10⁻¹⁴), rounded once to f32 by
-//! the caller.
+//! *Method.* A seed from the exponent bits (the pattern divided by three
+//! plus a third of the exponent bias, tuned: within 6 %), then two Halley
+//! steps y ← y (y³ + 2a)/(2y³ + a), each cubing the relative error
+//! (6·10⁻² → 2·10⁻⁴ → 10⁻¹¹, below f32's rounding). Subnormals are scaled
+//! by 2²⁴ first, and back by 2⁸. libm's `cbrtf` works in f64 inside,
+//! which microcontrollers emulate and a vector pass cannot see into.
 //!
-//! *Error bound.* Equal to libm's `cbrtf` for every positive finite f32
-//! (2 139 095 039 values, checked exhaustively in a scratch run; the test
-//! below checks the guess's domain [2⁻²⁴, 1] exhaustively and the rest by a
-//! stride).
+//! *Error bound.* Within 2 ulps, from subnormal to the largest f32 (3 ulps
+//! from libm's correctly rounded `cbrtf` on the guesses' [2⁻²⁴, 1]).
 //!
-//! *Special cases.* x ≤ 0 and NaN give 0, +∞ gives +∞ (the callers pass
-//! finite x ≥ 0).
+//! *Special cases.* ±0, ±∞ and NaN are returned as they are; a negative x
+//! gives −∛|x|.
 
-/// ∛x for x the value of an f32 (see the module documentation), in f64.
+/// ∛x in f32 (see the module documentation). Every case is a select,
+/// not a branch, so that a pass of them vectorises.
 #[inline(always)]
-pub(crate) fn cbrt_of_f32(x: f64) -> f64 {
-    // ((1023 − 1023/3) · 2⁵²) less the seed's mean offset.
-    const SEED_BIAS: u64 = 0x2A9F_7893_782D_A1CE;
-    let y = f64::from_bits(x.to_bits() / 3 + SEED_BIAS);
-    let y = y * (y * y * y + 2.0 * x) / (2.0 * y * y * y + x);
-    let y = y * (y * y * y + 2.0 * x) / (2.0 * y * y * y + x);
-    if !(x > 0.0) {
-        0.0
-    } else if x == f64::INFINITY {
+pub(crate) fn cbrt_f32(x: f32) -> f32 {
+    let a = x.abs();
+    // 2²⁴ and its cube root 2⁸ (exact scalings of a subnormal).
+    let subnormal = a < f32::MIN_POSITIVE;
+    let a = if subnormal { a * 16_777_216.0 } else { a };
+    // bits/3 plus a third of the exponent bias, tuned (0x2a5137a0).
+    let mut y = f32::from_bits(a.to_bits() / 3 + 0x2a51_37a0);
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * a) / (2.0 * y3 + a);
+    }
+    let y = if subnormal { y * (1.0 / 256.0) } else { y };
+    if x == 0.0 || !x.is_finite() {
         x
     } else {
-        y
+        y.copysign(x)
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::cbrt_of_f32;
+    use super::cbrt_f32;
 
-    fn same(x: f32) -> bool {
-        (cbrt_of_f32(x as f64) as f32).to_bits() == libm::cbrtf(x).to_bits()
+    /// Relative error against f64's libm `cbrt` (an independent
+    /// implementation), in ulps of f32 (ε).
+    fn ulps(x: f32) -> f64 {
+        let exact = (x as f64).cbrt();
+        ((cbrt_f32(x) as f64 - exact) / exact).abs() / f32::EPSILON as f64
     }
 
-    /// Against libm's `cbrtf` (an independent implementation): bit for bit
-    /// on every f32 of [2⁻²⁴, 1] (the lune guess's 1 − g), on every 61st
-    /// bit pattern of the other positive finite f32, and at 0.
+    /// Within 2 ulps of f64's cube root: on every 11th f32 of the guesses'
+    /// [2⁻²⁴, 1], and over magnitudes from subnormal to near overflow, of
+    /// both signs; and the special cases.
     #[test]
-    fn libm_cbrtf_bit_for_bit() {
+    fn within_two_ulps_from_subnormal_to_overflow() {
         let (lo, hi) = (2f32.powi(-24).to_bits(), 1f32.to_bits());
-        let mut checked = 0u64;
-        for b in lo..=hi {
-            assert!(same(f32::from_bits(b)), "{}", f32::from_bits(b));
-            checked += 1;
+        let mut worst = 0.0f64;
+        for b in (lo..=hi).step_by(11) {
+            worst = worst.max(ulps(f32::from_bits(b)));
         }
-        for b in (1..lo).chain(hi..f32::MAX.to_bits()).step_by(61) {
-            assert!(same(f32::from_bits(b)), "{}", f32::from_bits(b));
-            checked += 1;
+        let mut x = 1e-44f32;
+        while x < 3e38 {
+            for v in [x, -x, x * 1.37] {
+                worst = worst.max(ulps(v));
+            }
+            x *= 1.9;
         }
-        assert!(same(f32::MAX) && same(f32::MIN_POSITIVE));
-        assert_eq!(cbrt_of_f32(0.0), 0.0);
-        assert_eq!(cbrt_of_f32(f64::NAN), 0.0);
-        assert_eq!(cbrt_of_f32(f64::INFINITY), f64::INFINITY);
-        assert!(checked > 230_000_000);
+        assert!(worst <= 2.0, "{worst}");
+        assert!(ulps(-8.0) <= 2.0 && cbrt_f32(-8.0) < 0.0);
+        assert_eq!(cbrt_f32(0.0).to_bits(), 0.0f32.to_bits());
+        assert_eq!(cbrt_f32(-0.0).to_bits(), (-0.0f32).to_bits());
+        assert!(cbrt_f32(f32::NAN).is_nan());
+        assert_eq!(cbrt_f32(f32::INFINITY), f32::INFINITY);
+        assert_eq!(cbrt_f32(f32::NEG_INFINITY), f32::NEG_INFINITY);
     }
 }

@@ -17,7 +17,7 @@ pub(super) fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
         let p = T::from_f64(6.0) * one_minus_e / e;
         let q = T::from_f64(6.0) * m / e;
         let s = (q * q * T::from_f64(0.25) + p * p * p / T::from_f64(27.0)).sqrt_pos();
-        let w = (q * T::HALF + s).cbrt();
+        let w = guess_cbrt(q * T::HALF + s);
         let third = p / T::from_f64(3.0);
         let den = w * w + third + third * third / (w * w);
         if den > T::ZERO && den.is_finite() {

@@ -21,9 +21,9 @@ use crate::geometry::Vec3;
 use crate::geometry::{Cap, LuneMethod, Visibility};
 use crate::scalar::is_f32_class;
 use crate::solve::{
-    cubic_end_guess, cubic_end_model, lune_end_guess, lune_end_model, odd_quintic_guess,
-    odd_quintic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root, RootOptions,
-    Search,
+    cubic_end_guess, cubic_end_model, guess_cbrt, lune_end_guess, lune_end_model,
+    odd_quintic_guess, odd_quintic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root,
+    RootOptions, Search,
 };
 use crate::special::{
     asin_minus_x, integrate_4, sin_cos_half_turn_f32, sin_cos_quadrant_f32, sin_cos_quarter_turns,
