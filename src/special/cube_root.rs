@@ -14,10 +14,17 @@
 //! *Special cases.* ±0, ±∞ and NaN are returned as they are; a negative x
 //! gives −∛|x|.
 
-/// ∛x in f32 (see the module documentation). Every case is a select,
-/// not a branch, so that a pass of them vectorises.
-#[inline(always)]
+use crate::scalar::SQRT_IN_OWN_PASS;
+
+/// ∛x in f32 (see the module documentation). On a host with a vector
+/// unit every case is a select, so that a pass of them vectorises;
+/// elsewhere (microcontrollers, GPUs) the special cases return first,
+/// which costs less than computing through them.
+#[inline]
 pub(crate) fn cbrt_f32(x: f32) -> f32 {
+    if !SQRT_IN_OWN_PASS && (x == 0.0 || !x.is_finite()) {
+        return x;
+    }
     let a = x.abs();
     // 2²⁴ and its cube root 2⁸ (exact scalings of a subnormal).
     let subnormal = a < f32::MIN_POSITIVE;
