@@ -223,11 +223,7 @@ impl<T: Scalar> Search<T> {
     ) -> Result<Self, Root<T>> {
         let hi = hi.max(lo);
         let budget = options.budget::<T>();
-        let x = if guess >= lo && guess <= hi {
-            guess
-        } else {
-            (lo + hi) * T::HALF
-        };
+        let x = Self::start_x(lo, hi, guess);
         if budget == 0 {
             return Err(Root {
                 x,
@@ -254,6 +250,18 @@ impl<T: Scalar> Search<T> {
     #[inline(always)]
     pub(crate) fn x(&self) -> T {
         self.x
+    }
+
+    /// Where a search of [`Search::start`] on [`lo`, `hi`] (hi ≥ lo) from
+    /// `guess` is first evaluated: the guess, or the midpoint if it is
+    /// outside.
+    #[inline(always)]
+    pub(crate) fn start_x(lo: T, hi: T, guess: T) -> T {
+        if guess >= lo && guess <= hi {
+            guess
+        } else {
+            (lo + hi) * T::HALF
+        }
     }
 
     /// The search run to its end by evaluations of `g` at x: at most the
@@ -502,14 +510,21 @@ impl<T: Scalar> Search<T> {
     ) -> Option<Root<T>> {
         self.iterations += 1;
         if ended {
-            return Some(Root {
-                x,
-                iterations: self.iterations,
-                converged: true,
-            });
+            return Some(Self::first_round_root(x));
         }
         (self.lo, self.hi, self.x, self.last_newton) = (lo, hi, x, last_newton);
         None
+    }
+
+    /// The root of a search that ended in its first round at `x`
+    /// ([`Search::after_first_round`]'s, without the search).
+    #[inline(always)]
+    pub(crate) fn first_round_root(x: T) -> Root<T> {
+        Root {
+            x,
+            iterations: 1,
+            converged: true,
+        }
     }
 }
 

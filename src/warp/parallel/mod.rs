@@ -503,20 +503,14 @@ impl<T: Scalar> ParallelMap<T> {
         for (v, &g) in guess.iter_mut().zip(&g) {
             *v = lune_end_refine(g, *v, model) * pu;
         }
-        let mut targets = [T::ZERO; BATCH];
-        for (((lane, &g), &guess), target) in lanes.iter_mut().zip(&g).zip(&guess).zip(&mut targets)
-        {
-            *target = g * half_f;
-            let target = *target;
-            lane.state = if !(half_f - target > T::ZERO) {
-                Err(self.lune_end())
-            } else {
-                Search::start(self.options, target, T::ZERO, pu, guess, floor)
-                    .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
-            };
-        }
-        // The first round's evaluations as one vector where they can be
-        // (`first_round_in_lanes`).
+        let targets = g.map(|g| g * half_f);
+        // Whether a lane's target is the lune's end (a root without a
+        // search, `solve_phi`'s).
+        let at_end = |target: T| !(half_f - target > T::ZERO);
+        let start = |target: T, guess: T| {
+            Search::start(self.options, target, T::ZERO, pu, guess, floor)
+                .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
+        };
         let budget = self.options.budget::<T>();
         let mut rounds = 0..budget;
         let form = if budget > 0 {
@@ -527,28 +521,48 @@ impl<T: Scalar> ParallelMap<T> {
         // Every search's bracket, tolerance and floor, for the first step.
         let shared = Search::start(self.options, T::ZERO, T::ZERO, pu, T::ZERO, floor);
         if let (Some(form), Ok(shared)) = (form, shared) {
+            // The first round as one vector where it can be
+            // (`first_round_in_lanes`): the evaluations at each search's
+            // start, then its first step (`advance_first_in_lanes`). A
+            // search is kept only for a lane that goes on.
             rounds = 1..budget;
-            let xs = lanes.map(|lane| lane.state.map_or(T::ZERO, |search| search.x()));
+            let xs = guess.map(|guess| Search::start_x(T::ZERO, pu.max(T::ZERO), guess));
             let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
             let mut last = [Self::NO_EVALUATION; BATCH];
             match form {
                 LuneArea::Difference => self.difference_lanes(&xs, &mut values, &mut last),
                 LuneArea::Thin => self.tangent_lanes(&xs, &mut values, &mut last),
             }
-            // Then every lane's first step as one vector
-            // (`advance_first_in_lanes`), applied to the searches one by one.
             let mut ended = [false; BATCH];
             let mut next = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); BATCH];
             advance_first_in_lanes(&shared, &xs, &targets, &values, &mut ended, &mut next);
-            for (((lane, &ended), &next), &last) in
-                lanes.iter_mut().zip(&ended).zip(&next).zip(&last)
+            for (((((lane, &target), &guess), &ended), &next), &last) in lanes
+                .iter_mut()
+                .zip(&targets)
+                .zip(&guess)
+                .zip(&ended)
+                .zip(&next)
+                .zip(&last)
             {
-                if let Ok(search) = &mut lane.state {
+                lane.state = if at_end(target) {
+                    Err(self.lune_end())
+                } else if ended {
+                    Err(Self::solved(Search::first_round_root(next.0), last))
+                } else {
                     lane.last = last;
-                    if let Some(root) = search.after_first_round(ended, next) {
-                        lane.state = Err(Self::solved(root, last));
-                    }
-                }
+                    start(target, guess).map(|mut search| {
+                        let _ = search.after_first_round(false, next);
+                        search
+                    })
+                };
+            }
+        } else {
+            for ((lane, &target), &guess) in lanes.iter_mut().zip(&targets).zip(&guess) {
+                lane.state = if at_end(target) {
+                    Err(self.lune_end())
+                } else {
+                    start(target, guess)
+                };
             }
         }
         // One evaluation of each unfinished search a round, for as many
