@@ -14,14 +14,18 @@ pub(super) fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
     let psi = if e < T::from_f64(1e-3) {
         m / one_minus_e.max(T::HALF)
     } else {
-        let p = T::from_f64(6.0) * one_minus_e / e;
-        let q = T::from_f64(6.0) * m / e;
-        let s = (q * q * T::from_f64(0.25) + p * p * p / T::from_f64(27.0)).sqrt_pos();
+        // Per cap (hoisted out of a batch's loop): 6/e, p/3 = 2(1 − e)/e
+        // and p³/27 = (p/3)³.
+        let six_over_e = T::from_f64(6.0) / e;
+        let third = one_minus_e * six_over_e / T::from_f64(3.0);
+        let q = m * six_over_e;
+        let s = (q * q * T::from_f64(0.25) + third * third * third).sqrt_pos();
         let w = guess_cbrt(q * T::HALF + s);
-        let third = p / T::from_f64(3.0);
-        let den = w * w + third + third * third / (w * w);
+        // q/(w² + p/3 + p²/(9w²)) with one division.
+        let w2 = w * w;
+        let den = w2 * (w2 + third) + third * third;
         if den > T::ZERO && den.is_finite() {
-            q / den
+            q * w2 / den
         } else {
             T::ZERO
         }
