@@ -87,9 +87,10 @@ impl<T: Scalar> RadialMap<T> {
                 root: T::ONE,
             };
         }
-        let cos = dx / r_c;
+        let inv = T::ONE / r_c;
+        let cos = dx * inv;
         Ray {
-            sin: sp / r_c,
+            sin: sp * inv,
             cos,
             r_c,
             root: r_c + xe * cos,
