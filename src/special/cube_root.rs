@@ -16,16 +16,44 @@
 
 use crate::scalar::SQRT_IN_OWN_PASS;
 
-/// ∛x in f32 (see the module documentation). On a host with a vector
-/// unit every case is a select, so that a pass of them vectorises;
-/// elsewhere (microcontrollers, GPUs) the special cases return first,
-/// which costs less than computing through them.
+/// ∛x in f32 (see the module documentation): on a host with a vector
+/// unit [`cbrt_f32_by_selects`], so that a pass of them vectorises;
+/// elsewhere (microcontrollers, GPUs) [`cbrt_f32_returning_first`], whose
+/// early return costs less there than computing through the selects. The
+/// same values.
 #[inline]
 pub(crate) fn cbrt_f32(x: f32) -> f32 {
-    if !SQRT_IN_OWN_PASS && (x == 0.0 || !x.is_finite()) {
+    if SQRT_IN_OWN_PASS {
+        cbrt_f32_by_selects(x)
+    } else {
+        cbrt_f32_returning_first(x)
+    }
+}
+
+/// [`cbrt_f32`] with every special case a select.
+#[inline(always)]
+fn cbrt_f32_by_selects(x: f32) -> f32 {
+    let y = cbrt_of_magnitude(x.abs());
+    if x == 0.0 || !x.is_finite() {
+        x
+    } else {
+        y.copysign(x)
+    }
+}
+
+/// [`cbrt_f32`] with the special cases returned first.
+#[inline(always)]
+fn cbrt_f32_returning_first(x: f32) -> f32 {
+    if x == 0.0 || !x.is_finite() {
         return x;
     }
-    let a = x.abs();
+    cbrt_of_magnitude(x.abs()).copysign(x)
+}
+
+/// ∛a for a finite a > 0: the seed and two Halley steps (subnormals
+/// scaled by 2²⁴, and back by 2⁸).
+#[inline(always)]
+fn cbrt_of_magnitude(a: f32) -> f32 {
     // 2²⁴ and its cube root 2⁸ (exact scalings of a subnormal).
     let subnormal = a < f32::MIN_POSITIVE;
     let a = if subnormal { a * 16_777_216.0 } else { a };
@@ -35,48 +63,62 @@ pub(crate) fn cbrt_f32(x: f32) -> f32 {
         let y3 = y * y * y;
         y *= (y3 + 2.0 * a) / (2.0 * y3 + a);
     }
-    let y = if subnormal { y * (1.0 / 256.0) } else { y };
-    if x == 0.0 || !x.is_finite() {
-        x
+    if subnormal {
+        y * (1.0 / 256.0)
     } else {
-        y.copysign(x)
+        y
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::cbrt_f32;
+    use super::{cbrt_f32, cbrt_f32_by_selects, cbrt_f32_returning_first};
 
-    /// Relative error against f64's libm `cbrt` (an independent
-    /// implementation), in ulps of f32 (ε).
-    fn ulps(x: f32) -> f64 {
-        let exact = (x as f64).cbrt();
-        ((cbrt_f32(x) as f64 - exact) / exact).abs() / f32::EPSILON as f64
-    }
-
-    /// Within 2 ulps of f64's cube root: on every 11th f32 of the guesses'
-    /// [2⁻²⁴, 1], and over magnitudes from subnormal to near overflow, of
-    /// both signs; and the special cases.
+    /// Within 2 ulps of f64's libm `cbrt` (an independent implementation):
+    /// on every 29th f32 of the guesses' [2⁻²⁴, 1], and over magnitudes
+    /// from subnormal to near overflow, of both signs; and the special
+    /// cases. Both forms, and the one this target takes.
     #[test]
     fn within_two_ulps_from_subnormal_to_overflow() {
-        let (lo, hi) = (2f32.powi(-24).to_bits(), 1f32.to_bits());
-        let mut worst = 0.0f64;
-        for b in (lo..=hi).step_by(11) {
-            worst = worst.max(ulps(f32::from_bits(b)));
-        }
-        let mut x = 1e-44f32;
-        while x < 3e38 {
-            for v in [x, -x, x * 1.37] {
-                worst = worst.max(ulps(v));
+        let forms: [fn(f32) -> f32; 3] = [cbrt_f32_by_selects, cbrt_f32_returning_first, cbrt_f32];
+        for cbrt in forms {
+            // Relative error in ulps of f32 (ε).
+            let ulps = |x: f32| {
+                let exact = (x as f64).cbrt();
+                ((cbrt(x) as f64 - exact) / exact).abs() / f32::EPSILON as f64
+            };
+            let (lo, hi) = (2f32.powi(-24).to_bits(), 1f32.to_bits());
+            let mut worst = 0.0f64;
+            for b in (lo..=hi).step_by(29) {
+                worst = worst.max(ulps(f32::from_bits(b)));
             }
-            x *= 1.9;
+            let mut x = 1e-44f32;
+            while x < 3e38 {
+                for v in [x, -x, x * 1.37] {
+                    worst = worst.max(ulps(v));
+                }
+                x *= 1.9;
+            }
+            assert!(worst <= 2.0, "{worst}");
+            assert!(ulps(-8.0) <= 2.0 && cbrt(-8.0) < 0.0);
+            assert_eq!(cbrt(0.0).to_bits(), 0.0f32.to_bits());
+            assert_eq!(cbrt(-0.0).to_bits(), (-0.0f32).to_bits());
+            assert!(cbrt(f32::NAN).is_nan());
+            assert_eq!(cbrt(f32::INFINITY), f32::INFINITY);
+            assert_eq!(cbrt(f32::NEG_INFINITY), f32::NEG_INFINITY);
         }
-        assert!(worst <= 2.0, "{worst}");
-        assert!(ulps(-8.0) <= 2.0 && cbrt_f32(-8.0) < 0.0);
-        assert_eq!(cbrt_f32(0.0).to_bits(), 0.0f32.to_bits());
-        assert_eq!(cbrt_f32(-0.0).to_bits(), (-0.0f32).to_bits());
-        assert!(cbrt_f32(f32::NAN).is_nan());
-        assert_eq!(cbrt_f32(f32::INFINITY), f32::INFINITY);
-        assert_eq!(cbrt_f32(f32::NEG_INFINITY), f32::NEG_INFINITY);
+    }
+
+    /// The two forms give the same bits on every 101st f32 pattern.
+    #[test]
+    fn both_forms_agree_bit_for_bit() {
+        for b in (0..u32::MAX).step_by(101) {
+            let x = f32::from_bits(b);
+            let (s, r) = (cbrt_f32_by_selects(x), cbrt_f32_returning_first(x));
+            assert!(
+                s.to_bits() == r.to_bits() || s.is_nan() && r.is_nan(),
+                "{x}"
+            );
+        }
     }
 }
