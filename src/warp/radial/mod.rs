@@ -296,8 +296,8 @@ impl<T: Scalar> RadialMap<T> {
         (ca * sb * sb).atan2(self.cap.tangency_p())
     }
 
-    /// The partially visible cap's plan: φ_l; for an
-    /// ellipse + lune ψ_l and the area K of the lune sector; for a lune its
+    /// The partially visible cap's plan: φ_l; for an ellipse + lune ψ_l
+    /// and the area K of the lune sector; for a lune its
     /// chart, with the slopes at the chart ends and the first-guess models
     /// of `solve_lune` (for one sample, `SINGLE`, no chart that needs
     /// evaluations at set-up; for many, `MANY`, the fitted inverse where
