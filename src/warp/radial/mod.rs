@@ -135,7 +135,6 @@ struct TangencyRay<T> {
 /// Ellipse + lune (§5, §14).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct EllipseLunePlan<T> {
-    tangency: TangencyRay<T>,
     /// ψ_l, the polar angle (about the origin) of the tangency point, where
     /// the lune part ends in `solve_circle_angle`'s variable.
     psi_max: T,
@@ -286,6 +285,15 @@ impl<T: Scalar> RadialMap<T> {
         }
     }
 
+    /// φ_l, the tangency ray's angle: tan φ_l = P / (cos α sin²β),
+    /// P = cos β y_l (§3, §5). A lune's set-up keeps it (its charts end
+    /// there); an ellipse + lune's samples, in ψ (§14), do not read it.
+    fn tangency_angle(&self) -> T {
+        let (_, ca) = self.cap.sin_cos_alpha();
+        let (sb, _) = self.cap.sin_cos_beta();
+        self.cap.tangency_p().atan2(ca * sb * sb)
+    }
+
     /// π/2 − φ_l, the tangency ray's complement, as its own arctangent
     /// atan2(cos α sin²β, P) (not as a difference, which loses it where φ_l
     /// is near π/2: a small cap on the horizon) (§3, §5). Formed where the
@@ -296,9 +304,9 @@ impl<T: Scalar> RadialMap<T> {
         (ca * sb * sb).atan2(self.cap.tangency_p())
     }
 
-    /// The partially visible cap's plan: φ_l; for an ellipse + lune ψ_l
-    /// and the area K of the lune sector; for a lune its
-    /// chart, with the slopes at the chart ends and the first-guess models
+    /// The partially visible cap's plan: for an ellipse + lune ψ_l and
+    /// the area K of the lune sector; for a lune φ_l and its chart, with
+    /// the slopes at the chart ends and the first-guess models
     /// of `solve_lune` (for one sample, `SINGLE`, no chart that needs
     /// evaluations at set-up; for many, `MANY`, the fitted inverse where
     /// it holds).
@@ -307,12 +315,7 @@ impl<T: Scalar> RadialMap<T> {
         let cap = &self.cap;
         let (_, ca) = cap.sin_cos_alpha();
         let (sb, _) = cap.sin_cos_beta();
-        // tan φ_l = P / (cos α sin²β), P = cos β y_l.
         let p = cap.tangency_p();
-        let q = ca * sb * sb;
-        let tangency = TangencyRay {
-            theta_max: p.atan2(q),
-        };
         let e = cap.ellipse();
         let one_minus_xe = cap.one_minus_xe();
         if cap.visibility() == Visibility::EllipseAndLune {
@@ -329,12 +332,14 @@ impl<T: Scalar> RadialMap<T> {
                 psi_l.sin_cos()
             };
             self.plan = Plan::EllipseAndLune(EllipseLunePlan {
-                tangency,
                 psi_max: psi_l,
                 k: self.circle_angle_eval(psi_l, sp, cp).0,
             });
             return;
         }
+        let tangency = TangencyRay {
+            theta_max: self.tangency_angle(),
+        };
         let quarter = T::FRAC_PI_2 * T::HALF;
         let half_f = cap.projected_solid_angle() * T::HALF;
         // Many samples pay for a fitted inverse; it is accurate to f32's
@@ -460,7 +465,7 @@ impl<T: Scalar> RadialMap<T> {
             Plan::Hidden => T::ZERO,
             Plan::Full => T::HALF * axay * self.chi(self.ray(theta)),
             Plan::EllipseAndLune(plan) => {
-                if theta <= plan.tangency.theta_max {
+                if theta <= self.tangency_angle() {
                     self.circle_sector(self.ray(theta))
                 } else {
                     let chi = self.chi(self.ray(theta));
@@ -955,7 +960,7 @@ mod tests {
     impl<T: Scalar> RadialMap<T> {
         fn theta_max(&self) -> T {
             match &self.plan {
-                Plan::EllipseAndLune(p) => p.tangency.theta_max,
+                Plan::EllipseAndLune(_) => self.tangency_angle(),
                 Plan::Lune(p) => p.tangency.theta_max,
                 _ => T::ZERO,
             }
