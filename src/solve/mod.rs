@@ -429,7 +429,8 @@ impl<T: Scalar> Search<T> {
 /// the same bits; `advance_first_in_lanes_is_advance_bit_for_bit` holds it
 /// to `advance` over every branch. Each lane gets whether its search ended
 /// and, in `next`, the root or the next iterate with its bracket and
-/// Newton step, for [`Search::after_first_round`].
+/// Newton step, for [`Search::first_round_root`] or
+/// [`Search::go_on_from_first_step`].
 #[inline(always)]
 pub(crate) fn advance_first_in_lanes<T: Scalar, const N: usize>(
     shared: &Search<T>,
@@ -499,25 +500,18 @@ pub(crate) fn advance_first_in_lanes<T: Scalar, const N: usize>(
 }
 
 impl<T: Scalar> Search<T> {
-    /// A lane's [`advance_first_in_lanes`] applied to its search (started,
-    /// with no evaluation yet): the root, or the search moved to its next
-    /// iterate, as [`Search::advance`] would have left it.
+    /// A lane's [`advance_first_in_lanes`] step applied to its search
+    /// (started, with no evaluation yet) where the step did not end it: the
+    /// search moved to the step's iterate, bracket and Newton step, as
+    /// [`Search::advance`] would have left it.
     #[inline(always)]
-    pub(crate) fn after_first_round(
-        &mut self,
-        ended: bool,
-        (x, lo, hi, last_newton): (T, T, T, T),
-    ) -> Option<Root<T>> {
+    pub(crate) fn go_on_from_first_step(&mut self, (x, lo, hi, last_newton): (T, T, T, T)) {
         self.iterations += 1;
-        if ended {
-            return Some(Self::first_round_root(x));
-        }
         (self.lo, self.hi, self.x, self.last_newton) = (lo, hi, x, last_newton);
-        None
     }
 
-    /// The root of a search that ended in its first round at `x`
-    /// ([`Search::after_first_round`]'s, without the search).
+    /// The root of a search that ended in its first round at `x`, as
+    /// [`Search::advance`] returns it.
     #[inline(always)]
     pub(crate) fn first_round_root(x: T) -> Root<T> {
         Root {
@@ -858,7 +852,8 @@ mod tests {
         );
     }
 
-    /// `advance_first_in_lanes` then `after_first_round` against
+    /// `advance_first_in_lanes` then `first_round_root` or
+    /// `go_on_from_first_step` against
     /// `Search::advance` on the same fresh searches, bit for bit (the root,
     /// or else the whole state left for the next round, compared by their
     /// `Debug` text, which tells NaNs and signed zeros apart): 160 000
@@ -980,7 +975,12 @@ mod tests {
                     let (mut want, mut got) = (fresh, fresh);
                     let (v, s, c) = values[k];
                     let want_root = want.advance((v, s, Some(c)));
-                    let got_root = got.after_first_round(lane_ended[k], next[k]);
+                    let got_root = if lane_ended[k] {
+                        Some(Search::first_round_root(next[k].0))
+                    } else {
+                        got.go_on_from_first_step(next[k]);
+                        None
+                    };
                     // An ended search's state is not read again.
                     let text = |root: Option<Root<T>>, search: Search<T>| match root {
                         Some(root) => std::format!("{root:?}"),

@@ -550,10 +550,8 @@ impl<T: Scalar> ParallelMap<T> {
                     Err(Self::solved(Search::first_round_root(next.0), last))
                 } else {
                     lane.last = last;
-                    // (A search that goes on: `after_first_round` moves it
-                    // and returns no root.)
                     start(target, guess).map(|mut search| {
-                        let _ = search.after_first_round(false, next);
+                        search.go_on_from_first_step(next);
                         search
                     })
                 };
