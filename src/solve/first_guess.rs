@@ -5,7 +5,7 @@
 //! (the `*_guess` functions).
 
 use crate::scalar::is_f32_class;
-use crate::special::cbrt_f32;
+use crate::special::cbrt_guess_f32;
 use crate::Scalar;
 
 /// The first guess for an area that closes cubically at its end and is odd
@@ -93,13 +93,15 @@ pub(crate) fn lune_end_start<T: Scalar>(g: T) -> T {
 }
 
 /// The first guesses' cube root of x ≥ 0: in f32-class precision
-/// [`cbrt_f32`] (within 2 ulps, `FastF32`'s own; arithmetic that a batch's
-/// pass vectorises, and that a microcontroller does not emulate in f64, as
-/// libm's `cbrtf` is); elsewhere `Scalar::cbrt`.
+/// [`cbrt_guess_f32`] (within 2.3·10⁻⁵ relative, one Halley step: each
+/// caller's Newton steps square its error below f32's rounding, §16;
+/// arithmetic that a batch's pass vectorises, and that a microcontroller
+/// does not emulate in f64, as libm's `cbrtf` is); elsewhere
+/// `Scalar::cbrt`.
 #[inline(always)]
 pub(crate) fn guess_cbrt<T: Scalar>(x: T) -> T {
     if is_f32_class::<T>() {
-        return T::from_f64(cbrt_f32(x.to_f64() as f32) as f64);
+        return T::from_f64(cbrt_guess_f32(x.to_f64() as f32) as f64);
     }
     x.cbrt()
 }
@@ -196,18 +198,26 @@ mod tests {
     use std::vec::Vec;
 
     /// The guesses' cube root: f64 libm's `cbrt`, f32 and `FastF32`
-    /// `special::cbrt_f32` (`FastF32::cbrt`), bit for bit.
+    /// `special::cbrt_guess_f32`, bit for bit.
     #[test]
     fn guess_cbrt_is_each_types_own() {
         for i in 0..=1000 {
             let x = i as f64 / 1000.0;
             assert_eq!(guess_cbrt(x).to_bits(), libm::cbrt(x).to_bits(), "{x}");
             let x32 = x as f32;
-            assert_eq!(guess_cbrt(x32).to_bits(), cbrt_f32(x32).to_bits(), "{x}");
+            assert_eq!(
+                guess_cbrt(x32).to_bits(),
+                cbrt_guess_f32(x32).to_bits(),
+                "{x}"
+            );
             #[cfg(feature = "micromath")]
             {
                 let f = crate::FastF32(x32);
-                assert_eq!(guess_cbrt(f).0.to_bits(), f.cbrt().0.to_bits(), "{x}");
+                assert_eq!(
+                    guess_cbrt(f).0.to_bits(),
+                    cbrt_guess_f32(x32).to_bits(),
+                    "{x}"
+                );
             }
         }
     }
