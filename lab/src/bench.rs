@@ -10,7 +10,8 @@
 //! `Sampler::sample_batch` (a cap's 16 at once), each a record of its own;
 //! so is `AutoMap` (§19), by `sample` and by `sample_batch`.
 //! Each figure is the minimum
-//! over several rounds of a loop over a fixed set of caps and sample points.
+//! over several rounds of a loop over a fixed set of caps and sample points,
+//! the samplers taking turns within each round.
 
 use crate::query::MapKind;
 use projcap::{AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar};
@@ -87,6 +88,17 @@ struct Times {
     per_sample: f64,
     setup: f64,
     one: f64,
+}
+
+impl Times {
+    /// Each figure's minimum of the two.
+    fn min(self, other: Times) -> Times {
+        Times {
+            per_sample: self.per_sample.min(other.per_sample),
+            setup: self.setup.min(other.setup),
+            one: self.one.min(other.one),
+        }
+    }
 }
 
 impl Record {
@@ -339,27 +351,41 @@ fn to_f32(c: &[(f64, f64)]) -> Vec<(f32, f32)> {
     c.iter().map(|&(a, b)| (a as f32, b as f32)).collect()
 }
 
-/// All measurements of the benchmark, in one run.
+/// How many times [`measure`] calls its `progress`: once a round of each
+/// distribution and precision.
+pub fn measure_steps(quick: bool) -> u64 {
+    4 * Inputs::new(quick).rounds as u64
+}
+
+/// All measurements of the benchmark, in one run. The samplers take turns
+/// within each round (the cone first), and each keeps its minimum over the
+/// rounds: a burst of load on the machine then slows one round of every
+/// sampler, not every round of one, and the ratios to the cone hold.
 pub fn measure(quick: bool, mut progress: impl FnMut()) -> Vec<Record> {
     let inputs = Inputs::new(quick);
-    let rounds = inputs.rounds;
+    let modes: Vec<(MapKind, SetUp)> = std::iter::once((MapKind::Cone, SetUp::New))
+        .chain(MAPS)
+        .collect();
     let mut out = Vec::new();
     for caps_kind in [Caps::Mixed, Caps::Partial] {
         let c = caps(caps_kind, inputs.n, 7);
         let c32 = to_f32(&c);
         for precision in ["f32", "f64"] {
-            let mut recs = Vec::new();
-            for (kind, set_up) in std::iter::once((MapKind::Cone, SetUp::New)).chain(MAPS) {
-                let times = if precision == "f32" {
-                    time_kind(kind, set_up, &c32, &inputs.points32, rounds)
-                } else {
-                    time_kind(kind, set_up, &c, &inputs.points64, rounds)
-                };
+            let mut best: Vec<Option<Times>> = vec![None; modes.len()];
+            for _ in 0..inputs.rounds {
+                for (&(kind, set_up), best) in modes.iter().zip(best.iter_mut()) {
+                    let times = if precision == "f32" {
+                        time_kind(kind, set_up, &c32, &inputs.points32, 1)
+                    } else {
+                        time_kind(kind, set_up, &c, &inputs.points64, 1)
+                    };
+                    *best = Some(best.map_or(times, |b| b.min(times)));
+                }
                 progress();
-                recs.push(((kind, set_up), times));
             }
-            let cone = recs[0].1;
-            for (mode, times) in recs {
+            let best: Vec<Times> = best.into_iter().flatten().collect();
+            let cone = best[0];
+            for (&mode, &times) in modes.iter().zip(&best) {
                 out.push(Record::new(mode, precision, caps_kind, times, cone));
             }
         }

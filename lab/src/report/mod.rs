@@ -42,7 +42,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let mut html = String::new();
 
     // 1. Speed.
-    let pb = bar(12, "speed (bench)");
+    let pb = bar(bench::measure_steps(quick), "speed (bench)");
     let records = bench::measure(quick, || pb.inc(1));
     pb.finish();
     let speed_files = speed_charts(&records);
