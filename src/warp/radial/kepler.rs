@@ -8,39 +8,86 @@ use super::*;
 /// 1 − e (§5, §6; see `RadialMap::solve_circle_angle`): Cardano's
 /// root of the cubic
 /// (1 − e) ψ + e ψ³/6 = m, then one Newton step on
-/// (1 − e) ψ + e (ψ³/6 − ψ⁵/120 + ψ⁷/5040).
+/// (1 − e) ψ + e (ψ³/6 − ψ⁵/120 + ψ⁷/5040). [`KeplerCubic`]'s halves
+/// about its one square root.
 #[inline]
 pub(super) fn kepler_guess<T: Scalar>(m: T, one_minus_e: T, e: T) -> T {
-    let psi = if e < T::from_f64(1e-3) {
-        m / one_minus_e.max(T::HALF)
-    } else {
-        // Per cap (hoisted out of a batch's loop): 6/e, p/3 = 2(1 − e)/e
-        // and p³/27 = (p/3)³.
+    let cubic = KeplerCubic::new(one_minus_e, e);
+    let root = cubic.radicand(m).sqrt_pos();
+    cubic.guess(m, root)
+}
+
+/// [`kepler_guess`] in two halves about its square root, so that a batch
+/// takes them in passes (the roots alone, §18); the per-cap terms
+/// 6/e, p/3 = 2(1 − e)/e with it.
+#[derive(Clone, Copy)]
+pub(super) struct KeplerCubic<T> {
+    one_minus_e: T,
+    e: T,
+    six_over_e: T,
+    third: T,
+}
+
+impl<T: Scalar> KeplerCubic<T> {
+    /// The cubic of 1 − e and e.
+    #[inline(always)]
+    pub(super) fn new(one_minus_e: T, e: T) -> Self {
         let six_over_e = T::from_f64(6.0) / e;
-        let third = one_minus_e * six_over_e / T::from_f64(3.0);
-        let q = m * six_over_e;
-        let s = (q * q * T::from_f64(0.25) + third * third * third).sqrt_pos();
-        let w = guess_cbrt(q * T::HALF + s);
-        // q/(w² + p/3 + p²/(9w²)) with one division.
-        let w2 = w * w;
-        let den = w2 * (w2 + third) + third * third;
-        if den > T::ZERO && den.is_finite() {
-            q * w2 / den
-        } else {
-            T::ZERO
+        Self {
+            one_minus_e,
+            e,
+            six_over_e,
+            third: one_minus_e * six_over_e / T::from_f64(3.0),
         }
-    };
-    let x2 = psi * psi;
-    let odd = x2
-        * (T::from_f64(1.0 / 6.0)
-            - x2 * (T::from_f64(1.0 / 120.0) - x2 * T::from_f64(1.0 / 5040.0)));
-    let f = psi * (one_minus_e + e * odd) - m;
-    let df = one_minus_e
-        + e * x2 * (T::HALF - x2 * (T::from_f64(1.0 / 24.0) - x2 * T::from_f64(1.0 / 720.0)));
-    if df > T::ZERO {
-        (psi - f / df).max(T::ZERO)
-    } else {
-        psi
+    }
+
+    /// Below e = 10⁻³ the equation is almost linear: ψ = m/(1 − e).
+    #[inline(always)]
+    fn linear(&self) -> bool {
+        self.e < T::from_f64(1e-3)
+    }
+
+    /// Cardano's radicand q²/4 + p³/27 at m, q = 6m/e (0 where the guess is
+    /// linear).
+    #[inline(always)]
+    pub(super) fn radicand(&self, m: T) -> T {
+        if self.linear() {
+            return T::ZERO;
+        }
+        let q = m * self.six_over_e;
+        q * q * T::from_f64(0.25) + self.third * self.third * self.third
+    }
+
+    /// The guess at m from `root`, the radicand's square root.
+    #[inline(always)]
+    pub(super) fn guess(&self, m: T, root: T) -> T {
+        let (one_minus_e, e, third) = (self.one_minus_e, self.e, self.third);
+        let psi = if self.linear() {
+            m / one_minus_e.max(T::HALF)
+        } else {
+            let q = m * self.six_over_e;
+            let w = guess_cbrt(q * T::HALF + root);
+            // q/(w² + p/3 + p²/(9w²)) with one division.
+            let w2 = w * w;
+            let den = w2 * (w2 + third) + third * third;
+            if den > T::ZERO && den.is_finite() {
+                q * w2 / den
+            } else {
+                T::ZERO
+            }
+        };
+        let x2 = psi * psi;
+        let odd = x2
+            * (T::from_f64(1.0 / 6.0)
+                - x2 * (T::from_f64(1.0 / 120.0) - x2 * T::from_f64(1.0 / 5040.0)));
+        let f = psi * (one_minus_e + e * odd) - m;
+        let df = one_minus_e
+            + e * x2 * (T::HALF - x2 * (T::from_f64(1.0 / 24.0) - x2 * T::from_f64(1.0 / 720.0)));
+        if df > T::ZERO {
+            (psi - f / df).max(T::ZERO)
+        } else {
+            psi
+        }
     }
 }
 
@@ -137,6 +184,24 @@ impl<T: Scalar> RadialMap<T> {
         let omx = self.cap.one_minus_xe();
         let m = T::TWO * target.max(T::ZERO);
         let guess = kepler_guess(m, omx, xe).clamp_to(T::ZERO, plan.psi_max);
+        self.circle_angle_search_from(plan, target, guess)
+    }
+
+    /// The cubic of [`RadialMap::circle_angle_search`]'s guess, for a
+    /// batch's passes.
+    #[inline(always)]
+    pub(super) fn circle_angle_cubic(&self) -> KeplerCubic<T> {
+        KeplerCubic::new(self.cap.one_minus_xe(), self.cap.ellipse().centre_x)
+    }
+
+    /// [`RadialMap::circle_angle_search`] from its guess (in [0, ψ_l]).
+    #[inline(always)]
+    pub(super) fn circle_angle_search_from(
+        &self,
+        plan: &EllipseLunePlan<T>,
+        target: T,
+        guess: T,
+    ) -> Result<Search<T>, Root<T>> {
         Search::start(
             self.options,
             target,

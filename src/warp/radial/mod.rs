@@ -19,7 +19,7 @@
 
 use crate::geometry::Vec3;
 use crate::geometry::{Cap, LuneMethod, Visibility};
-use crate::scalar::is_f32_class;
+use crate::scalar::{is_f32_class, SQRT_IN_OWN_PASS};
 use crate::solve::{
     cubic_end_guess, cubic_end_model, guess_cbrt, lune_end_guess, lune_end_model,
     odd_quintic_guess, odd_quintic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root,
@@ -750,8 +750,28 @@ impl<T: Scalar> RadialMap<T> {
                 });
             }
         }
-        for (lane, &target) in lanes.iter_mut().zip(targets.iter()) {
-            lane.state = self.circle_angle_search(plan, target);
+        if SQRT_IN_OWN_PASS {
+            // `circle_angle_search`'s guesses over every slot, in passes
+            // that vectorise (§18): the radicands, their square roots
+            // alone, then the cube roots, Cardano's roots and Newton steps.
+            let cubic = self.circle_angle_cubic();
+            let m = targets.map(|target| T::TWO * target.max(T::ZERO));
+            let mut roots = m.map(|m| cubic.radicand(m));
+            for root in roots.iter_mut() {
+                *root = root.sqrt_pos();
+            }
+            let mut guesses = [T::ZERO; BATCH];
+            for ((guess, &m), &root) in guesses.iter_mut().zip(&m).zip(&roots) {
+                *guess = cubic.guess(m, root).clamp_to(T::ZERO, plan.psi_max);
+            }
+            for ((lane, &target), &guess) in lanes.iter_mut().zip(&targets).zip(&guesses) {
+                lane.state = self.circle_angle_search_from(plan, target, guess);
+            }
+        } else {
+            // One pass where there is no vector unit (its stores cost more).
+            for (lane, &target) in lanes.iter_mut().zip(targets.iter()) {
+                lane.state = self.circle_angle_search(plan, target);
+            }
         }
         // One evaluation of each unfinished search a round, for as many
         // rounds as a search may make evaluations; then the fallback of
