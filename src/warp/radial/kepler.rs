@@ -117,35 +117,17 @@ impl<T: Scalar> RadialMap<T> {
         )
     }
 
-    /// The ray from the ellipse centre to the point (cos ψ, sin ψ) of the
-    /// unit circle (§5): r_C = |(cos ψ − x_e, sin ψ)|, with
-    /// cos ψ − x_e = (1 − x_e) − sin²ψ/(1 + cos ψ) (≥ 0 on the lune part,
-    /// θ ≤ φ_l ≤ π/2; clamped), and sqrt(1 − x_e² sin²θ) = r_C + x_e cos θ.
-    #[inline]
-    pub(super) fn ray_to_circle_point(&self, sp: T, cp: T) -> Ray<T> {
-        let xe = self.cap.ellipse().centre_x;
-        let dx = (self.cap.one_minus_xe() - sp * sp / (T::ONE + cp)).max(T::ZERO);
-        let r_c = dx.hypot_fast(sp);
-        if !(r_c > T::ZERO) {
-            return Ray {
-                sin: T::ZERO,
-                cos: T::ONE,
-                r_c: T::ZERO,
-                root: T::ONE,
-            };
-        }
-        let inv = T::ONE / r_c;
-        let cos = dx * inv;
-        Ray {
-            sin: sp * inv,
-            cos,
-            r_c,
-            root: r_c + xe * cos,
-        }
+    /// cos ψ − x_e = (1 − x_e) − sin²ψ/(1 + cos ψ), the circle point's
+    /// offset from the ellipse centre along x, r_C cos θ (§5), without
+    /// cancellation; ≥ 0 on the lune part (θ ≤ φ_l ≤ π/2), clamped.
+    #[inline(always)]
+    pub(super) fn circle_point_offset(&self, sp: T, cp: T) -> T {
+        (self.cap.one_minus_xe() - sp * sp / (T::ONE + cp)).max(T::ZERO)
     }
 
-    /// Ellipse + lune: the ray of the lune part (θ ≤ φ_l) whose sector A_rC
-    /// is `target`, found in the circle point's polar angle ψ ∈ [0, ψ_l]:
+    /// Ellipse + lune: the circle point (sin ψ, cos ψ) of the lune part's
+    /// ray (θ ≤ φ_l) whose sector A_rC is `target`, with the search's
+    /// evaluations and convergence; found in the polar angle ψ ∈ [0, ψ_l]:
     /// ψ − x_e sin ψ = 2 · target is Kepler's equation (eccentricity x_e),
     /// whose area function is smooth and cheap (one sin/cos, no ray per
     /// evaluation; see `circle_angle_eval`). First guess (§6): the cubic
@@ -159,7 +141,7 @@ impl<T: Scalar> RadialMap<T> {
         &self,
         plan: &EllipseLunePlan<T>,
         target: T,
-    ) -> (Ray<T>, u32, bool) {
+    ) -> ((T, T), u32, bool) {
         let mut last = (T::ZERO, T::ZERO, T::ONE);
         let root = match self.circle_angle_search(plan, target) {
             Ok(search) => search.run(|psi| {
@@ -169,7 +151,7 @@ impl<T: Scalar> RadialMap<T> {
             }),
             Err(root) => root,
         };
-        self.circle_angle_ray(last, root)
+        self.circle_angle_root(last, root)
     }
 
     /// [`RadialMap::solve_circle_angle`]'s search of `target`, set up from
@@ -221,16 +203,12 @@ impl<T: Scalar> RadialMap<T> {
         (self.circle_angle_eval(psi, sp, cp), (psi, sp, cp))
     }
 
-    /// The ray of [`RadialMap::solve_circle_angle`]'s root, from the last
-    /// evaluation's (ψ, sin ψ, cos ψ) rotated to it, with the root's
+    /// (sin ψ, cos ψ) at [`RadialMap::solve_circle_angle`]'s root, from the
+    /// last evaluation's (ψ, sin ψ, cos ψ) rotated to it, with the root's
     /// evaluations and convergence.
     #[inline]
-    pub(super) fn circle_angle_ray(&self, last: (T, T, T), root: Root<T>) -> (Ray<T>, u32, bool) {
-        let (sp, cp) = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant_f32(root.x));
-        (
-            self.ray_to_circle_point(sp, cp),
-            root.iterations,
-            root.converged,
-        )
+    pub(super) fn circle_angle_root(&self, last: (T, T, T), root: Root<T>) -> ((T, T), u32, bool) {
+        let sc = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant_f32(root.x));
+        (sc, root.iterations, root.converged)
     }
 }

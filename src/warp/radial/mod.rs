@@ -609,8 +609,8 @@ impl<T: Scalar> RadialMap<T> {
             Plan::EllipseAndLune(plan) => {
                 let target = g * half_f;
                 if self.in_circle_part(plan, target) {
-                    let (ray, it, ok) = self.solve_circle_angle(plan, target);
-                    done(self.circle_part_point(ray, s, tp), it, ok)
+                    let (sc, it, ok) = self.solve_circle_angle(plan, target);
+                    done(self.circle_part_point(sc, s, tp), it, ok)
                 } else {
                     done(self.ellipse_part_point(s, t, tp), 0, true)
                 }
@@ -640,15 +640,23 @@ impl<T: Scalar> RadialMap<T> {
         (target <= plan.k) | !(e.semi_x * e.semi_y > T::ZERO)
     }
 
-    /// The lune part's point of an ellipse + lune on the ray of
-    /// [`RadialMap::solve_circle_angle`] (§5): r = sqrt(s) r_C, with
-    /// r_C − r = r_C (1 − s)/(1 + sqrt(s)).
+    /// The lune part's point of an ellipse + lune on the ray to the circle
+    /// point (cos ψ, sin ψ) of [`RadialMap::solve_circle_angle`] (§5), at
+    /// r = sqrt(s) r_C: with d = cos ψ − x_e = r_C cos θ, the point is
+    /// (x_e + sqrt(s) d, ±sqrt(s) sin ψ, z), and
+    /// z² = (r_C − r)(r_C + r + 2 x_e cos θ)
+    ///    = (1 − s)(d² + sin²ψ) + 2 x_e d (1 − s)/(1 + sqrt(s)),
+    /// which needs neither r_C's square root nor a division by it; the
+    /// last factor is 1 − sqrt(s) without cancellation, from s alone.
     #[inline(always)]
-    fn circle_part_point(&self, ray: Ray<T>, s: T, tp: T) -> Vec3<T> {
+    fn circle_part_point(&self, (sp, cp): (T, T), s: T, tp: T) -> Vec3<T> {
+        let xe = self.cap.ellipse().centre_x;
         let rs = s.sqrt();
-        let r = rs * ray.r_c;
-        let rc_minus_r = ray.r_c * (T::ONE - s) / (T::ONE + rs);
-        self.ray_point(ray, r, rc_minus_r, tp)
+        let one_minus_s = T::ONE - s;
+        let one_minus_rs = one_minus_s / (T::ONE + rs);
+        let d = self.circle_point_offset(sp, cp);
+        let z2 = one_minus_s * (d * d + sp * sp) + T::TWO * xe * d * one_minus_rs;
+        Vec3::new(xe + rs * d, (rs * sp).copysign(tp), z2.sqrt_pos())
     }
 
     /// The ellipse part's point of an ellipse + lune (§5), closed form: the
@@ -797,10 +805,10 @@ impl<T: Scalar> RadialMap<T> {
                 Ok(search) => search.give_up(),
                 Err(root) => root,
             };
-            let (ray, iterations, converged) = self.circle_angle_ray(lane.last, root);
+            let (sc, iterations, converged) = self.circle_angle_root(lane.last, root);
             if let Some(o) = out.get_mut(lane.index) {
                 *o = Some(Sample {
-                    direction: self.circle_part_point(ray, lane.s, lane.tp),
+                    direction: self.circle_part_point(sc, lane.s, lane.tp),
                     iterations,
                     converged,
                 });
@@ -1093,12 +1101,21 @@ mod tests {
                     (area - truth).abs() <= 1e-13 * truth,
                     "{a} {b} {th}: {area} {truth}"
                 );
-                // The ray back from the circle point.
-                let back = m.ray_to_circle_point(sp, cp);
-                assert!(
-                    (back.sin - ray.sin).abs() < 1e-12
-                        && (back.r_c - ray.r_c).abs() < 1e-12 * ray.r_c
-                );
+                // The points on the ray from the circle point, against
+                // the same points from θ's ray (`ray_point` at
+                // r = sqrt(s) r_C), on both sides of the axis.
+                for s in [0.0, 0.01, 0.3, 0.7, 0.99, 1.0] {
+                    for tp in [0.5, -0.5] {
+                        let got = m.circle_part_point((sp, cp), s, tp);
+                        let r = s.sqrt() * ray.r_c;
+                        let want = m.ray_point(ray, r, ray.r_c - r, tp);
+                        let err = (got.x - want.x)
+                            .abs()
+                            .max((got.y - want.y).abs())
+                            .max((got.z - want.z).abs());
+                        assert!(err < 1e-12, "{a} {b} {th} {s}: {got:?} {want:?}");
+                    }
+                }
                 let h = 1e-6 * psi;
                 let at = |x: f64| {
                     let (s, c) = x.sin_cos();
