@@ -125,9 +125,9 @@ impl<T: Scalar> RadialMap<T> {
         (self.cap.one_minus_xe() - sp * sp / (T::ONE + cp)).max(T::ZERO)
     }
 
-    /// Ellipse + lune: the circle point (sin ψ, cos ψ) of the lune part's
-    /// ray (θ ≤ φ_l) whose sector A_rC is `target`, with the search's
-    /// evaluations and convergence; found in the polar angle ψ ∈ [0, ψ_l]:
+    /// Ellipse + lune: (sin ψ, cos ψ) of the circle point (cos ψ, sin ψ)
+    /// that ends the lune part's ray (θ ≤ φ_l) whose sector A_rC is
+    /// `target`, with the search's evaluations and convergence; ψ ∈ [0, ψ_l]:
     /// ψ − x_e sin ψ = 2 · target is Kepler's equation (eccentricity x_e),
     /// whose area function is smooth and cheap (one sin/cos, no ray per
     /// evaluation; see `circle_angle_eval`). First guess (§6): the cubic
