@@ -175,21 +175,25 @@ pub struct Cap<T> {
     /// 1 − x_e = (1 − cos α) + cos α (1 − cos β).
     pub(super) one_minus_xe: T,
     pub(super) ellipse: Ellipse<T>,
-    /// (x_l, y_l), zero unless partially visible.
     /// acos u, u = cot α tan|β| (§3): the φ-extent of the lune in the
-    /// parallel map and the ellipse-polar angle of the tangency point.
+    /// parallel map and the ellipse-polar angle of the tangency point;
+    /// 0 unless partially visible.
     pub(super) phi_u: T,
-    /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u.
+    /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u
+    /// ((0, 1) unless partially visible).
     pub(super) sin_phi_u: T,
     pub(super) cos_phi_u: T,
-    /// Half-lune area L.
+    /// Half-lune area L (§3); 0 unless partially visible.
     pub(super) half_lune: T,
     /// F.
     pub(super) area: T,
+    /// How F was evaluated (§9; [`LuneMethod::Closed`] unless a thin lune).
     pub(super) lune_method: LuneMethod,
-    /// Lune only, thin (not [`LuneMethod::Closed`]): the chord-length
-    /// integrand on [0, φ_u] as a Legendre series, when accurate (§9).
-    /// How a thin lune's partial areas are evaluated (§12).
+    /// How a thin lune's partial areas are evaluated (§12): the tangent
+    /// form's constants, or the Legendre series of the chord-length
+    /// integrand on [0, φ_u] where accurate (§9); else [`LuneForm::Rule`]
+    /// (the closed difference, or the 12-point rule for a thin lune whose
+    /// series was not kept).
     pub(super) lune_form: LuneForm<T>,
 }
 
