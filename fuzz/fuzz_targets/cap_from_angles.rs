@@ -1,20 +1,28 @@
 //! Fuzz target: caps from (α, β) and from sines and cosines, f32 and f64.
-//! Invalid input must give exactly the documented error; valid input a cap
-//! with finite, in-range geometry.
+//! Invalid input must give exactly the documented error (and
+//! `AutoMap::from_angles_or_hidden` a hidden map); valid input a cap with
+//! finite, in-range geometry (and that map the cap's `AutoMap::new`).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use projcap::{Cap, CapError};
+use projcap::{AutoMap, Cap, CapError, Sampler, Visibility};
 use projcap_fuzz::{angles, check_cap, expected_angle_error, number, Bytes, Precision};
 
 fn run<T: Precision>(b: &mut Bytes) {
     let (a, be) = angles::<T>(b);
+    // The map from the angles is the map of their cap, or a hidden one.
+    let map = AutoMap::<T>::from_angles_or_hidden(a, be);
     match Cap::<T>::from_angles(a, be) {
         Ok(cap) => {
             assert_eq!(expected_angle_error(a, be), None);
             check_cap(&cap);
+            assert_eq!(map, AutoMap::new(cap), "α={a:?} β={be:?}");
         }
-        Err(e) => assert_eq!(Some(e), expected_angle_error(a, be), "α={a:?} β={be:?}"),
+        Err(e) => {
+            assert_eq!(Some(e), expected_angle_error(a, be), "α={a:?} β={be:?}");
+            assert_eq!(map.cap().visibility(), Visibility::Hidden);
+            assert!(map.sample([T::HALF, T::HALF]).is_none());
+        }
     }
     // Sines and cosines: raw, or those of the angles.
     let raw = b.byte() % 2 == 0;

@@ -52,6 +52,11 @@ pub enum SetUp {
     /// `RadialMap::new`, its samples drawn by `Sampler::sample_batch` (a
     /// cap's 16 at once, or its one): the n × n stratified set of a cap.
     Batch,
+    /// `AutoMap::from_angles_or_hidden`: the map from the angles, built
+    /// where it is returned (no `Cap` and no `Result` on the way).
+    FromAngles,
+    /// `FromAngles`, its samples drawn by `Sampler::sample_batch`.
+    FromAnglesBatch,
 }
 
 impl SetUp {
@@ -61,6 +66,8 @@ impl SetUp {
             SetUp::SingleSample => "for_single_sample",
             SetUp::ManySamples => "for_many_samples",
             SetUp::Batch => "new, sample_batch",
+            SetUp::FromAngles => "from_angles_or_hidden",
+            SetUp::FromAnglesBatch => "from_angles_or_hidden, sample_batch",
         }
     }
 }
@@ -146,6 +153,8 @@ pub fn mode_name(k: MapKind, set_up: SetUp) -> String {
         SetUp::SingleSample => format!("{} (one-sample set-up)", sampler_name(k)),
         SetUp::ManySamples => format!("{} (many-sample set-up)", sampler_name(k)),
         SetUp::Batch => format!("{} (sample_batch)", sampler_name(k)),
+        SetUp::FromAngles => format!("{} (from angles)", sampler_name(k)),
+        SetUp::FromAnglesBatch => format!("{} (from angles, sample_batch)", sampler_name(k)),
     }
 }
 
@@ -220,6 +229,9 @@ fn time_kind<T: Scalar>(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
                     ));
                 }
+                MapKind::Auto if matches!(set_up, SetUp::FromAngles | SetUp::FromAnglesBatch) => {
+                    black_box(AutoMap::from_angles_or_hidden(black_box(a), black_box(b)));
+                }
                 MapKind::Auto => {
                     black_box(AutoMap::new(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
@@ -277,6 +289,12 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
                 &AutoMap::new(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
+            MapKind::Auto if set_up == SetUp::FromAngles => {
+                run_samples(&AutoMap::from_angles_or_hidden(a, b), pts)
+            }
+            MapKind::Auto if set_up == SetUp::FromAnglesBatch => {
+                run_batch::<T, _, PER_CAP>(&AutoMap::from_angles_or_hidden(a, b), pts)
+            }
             MapKind::Auto => {
                 run_samples(&AutoMap::new(Cap::from_angles(a, b).expect("valid")), pts)
             }
@@ -309,7 +327,7 @@ pub fn run_batch<T: Scalar, S: Sampler<T>, const N: usize>(s: &S, pts: &[[T; 2]]
 }
 
 /// The projected maps and their set-ups, as the bench times them.
-pub const MAPS: [(MapKind, SetUp); 7] = [
+pub const MAPS: [(MapKind, SetUp); 9] = [
     (MapKind::Parallel, SetUp::New),
     (MapKind::Radial, SetUp::New),
     (MapKind::Radial, SetUp::SingleSample),
@@ -317,6 +335,8 @@ pub const MAPS: [(MapKind, SetUp); 7] = [
     (MapKind::Radial, SetUp::Batch),
     (MapKind::Auto, SetUp::New),
     (MapKind::Auto, SetUp::Batch),
+    (MapKind::Auto, SetUp::FromAngles),
+    (MapKind::Auto, SetUp::FromAnglesBatch),
 ];
 
 /// The bench's inputs: caps per distribution, rounds, and the sample
@@ -430,7 +450,10 @@ fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usi
             format!("{:?}", RadialMap::for_single_sample(cap).plan()),
             size_of::<RadialMap<T>>(),
         ),
-        (MapKind::Radial, SetUp::New | SetUp::Batch) => (
+        (
+            MapKind::Radial,
+            SetUp::New | SetUp::Batch | SetUp::FromAngles | SetUp::FromAnglesBatch,
+        ) => (
             format!("{:?}", RadialMap::new(cap).plan()),
             size_of::<RadialMap<T>>(),
         ),

@@ -218,6 +218,12 @@ fn regrouping_cannot_pass<T: Scalar>(
     d_low >= T::from_f64(1.01) * subtracted
 }
 
+/// F of a fully visible cap, π sin²α |sin β| (§3: the ellipse's area).
+#[inline(always)]
+fn full_area<T: Scalar>(trig: &Trig<T>) -> T {
+    T::PI * trig.sin_a * trig.sin_a * trig.sin_b.abs()
+}
+
 /// The frame with Z = `n` and X along the tangential part `vt` of the
 /// direction to the light (§8). `vt` is re-orthogonalised against n (one
 /// Gram–Schmidt step: the subtraction that formed it leaves rounding noise
@@ -377,6 +383,14 @@ impl<T: Scalar> Cap<T> {
     /// [`CapError::ElevationOutOfRange`].
     #[inline]
     pub fn from_angles(alpha: T, beta: T) -> Result<Self, CapError> {
+        let (trig, visibility) = Self::trig_of_angles(alpha, beta)?;
+        Ok(Self::from_trig(trig, visibility))
+    }
+
+    /// [`Cap::from_angles`] up to the sines and the case: the trigonometry
+    /// of §8, shared with [`Cap::full_of_angles`].
+    #[inline(always)]
+    fn trig_of_angles(alpha: T, beta: T) -> Result<(Trig<T>, Visibility), CapError> {
         check_angles(alpha, beta)?;
         let (sin_a, cos_a) = alpha.sin_cos();
         let (sin_b, cos_b) = beta.sin_cos();
@@ -412,7 +426,63 @@ impl<T: Scalar> Cap<T> {
             sin_diff,
             angles: Angles::Given { alpha, beta },
         };
-        Ok(Self::from_trig(trig, visibility))
+        Ok((trig, visibility))
+    }
+
+    /// [`Cap::from_angles`] of a fully visible cap, with no call and no
+    /// copy: the cap's fields from the sines in one expression, so that a
+    /// caller's map can be built around it where it is returned
+    /// ([`crate::AutoMap::from_angles_or_hidden`]). `None` for every other
+    /// case, for a cap whose F underflows (hidden, §9) and for input
+    /// [`Cap::from_angles`] refuses.
+    #[inline(always)]
+    pub(crate) fn full_of_angles(alpha: T, beta: T) -> Option<Self> {
+        let (trig, visibility) = Self::trig_of_angles(alpha, beta).ok()?;
+        if visibility != Visibility::Full {
+            return None;
+        }
+        let area = full_area(&trig);
+        if !(area >= T::MIN_POSITIVE) {
+            return None;
+        }
+        Some(Self {
+            area,
+            ..Self::unfilled(trig, visibility)
+        })
+    }
+
+    /// A cap with nothing visible: `Cap::from_sin_cos(1, 0, −1, 0)`
+    /// (α = π/2, the centre straight below the horizon), the cap of
+    /// [`crate::AutoMap::from_angles_or_hidden`]'s map for input
+    /// [`Cap::from_angles`] refuses.
+    #[inline]
+    pub(crate) fn hidden() -> Self {
+        Self {
+            trig: Trig {
+                sin_a: T::ONE,
+                cos_a: T::ZERO,
+                vers_a: T::ONE,
+                sin_b: -T::ONE,
+                cos_b: T::ZERO,
+                sin_sum: T::ZERO,
+                sin_diff: T::ZERO,
+                angles: Angles::FromSines,
+            },
+            visibility: Visibility::Hidden,
+            one_minus_xe: T::ONE,
+            ellipse: Ellipse {
+                centre_x: T::ZERO,
+                semi_x: T::ONE,
+                semi_y: T::ONE,
+            },
+            phi_u: T::ZERO,
+            sin_phi_u: T::ZERO,
+            cos_phi_u: T::ONE,
+            half_lune: T::ZERO,
+            area: T::ZERO,
+            lune_method: LuneMethod::Closed,
+            lune_form: LuneForm::Rule,
+        }
     }
 
     /// The cap given by sin α, cos α, sin β, cos β (§8: callers that
@@ -589,33 +659,7 @@ impl<T: Scalar> Cap<T> {
     /// Derives the projected geometry (§3) from the trigonometric inputs.
     #[inline(always)]
     fn from_trig(trig: Trig<T>, visibility: Visibility) -> Self {
-        let Trig {
-            sin_a,
-            cos_a,
-            vers_a,
-            sin_b,
-            cos_b,
-            ..
-        } = trig;
-        let vers_b = sin_b * sin_b / (T::ONE + cos_b);
-        let ellipse = Ellipse {
-            centre_x: cos_a * cos_b,
-            semi_x: sin_a * sin_b.abs(),
-            semi_y: sin_a,
-        };
-        let mut cap = Self {
-            trig,
-            visibility,
-            one_minus_xe: vers_a + cos_a * vers_b,
-            ellipse,
-            phi_u: T::ZERO,
-            sin_phi_u: T::ZERO,
-            cos_phi_u: T::ONE,
-            half_lune: T::ZERO,
-            area: T::ZERO,
-            lune_method: LuneMethod::Closed,
-            lune_form: LuneForm::Rule,
-        };
+        let mut cap = Self::unfilled(trig, visibility);
         cap.compute_area();
         // A visible cap whose F underflows below the smallest normal number
         // (α of ~1e-19 in f32, ~1e-154 in f64, less at grazing elevations)
@@ -630,6 +674,38 @@ impl<T: Scalar> Cap<T> {
         cap
     }
 
+    /// The cap of `trig` before its case is filled in (§3): the ellipse and
+    /// 1 − x_e from the sines, no lune and F = 0.
+    #[inline(always)]
+    fn unfilled(trig: Trig<T>, visibility: Visibility) -> Self {
+        let Trig {
+            sin_a,
+            cos_a,
+            vers_a,
+            sin_b,
+            cos_b,
+            ..
+        } = trig;
+        let vers_b = sin_b * sin_b / (T::ONE + cos_b);
+        Self {
+            trig,
+            visibility,
+            one_minus_xe: vers_a + cos_a * vers_b,
+            ellipse: Ellipse {
+                centre_x: cos_a * cos_b,
+                semi_x: sin_a * sin_b.abs(),
+                semi_y: sin_a,
+            },
+            phi_u: T::ZERO,
+            sin_phi_u: T::ZERO,
+            cos_phi_u: T::ONE,
+            half_lune: T::ZERO,
+            area: T::ZERO,
+            lune_method: LuneMethod::Closed,
+            lune_form: LuneForm::Rule,
+        }
+    }
+
     /// F and the case-specific quantities of §3 (φ_u and its sine and
     /// cosine, L). The fully visible case is one product, inlined; the
     /// partially visible ones are `compute_partial_area`.
@@ -637,10 +713,7 @@ impl<T: Scalar> Cap<T> {
     fn compute_area(&mut self) {
         match self.visibility {
             Visibility::Hidden => {}
-            Visibility::Full => {
-                let Trig { sin_a, sin_b, .. } = self.trig;
-                self.area = T::PI * sin_a * sin_a * sin_b.abs();
-            }
+            Visibility::Full => self.area = full_area(&self.trig),
             Visibility::EllipseAndLune | Visibility::Lune => self.compute_partial_area(),
         }
     }
@@ -937,8 +1010,22 @@ impl<T: Scalar> Cap<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::regrouping_cannot_pass;
+    use super::{regrouping_cannot_pass, Cap};
     use crate::special::x_minus_sin;
+
+    /// `Cap::hidden()` is the cap `Cap::from_sin_cos(1, 0, −1, 0)` builds,
+    /// field for field, in both precisions.
+    #[test]
+    fn hidden_is_the_cap_of_its_sines() {
+        assert_eq!(
+            Cap::<f32>::hidden(),
+            Cap::from_sin_cos(1.0, 0.0, -1.0, 0.0).unwrap()
+        );
+        assert_eq!(
+            Cap::<f64>::hidden(),
+            Cap::from_sin_cos(1.0, 0.0, -1.0, 0.0).unwrap()
+        );
+    }
 
     /// The regrouped test's pre-check (§12) never rejects a lune the full
     /// test passes, and rejects almost every thin lune below α = 1, which

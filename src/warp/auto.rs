@@ -43,6 +43,32 @@ impl<T: Scalar> AutoMap<T> {
         }
     }
 
+    /// The map of the cap of (α, β): `AutoMap::new(Cap::from_angles(alpha,
+    /// beta)?)`, bit for bit, with no `Result` around it, so that the map is
+    /// built where it is returned (a `Result` of a map this size is written
+    /// whole, then copied). A fully visible cap (§3, §5) also skips the cap
+    /// built and copied on its own: its fields are formed from the sines
+    /// with the map's, in one expression. The constructor for one sample a
+    /// cap, and for a cap's whole set when its angles are at hand (§19).
+    ///
+    /// For input [`Cap::from_angles`] refuses (an angle NaN, infinite or out
+    /// of range), the map of a hidden cap (the cap of
+    /// `Cap::from_sin_cos(1, 0, −1, 0)`): [`Sampler::sample`] gives `None`
+    /// and the densities are 0. [`Cap::from_angles`] says why.
+    ///
+    /// See also [`AutoMap::new`], for a cap built otherwise.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
+        // β ≥ α is the fully visible case (§1) for every valid input.
+        if beta >= alpha {
+            if let Some(cap) = Cap::full_of_angles(alpha, beta) {
+                return Self::Radial(RadialMap::new(cap));
+            }
+        }
+        Self::new(Cap::from_angles(alpha, beta).unwrap_or_else(|_| Cap::hidden()))
+    }
+
     /// The same map with other root-finder settings (an opt-in speed for
     /// accuracy trade; the default is exact, §6).
     #[must_use]

@@ -1280,6 +1280,104 @@ fn sample_batch_is_sample_bit_for_bit() {
     check::<f64>();
 }
 
+/// `AutoMap::from_angles_or_hidden(α, β)` is `AutoMap::new(Cap::from_angles(α,
+/// β)?)`: the same map (every field), and the same samples bit for bit
+/// (direction, evaluations, convergence) at points inside, on the edges of
+/// and outside the square, on every case: fully visible caps (including
+/// β = α exactly and β = π/2), ellipse + lunes, lunes (thin ones too),
+/// hidden caps and caps too small to see. For input `Cap::from_angles`
+/// refuses (NaN, infinite, α ∉ (0, π/2], |β| > π/2) it is the map of a
+/// hidden cap, with no sample and density 0. Both precisions.
+#[test]
+fn from_angles_or_hidden_is_new_of_from_angles() {
+    fn check<T: Scalar>() -> [usize; 5] {
+        let mut rng = Rng(24);
+        let edges = [0.0, 1.0, -0.5, 2.0, f64::NAN, 0.5];
+        let us: Vec<[T; 2]> = (0..40)
+            .map(|i| {
+                let (s, t) = if i < 12 {
+                    (edges[i % 6], edges[(i / 6 + 3) % 6])
+                } else {
+                    (rng.uniform(), rng.uniform())
+                };
+                [T::from_f64(s), T::from_f64(t)]
+            })
+            .collect();
+        let bits = |x: Option<projcap::Sample<T>>| {
+            x.map(|x| {
+                (
+                    to_f64(x.direction).map(f64::to_bits),
+                    x.iterations,
+                    x.converged,
+                )
+            })
+        };
+        let mut angles: Vec<(T, T)> = Vec::new();
+        for i in 0..600 {
+            let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
+            let b = match i % 6 {
+                0 => a + (HALF_PI - a) * rng.uniform(),
+                1 => a * rng.uniform(),
+                2 => -a * rng.uniform(),
+                3 => -a * (1.0 - 1e-3 * rng.uniform()),
+                4 => -a - 0.1 * rng.uniform(),
+                _ => a,
+            };
+            angles.push((T::from_f64(a), T::from_f64(b.clamp(-HALF_PI, HALF_PI))));
+        }
+        let pi2 = T::FRAC_PI_2;
+        let tiny = T::MIN_POSITIVE;
+        for (a, b) in [
+            (pi2, pi2),
+            (pi2, T::ZERO),
+            (tiny, tiny),
+            (tiny, pi2),
+            (T::from_f64(1e-30), T::from_f64(0.5)),
+            (T::from_f64(0.3), pi2),
+            (T::from_f64(f64::NAN), T::ONE),
+            (T::ONE, T::from_f64(f64::NAN)),
+            (T::from_f64(f64::INFINITY), T::ONE),
+            (T::ZERO, T::ONE),
+            (-T::ONE, T::ONE),
+            (T::from_f64(1.6), T::from_f64(1.6)),
+            (T::ONE, T::from_f64(1.6)),
+            (T::ONE, T::from_f64(-1.6)),
+        ] {
+            angles.push((a, b));
+        }
+        // Hidden, lune, ellipse + lune, fully visible, refused.
+        let mut by_case = [0usize; 5];
+        for (a, b) in angles {
+            let map = AutoMap::from_angles_or_hidden(a, b);
+            let Ok(cap) = Cap::from_angles(a, b) else {
+                assert_eq!(map.cap().visibility(), Visibility::Hidden);
+                for &u in &us {
+                    assert!(map.sample(u).is_none(), "{} ({a:?}, {b:?})", T::NAME);
+                }
+                let d = Vec3::new(T::ZERO, T::ZERO, T::ONE);
+                assert_eq!(map.pdf(d), T::ZERO);
+                by_case[4] += 1;
+                continue;
+            };
+            let want = AutoMap::new(cap);
+            assert_eq!(map, want, "{} ({a:?}, {b:?})", T::NAME);
+            for &u in &us {
+                assert_eq!(
+                    bits(map.sample(u)),
+                    bits(want.sample(u)),
+                    "{} ({a:?}, {b:?}) u={u:?}",
+                    T::NAME
+                );
+            }
+            by_case[cap.visibility() as usize] += 1;
+        }
+        by_case
+    }
+    for counts in [check::<f32>(), check::<f64>()] {
+        assert!(counts.iter().all(|&n| n >= 8), "{counts:?}");
+    }
+}
+
 /// The parallel lune batch's lanes (§18: where sin α ≤ ½ its guesses, its
 /// first round's evaluations and its first steps are vectors, with the
 /// branches of `Search::advance` as selects) against `sample`, bit for bit

@@ -47,11 +47,14 @@ fn settings() -> Vec<(String, RootOptions)> {
 /// The sampler of a mode: "parallel", "radial", "radial-single" or
 /// "radial-many" (the radial map's one-sample and many-sample set-ups),
 /// "auto" (`AutoMap`); "radial-batch" and "auto-batch" are `radial` and
-/// `auto` drawn by `sample_batch`.
+/// `auto` drawn by `sample_batch`; "auto-angles" is `auto` set up by
+/// `AutoMap::from_angles_or_hidden` (timed so; judged here by
+/// `AutoMap::new` of the same cap, the same map bit for bit by
+/// `from_angles_or_hidden_is_new_of_from_angles`).
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
     match map {
         "parallel" => Box::new(ParallelMap::new(cap).with_root_options(o)),
-        "auto" | "auto-batch" => Box::new(AutoMap::new(cap).with_root_options(o)),
+        "auto" | "auto-batch" | "auto-angles" => Box::new(AutoMap::new(cap).with_root_options(o)),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap).with_root_options(o)),
         "radial-many" => Box::new(RadialMap::for_many_samples(cap).with_root_options(o)),
         _ => Box::new(RadialMap::new(cap).with_root_options(o)),
@@ -88,6 +91,11 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
             if map == "cone" {
                 // The baseline, by its own constructor (as in `bench`).
                 acc += run_samples(&ConeSampler::from_angles(a, b).expect("valid"), p);
+                continue;
+            }
+            // The map from the angles (exact settings only: no options).
+            if map == "auto-angles" {
+                acc += run_samples(&AutoMap::from_angles_or_hidden(a, b), p);
                 continue;
             }
             let cap = Cap::from_angles(a, b).expect("valid");
@@ -260,8 +268,9 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
     }
     // The radial map's other set-ups and the map chosen per cap (§19),
     // exact: a point each (the one-sample set-up, the many-sample one with
-    // its fitted lune inverse, the radial batch; `AutoMap` by `sample` and
-    // by `sample_batch`). (map, mode, point's name, colour, setting.)
+    // its fitted lune inverse, the radial batch; `AutoMap` by `sample`, by
+    // `sample_batch` and from the angles). (map, mode, point's name,
+    // colour, setting.)
     let o = RootOptions::default();
     for (map, mode, label, colour, setting) in [
         (
@@ -292,6 +301,13 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
             "auto f32 sample_batch",
             8,
             "sample_batch (exact, sample's bits)",
+        ),
+        (
+            "auto",
+            "auto-angles",
+            "auto f32 from angles",
+            9,
+            "from_angles_or_hidden (exact, new's bits)",
         ),
     ] {
         let ns = time_both(mode, o, &capset, &pts, rounds);
