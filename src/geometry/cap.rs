@@ -1013,6 +1013,61 @@ mod tests {
     use super::{regrouping_cannot_pass, Cap};
     use crate::special::x_minus_sin;
 
+    /// `Cap::full_of_angles` is `Cap::from_angles` on every fully visible
+    /// cap whose F is a normal number (β from α to π/2, α from 1e-6 to π/2,
+    /// both precisions), and `None` on every other case: ellipse + lunes,
+    /// lunes, hidden caps, caps whose F underflows and refused input.
+    #[test]
+    fn full_of_angles_is_from_angles_on_full_caps_only() {
+        fn check<T: crate::Scalar>() {
+            let t = T::from_f64;
+            for i in 0..=40 {
+                let a = 1e-6f64.powf(1.0 - f64::from(i) / 40.0) * core::f64::consts::FRAC_PI_2;
+                for k in 0..=20 {
+                    let rel = f64::from(k) / 20.0;
+                    let (at, bt) = (
+                        t(a),
+                        t(a + (core::f64::consts::FRAC_PI_2 - a) * rel).min(T::FRAC_PI_2),
+                    );
+                    let full = Cap::full_of_angles(at, bt);
+                    assert_eq!(
+                        full,
+                        Cap::from_angles(at, bt).ok(),
+                        "{} ({a}, {rel})",
+                        T::NAME
+                    );
+                    assert!(full.is_some(), "{} ({a}, {rel})", T::NAME);
+                    for b in [0.5 * a, 0.0, -0.5 * a, -a, -1.5 * a] {
+                        assert_eq!(
+                            Cap::full_of_angles(at, t(b)),
+                            None,
+                            "{} ({a}, {b})",
+                            T::NAME
+                        );
+                    }
+                }
+            }
+            // F underflows (hidden, §9); refused input.
+            let tiny = T::MIN_POSITIVE;
+            for (a, b) in [
+                (tiny, tiny),
+                (tiny, T::ONE),
+                (T::ZERO, T::ONE),
+                (t(2.0), t(2.0)),
+                (T::ONE, t(f64::NAN)),
+            ] {
+                assert_eq!(
+                    Cap::full_of_angles(a, b),
+                    None,
+                    "{} ({a:?}, {b:?})",
+                    T::NAME
+                );
+            }
+        }
+        check::<f32>();
+        check::<f64>();
+    }
+
     /// `Cap::hidden()` is the cap `Cap::from_sin_cos(1, 0, −1, 0)` builds,
     /// field for field, in both precisions.
     #[test]
