@@ -1,27 +1,33 @@
 //! Fuzz target: caps from (α, β) and from sines and cosines, f32 and f64.
 //! Invalid input must give exactly the documented error (and
-//! `AutoMap::from_angles_or_hidden` a hidden map); valid input a cap with
-//! finite, in-range geometry (and that map the cap's `AutoMap::new`).
+//! each map's `from_angles_or_hidden` a hidden map); valid input a cap
+//! with finite, in-range geometry (and those maps the cap's `new`).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use projcap::{AutoMap, Cap, CapError, Sampler, Visibility};
+use projcap::{AutoMap, Cap, CapError, ParallelMap, RadialMap, Sampler, Visibility};
 use projcap_fuzz::{angles, check_cap, expected_angle_error, number, Bytes, Precision};
 
 fn run<T: Precision>(b: &mut Bytes) {
     let (a, be) = angles::<T>(b);
-    // The map from the angles is the map of their cap, or a hidden one.
-    let map = AutoMap::<T>::from_angles_or_hidden(a, be);
+    // The maps from the angles are the maps of their cap, or hidden ones.
+    let auto = AutoMap::<T>::from_angles_or_hidden(a, be);
+    let parallel = ParallelMap::<T>::from_angles_or_hidden(a, be);
+    let radial = RadialMap::<T>::from_angles_or_hidden(a, be);
     match Cap::<T>::from_angles(a, be) {
         Ok(cap) => {
             assert_eq!(expected_angle_error(a, be), None);
             check_cap(&cap);
-            assert_eq!(map, AutoMap::new(cap), "α={a:?} β={be:?}");
+            assert_eq!(auto, AutoMap::new(cap), "α={a:?} β={be:?}");
+            assert_eq!(parallel, ParallelMap::new(cap), "α={a:?} β={be:?}");
+            assert_eq!(radial, RadialMap::new(cap), "α={a:?} β={be:?}");
         }
         Err(e) => {
             assert_eq!(Some(e), expected_angle_error(a, be), "α={a:?} β={be:?}");
-            assert_eq!(map.cap().visibility(), Visibility::Hidden);
-            assert!(map.sample([T::HALF, T::HALF]).is_none());
+            for c in [auto.cap(), parallel.cap(), radial.cap()] {
+                assert_eq!(c.visibility(), Visibility::Hidden);
+            }
+            assert!(auto.sample([T::HALF, T::HALF]).is_none());
         }
     }
     // Sines and cosines: raw, or those of the angles.

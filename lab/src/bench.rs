@@ -52,8 +52,8 @@ pub enum SetUp {
     /// `RadialMap::new`, its samples drawn by `Sampler::sample_batch` (a
     /// cap's 16 at once, or its one): the n × n stratified set of a cap.
     Batch,
-    /// `AutoMap::from_angles_or_hidden`: the map from the angles, built
-    /// where it is returned (no `Cap` and no `Result` on the way).
+    /// `from_angles_or_hidden` (each map has one): the map from the angles,
+    /// built where it is returned (no `Cap` and no `Result` on the way).
     FromAngles,
     /// `FromAngles`, its samples drawn by `Sampler::sample_batch`.
     FromAnglesBatch,
@@ -209,10 +209,19 @@ fn time_kind<T: Scalar>(
                 MapKind::Cone => {
                     black_box(ConeSampler::from_angles(black_box(a), black_box(b)).expect("valid"));
                 }
+                MapKind::Parallel if set_up == SetUp::FromAngles => {
+                    black_box(ParallelMap::from_angles_or_hidden(
+                        black_box(a),
+                        black_box(b),
+                    ));
+                }
                 MapKind::Parallel => {
                     black_box(ParallelMap::new(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
                     ));
+                }
+                MapKind::Radial if set_up == SetUp::FromAngles => {
+                    black_box(RadialMap::from_angles_or_hidden(black_box(a), black_box(b)));
                 }
                 MapKind::Radial if set_up == SetUp::SingleSample => {
                     black_box(RadialMap::for_single_sample(
@@ -266,10 +275,16 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
         let pts = &points[(i * per_cap) % points.len()..][..per_cap];
         acc += match kind {
             MapKind::Cone => run_samples(&ConeSampler::from_angles(a, b).expect("valid"), pts),
+            MapKind::Parallel if set_up == SetUp::FromAngles => {
+                run_samples(&ParallelMap::from_angles_or_hidden(a, b), pts)
+            }
             MapKind::Parallel => run_samples(
                 &ParallelMap::new(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
+            MapKind::Radial if set_up == SetUp::FromAngles => {
+                run_samples(&RadialMap::from_angles_or_hidden(a, b), pts)
+            }
             MapKind::Radial if set_up == SetUp::SingleSample => run_samples(
                 &RadialMap::for_single_sample(Cap::from_angles(a, b).expect("valid")),
                 pts,
@@ -327,9 +342,11 @@ pub fn run_batch<T: Scalar, S: Sampler<T>, const N: usize>(s: &S, pts: &[[T; 2]]
 }
 
 /// The projected maps and their set-ups, as the bench times them.
-pub const MAPS: [(MapKind, SetUp); 9] = [
+pub const MAPS: [(MapKind, SetUp); 11] = [
     (MapKind::Parallel, SetUp::New),
+    (MapKind::Parallel, SetUp::FromAngles),
     (MapKind::Radial, SetUp::New),
+    (MapKind::Radial, SetUp::FromAngles),
     (MapKind::Radial, SetUp::SingleSample),
     (MapKind::Radial, SetUp::ManySamples),
     (MapKind::Radial, SetUp::Batch),

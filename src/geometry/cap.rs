@@ -432,7 +432,7 @@ impl<T: Scalar> Cap<T> {
     /// [`Cap::from_angles`] of a fully visible cap, with no call and no
     /// copy: the cap's fields from the sines in one expression, so that a
     /// caller's map can be built around it where it is returned
-    /// ([`crate::AutoMap::from_angles_or_hidden`]). `None` for every other
+    /// ([`Cap::map_of_angles`]). `None` for every other
     /// case, for a cap whose F underflows (hidden, §9) and for input
     /// [`Cap::from_angles`] refuses.
     #[inline(always)]
@@ -451,10 +451,28 @@ impl<T: Scalar> Cap<T> {
         })
     }
 
+    /// `map(cap)` of the cap of (α, β), the maps' `from_angles_or_hidden`
+    /// (§19): a fully visible cap from [`Cap::full_of_angles`], built
+    /// where `map` builds its map; any other from [`Cap::from_angles`];
+    /// [`Cap::hidden`] for input that refuses.
+    #[inline(always)]
+    pub(crate) fn map_of_angles<M>(alpha: T, beta: T, map: impl Fn(Self) -> M) -> M {
+        // β ≥ α is the fully visible case (§1) for every valid input.
+        if beta >= alpha {
+            if let Some(cap) = Self::full_of_angles(alpha, beta) {
+                return map(cap);
+            }
+        }
+        match Self::from_angles(alpha, beta) {
+            Ok(cap) => map(cap),
+            Err(_) => map(Self::hidden()),
+        }
+    }
+
     /// A cap with nothing visible: `Cap::from_sin_cos(1, 0, −1, 0)`
-    /// (α = π/2, the centre straight below the horizon), the cap of
-    /// [`crate::AutoMap::from_angles_or_hidden`]'s map for input
-    /// [`Cap::from_angles`] refuses.
+    /// (α = π/2, the centre straight below the horizon), the cap of the
+    /// maps' `from_angles_or_hidden` for input [`Cap::from_angles`]
+    /// refuses.
     #[inline]
     pub(crate) fn hidden() -> Self {
         Self {

@@ -60,13 +60,7 @@ impl<T: Scalar> AutoMap<T> {
     #[inline(always)]
     #[must_use]
     pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
-        // β ≥ α is the fully visible case (§1) for every valid input.
-        if beta >= alpha {
-            if let Some(cap) = Cap::full_of_angles(alpha, beta) {
-                return Self::Radial(RadialMap::new(cap));
-            }
-        }
-        Self::new(Cap::from_angles(alpha, beta).unwrap_or_else(|_| Cap::hidden()))
+        Cap::map_of_angles(alpha, beta, Self::new)
     }
 
     /// The same map with other root-finder settings (an opt-in speed for

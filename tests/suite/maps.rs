@@ -1280,8 +1280,9 @@ fn sample_batch_is_sample_bit_for_bit() {
     check::<f64>();
 }
 
-/// `AutoMap::from_angles_or_hidden(α, β)` is `AutoMap::new(Cap::from_angles(α,
-/// β)?)`: the same map (every field), and the same samples bit for bit
+/// Each map's `from_angles_or_hidden(α, β)` (`AutoMap`'s, `ParallelMap`'s,
+/// `RadialMap`'s) is its `new(Cap::from_angles(α, β)?)`: the same map
+/// (every field), and the same samples bit for bit
 /// (direction, evaluations, convergence) at points inside, on the edges of
 /// and outside the square, on every case: fully visible caps (including
 /// β = α exactly and β = π/2), ellipse + lunes, lunes (thin ones too),
@@ -1303,15 +1304,26 @@ fn from_angles_or_hidden_is_new_of_from_angles() {
                 [T::from_f64(s), T::from_f64(t)]
             })
             .collect();
-        let bits = |x: Option<projcap::Sample<T>>| {
-            x.map(|x| {
-                (
-                    to_f64(x.direction).map(f64::to_bits),
-                    x.iterations,
-                    x.converged,
-                )
-            })
-        };
+        fn same<T: Scalar, M: Sampler<T> + PartialEq + core::fmt::Debug>(
+            got: M,
+            want: M,
+            us: &[[T; 2]],
+            at: &str,
+        ) {
+            let bits = |x: Option<projcap::Sample<T>>| {
+                x.map(|x| {
+                    (
+                        to_f64(x.direction).map(f64::to_bits),
+                        x.iterations,
+                        x.converged,
+                    )
+                })
+            };
+            assert_eq!(got, want, "{at}");
+            for &u in us {
+                assert_eq!(bits(got.sample(u)), bits(want.sample(u)), "{at} u={u:?}");
+            }
+        }
         let mut angles: Vec<(T, T)> = Vec::new();
         for i in 0..600 {
             let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
@@ -1348,27 +1360,39 @@ fn from_angles_or_hidden_is_new_of_from_angles() {
         // Hidden, lune, ellipse + lune, fully visible, refused.
         let mut by_case = [0usize; 5];
         for (a, b) in angles {
+            let at = format!("{} ({a:?}, {b:?})", T::NAME);
             let map = AutoMap::from_angles_or_hidden(a, b);
             let Ok(cap) = Cap::from_angles(a, b) else {
-                assert_eq!(map.cap().visibility(), Visibility::Hidden);
+                let parallel = ParallelMap::from_angles_or_hidden(a, b);
+                let radial = RadialMap::from_angles_or_hidden(a, b);
+                for c in [map.cap(), parallel.cap(), radial.cap()] {
+                    assert_eq!(c.visibility(), Visibility::Hidden, "{at}");
+                }
                 for &u in &us {
-                    assert!(map.sample(u).is_none(), "{} ({a:?}, {b:?})", T::NAME);
+                    assert!(map.sample(u).is_none(), "{at}");
+                    assert!(
+                        parallel.sample(u).is_none() && radial.sample(u).is_none(),
+                        "{at}"
+                    );
                 }
                 let d = Vec3::new(T::ZERO, T::ZERO, T::ONE);
                 assert_eq!(map.pdf(d), T::ZERO);
                 by_case[4] += 1;
                 continue;
             };
-            let want = AutoMap::new(cap);
-            assert_eq!(map, want, "{} ({a:?}, {b:?})", T::NAME);
-            for &u in &us {
-                assert_eq!(
-                    bits(map.sample(u)),
-                    bits(want.sample(u)),
-                    "{} ({a:?}, {b:?}) u={u:?}",
-                    T::NAME
-                );
-            }
+            same(map, AutoMap::new(cap), &us, &at);
+            same(
+                ParallelMap::from_angles_or_hidden(a, b),
+                ParallelMap::new(cap),
+                &us,
+                &at,
+            );
+            same(
+                RadialMap::from_angles_or_hidden(a, b),
+                RadialMap::new(cap),
+                &us,
+                &at,
+            );
             by_case[cap.visibility() as usize] += 1;
         }
         by_case

@@ -131,6 +131,20 @@ impl<T: Scalar> ParallelMap<T> {
         map
     }
 
+    /// The map of the cap of (α, β): `ParallelMap::new(Cap::from_angles(alpha,
+    /// beta)?)`, bit for bit, returned as itself (no `Result` around it)
+    /// and, for a fully visible cap, with the cap's fields formed from the
+    /// sines with the map's (§19, as [`crate::AutoMap::from_angles_or_hidden`]).
+    /// For input [`Cap::from_angles`] refuses, the map of a hidden cap:
+    /// [`Sampler::sample`] gives `None`.
+    ///
+    /// See also [`ParallelMap::new`], for a cap built otherwise.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
+        Cap::map_of_angles(alpha, beta, Self::new)
+    }
+
     /// The partially visible cap's plan: A(φ_u) and the end slopes of an
     /// ellipse + lune, the slope of a lune at y = 0 (§4, closed forms).
     #[inline(never)]

@@ -194,6 +194,20 @@ impl<T: Scalar> RadialMap<T> {
         Self::with_set_up::<false, false>(cap)
     }
 
+    /// The map of the cap of (α, β): `RadialMap::new(Cap::from_angles(alpha,
+    /// beta)?)`, bit for bit, returned as itself (no `Result` around it)
+    /// and, for a fully visible cap, with the cap's fields formed from the
+    /// sines with the map's (§19, as [`crate::AutoMap::from_angles_or_hidden`]).
+    /// For input [`Cap::from_angles`] refuses, the map of a hidden cap:
+    /// [`Sampler::sample`] gives `None`.
+    ///
+    /// See also [`RadialMap::new`], for a cap built otherwise.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
+        Cap::map_of_angles(alpha, beta, Self::new)
+    }
+
     /// Set-up for one or a few samples of this cap (a path tracer's case;
     /// cheaper than [`RadialMap::new`] below about eight samples): the plan
     /// of `new` without the tables that only pay over many samples. A lune
