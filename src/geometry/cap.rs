@@ -475,32 +475,17 @@ impl<T: Scalar> Cap<T> {
     /// refuses.
     #[inline]
     pub(crate) fn hidden() -> Self {
-        Self {
-            trig: Trig {
-                sin_a: T::ONE,
-                cos_a: T::ZERO,
-                vers_a: T::ONE,
-                sin_b: -T::ONE,
-                cos_b: T::ZERO,
-                sin_sum: T::ZERO,
-                sin_diff: T::ZERO,
-                angles: Angles::FromSines,
-            },
-            visibility: Visibility::Hidden,
-            one_minus_xe: T::ONE,
-            ellipse: Ellipse {
-                centre_x: T::ZERO,
-                semi_x: T::ONE,
-                semi_y: T::ONE,
-            },
-            phi_u: T::ZERO,
-            sin_phi_u: T::ZERO,
-            cos_phi_u: T::ONE,
-            half_lune: T::ZERO,
-            area: T::ZERO,
-            lune_method: LuneMethod::Closed,
-            lune_form: LuneForm::Rule,
-        }
+        let trig = Trig {
+            sin_a: T::ONE,
+            cos_a: T::ZERO,
+            vers_a: T::ONE,
+            sin_b: -T::ONE,
+            cos_b: T::ZERO,
+            sin_sum: T::ZERO,
+            sin_diff: T::ZERO,
+            angles: Angles::FromSines,
+        };
+        Self::unfilled(trig, Visibility::Hidden)
     }
 
     /// The cap given by sin α, cos α, sin β, cos β (§8: callers that
