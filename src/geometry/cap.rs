@@ -454,7 +454,7 @@ impl<T: Scalar> Cap<T> {
     /// `map(cap)` of the cap of (α, β), the maps' `from_angles_or_hidden`
     /// (§19): a fully visible cap from [`Cap::full_of_angles`], built
     /// where `map` builds its map; any other from [`Cap::from_angles`];
-    /// [`Cap::hidden`] for input that refuses.
+    /// [`Cap::hidden`] for input [`Cap::from_angles`] refuses.
     #[inline(always)]
     pub(crate) fn map_of_angles<M>(alpha: T, beta: T, map: impl Fn(Self) -> M) -> M {
         // β ≥ α is the fully visible case (§1) for every valid input.
