@@ -184,9 +184,10 @@ pub(crate) fn odd_quintic_guess<T: Scalar>(g: T, [k0, c3, c4, c5]: [T; 4], start
         let dm = k0
             + v2 * (T::from_f64(3.0) * c3
                 + v * (T::from_f64(4.0) * c4 + T::from_f64(5.0) * c5 * v));
-        if dm > T::ZERO {
-            v = (v - (m - g) / dm).clamp01();
-        }
+        // A select, not a jump: a batch's lanes take this step as one
+        // vector (§18).
+        let step = (v - (m - g) / dm).clamp01();
+        v = if dm > T::ZERO { step } else { v };
     }
     v
 }

@@ -43,6 +43,7 @@ pub use tangent_gap::{tangent_gap_rest, tangent_gap_rest_of_angle};
 pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
+pub(crate) use x_plus_sin_root::x_plus_sin_root_sin_cos_lanes;
 pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};
 
 use crate::scalar::{is_f32_class, F64_IN_HARDWARE};

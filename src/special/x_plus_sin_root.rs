@@ -259,6 +259,72 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     guess_and_step(c, d)
 }
 
+/// sin φ and cos φ of [`x_plus_sin_root`] in every lane of a batch (§18),
+/// bit for bit: a full cap's chord point needs no φ.
+///
+/// With the f32 fits, each lane evaluates both of `direct_in_f64`'s
+/// branches and keeps the one its c selects (the cube roots in a pass of
+/// their own), so that the fits' pass has no jump and vectorises: a full
+/// cap's samples fall on either side of c = 0.6π at random, where a jump
+/// would be mispredicted. Elsewhere lane by lane. Special cases as
+/// [`x_plus_sin_root`]'s.
+#[inline(always)]
+pub(crate) fn x_plus_sin_root_sin_cos_lanes<T: Scalar, const N: usize>(
+    c: &[T; N],
+    d: &[T; N],
+    out: &mut [(T, T); N],
+) {
+    if !uses_fits::<T>() {
+        for ((o, &c), &d) in out.iter_mut().zip(c).zip(d) {
+            let r = x_plus_sin_root(c, d);
+            *o = (r.sin, r.cos);
+        }
+        return;
+    }
+    // The high branch's q = (6d)^(1/3), in every lane: meaningless where
+    // d ≤ 0 or the low branch is taken, and then not kept.
+    let mut q = [0.0f64; N];
+    for (q, &d) in q.iter_mut().zip(d) {
+        *q = cube_root_of_positive(6.0 * d.to_f64());
+    }
+    // Both branches' fits, one kept by a select rather than a jump.
+    let mut fits = [(0.0f64, 0.0f64); N];
+    for ((f, &c), &q) in fits.iter_mut().zip(c).zip(&q) {
+        let c = c.to_f64();
+        let (u, w) = (c * c, q * q);
+        let low = c <= C_SPLIT_F32;
+        let sin_low = c * horner(&SIN_LOW, u);
+        let sin_high = horner(&SIN_HIGH, w);
+        let cos_low = horner(&COS_LOW, u);
+        let cos_high = q * horner(&COS_HIGH, w);
+        *f = (
+            if low { sin_low } else { sin_high },
+            if low { cos_low } else { cos_high },
+        );
+    }
+    // `x_plus_sin_root`'s rounding, clamps and special cases.
+    for (((o, &c), &d), &(sp, cp)) in out.iter_mut().zip(c).zip(d).zip(&fits) {
+        let (zero, right) = (!(c > T::ZERO), !(d > T::ZERO));
+        let (sp, cp) = (T::from_f64(sp).clamp01(), T::from_f64(cp).clamp01());
+        *o = (
+            if zero {
+                T::ZERO
+            } else if right {
+                T::ONE
+            } else {
+                sp
+            },
+            if zero {
+                T::ONE
+            } else if right {
+                T::ZERO
+            } else {
+                cp
+            },
+        );
+    }
+}
+
 /// Whether [`x_plus_sin_root`] takes the fits for T.
 #[inline]
 fn uses_fits<T: Scalar>() -> bool {
@@ -304,8 +370,60 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 #[cfg(test)]
 mod tests {
     extern crate std;
-    use super::{cube_root_of_positive, x_plus_sin_root};
+    use super::{cube_root_of_positive, x_plus_sin_root, x_plus_sin_root_sin_cos_lanes};
+    use crate::Scalar;
     use core::f64::consts::PI;
+
+    /// The lanes' sines and cosines are `x_plus_sin_root`'s bit for bit, in
+    /// every lane of a batch that mixes both branches of the fits (c on
+    /// either side of 0.6π, and on it), the special cases (c ≤ 0, d ≤ 0,
+    /// NaN) and tiny and near-π arguments; in f32 (the fits) and f64
+    /// (lane by lane).
+    #[test]
+    fn lanes_are_the_root_bit_for_bit() {
+        fn check<T: Scalar>() {
+            let mut cs = std::vec::Vec::new();
+            let split = 0.6 * PI;
+            for c in [0.0, -1.0, f64::NAN, 1e-30, 1e-7, split, PI, 4.0] {
+                cs.push((c, PI - c));
+            }
+            cs.push((split, 0.0));
+            cs.push((1.0, f64::NAN));
+            cs.push((PI - 1e-7, 1e-7));
+            cs.push((PI - 1e-30, 1e-30));
+            for i in 0..=2000 {
+                let c = PI * i as f64 / 2000.0;
+                cs.push((c, PI - c));
+            }
+            for chunk in cs.chunks(16) {
+                let mut c = [T::ZERO; 16];
+                let mut d = [T::ZERO; 16];
+                for (k, &(ck, dk)) in chunk.iter().enumerate() {
+                    (c[k], d[k]) = (T::from_f64(ck), T::from_f64(dk));
+                }
+                let mut out = [(T::ZERO, T::ZERO); 16];
+                x_plus_sin_root_sin_cos_lanes(&c, &d, &mut out);
+                for k in 0..16 {
+                    let r = x_plus_sin_root(c[k], d[k]);
+                    let (sin, cos) = out[k];
+                    assert!(
+                        sin.to_f64().to_bits() == r.sin.to_f64().to_bits()
+                            && cos.to_f64().to_bits() == r.cos.to_f64().to_bits(),
+                        "{} c = {:e}, d = {:e}: {:?} against {:?}",
+                        T::NAME,
+                        c[k].to_f64(),
+                        d[k].to_f64(),
+                        (sin.to_f64(), cos.to_f64()),
+                        (r.sin.to_f64(), r.cos.to_f64())
+                    );
+                }
+            }
+        }
+        check::<f32>();
+        #[cfg(feature = "micromath")]
+        check::<crate::FastF32>();
+        check::<f64>();
+    }
 
     /// The cube root of the f32 fits' argument 6d, d ∈ [1e-45, 0.4π],
     /// within 2e-15 relative of libm's correctly rounded `cbrt` (an

@@ -57,6 +57,23 @@ impl<T: Scalar> ParallelMap<T> {
         )
     }
 
+    /// An ellipse + lune's A, A' and A'' below the tangency, φ ≤ φ_u (the
+    /// circle slice plus the half ellipse slice, §4) from the circle's
+    /// `circle_parts`.
+    #[inline(always)]
+    pub(super) fn sum_parts(&self, phi: T, sp: T, cp: T, (c, dc, ddc): (T, T, T)) -> (T, T, T) {
+        let e = self.cap.ellipse();
+        let axay = e.semi_x * e.semi_y;
+        let two_e = axay * (phi + sp * cp);
+        let d_two_e = T::TWO * axay * cp * cp;
+        let dd_two_e = T::from_f64(-4.0) * axay * sp * cp;
+        (
+            c + T::HALF * two_e,
+            dc + T::HALF * d_two_e,
+            ddc + T::HALF * dd_two_e,
+        )
+    }
+
     /// Partial area A(y(φ)) of the upper half of the region below height
     /// y = sin α sin φ (the table of §4). Thin lunes integrate the
     /// chord length instead of subtracting (§9): by the Legendre series of
@@ -97,12 +114,8 @@ impl<T: Scalar> ParallelMap<T> {
             Plan::Full => (two_e, d_two_e, Some(dd_two_e)),
             Plan::EllipseAndLune { .. } => {
                 if phi <= self.cap.phi_u() {
-                    let (c, dc, ddc) = circle();
-                    (
-                        c + T::HALF * two_e,
-                        dc + T::HALF * d_two_e,
-                        Some(ddc + T::HALF * dd_two_e),
-                    )
+                    let (a, d, dd) = self.sum_parts(phi, sp, cp, circle());
+                    (a, d, Some(dd))
                 } else {
                     (two_e + self.cap.half_lune(), d_two_e, Some(dd_two_e))
                 }

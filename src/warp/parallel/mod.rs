@@ -22,12 +22,11 @@ use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::scalar::{is_at_most_f64, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::solve::{
     advance_first_in_lanes, lune_end_guess, lune_end_model, lune_end_refine, lune_end_start,
-    odd_quartic_guess, odd_quartic_model, rotate_small, solve_monotone_to_floor, Evaluation, Root,
-    RootOptions, Search,
+    odd_quartic_guess, odd_quartic_model, rotate_small, Evaluation, Root, RootOptions, Search,
 };
 use crate::special::{
     asin_minus_x, asin_minus_x_to_half, sin_cos_quadrant_f32, tangent_gap_rest_to_half,
-    x_plus_sin_root, x_plus_sin_root_guess,
+    x_plus_sin_root, x_plus_sin_root_guess, x_plus_sin_root_sin_cos_lanes,
 };
 use crate::warp::{sample_one_by_one, Sample, Sampler};
 use crate::Scalar;
@@ -292,6 +291,7 @@ impl<T: Scalar> ParallelMap<T> {
     /// [`odd_quartic_guess`] on v = φ/φ_u with the area's slopes at both ends
     /// (set-up, closed form) and its odd symmetry in φ, for
     /// f = target/A(φ_u), from the ellipse guess `start`.
+    #[inline(always)]
     fn lower_guess(&self, lower_model: [T; 3], f: T, start: T) -> T {
         let pu = self.cap.phi_u();
         if !(pu > T::ZERO) {
@@ -314,6 +314,23 @@ impl<T: Scalar> ParallelMap<T> {
     /// end slopes, from the ellipse inverse of the whole region); on a lune,
     /// whose area closes like (φ_u − φ)³, the model of `lune_guess`.
     fn solve_phi(&self, target: T, g: T) -> Solved<T> {
+        match self.start_phi(target, g) {
+            Ok(search) => {
+                let thin_lune = self.thin_lune();
+                let mut last = Self::NO_EVALUATION;
+                let root = search.run(|phi| self.search_evaluation(phi, thin_lune, &mut last));
+                Self::solved(root, last)
+            }
+            Err(solved) => solved,
+        }
+    }
+
+    /// [`Self::solve_phi`] up to its first evaluation: the search from its
+    /// guess, or the solution where there is nothing to search for (a
+    /// closed form, the lune's end, a bracket that holds only its root).
+    /// A batch advances the searches of several points in lockstep (§18).
+    #[inline(always)]
+    fn start_phi(&self, target: T, g: T) -> Result<Search<T>, Solved<T>> {
         let e = self.cap.ellipse();
         let axay = e.semi_x * e.semi_y;
         let half_f = self.cap.projected_solid_angle() * T::HALF;
@@ -333,51 +350,87 @@ impl<T: Scalar> ParallelMap<T> {
             // the ellipse slice's closed form).
             Plan::Hidden | Plan::Full => (T::ZERO, T::ZERO, T::ZERO),
             Plan::EllipseAndLune { area_at_phi_u, .. }
-                if target >= area_at_phi_u && axay > T::ZERO =>
+                if self.in_ellipse_slice(area_at_phi_u, target) =>
             {
                 let c = T::TWO * (target - self.cap.half_lune()) / axay;
                 let r = closed(c, T::TWO * remaining.max(T::ZERO) / axay);
                 // The ellipse piece starts at φ_u (rounding can put the
                 // root a hair below it).
                 if r.phi >= pu {
-                    return r;
+                    return Err(r);
                 }
-                return Solved {
+                return Err(Solved {
                     phi: pu,
                     sin_cos: None,
                     ..r
-                };
+                });
             }
             Plan::EllipseAndLune {
                 area_at_phi_u,
                 lower_model,
-            } => {
-                let start = x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)).min(pu);
-                let f = if area_at_phi_u > T::ZERO {
-                    target / area_at_phi_u
-                } else {
-                    T::ZERO
-                };
-                (T::ZERO, pu, self.lower_guess(lower_model, f, start))
-            }
+            } => (
+                T::ZERO,
+                pu,
+                self.below_tangency_guess(area_at_phi_u, lower_model, target, g),
+            ),
             // The lune's end (t = 0 or 1, target = F/2): φ_u, where the
             // area's slope vanishes and a search would only bisect towards
             // it (§6).
-            Plan::Lune { .. } if !(remaining > T::ZERO) => return self.lune_end(),
+            Plan::Lune { .. } if !(remaining > T::ZERO) => return Err(self.lune_end()),
             Plan::Lune { model, .. } => (T::ZERO, pu, self.lune_guess(model, g)),
         };
-        let thin_lune = self.thin_lune();
-        let mut last = Self::NO_EVALUATION;
-        let root = solve_monotone_to_floor(
+        Search::start(
             self.options,
-            |phi| self.search_evaluation(phi, thin_lune, &mut last),
             target,
             lo,
             hi,
             guess,
             self.options.floor(half_f),
-        );
-        Self::solved(root, last)
+        )
+        .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
+    }
+
+    /// Whether an ellipse + lune's point of partial area `target` is on an
+    /// ellipse slice (above the tangency, φ ≥ φ_u), whose root is a closed
+    /// form (§4, §15); a degenerate ellipse leaves only the search.
+    #[inline(always)]
+    fn in_ellipse_slice(&self, area_at_phi_u: T, target: T) -> bool {
+        let e = self.cap.ellipse();
+        target >= area_at_phi_u && e.semi_x * e.semi_y > T::ZERO
+    }
+
+    /// The first guess of a search below an ellipse + lune's tangency:
+    /// `lower_guess` for f = target/A(φ_u), from the ellipse inverse of the
+    /// whole region at g (§4, §16).
+    #[inline(always)]
+    fn below_tangency_guess(&self, area_at_phi_u: T, lower_model: [T; 3], target: T, g: T) -> T {
+        let start = self.below_tangency_start(g);
+        self.below_tangency_refined(area_at_phi_u, lower_model, target, start)
+    }
+
+    /// [`Self::below_tangency_guess`]'s start: the ellipse inverse of the
+    /// whole region at g, up to φ_u.
+    #[inline(always)]
+    fn below_tangency_start(&self, g: T) -> T {
+        x_plus_sin_root_guess(T::PI * g, T::PI * (T::ONE - g)).min(self.cap.phi_u())
+    }
+
+    /// [`Self::below_tangency_guess`] from its start: `lower_guess`'s steps
+    /// (a batch takes them in a pass of their own, which vectorises).
+    #[inline(always)]
+    fn below_tangency_refined(
+        &self,
+        area_at_phi_u: T,
+        lower_model: [T; 3],
+        target: T,
+        start: T,
+    ) -> T {
+        let f = if area_at_phi_u > T::ZERO {
+            target / area_at_phi_u
+        } else {
+            T::ZERO
+        };
+        self.lower_guess(lower_model, f, start)
     }
 
     /// A lune's end (t = 0 or 1, target = F/2): φ_u, where the area's slope
@@ -544,7 +597,9 @@ impl<T: Scalar> ParallelMap<T> {
             let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
             let mut last = [Self::NO_EVALUATION; BATCH];
             match form {
-                LuneArea::Difference => self.difference_lanes(&xs, &mut values, &mut last),
+                LuneArea::Difference => {
+                    self.area_lanes(&xs, &mut values, &mut last, Self::difference_parts);
+                }
                 LuneArea::Thin => self.tangent_lanes(&xs, &mut values, &mut last),
             }
             let mut ended = [false; BATCH];
@@ -579,29 +634,9 @@ impl<T: Scalar> ParallelMap<T> {
                 };
             }
         }
-        // One evaluation of each unfinished search a round, for as many
-        // rounds as a search may make evaluations; then the fallback of
-        // those left (§6).
-        for _ in rounds {
-            let mut searching = false;
-            for lane in lanes.iter_mut() {
-                if let Ok(search) = &mut lane.state {
-                    let value = self.search_evaluation(search.x(), thin_lune, &mut lane.last);
-                    match search.advance(value) {
-                        Some(root) => lane.state = Err(Self::solved(root, lane.last)),
-                        None => searching = true,
-                    }
-                }
-            }
-            if !searching {
-                break;
-            }
-        }
+        self.search_rounds(&mut lanes, rounds, thin_lune);
         for (lane, o) in lanes.iter().zip(out.iter_mut()) {
-            let solved = match lane.state {
-                Ok(search) => Self::solved(search.give_up(), lane.last),
-                Err(solved) => solved,
-            };
+            let solved = lane.solved();
             // A lune's chords all start on the circle: `sample_partial`'s
             // below-tangency case, written out, so that the ellipse chord's
             // point keeps its one call site and stays inlined into `sample`
@@ -617,6 +652,173 @@ impl<T: Scalar> ParallelMap<T> {
 }
 
 impl<T: Scalar> ParallelMap<T> {
+    /// `batch` of each run of [`BATCH`] points of `us` (of the length of
+    /// `out`), the last n mod 16 by `sample` (§18).
+    #[inline(always)]
+    fn in_batches(
+        &self,
+        us: &[[T; 2]],
+        out: &mut [Option<Sample<T>>],
+        batch: impl Fn(&[[T; 2]; BATCH], &mut [Option<Sample<T>>]),
+    ) {
+        let mut u_chunks = us.chunks_exact(BATCH);
+        let mut o_chunks = out.chunks_exact_mut(BATCH);
+        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+                batch(u, o);
+            }
+        }
+        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
+    }
+
+    /// One evaluation of each unfinished search a round, for as many
+    /// rounds as `rounds` holds or until every search has ended (§6, §18).
+    #[inline(always)]
+    fn search_rounds(
+        &self,
+        lanes: &mut [LuneLane<T>; BATCH],
+        rounds: core::ops::Range<u32>,
+        thin_lune: bool,
+    ) {
+        for _ in rounds {
+            let mut searching = false;
+            for lane in lanes.iter_mut() {
+                if let Ok(search) = &mut lane.state {
+                    let value = self.search_evaluation(search.x(), thin_lune, &mut lane.last);
+                    match search.advance(value) {
+                        Some(root) => lane.state = Err(Self::solved(root, lane.last)),
+                        None => searching = true,
+                    }
+                }
+            }
+            if !searching {
+                break;
+            }
+        }
+    }
+
+    /// [`Sampler::sample_batch`] of an ellipse + lune, [`BATCH`] points:
+    /// the closed form of each point on an ellipse slice, the search of each
+    /// point below the tangency from its guess (`start_phi`'s), its first
+    /// round as one vector where it can be (`first_round_in_lanes`), then
+    /// rounds in which each unfinished search makes one evaluation, then the
+    /// points, each on the chord of its part (`sample_partial`'s). The same
+    /// operations as `sample`'s, so the same bits.
+    #[inline(never)]
+    fn ellipse_lune_batch(
+        &self,
+        area_at_phi_u: T,
+        lower_model: [T; 3],
+        us: &[[T; 2]; BATCH],
+        out: &mut [Option<Sample<T>>],
+    ) {
+        let half_f = self.cap.projected_solid_angle() * T::HALF;
+        let pu = self.cap.phi_u();
+        let floor = self.options.floor(half_f);
+        let mut lanes = [LuneLane {
+            s: T::ZERO,
+            tp: T::ZERO,
+            state: Err(self.lune_end()),
+            last: Self::NO_EVALUATION,
+        }; BATCH];
+        let mut g = [T::ZERO; BATCH];
+        for ((lane, g), u) in lanes.iter_mut().zip(&mut g).zip(us) {
+            let (s, t) = (u[0].clamp01(), u[1].clamp01());
+            (lane.s, lane.tp) = (s, T::TWO * t - T::ONE);
+            *g = lane.tp.abs();
+        }
+        let targets = g.map(|g| g * half_f);
+        let budget = self.options.budget::<T>();
+        let mut rounds = 0..budget;
+        // Every search's bracket, tolerance and floor, for the first step.
+        let shared = Search::start(self.options, T::ZERO, T::ZERO, pu, T::ZERO, floor);
+        match shared {
+            Ok(shared) if budget > 0 && self.first_round_in_lanes().is_some() => {
+                rounds = 1..budget;
+                // The guesses in passes: the starts, then the model's steps.
+                let mut guess = [T::ZERO; BATCH];
+                for (v, &g) in guess.iter_mut().zip(&g) {
+                    *v = self.below_tangency_start(g);
+                }
+                for (v, &target) in guess.iter_mut().zip(&targets) {
+                    *v = self.below_tangency_refined(area_at_phi_u, lower_model, target, *v);
+                }
+                let xs = guess.map(|guess| Search::start_x(T::ZERO, pu.max(T::ZERO), guess));
+                let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
+                let mut last = [Self::NO_EVALUATION; BATCH];
+                self.area_lanes(&xs, &mut values, &mut last, Self::sum_parts);
+                let mut ended = [false; BATCH];
+                let mut next = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); BATCH];
+                advance_first_in_lanes(&shared, &xs, &targets, &values, &mut ended, &mut next);
+                let firsts = ended.iter().zip(&next).zip(&last).zip(&guess);
+                for ((lane, (&target, &g)), (((&ended, &next), &last), &guess)) in
+                    lanes.iter_mut().zip(targets.iter().zip(&g)).zip(firsts)
+                {
+                    lane.state = if self.in_ellipse_slice(area_at_phi_u, target) {
+                        self.start_phi(target, g)
+                    } else if ended {
+                        Err(Self::solved(Search::first_round_root(next.0), last))
+                    } else {
+                        lane.last = last;
+                        Search::start(self.options, target, T::ZERO, pu, guess, floor)
+                            .map(|mut search| {
+                                search.go_on_from_first_step(next);
+                                search
+                            })
+                            .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
+                    };
+                }
+            }
+            _ => {
+                for ((lane, &target), &g) in lanes.iter_mut().zip(&targets).zip(&g) {
+                    lane.state = self.start_phi(target, g);
+                }
+            }
+        }
+        self.search_rounds(&mut lanes, rounds, false);
+        for (lane, o) in lanes.iter().zip(out.iter_mut()) {
+            let solved = lane.solved();
+            let (sp, cp) = solved.sin_cos();
+            let direction = if solved.phi < pu {
+                self.partial_point(sp, cp, lane.s, lane.tp)
+            } else {
+                self.ellipse_chord_point(sp, cp, lane.s, lane.tp)
+            };
+            *o = Some(Sample {
+                direction,
+                iterations: solved.iterations,
+                converged: solved.converged,
+            });
+        }
+    }
+
+    /// [`Sampler::sample_batch`] of a fully visible cap, [`BATCH`] points
+    /// at a time in passes: the ellipse slice's roots
+    /// ([`x_plus_sin_root_sin_cos_lanes`], both of the fits' branches in
+    /// every lane),
+    /// the chord points up to z² (`ellipse_chord_point_parts`), then z's
+    /// roots. The same operations as `sample`'s, so the same bits.
+    #[inline(never)]
+    fn full_batch(&self, us: &[[T; 2]; BATCH], out: &mut [Option<Sample<T>>]) {
+        let st = us.map(|u| (u[0].clamp01(), u[1].clamp01()));
+        // `sample`'s c = π g and d = π (1 − g), g = |t'|, 1 − g = 2 min(t, 1 − t).
+        let c = st.map(|(_, t)| T::PI * (T::TWO * t - T::ONE).abs());
+        let d = st.map(|(_, t)| T::PI * (T::TWO * t.min(T::ONE - t)));
+        let mut roots = [(T::ZERO, T::ONE); BATCH];
+        x_plus_sin_root_sin_cos_lanes(&c, &d, &mut roots);
+        let mut xyz = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
+        for ((p, &(s, t)), &(sp, cp)) in xyz.iter_mut().zip(&st).zip(&roots) {
+            *p = self.ellipse_chord_point_parts(sp, cp, s, T::TWO * t - T::ONE);
+        }
+        for (o, &(x, y, z2)) in out.iter_mut().zip(&xyz) {
+            *o = Some(Sample {
+                direction: Vec3::new(x, y, z2.sqrt_pos()),
+                iterations: 0,
+                converged: true,
+            });
+        }
+    }
+
     /// The area form whose evaluations a lune batch's first round makes as
     /// one vector (§18), if any: a closed lune (the area difference, f32 or
     /// f64) or a thin lune's tangent form, with sin α ≤ ½, so that
@@ -627,8 +829,12 @@ impl<T: Scalar> ParallelMap<T> {
     /// stay one by one.
     #[inline(always)]
     fn first_round_in_lanes(&self) -> Option<LuneArea> {
-        let Plan::Lune { area, .. } = self.plan else {
-            return None;
+        let area = match self.plan {
+            Plan::Lune { area, .. } => area,
+            // Below the tangency, a circle slice plus an ellipse slice:
+            // the closed lune's operations but for the sign.
+            Plan::EllipseAndLune { .. } => LuneArea::Difference,
+            Plan::Hidden | Plan::Full => return None,
         };
         let in_lanes = match area {
             LuneArea::Difference => is_at_most_f64::<T>(),
@@ -637,16 +843,20 @@ impl<T: Scalar> ParallelMap<T> {
         (SQRT_IN_OWN_PASS && in_lanes && self.cap.sin_cos_alpha().0 <= T::HALF).then_some(area)
     }
 
-    /// A closed lune's A, A′ and A″ at every lane's φ (`search_evaluation`'s
-    /// operations, so its bits) in passes: the sines and cosines, the square
-    /// roots alone (libm's, which the compiler cannot see into), then the
-    /// areas. `last` gets each lane's φ, sin φ and cos φ.
+    /// A, A′ and A″ at every lane's φ of a closed lune or of an ellipse +
+    /// lune below its tangency (`search_evaluation`'s operations, so its
+    /// bits: the circle's `circle_parts`, then `parts`, the lune's
+    /// `difference_parts` or the ellipse + lune's `sum_parts`) in passes: the
+    /// sines and cosines, the square roots alone (libm's, which the compiler
+    /// cannot see into), then the areas. `last` gets each lane's φ, sin φ
+    /// and cos φ.
     #[inline(always)]
-    fn difference_lanes(
+    fn area_lanes(
         &self,
         xs: &[T; BATCH],
         values: &mut [(T, T, T); BATCH],
         last: &mut [(T, T, T); BATCH],
+        parts: impl Fn(&Self, T, T, T, (T, T, T)) -> (T, T, T),
     ) {
         let (_, ca) = self.cap.sin_cos_alpha();
         for (last, &x) in last.iter_mut().zip(xs) {
@@ -659,14 +869,14 @@ impl<T: Scalar> ParallelMap<T> {
         }
         for ((value, &(x, sp, cp)), &rho) in values.iter_mut().zip(last.iter()).zip(&rho) {
             let circle = self.circle_parts(sp, cp, rho, |y, _| asin_minus_x_to_half(y));
-            *value = self.difference_parts(x, sp, cp, circle);
+            *value = parts(self, x, sp, cp, circle);
         }
     }
 
     /// A thin lune's tangent-form A, A′ and A″ at every lane's φ
     /// (`search_evaluation`'s operations, so its bits: the cap's
     /// [`Cap::lune_tangent_area`]) in passes, as
-    /// [`Self::difference_lanes`].
+    /// [`Self::area_lanes`].
     #[inline(always)]
     fn tangent_lanes(
         &self,
@@ -687,6 +897,18 @@ impl<T: Scalar> ParallelMap<T> {
             *value = self
                 .cap
                 .lune_tangent_parts(x, sp, cp, rho, tangent_gap_rest_to_half);
+        }
+    }
+}
+
+impl<T: Scalar> LuneLane<T> {
+    /// The lane's solution: its search's, or the fallback of a search
+    /// still going when the rounds end (§6).
+    #[inline(always)]
+    fn solved(&self) -> Solved<T> {
+        match self.state {
+            Ok(search) => ParallelMap::solved(search.give_up(), self.last),
+            Err(solved) => solved,
         }
     }
 }
@@ -752,7 +974,8 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         }
     }
 
-    /// A lune's points in batches of 16 (`lune_batch`, its searches in
+    /// A fully visible cap's points in batches of 16 (`full_batch`, in
+    /// passes that vectorise), a lune's too (`lune_batch`, its searches in
     /// lockstep); the last n mod 16, and every other case, by `sample`. Bit
     /// for bit `sample`'s (§18).
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
@@ -761,17 +984,21 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
             us.get(..n).unwrap_or(&[]),
             out.get_mut(..n).unwrap_or(&mut []),
         );
-        let Plan::Lune { model, .. } = self.plan else {
-            return sample_one_by_one(self, us, out);
-        };
-        let mut u_chunks = us.chunks_exact(BATCH);
-        let mut o_chunks = out.chunks_exact_mut(BATCH);
-        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                self.lune_batch(model, u, o);
+        match self.plan {
+            Plan::Lune { model, .. } => {
+                self.in_batches(us, out, |u, o| self.lune_batch(model, u, o));
+            }
+            Plan::EllipseAndLune {
+                area_at_phi_u,
+                lower_model,
+            } => self.in_batches(us, out, |u, o| {
+                self.ellipse_lune_batch(area_at_phi_u, lower_model, u, o);
+            }),
+            Plan::Full => self.in_batches(us, out, |u, o| self.full_batch(u, o)),
+            Plan::Hidden => {
+                sample_one_by_one(self, us, out);
             }
         }
-        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
         n
     }
 

@@ -40,6 +40,14 @@ impl<T: Scalar> ParallelMap<T> {
     /// ellipse + lune (cos α sin β = sin α cos β cos φ_u)
     /// sin α cos β [(cos φ_u − cos φ) + 2 (1 − s) cos φ]. No chord angles.
     pub(super) fn ellipse_chord_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
+        let (x, y, z2) = self.ellipse_chord_point_parts(sp, cp, s, sign);
+        Vec3::new(x, y, z2.sqrt_pos())
+    }
+
+    /// [`Self::ellipse_chord_point`] but for its last square root: x, y and
+    /// z² (a batch takes the square roots in a pass of their own, §18).
+    #[inline(always)]
+    pub(super) fn ellipse_chord_point_parts(&self, sp: T, cp: T, s: T, sign: T) -> (T, T, T) {
         let (sa, _) = self.cap.sin_cos_alpha();
         let (sb, cb) = self.cap.sin_cos_beta();
         let xi = (T::ONE - T::TWO * s) * cp;
@@ -50,9 +58,9 @@ impl<T: Scalar> ParallelMap<T> {
         } else {
             sa * cb * (self.cos_gap(sp, cp).max(T::ZERO) + two_rest)
         };
-        let z = (zd * zd + T::from_f64(4.0) * sa * sa * s * (T::ONE - s) * cp * cp).sqrt_pos();
+        let z2 = zd * zd + T::from_f64(4.0) * sa * sa * s * (T::ONE - s) * cp * cp;
         let e = self.cap.ellipse();
-        Vec3::new(e.centre_x - sa * sb * xi, (sa * sp).copysign(sign), z)
+        (e.centre_x - sa * sb * xi, (sa * sp).copysign(sign), z2)
     }
 
     /// A point of a chord from the ellipse to the unit circle (an ellipse +
