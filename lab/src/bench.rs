@@ -8,7 +8,9 @@
 //! with each of its set-ups (`RadialMap::new`, `RadialMap::for_single_sample`
 //! and `RadialMap::for_many_samples`) and with `new`'s samples drawn by
 //! `Sampler::sample_batch` (a cap's 16 at once), each a record of its own;
-//! so is `AutoMap` (§19), by `sample` and by `sample_batch`.
+//! so is `AutoMap` (§19), by `sample` and by `sample_batch`, and each map
+//! built from the angles (`from_angles_or_hidden`), by `sample` and by
+//! `sample_batch`.
 //! Each figure is the minimum
 //! over several rounds of a loop over a fixed set of caps and sample points,
 //! the samplers taking turns within each round.
@@ -209,7 +211,9 @@ fn time_kind<T: Scalar>(
                 MapKind::Cone => {
                     black_box(ConeSampler::from_angles(black_box(a), black_box(b)).expect("valid"));
                 }
-                MapKind::Parallel if set_up == SetUp::FromAngles => {
+                MapKind::Parallel
+                    if matches!(set_up, SetUp::FromAngles | SetUp::FromAnglesBatch) =>
+                {
                     black_box(ParallelMap::from_angles_or_hidden(
                         black_box(a),
                         black_box(b),
@@ -220,7 +224,7 @@ fn time_kind<T: Scalar>(
                         Cap::from_angles(black_box(a), black_box(b)).expect("valid"),
                     ));
                 }
-                MapKind::Radial if set_up == SetUp::FromAngles => {
+                MapKind::Radial if matches!(set_up, SetUp::FromAngles | SetUp::FromAnglesBatch) => {
                     black_box(RadialMap::from_angles_or_hidden(black_box(a), black_box(b)));
                 }
                 MapKind::Radial if set_up == SetUp::SingleSample => {
@@ -278,12 +282,18 @@ fn time_caps<T: Scalar, const PER_CAP: usize>(
             MapKind::Parallel if set_up == SetUp::FromAngles => {
                 run_samples(&ParallelMap::from_angles_or_hidden(a, b), pts)
             }
+            MapKind::Parallel if set_up == SetUp::FromAnglesBatch => {
+                run_batch::<T, _, PER_CAP>(&ParallelMap::from_angles_or_hidden(a, b), pts)
+            }
             MapKind::Parallel => run_samples(
                 &ParallelMap::new(Cap::from_angles(a, b).expect("valid")),
                 pts,
             ),
             MapKind::Radial if set_up == SetUp::FromAngles => {
                 run_samples(&RadialMap::from_angles_or_hidden(a, b), pts)
+            }
+            MapKind::Radial if set_up == SetUp::FromAnglesBatch => {
+                run_batch::<T, _, PER_CAP>(&RadialMap::from_angles_or_hidden(a, b), pts)
             }
             MapKind::Radial if set_up == SetUp::SingleSample => run_samples(
                 &RadialMap::for_single_sample(Cap::from_angles(a, b).expect("valid")),
@@ -342,11 +352,13 @@ pub fn run_batch<T: Scalar, S: Sampler<T>, const N: usize>(s: &S, pts: &[[T; 2]]
 }
 
 /// The projected maps and their set-ups, as the bench times them.
-pub const MAPS: [(MapKind, SetUp); 11] = [
+pub const MAPS: [(MapKind, SetUp); 13] = [
     (MapKind::Parallel, SetUp::New),
     (MapKind::Parallel, SetUp::FromAngles),
+    (MapKind::Parallel, SetUp::FromAnglesBatch),
     (MapKind::Radial, SetUp::New),
     (MapKind::Radial, SetUp::FromAngles),
+    (MapKind::Radial, SetUp::FromAnglesBatch),
     (MapKind::Radial, SetUp::SingleSample),
     (MapKind::Radial, SetUp::ManySamples),
     (MapKind::Radial, SetUp::Batch),

@@ -13,9 +13,9 @@ pub struct Series {
 }
 
 /// Colours for series, in order.
-pub const PALETTE: [&str; 10] = [
+pub const PALETTE: [&str; 11] = [
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2",
-    "#bcbd22", "#7f7f7f",
+    "#bcbd22", "#7f7f7f", "#393b79",
 ];
 
 fn esc(s: &str) -> String {

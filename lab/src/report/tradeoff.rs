@@ -46,14 +46,14 @@ fn settings() -> Vec<(String, RootOptions)> {
 
 /// The sampler of a mode: "parallel", "radial", "radial-single" or
 /// "radial-many" (the radial map's one-sample and many-sample set-ups),
-/// "auto" (`AutoMap`); "radial-batch" and "auto-batch" are `radial` and
-/// `auto` drawn by `sample_batch`; "auto-angles" is `auto` set up by
+/// "auto" (`AutoMap`); "parallel-batch", "radial-batch" and "auto-batch"
+/// are `parallel`, `radial` and `auto` drawn by `sample_batch`; "auto-angles" is `auto` set up by
 /// `AutoMap::from_angles_or_hidden` (timed so; judged here by
 /// `AutoMap::new` of the same cap, the same map bit for bit by
 /// `from_angles_or_hidden_is_new_of_from_angles`).
 fn sampler<T: Scalar>(map: &str, cap: Cap<T>, o: RootOptions) -> Box<dyn Sampler<T>> {
     match map {
-        "parallel" => Box::new(ParallelMap::new(cap).with_root_options(o)),
+        "parallel" | "parallel-batch" => Box::new(ParallelMap::new(cap).with_root_options(o)),
         "auto" | "auto-batch" | "auto-angles" => Box::new(AutoMap::new(cap).with_root_options(o)),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap).with_root_options(o)),
         "radial-many" => Box::new(RadialMap::for_many_samples(cap).with_root_options(o)),
@@ -101,6 +101,10 @@ fn time_ns<T: Scalar, const PER_CAP: usize>(
             let cap = Cap::from_angles(a, b).expect("valid");
             match map {
                 "parallel" => acc += run_samples(&ParallelMap::new(cap).with_root_options(o), p),
+                "parallel-batch" => {
+                    acc +=
+                        run_batch::<T, _, PER_CAP>(&ParallelMap::new(cap).with_root_options(o), p)
+                }
                 "radial-single" => {
                     acc += run_samples(&RadialMap::for_single_sample(cap).with_root_options(o), p)
                 }
@@ -266,13 +270,20 @@ pub fn run(quick: bool, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value
         );
         row(map, "f32-micromath", "exact (default)", o, ns, acc);
     }
-    // The radial map's other set-ups and the map chosen per cap (§19),
-    // exact: a point each (the one-sample set-up, the many-sample one with
-    // its fitted lune inverse, the radial batch; `AutoMap` by `sample`, by
-    // `sample_batch` and from the angles). (map, mode, point's name,
-    // colour, setting.)
+    // The radial map's other set-ups, both maps' batches and the map
+    // chosen per cap (§19), exact: a point each (the one-sample set-up, the
+    // many-sample one with its fitted lune inverse, the parallel and radial
+    // batches; `AutoMap` by `sample`, by `sample_batch` and from the
+    // angles). (map, mode, point's name, colour, setting.)
     let o = RootOptions::default();
     for (map, mode, label, colour, setting) in [
+        (
+            "parallel",
+            "parallel-batch",
+            "parallel f32 sample_batch",
+            10,
+            "sample_batch (exact, sample's bits)",
+        ),
         (
             "radial",
             "radial-single",
