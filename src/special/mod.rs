@@ -44,6 +44,9 @@ pub use x_minus_sin::x_minus_sin;
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
 pub(crate) use x_plus_sin_root::x_plus_sin_root_sin_cos_lanes;
+pub(crate) use x_plus_sin_root::{
+    first_guess_is_polynomial, first_guess_near_right_angle, first_guess_polynomial,
+};
 pub use x_plus_sin_root::{x_plus_sin_root, HalfAngleRoot};
 
 use crate::scalar::{is_f32_class, F64_IN_HARDWARE};

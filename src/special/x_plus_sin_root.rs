@@ -110,12 +110,32 @@ const C_SPLIT: f64 = 0.75 * core::f64::consts::PI;
 /// d = π − c: |φ₀ − φ| ≤ 1.75e-6, and relative ≤ 6.1e-7 below c = 3π/4.
 #[inline]
 pub(crate) fn first_guess<T: Scalar>(c: T, d: T) -> T {
-    if c <= T::from_f64(C_SPLIT) {
-        let c2 = c * c;
-        c * T::from_f64(0.25) + c * c2 * Q_LOW.horner(c2)
+    if first_guess_is_polynomial(c) {
+        first_guess_polynomial(c)
     } else {
-        x_plus_sin_inverse_from_remainder(d) * T::HALF
+        first_guess_near_right_angle(d)
     }
+}
+
+/// Whether [`first_guess`] at c is its polynomial (c ≤ 3π/4).
+#[inline(always)]
+pub(crate) fn first_guess_is_polynomial<T: Scalar>(c: T) -> bool {
+    c <= T::from_f64(C_SPLIT)
+}
+
+/// [`first_guess`] for c ≤ 3π/4: c/4 + c³ Q(c²), with no branch (a
+/// batch's lanes take it as one vector, §18).
+#[inline(always)]
+pub(crate) fn first_guess_polynomial<T: Scalar>(c: T) -> T {
+    let c2 = c * c;
+    c * T::from_f64(0.25) + c * c2 * Q_LOW.horner(c2)
+}
+
+/// [`first_guess`] for c > 3π/4, from the remainder d = π − c: half of
+/// [`x_plus_sin_inverse`](super::x_plus_sin_inverse)'s root.
+#[inline(always)]
+pub(crate) fn first_guess_near_right_angle<T: Scalar>(d: T) -> T {
+    x_plus_sin_inverse_from_remainder(d) * T::HALF
 }
 
 /// Where the f32 method switches from c to the remainder: c = 0.6π.

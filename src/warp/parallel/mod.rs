@@ -25,8 +25,9 @@ use crate::solve::{
     odd_quartic_guess, odd_quartic_model, rotate_small, Evaluation, Root, RootOptions, Search,
 };
 use crate::special::{
-    asin_minus_x, asin_minus_x_to_half, sin_cos_quadrant_f32, tangent_gap_rest_to_half,
-    x_plus_sin_root, x_plus_sin_root_guess, x_plus_sin_root_sin_cos_lanes,
+    asin_minus_x, asin_minus_x_to_half, first_guess_is_polynomial, first_guess_near_right_angle,
+    first_guess_polynomial, sin_cos_quadrant_f32, tangent_gap_rest_to_half, x_plus_sin_root,
+    x_plus_sin_root_guess, x_plus_sin_root_sin_cos_lanes,
 };
 use crate::warp::{sample_one_by_one, Sample, Sampler};
 use crate::Scalar;
@@ -735,10 +736,20 @@ impl<T: Scalar> ParallelMap<T> {
         match shared {
             Ok(shared) if budget > 0 && self.first_round_in_lanes().is_some() => {
                 rounds = 1..budget;
-                // The guesses in passes: the starts, then the model's steps.
+                // The guesses in passes: the starts (`below_tangency_start`'s
+                // polynomial in every lane, then its other branch where it
+                // is taken), then the model's steps.
                 let mut guess = [T::ZERO; BATCH];
                 for (v, &g) in guess.iter_mut().zip(&g) {
-                    *v = self.below_tangency_start(g);
+                    *v = first_guess_polynomial(T::PI * g);
+                }
+                for (v, &g) in guess.iter_mut().zip(&g) {
+                    if !first_guess_is_polynomial(T::PI * g) {
+                        *v = first_guess_near_right_angle(T::PI * (T::ONE - g));
+                    }
+                }
+                for v in guess.iter_mut() {
+                    *v = v.min(pu);
                 }
                 for (v, &target) in guess.iter_mut().zip(&targets) {
                     *v = self.below_tangency_refined(area_at_phi_u, lower_model, target, *v);
@@ -800,10 +811,17 @@ impl<T: Scalar> ParallelMap<T> {
     /// roots. The same operations as `sample`'s, so the same bits.
     #[inline(never)]
     fn full_batch(&self, us: &[[T; 2]; BATCH], out: &mut [Option<Sample<T>>]) {
-        let st = us.map(|u| (u[0].clamp01(), u[1].clamp01()));
-        // `sample`'s c = π g and d = π (1 − g), g = |t'|, 1 − g = 2 min(t, 1 − t).
-        let c = st.map(|(_, t)| T::PI * (T::TWO * t - T::ONE).abs());
-        let d = st.map(|(_, t)| T::PI * (T::TWO * t.min(T::ONE - t)));
+        // `sample`'s c = π g and d = π (1 − g), g = |t'|, 1 − g = 2 min(t, 1 − t)
+        // (loops, not `map`s, which the compiler leaves as calls).
+        let mut st = [(T::ZERO, T::ZERO); BATCH];
+        let mut c = [T::ZERO; BATCH];
+        let mut d = [T::ZERO; BATCH];
+        for (((st, c), d), u) in st.iter_mut().zip(&mut c).zip(&mut d).zip(us) {
+            let (s, t) = (u[0].clamp01(), u[1].clamp01());
+            *st = (s, t);
+            *c = T::PI * (T::TWO * t - T::ONE).abs();
+            *d = T::PI * (T::TWO * t.min(T::ONE - t));
+        }
         let mut roots = [(T::ZERO, T::ONE); BATCH];
         x_plus_sin_root_sin_cos_lanes(&c, &d, &mut roots);
         let mut xyz = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
