@@ -519,12 +519,12 @@ impl<T: Scalar> ParallelMap<T> {
     }
 }
 
-/// Points a lune's batch takes at a time (§18).
+/// Points a batch takes at a time (§18).
 const BATCH: usize = 16;
 
-/// One lune point of a batch: (s, t'), its search or, once it has ended,
-/// its solution, and the search's last evaluation point with its sine and
-/// cosine.
+/// One point of a lune's or an ellipse + lune's batch: (s, t'), its search
+/// or, once it has ended, its solution, and the search's last evaluation
+/// point with its sine and cosine.
 #[derive(Clone, Copy, Debug)]
 struct LuneLane<T> {
     s: T,
@@ -837,9 +837,11 @@ impl<T: Scalar> ParallelMap<T> {
         }
     }
 
-    /// The area form whose evaluations a lune batch's first round makes as
-    /// one vector (§18), if any: a closed lune (the area difference, f32 or
-    /// f64) or a thin lune's tangent form, with sin α ≤ ½, so that
+    /// The area form whose evaluations a batch's first round of searches
+    /// makes as one vector (§18), if any: a closed lune (the area
+    /// difference, f32 or f64), an ellipse + lune below its tangency (the
+    /// same passes with the sum) or a thin lune's tangent form, with
+    /// sin α ≤ ½, so that
     /// y = sin α sin φ ≤ ½ in every lane and asin y − y and the gap's rest
     /// r(y) are their polynomials alone; on a host whose vector unit the
     /// compiler targets (elsewhere the passes' stores cost more than they
