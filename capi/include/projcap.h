@@ -77,6 +77,10 @@ int32_t projcap_radial_invert_f(const projcap_radial_f *map, projcap_vec3f direc
 
 /* The radial map or, on a lune, the parallel map: the cheaper exact map for the cap's case. */
 int32_t projcap_auto_new_f(const projcap_cap_f *cap, projcap_auto_f *out);
+/* The same map from the angles (radians), bit for bit that of projcap_cap_from_angles_f and
+ * projcap_auto_new_f, without the cap built and copied on its own: the constructor for one
+ * sample a cap. For angles the cap constructor refuses, its error code, and nothing written. */
+int32_t projcap_auto_from_angles_f(float alpha, float beta, projcap_auto_f *out);
 int32_t projcap_auto_sample_f(const projcap_auto_f *map, float s, float t, projcap_vec3f *out);
 int32_t projcap_auto_sample_batch_f(const projcap_auto_f *map, const float *st, size_t n, projcap_vec3f *out);
 float projcap_auto_pdf_f(const projcap_auto_f *map, projcap_vec3f direction);
@@ -127,6 +131,10 @@ int32_t projcap_radial_invert_d(const projcap_radial_d *map, projcap_vec3d direc
 
 /* The radial map or, on a lune, the parallel map: the cheaper exact map for the cap's case. */
 int32_t projcap_auto_new_d(const projcap_cap_d *cap, projcap_auto_d *out);
+/* The same map from the angles (radians), bit for bit that of projcap_cap_from_angles_d and
+ * projcap_auto_new_d, without the cap built and copied on its own: the constructor for one
+ * sample a cap. For angles the cap constructor refuses, its error code, and nothing written. */
+int32_t projcap_auto_from_angles_d(double alpha, double beta, projcap_auto_d *out);
 int32_t projcap_auto_sample_d(const projcap_auto_d *map, double s, double t, projcap_vec3d *out);
 int32_t projcap_auto_sample_batch_d(const projcap_auto_d *map, const double *st, size_t n, projcap_vec3d *out);
 double projcap_auto_pdf_d(const projcap_auto_d *map, projcap_vec3d direction);

@@ -22,7 +22,9 @@
 #![allow(non_camel_case_types)]
 
 use core::mem::{align_of, size_of};
-use projcap::{AutoMap, Cap, CapError, ConeSampler, Frame, ParallelMap, RadialMap, Sampler, Vec3};
+use projcap::{
+    AutoMap, Cap, CapError, ConeSampler, Frame, ParallelMap, RadialMap, Sampler, Vec3, Visibility,
+};
 
 /// Success.
 pub const PROJCAP_OK: i32 = 0;
@@ -126,6 +128,7 @@ macro_rules! precision {
         radial: ($rn:ident, $rs:ident, $rb:ident, $rp:ident, $rw:ident, $ri:ident),
         radial_single: $rns:ident,
         radial_many: $rnm:ident,
+        auto_from_angles: $afa:ident,
         auto: ($an:ident, $as:ident, $ab:ident, $ap:ident, $aw:ident, $ai:ident),
         cone: ($cn:ident, $cs:ident, $cb:ident, $cp:ident, $cw:ident, $ci:ident)
     ) => {
@@ -298,6 +301,29 @@ macro_rules! precision {
         precision!(@sampler $t, $vec3, $cap, $cone, ConeSampler, ConeSampler::new,
             $cn, $cs, $cb, $cp, $cw, $ci);
 
+        /// The `AutoMap` of the cap of aperture `alpha` and elevation `beta`
+        /// (radians), built from the angles (`AutoMap::from_angles_or_hidden`:
+        /// the map of the cap constructor `_from_angles` and `_auto_new`,
+        /// bit for bit, without the cap built and copied on its own). For
+        /// angles the cap constructor refuses, its error code, and nothing
+        /// written.
+        ///
+        /// # Safety
+        /// The crate's pointer contract (see the crate documentation).
+        #[no_mangle]
+        pub unsafe extern "C" fn $afa(alpha: $t, beta: $t, out: *mut $auto) -> i32 {
+            if out.is_null() {
+                return PROJCAP_ERROR_NULL;
+            }
+            let map = AutoMap::from_angles_or_hidden(alpha, beta);
+            // Refused input gives the hidden cap's map: say why instead.
+            if map.cap().visibility() == Visibility::Hidden {
+                if let Err(e) = Cap::from_angles(alpha, beta) {
+                    return code(e);
+                }
+            }
+            store(out, map)
+        }
         /// The radial map of a cap set up for one or a few samples
         /// (`RadialMap::for_single_sample`: the same map as the radial
         /// `_new`, without the lune's set-up evaluations); sampled, inverted
@@ -474,6 +500,7 @@ precision!(
         projcap_radial_weight_f, projcap_radial_invert_f),
     radial_single: projcap_radial_new_single_f,
     radial_many: projcap_radial_new_many_f,
+    auto_from_angles: projcap_auto_from_angles_f,
     auto: (projcap_auto_new_f, projcap_auto_sample_f, projcap_auto_sample_batch_f, projcap_auto_pdf_f,
         projcap_auto_weight_f, projcap_auto_invert_f),
     cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f, projcap_cone_pdf_f,
@@ -493,6 +520,7 @@ precision!(
         projcap_radial_weight_d, projcap_radial_invert_d),
     radial_single: projcap_radial_new_single_d,
     radial_many: projcap_radial_new_many_d,
+    auto_from_angles: projcap_auto_from_angles_d,
     auto: (projcap_auto_new_d, projcap_auto_sample_d, projcap_auto_sample_batch_d, projcap_auto_pdf_d,
         projcap_auto_weight_d, projcap_auto_invert_d),
     cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d, projcap_cone_pdf_d,
@@ -630,6 +658,7 @@ mod header {
         macro_rules! both {
             ($t:ty, $v:ty, $fr:ty, $cap:ty, $par:ty, $rad:ty, $cone:ty,
              $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident, $rns:ident, $rnm:ident,
+             $afa:ident, $auto:ty,
              $($n:ident, $s:ident, $b:ident, $p:ident, $w:ident, $i:ident, $st:ty);*) => {
                 rust.extend(rust_side!(
                     $fa: F3<$t, $t, *mut $cap, i32>,
@@ -639,6 +668,7 @@ mod header {
                     $tw: F2<*const $fr, $v, $v>,
                     $rns: F2<*const $cap, *mut $rad, i32>,
                     $rnm: F2<*const $cap, *mut $rad, i32>,
+                    $afa: F3<$t, $t, *mut $auto, i32>,
                 ));
                 $(rust.extend(rust_side!(
                     $n: F2<*const $cap, *mut $st, i32>,
@@ -655,6 +685,7 @@ mod header {
             projcap_cap_from_angles_f, projcap_cap_from_sphere_f, projcap_cap_from_distant_f,
             projcap_cap_projected_solid_angle_f, projcap_frame_to_world_f,
             projcap_radial_new_single_f, projcap_radial_new_many_f,
+            projcap_auto_from_angles_f, projcap_auto_f,
             projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_sample_batch_f,
             projcap_parallel_pdf_f,
             projcap_parallel_weight_f, projcap_parallel_invert_f, projcap_parallel_f;
@@ -672,6 +703,7 @@ mod header {
             projcap_cap_from_angles_d, projcap_cap_from_sphere_d, projcap_cap_from_distant_d,
             projcap_cap_projected_solid_angle_d, projcap_frame_to_world_d,
             projcap_radial_new_single_d, projcap_radial_new_many_d,
+            projcap_auto_from_angles_d, projcap_auto_d,
             projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_sample_batch_d,
             projcap_parallel_pdf_d,
             projcap_parallel_weight_d, projcap_parallel_invert_d, projcap_parallel_d;
@@ -685,7 +717,7 @@ mod header {
             projcap_cone_pdf_d,
             projcap_cone_weight_d, projcap_cone_invert_d, projcap_cone_d);
         let header = header_prototypes();
-        assert_eq!(rust.len(), 62);
+        assert_eq!(rust.len(), 64);
         let missing: Vec<_> = rust.difference(&header).collect();
         let extra: Vec<_> = header.difference(&rust).collect();
         assert!(

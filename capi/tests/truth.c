@@ -236,6 +236,68 @@ static void batches(void) {
     CHECK(marker[0].x == 9 && marker[1].z == 9, "batch hidden auto wrote");
 }
 
+/* The auto map from the angles: the same samples, bit for bit, as the cap
+ * from the angles and auto_new's map (each case, the edges, tiny caps), by
+ * _sample and by _sample_batch; for refused angles the cap constructor's
+ * error code and nothing written; a null output is an error. */
+#define FROM_ANGLES_CASE(T, V, CAP, MAP, CAPFN, NEWFN, FAFN, SAMPLE, BATCHFN, A, B)       \
+    do {                                                                                 \
+        CAP cap;                                                                         \
+        MAP want, got;                                                                   \
+        memset(&got, 0xA5, sizeof got);                                                  \
+        MAP untouched = got;                                                             \
+        int rc = CAPFN(A, B, &cap);                                                      \
+        int rc_fa = FAFN(A, B, &got);                                                    \
+        CHECK(rc == rc_fa, "%s(%g, %g): %d against %d", #FAFN, (double)(A), (double)(B), \
+              rc_fa, rc);                                                                \
+        if (rc != PROJCAP_OK) {                                                          \
+            CHECK(memcmp(&got, &untouched, sizeof got) == 0, "%s wrote on error", #FAFN); \
+            break;                                                                       \
+        }                                                                                \
+        CHECK(NEWFN(&cap, &want) == PROJCAP_OK, #NEWFN);                                 \
+        V bw[37], bg[37];                                                                \
+        for (int i = 0; i < 37; i++) {                                                   \
+            V vw, vg;                                                                    \
+            int rw = SAMPLE(&want, st_##T[2 * i], st_##T[2 * i + 1], &vw);               \
+            int rg = SAMPLE(&got, st_##T[2 * i], st_##T[2 * i + 1], &vg);                \
+            CHECK(rw == rg && (rw != PROJCAP_OK || memcmp(&vw, &vg, sizeof vw) == 0),    \
+                  "%s(%g, %g) point %d", #FAFN, (double)(A), (double)(B), i);            \
+        }                                                                                \
+        int rbw = BATCHFN(&want, st_##T, 37, bw);                                        \
+        int rbg = BATCHFN(&got, st_##T, 37, bg);                                         \
+        CHECK(rbw == rbg && (rbw != PROJCAP_OK || memcmp(bw, bg, sizeof bw) == 0),       \
+              "%s(%g, %g) batch", #FAFN, (double)(A), (double)(B));                      \
+    } while (0)
+
+static void from_angles(void) {
+    float st_f[74];
+    double st_d[74];
+    unsigned long long x = 24;
+    for (int i = 0; i < 74; i++) {
+        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
+        st_f[i] = (float)st_d[i];
+    }
+    st_f[0] = st_f[1] = 0.0f;
+    st_d[2] = st_d[3] = 1.0;
+    const double angles[][2] = {
+        {0.3, 1.0}, {0.3, 0.3}, {0.3, 1.5707963267948966}, {0.3, 0.1}, {0.3, 0.0},
+        {0.3, -0.1}, {0.3, -0.2999}, {0.3, -0.3}, {0.1, -0.2}, {1e-30, 0.5},
+        {1.5707963267948966, 0.2}, {1.5707963267948966, -1.5707963267948966},
+        {0.0, 0.5}, {-0.1, 0.5}, {2.0, 0.5}, {0.3, 2.0}, {NAN, 0.5}, {0.3, INFINITY}};
+    for (size_t k = 0; k < sizeof angles / sizeof angles[0]; k++) {
+        double a = angles[k][0], b = angles[k][1];
+        FROM_ANGLES_CASE(f, projcap_vec3f, projcap_cap_f, projcap_auto_f, projcap_cap_from_angles_f,
+                         projcap_auto_new_f, projcap_auto_from_angles_f, projcap_auto_sample_f,
+                         projcap_auto_sample_batch_f, (float)a, (float)b);
+        FROM_ANGLES_CASE(d, projcap_vec3d, projcap_cap_d, projcap_auto_d, projcap_cap_from_angles_d,
+                         projcap_auto_new_d, projcap_auto_from_angles_d, projcap_auto_sample_d,
+                         projcap_auto_sample_batch_d, a, b);
+    }
+    CHECK(projcap_auto_from_angles_f(0.3f, 0.1f, NULL) == PROJCAP_ERROR_NULL, "from angles null f");
+    CHECK(projcap_auto_from_angles_d(0.3, 0.1, NULL) == PROJCAP_ERROR_NULL, "from angles null d");
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: %s SAMPLE_TRUTH.csv\n", argv[0]);
@@ -269,6 +331,7 @@ int main(int argc, char **argv) {
     fclose(f);
     error_codes();
     batches();
+    from_angles();
     CHECK(worst_st_f <= TOL_ST_F && worst_st_d <= TOL_ST_D, "round trip");
     CHECK(rows > 5000 && f64_skipped <= 180, "%d rows, %d outside f64's domain", rows, f64_skipped);
     printf("capi: %d truth rows (%d in f32 alone); worst direction error %.2e (f32) %.2e (f64), "
