@@ -1,10 +1,13 @@
 //! Fuzz target: caps from sphere-light and distant-light geometry, f32 and
 //! f64: no panic; on success a cap with finite geometry and an orthonormal
-//! frame whose Z is the normalised normal.
+//! frame whose Z is the normalised normal. Each map's
+//! `from_sphere_or_hidden` and `from_distant_or_hidden` are its `new` of
+//! that cap with that frame, or, where the cap is refused, the map of a
+//! hidden cap (no sample) with the world's axes.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use projcap::{Cap, CapError, Scalar, Vec3};
+use projcap::{AutoMap, Cap, CapError, Frame, ParallelMap, RadialMap, Sampler, Scalar, Vec3};
 use projcap_fuzz::{check_cap, number, Bytes, Precision};
 
 fn vec<T: Precision>(b: &mut Bytes) -> Vec3<T> {
@@ -79,10 +82,45 @@ fn expected_distant_error<T: Scalar>(n: Vec3<T>, l: Vec3<T>, a: T) -> Option<Cap
     }
 }
 
+/// The maps from the scene (`made`: each map's `_or_hidden` constructor)
+/// against `new` of the scene's cap and its frame (`want`).
+fn check_maps<T: Scalar>(
+    made: [(AutoMap<T>, Frame<T>); 3],
+    want: &Result<(Cap<T>, Frame<T>), CapError>,
+) {
+    let [(auto, fa), (parallel, fp), (radial, fr)] = made;
+    match want {
+        Ok((cap, frame)) => {
+            assert!(fa == *frame && fp == *frame && fr == *frame);
+            assert_eq!(auto, AutoMap::new(*cap));
+            assert_eq!(parallel, AutoMap::Parallel(ParallelMap::new(*cap)));
+            assert_eq!(radial, AutoMap::Radial(RadialMap::new(*cap)));
+        }
+        Err(_) => {
+            let one = T::ONE;
+            let axes = Frame {
+                x: Vec3::new(one, T::ZERO, T::ZERO),
+                y: Vec3::new(T::ZERO, one, T::ZERO),
+                z: Vec3::new(T::ZERO, T::ZERO, one),
+            };
+            for (m, f) in [(auto, fa), (parallel, fp), (radial, fr)] {
+                assert_eq!(f, axes);
+                assert!(m.sample([T::HALF, T::HALF]).is_none());
+            }
+        }
+    }
+}
+
 fn run<T: Precision>(b: &mut Bytes) {
     let (p, n, c) = (vec::<T>(b), vec::<T>(b), vec::<T>(b));
     let r = number::<T>(b, &[T::ONE, T::HALF]);
     let expected = expected_sphere_error(p, n, c, r);
+    let made = [
+        AutoMap::from_sphere_or_hidden(p, n, c, r),
+        (|(m, f)| (AutoMap::Parallel(m), f))(ParallelMap::from_sphere_or_hidden(p, n, c, r)),
+        (|(m, f)| (AutoMap::Radial(m), f))(RadialMap::from_sphere_or_hidden(p, n, c, r)),
+    ];
+    check_maps(made, &Cap::<T>::from_sphere(p, n, c, r));
     match Cap::<T>::from_sphere(p, n, c, r) {
         Ok((cap, frame)) => {
             assert!(
@@ -100,6 +138,12 @@ fn run<T: Precision>(b: &mut Bytes) {
     let (n, l) = (vec::<T>(b), vec::<T>(b));
     let a = number::<T>(b, &[T::from_f64(0.00465), T::FRAC_PI_2]);
     let expected = expected_distant_error(n, l, a);
+    let made = [
+        AutoMap::from_distant_or_hidden(n, l, a),
+        (|(m, f)| (AutoMap::Parallel(m), f))(ParallelMap::from_distant_or_hidden(n, l, a)),
+        (|(m, f)| (AutoMap::Radial(m), f))(RadialMap::from_distant_or_hidden(n, l, a)),
+    ];
+    check_maps(made, &Cap::<T>::from_distant(n, l, a));
     match Cap::<T>::from_distant(n, l, a) {
         Ok((cap, frame)) => {
             assert_eq!(expected, None);

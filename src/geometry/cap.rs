@@ -536,6 +536,22 @@ impl<T: Scalar> Cap<T> {
     /// cancellation. The angles α ± β then come from atan2 of their sines and
     /// cosines, the case from their signs (§1).
     fn from_sines(sin_a: T, cos_a: T, vers_a: T, sin_b: T, cos_b: T, sa_minus_sb: T) -> Self {
+        let (trig, visibility) =
+            Self::trig_of_sines(sin_a, cos_a, vers_a, sin_b, cos_b, sa_minus_sb);
+        Self::from_trig(trig, visibility)
+    }
+
+    /// [`Cap::from_sines`] up to the case: sin(α ± β) by the product
+    /// identity and the visibility of §1, shared with [`Cap::full_of_sight`].
+    #[inline(always)]
+    fn trig_of_sines(
+        sin_a: T,
+        cos_a: T,
+        vers_a: T,
+        sin_b: T,
+        cos_b: T,
+        sa_minus_sb: T,
+    ) -> (Trig<T>, Visibility) {
         let big = sin_a * cos_b + cos_a * sin_b.abs();
         let small = if big > T::ZERO {
             sa_minus_sb * (sin_a + sin_b.abs()) / big
@@ -571,7 +587,7 @@ impl<T: Scalar> Cap<T> {
             sin_diff,
             angles: Angles::FromSines,
         };
-        Self::from_trig(trig, visibility)
+        (trig, visibility)
     }
 
     /// The cap of a sphere light of centre `centre` and radius `radius` seen
@@ -628,6 +644,84 @@ impl<T: Scalar> Cap<T> {
     #[inline(always)]
     fn from_sight(v: &Sight<T>) -> Self {
         Self::from_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb)
+    }
+
+    /// [`Cap::from_sight`] where its cap is fully visible, its fields formed
+    /// in one expression (as [`Cap::full_of_angles`]); `None` on every other
+    /// case, and for a cap whose F underflows (hidden, §9).
+    #[inline(always)]
+    fn full_of_sight(v: &Sight<T>) -> Option<Self> {
+        let (trig, visibility) =
+            Self::trig_of_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb);
+        if visibility != Visibility::Full {
+            return None;
+        }
+        let area = full_area(&trig);
+        if !(area >= T::MIN_POSITIVE) {
+            return None;
+        }
+        Some(Self {
+            area,
+            ..Self::unfilled(trig, visibility)
+        })
+    }
+
+    /// `(map(cap), frame)` of [`Cap::from_sphere`]'s cap and frame, the maps'
+    /// `from_sphere_or_hidden` (§8, §19; see [`Cap::map_of_sight`]).
+    #[inline(always)]
+    pub(crate) fn map_of_sphere<M>(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+        map: impl Fn(Self) -> M,
+    ) -> (M, Frame<T>) {
+        Self::map_of_sight(Sight::of_sphere(point, normal, centre, radius), None, map)
+    }
+
+    /// `(map(cap), frame)` of [`Cap::from_distant`]'s cap and frame, the
+    /// maps' `from_distant_or_hidden` (§8, §19; see [`Cap::map_of_sight`]).
+    #[inline(always)]
+    pub(crate) fn map_of_distant<M>(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+        map: impl Fn(Self) -> M,
+    ) -> (M, Frame<T>) {
+        let sight = Sight::of_distant(normal, direction, angular_radius);
+        Self::map_of_sight(sight, Some(angular_radius), map)
+    }
+
+    /// `(map(cap), frame)` of a light seen from a shading point, the maps'
+    /// `from_sphere_or_hidden` and `from_distant_or_hidden` (§8, §19):
+    /// `sight`'s cap (a distant light's keeping its given `aperture`), a
+    /// fully visible one from [`Cap::full_of_sight`], built where `map`
+    /// builds its map, with `sight`'s frame; for a refused `sight`, the map
+    /// of [`Cap::hidden`] and the world's axes.
+    #[inline(always)]
+    fn map_of_sight<M>(
+        sight: Result<Sight<T>, CapError>,
+        aperture: Option<T>,
+        map: impl Fn(Self) -> M,
+    ) -> (M, Frame<T>) {
+        let Ok(v) = sight else {
+            let axes = Frame {
+                x: Vec3::new(T::ONE, T::ZERO, T::ZERO),
+                y: Vec3::new(T::ZERO, T::ONE, T::ZERO),
+                z: Vec3::new(T::ZERO, T::ZERO, T::ONE),
+            };
+            return (map(Self::hidden()), axes);
+        };
+        let with_aperture = |mut cap: Self| {
+            if let Some(a) = aperture {
+                cap.trig.angles = Angles::Aperture(a);
+            }
+            cap
+        };
+        match Self::full_of_sight(&v) {
+            Some(cap) => (map(with_aperture(cap)), v.frame),
+            None => (map(with_aperture(Self::from_sight(&v))), v.frame),
+        }
     }
 
     /// The same partially visible cap in f64, built from its angles (§8)

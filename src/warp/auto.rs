@@ -1,7 +1,7 @@
 //! The exact map that costs least for a cap's case (§19).
 
 use super::{ParallelMap, RadialMap, Sample, Sampler};
-use crate::geometry::{Cap, Vec3, Visibility};
+use crate::geometry::{Cap, Frame, Vec3, Visibility};
 use crate::solve::RootOptions;
 use crate::Scalar;
 
@@ -61,6 +61,52 @@ impl<T: Scalar> AutoMap<T> {
     #[must_use]
     pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
         Cap::map_of_angles(alpha, beta, Self::new)
+    }
+
+    /// The map of a sphere light of centre `centre` and radius `radius`
+    /// seen from the shading point `point` with normal `normal`, with the
+    /// cap's local frame: `AutoMap::new` of [`Cap::from_sphere`]'s cap, and
+    /// its frame, bit for bit, returned as themselves (no `Result`, §19),
+    /// a fully visible cap's fields formed with the map's. The constructor
+    /// for one sample a cap, and for a cap's whole set, in a renderer's
+    /// scene (§8).
+    ///
+    /// For input [`Cap::from_sphere`] refuses (a point inside the light, a
+    /// zero normal, radius ≤ 0, a value NaN or infinite), the map of a
+    /// hidden cap and the world's axes as the frame: [`Sampler::sample`]
+    /// gives `None` and the densities are 0. [`Cap::from_sphere`] says why.
+    ///
+    /// See also [`AutoMap::from_distant_or_hidden`], and
+    /// [`AutoMap::from_angles_or_hidden`].
+    #[inline(always)]
+    #[must_use]
+    pub fn from_sphere_or_hidden(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+    ) -> (Self, Frame<T>) {
+        Cap::map_of_sphere(point, normal, centre, radius, Self::new)
+    }
+
+    /// The map of a distant (sun-like) light of world direction `direction`
+    /// (towards the light) and angular radius `angular_radius` seen from a
+    /// surface of normal `normal`, with the cap's local frame:
+    /// `AutoMap::new` of [`Cap::from_distant`]'s cap, and its frame, bit for
+    /// bit, returned as themselves (§8, §19; as
+    /// [`AutoMap::from_sphere_or_hidden`]).
+    ///
+    /// For input [`Cap::from_distant`] refuses (a zero vector, a radius
+    /// outside (0, π/2], a value NaN or infinite), the map of a hidden cap
+    /// and the world's axes. [`Cap::from_distant`] says why.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_distant_or_hidden(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+    ) -> (Self, Frame<T>) {
+        Cap::map_of_distant(normal, direction, angular_radius, Self::new)
     }
 
     /// The same map with other root-finder settings (an opt-in speed for

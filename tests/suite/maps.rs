@@ -1280,6 +1280,45 @@ fn sample_batch_is_sample_bit_for_bit() {
     check::<f64>();
 }
 
+/// The same map (every field) with the same samples bit for bit
+/// (direction, evaluations, convergence) at `us`.
+fn same_map<T: Scalar, M: Sampler<T> + PartialEq + core::fmt::Debug>(
+    got: M,
+    want: M,
+    us: &[[T; 2]],
+    at: &str,
+) {
+    let bits = |x: Option<projcap::Sample<T>>| {
+        x.map(|x| {
+            (
+                to_f64(x.direction).map(f64::to_bits),
+                x.iterations,
+                x.converged,
+            )
+        })
+    };
+    assert_eq!(got, want, "{at}");
+    for &u in us {
+        assert_eq!(bits(got.sample(u)), bits(want.sample(u)), "{at} u={u:?}");
+    }
+}
+
+/// The square's points of the from-constructors' tests: 12 on the edges
+/// and outside (0, 1, −½, 2, NaN, ½ paired), then random ones.
+fn square_points<T: Scalar>(rng: &mut Rng, n: usize) -> Vec<[T; 2]> {
+    let edges = [0.0, 1.0, -0.5, 2.0, f64::NAN, 0.5];
+    (0..n)
+        .map(|i| {
+            let (s, t) = if i < 12 {
+                (edges[i % 6], edges[(i / 6 + 3) % 6])
+            } else {
+                (rng.uniform(), rng.uniform())
+            };
+            [T::from_f64(s), T::from_f64(t)]
+        })
+        .collect()
+}
+
 /// Each map's `from_angles_or_hidden(α, β)` (`AutoMap`'s, `ParallelMap`'s,
 /// `RadialMap`'s) is its `new(Cap::from_angles(α, β)?)`: the same map
 /// (every field), and the same samples bit for bit
@@ -1293,37 +1332,7 @@ fn sample_batch_is_sample_bit_for_bit() {
 fn from_angles_or_hidden_is_new_of_from_angles() {
     fn check<T: Scalar>() -> [usize; 5] {
         let mut rng = Rng(24);
-        let edges = [0.0, 1.0, -0.5, 2.0, f64::NAN, 0.5];
-        let us: Vec<[T; 2]> = (0..40)
-            .map(|i| {
-                let (s, t) = if i < 12 {
-                    (edges[i % 6], edges[(i / 6 + 3) % 6])
-                } else {
-                    (rng.uniform(), rng.uniform())
-                };
-                [T::from_f64(s), T::from_f64(t)]
-            })
-            .collect();
-        fn same<T: Scalar, M: Sampler<T> + PartialEq + core::fmt::Debug>(
-            got: M,
-            want: M,
-            us: &[[T; 2]],
-            at: &str,
-        ) {
-            let bits = |x: Option<projcap::Sample<T>>| {
-                x.map(|x| {
-                    (
-                        to_f64(x.direction).map(f64::to_bits),
-                        x.iterations,
-                        x.converged,
-                    )
-                })
-            };
-            assert_eq!(got, want, "{at}");
-            for &u in us {
-                assert_eq!(bits(got.sample(u)), bits(want.sample(u)), "{at} u={u:?}");
-            }
-        }
+        let us: Vec<[T; 2]> = square_points(&mut rng, 40);
         let mut angles: Vec<(T, T)> = Vec::new();
         for i in 0..600 {
             let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
@@ -1380,20 +1389,217 @@ fn from_angles_or_hidden_is_new_of_from_angles() {
                 by_case[4] += 1;
                 continue;
             };
-            same(map, AutoMap::new(cap), &us, &at);
-            same(
+            same_map(map, AutoMap::new(cap), &us, &at);
+            same_map(
                 ParallelMap::from_angles_or_hidden(a, b),
                 ParallelMap::new(cap),
                 &us,
                 &at,
             );
-            same(
+            same_map(
                 RadialMap::from_angles_or_hidden(a, b),
                 RadialMap::new(cap),
                 &us,
                 &at,
             );
             by_case[cap.visibility() as usize] += 1;
+        }
+        by_case
+    }
+    for counts in [check::<f32>(), check::<f64>()] {
+        assert!(counts.iter().all(|&n| n >= 8), "{counts:?}");
+    }
+}
+
+/// Each map's `from_sphere_or_hidden` and `from_distant_or_hidden`
+/// (`AutoMap`'s, `ParallelMap`'s, `RadialMap`'s) are its `new` of
+/// `Cap::from_sphere`'s and `Cap::from_distant`'s cap with its frame: the same map (every field), the same frame, and the same
+/// samples bit for bit, on scenes of every case (fully visible, ellipse +
+/// lune, lune, hidden; the light at the zenith and on the horizon; tiny and
+/// hemisphere-wide lights; normals not of unit length). For input those
+/// constructors refuse (a point inside the sphere, a zero normal or
+/// direction, radius ≤ 0 or an angular radius outside (0, π/2], NaN or
+/// infinite values) it is the map of a hidden cap, with no sample and
+/// density 0, and the world's axes. Both precisions.
+#[test]
+fn from_sphere_and_distant_or_hidden_are_new_of_their_caps() {
+    fn check<T: Scalar>() -> [usize; 5] {
+        let mut rng = Rng(25);
+        let us: Vec<[T; 2]> = square_points(&mut rng, 40);
+        let v = |x: f64, y: f64, z: f64| Vec3::new(T::from_f64(x), T::from_f64(y), T::from_f64(z));
+        let axes = projcap::Frame {
+            x: v(1.0, 0.0, 0.0),
+            y: v(0.0, 1.0, 0.0),
+            z: v(0.0, 0.0, 1.0),
+        };
+        // Hidden, lune, ellipse + lune, fully visible, refused.
+        let mut by_case = [0usize; 5];
+        type Made<T> = (
+            (AutoMap<T>, projcap::Frame<T>),
+            (ParallelMap<T>, projcap::Frame<T>),
+            (RadialMap<T>, projcap::Frame<T>),
+        );
+        let mut judge = |made: Made<T>,
+                         want: Result<(Cap<T>, projcap::Frame<T>), projcap::CapError>,
+                         at: &str| {
+            let ((map, frame), (parallel, pf), (radial, rf)) = made;
+            match want {
+                Ok((cap, want_frame)) => {
+                    for f in [frame, pf, rf] {
+                        assert_eq!(f, want_frame, "{at}");
+                    }
+                    same_map(map, AutoMap::new(cap), &us, at);
+                    same_map(parallel, ParallelMap::new(cap), &us, at);
+                    same_map(radial, RadialMap::new(cap), &us, at);
+                    by_case[cap.visibility() as usize] += 1;
+                }
+                Err(_) => {
+                    for c in [map.cap(), parallel.cap(), radial.cap()] {
+                        assert_eq!(c.visibility(), Visibility::Hidden, "{at}");
+                    }
+                    for f in [frame, pf, rf] {
+                        assert_eq!(f, axes, "{at}");
+                    }
+                    assert!(us.iter().all(|&u| map.sample(u).is_none()), "{at}");
+                    assert!(us.iter().all(|&u| parallel.sample(u).is_none()), "{at}");
+                    assert!(us.iter().all(|&u| radial.sample(u).is_none()), "{at}");
+                    assert_eq!(map.pdf(v(0.0, 0.0, 1.0)), T::ZERO, "{at}");
+                    by_case[4] += 1;
+                }
+            }
+        };
+        let sphere = |p, n, c, r| {
+            (
+                AutoMap::from_sphere_or_hidden(p, n, c, r),
+                ParallelMap::from_sphere_or_hidden(p, n, c, r),
+                RadialMap::from_sphere_or_hidden(p, n, c, r),
+            )
+        };
+        let distant = |n, l, a| {
+            (
+                AutoMap::from_distant_or_hidden(n, l, a),
+                ParallelMap::from_distant_or_hidden(n, l, a),
+                RadialMap::from_distant_or_hidden(n, l, a),
+            )
+        };
+        // Scenes: a random point and normal (not of unit length), the
+        // light's centre at distance d in the direction of elevation β
+        // (random azimuth), a sphere of radius d sin α and a distant light
+        // of aperture α.
+        for i in 0..900 {
+            let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
+            let b = match i % 6 {
+                0 => a + (HALF_PI - a) * rng.uniform(),
+                1 => a * rng.uniform(),
+                2 => -a * rng.uniform(),
+                3 => -a - 0.1 * rng.uniform(),
+                4 => HALF_PI,
+                _ => 0.0,
+            }
+            .clamp(-HALF_PI, HALF_PI);
+            let nz = [
+                rng.uniform() - 0.5,
+                rng.uniform() - 0.5,
+                rng.uniform() - 0.5,
+            ];
+            let len = (nz[0] * nz[0] + nz[1] * nz[1] + nz[2] * nz[2])
+                .sqrt()
+                .max(1e-3);
+            let n = [nz[0] / len, nz[1] / len, nz[2] / len];
+            // A tangent t ⊥ n and the light's direction cos β t + sin β n.
+            let pick = if n[0].abs() < 0.9 {
+                [1.0, 0.0, 0.0]
+            } else {
+                [0.0, 1.0, 0.0]
+            };
+            let dot = pick[0] * n[0] + pick[1] * n[1] + pick[2] * n[2];
+            let t0 = [
+                pick[0] - dot * n[0],
+                pick[1] - dot * n[1],
+                pick[2] - dot * n[2],
+            ];
+            let tl = (t0[0] * t0[0] + t0[1] * t0[1] + t0[2] * t0[2]).sqrt();
+            let w = [
+                n[1] * t0[2] - n[2] * t0[1],
+                n[2] * t0[0] - n[0] * t0[2],
+                n[0] * t0[1] - n[1] * t0[0],
+            ];
+            let phi = core::f64::consts::TAU * rng.uniform();
+            let (sp, cp) = phi.sin_cos();
+            let dir: Vec<f64> = (0..3)
+                .map(|k| b.cos() * (cp * t0[k] / tl + sp * w[k] / tl) + b.sin() * n[k])
+                .collect();
+            let d = 0.5 + 10.0 * rng.uniform();
+            let p = [
+                rng.uniform() * 4.0 - 2.0,
+                rng.uniform() * 4.0 - 2.0,
+                rng.uniform(),
+            ];
+            let scale = 0.5 + 3.0 * rng.uniform();
+            let point = v(p[0], p[1], p[2]);
+            let normal = v(n[0] * scale, n[1] * scale, n[2] * scale);
+            let centre = v(p[0] + d * dir[0], p[1] + d * dir[1], p[2] + d * dir[2]);
+            let radius = T::from_f64(d * a.sin());
+            let at = format!("{} sphere {i} (α {a}, β {b})", T::NAME);
+            judge(
+                sphere(point, normal, centre, radius),
+                Cap::from_sphere(point, normal, centre, radius),
+                &at,
+            );
+            let direction = v(dir[0] * scale, dir[1] * scale, dir[2] * scale);
+            let at = format!("{} distant {i} (α {a}, β {b})", T::NAME);
+            judge(
+                distant(normal, direction, T::from_f64(a)),
+                Cap::from_distant(normal, direction, T::from_f64(a)),
+                &at,
+            );
+        }
+        // Refused input, and the edges of the domain.
+        let o = v(0.0, 0.0, 0.0);
+        let up = v(0.0, 0.0, 1.0);
+        let nan = T::from_f64(f64::NAN);
+        let inf = T::from_f64(f64::INFINITY);
+        for (point, normal, centre, radius) in [
+            (o, up, v(0.0, 0.0, 1.0), T::from_f64(2.0)),
+            (o, up, v(0.0, 0.0, 1.0), T::ONE),
+            (o, o, v(0.0, 0.0, 3.0), T::ONE),
+            (o, up, v(3.0, 0.0, 0.0), T::ZERO),
+            (o, up, v(3.0, 0.0, 0.0), -T::ONE),
+            (o, up, v(3.0, 0.0, 0.0), nan),
+            (v(nan.to_f64(), 0.0, 0.0), up, v(3.0, 0.0, 0.0), T::ONE),
+            (o, up, v(inf.to_f64(), 0.0, 0.0), T::ONE),
+            (o, up, v(0.0, 0.0, 3.0), T::ONE),
+            (o, up, v(3.0, 0.0, 0.0), T::ONE),
+            (o, up, v(0.0, 0.0, -3.0), T::ONE),
+            (o, up, v(1e30, 0.0, 1e29), T::from_f64(1e-20)),
+        ] {
+            let at = format!(
+                "{} sphere {point:?} {normal:?} {centre:?} {radius:?}",
+                T::NAME
+            );
+            judge(
+                sphere(point, normal, centre, radius),
+                Cap::from_sphere(point, normal, centre, radius),
+                &at,
+            );
+        }
+        for (normal, direction, alpha) in [
+            (o, up, T::from_f64(0.1)),
+            (up, o, T::from_f64(0.1)),
+            (up, up, T::ZERO),
+            (up, up, T::from_f64(1.6)),
+            (up, up, nan),
+            (up, v(1.0, 0.0, 0.0), inf),
+            (up, up, T::FRAC_PI_2),
+            (up, v(1.0, 0.0, 0.0), T::FRAC_PI_2),
+            (up, v(1.0, 0.0, -1e-3), T::from_f64(0.01)),
+        ] {
+            let at = format!("{} distant {normal:?} {direction:?} {alpha:?}", T::NAME);
+            judge(
+                distant(normal, direction, alpha),
+                Cap::from_distant(normal, direction, alpha),
+                &at,
+            );
         }
         by_case
     }

@@ -17,8 +17,8 @@
 //! from the root's sine and cosine alone (no chord angles), with z free of
 //! cancellation near the horizon.
 
-use crate::geometry::Vec3;
 use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
+use crate::geometry::{Frame, Vec3};
 use crate::scalar::{is_at_most_f64, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::solve::{
     advance_first_in_lanes, lune_end_guess, lune_end_model, lune_end_refine, lune_end_start,
@@ -143,6 +143,39 @@ impl<T: Scalar> ParallelMap<T> {
     #[must_use]
     pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
         Cap::map_of_angles(alpha, beta, Self::new)
+    }
+
+    /// The map of a sphere light seen from a shading point, with the cap's
+    /// local frame: `ParallelMap::new` of [`Cap::from_sphere`]'s cap, and its frame,
+    /// bit for bit, returned as themselves (§8, §19, as
+    /// [`crate::AutoMap::from_sphere_or_hidden`]). For input
+    /// [`Cap::from_sphere`] refuses, the map of a hidden cap and the world's
+    /// axes.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_sphere_or_hidden(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+    ) -> (Self, Frame<T>) {
+        Cap::map_of_sphere(point, normal, centre, radius, Self::new)
+    }
+
+    /// The map of a distant light seen from a surface, with the cap's local
+    /// frame: `ParallelMap::new` of [`Cap::from_distant`]'s cap, and its frame, bit
+    /// for bit, returned as themselves (§8, §19, as
+    /// [`crate::AutoMap::from_distant_or_hidden`]). For input
+    /// [`Cap::from_distant`] refuses, the map of a hidden cap and the
+    /// world's axes.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_distant_or_hidden(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+    ) -> (Self, Frame<T>) {
+        Cap::map_of_distant(normal, direction, angular_radius, Self::new)
     }
 
     /// The partially visible cap's plan: A(φ_u) and the end slopes of an

@@ -17,8 +17,8 @@
 //! f32-class precision, whose sector is a Legendre series in χ (§9, kept
 //! where it is accurate to rounding: no ray per evaluation).
 
-use crate::geometry::Vec3;
 use crate::geometry::{Cap, LuneMethod, Visibility};
+use crate::geometry::{Frame, Vec3};
 use crate::scalar::{is_f32_class, SQRT_IN_OWN_PASS};
 use crate::solve::{
     cubic_end_guess, cubic_end_model, guess_cbrt, lune_end_guess, lune_end_model,
@@ -206,6 +206,39 @@ impl<T: Scalar> RadialMap<T> {
     #[must_use]
     pub fn from_angles_or_hidden(alpha: T, beta: T) -> Self {
         Cap::map_of_angles(alpha, beta, Self::new)
+    }
+
+    /// The map of a sphere light seen from a shading point, with the cap's
+    /// local frame: `RadialMap::new` of [`Cap::from_sphere`]'s cap, and its frame,
+    /// bit for bit, returned as themselves (§8, §19, as
+    /// [`crate::AutoMap::from_sphere_or_hidden`]). For input
+    /// [`Cap::from_sphere`] refuses, the map of a hidden cap and the world's
+    /// axes.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_sphere_or_hidden(
+        point: Vec3<T>,
+        normal: Vec3<T>,
+        centre: Vec3<T>,
+        radius: T,
+    ) -> (Self, Frame<T>) {
+        Cap::map_of_sphere(point, normal, centre, radius, Self::new)
+    }
+
+    /// The map of a distant light seen from a surface, with the cap's local
+    /// frame: `RadialMap::new` of [`Cap::from_distant`]'s cap, and its frame, bit
+    /// for bit, returned as themselves (§8, §19, as
+    /// [`crate::AutoMap::from_distant_or_hidden`]). For input
+    /// [`Cap::from_distant`] refuses, the map of a hidden cap and the
+    /// world's axes.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_distant_or_hidden(
+        normal: Vec3<T>,
+        direction: Vec3<T>,
+        angular_radius: T,
+    ) -> (Self, Frame<T>) {
+        Cap::map_of_distant(normal, direction, angular_radius, Self::new)
     }
 
     /// Set-up for one or a few samples of this cap (a path tracer's case;
