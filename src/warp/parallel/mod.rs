@@ -764,10 +764,11 @@ impl<T: Scalar> ParallelMap<T> {
         let targets = g.map(|g| g * half_f);
         let budget = self.options.budget::<T>();
         let mut rounds = 0..budget;
-        // Every search's bracket, tolerance and floor, for the first step.
+        // Every search's bracket, tolerance and floor, for the first step
+        // (`Err` at budget 0: no search, no rounds).
         let shared = Search::start(self.options, T::ZERO, T::ZERO, pu, T::ZERO, floor);
         match shared {
-            Ok(shared) if budget > 0 && self.first_round_in_lanes().is_some() => {
+            Ok(shared) if self.first_round_in_lanes().is_some() => {
                 rounds = 1..budget;
                 // The guesses in passes: the starts (`below_tangency_start`'s
                 // polynomial in every lane, then its other branch where it
