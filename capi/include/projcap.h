@@ -81,6 +81,12 @@ int32_t projcap_auto_new_f(const projcap_cap_f *cap, projcap_auto_f *out);
  * projcap_auto_new_f, without the cap built and copied on its own: the constructor for one
  * sample a cap. For angles the cap constructor refuses, its error code, and nothing written. */
 int32_t projcap_auto_from_angles_f(float alpha, float beta, projcap_auto_f *out);
+/* The same map of a sphere light or a distant light, with the cap's frame: bit for bit those of
+ * projcap_cap_from_sphere_f / projcap_cap_from_distant_f and projcap_auto_new_f, without
+ * the cap built and copied on its own. For a scene the cap constructor refuses, its error code,
+ * and nothing written. */
+int32_t projcap_auto_from_sphere_f(projcap_vec3f point, projcap_vec3f normal, projcap_vec3f centre, float radius, projcap_auto_f *out_map, projcap_frame_f *out_frame);
+int32_t projcap_auto_from_distant_f(projcap_vec3f normal, projcap_vec3f direction, float angular_radius, projcap_auto_f *out_map, projcap_frame_f *out_frame);
 int32_t projcap_auto_sample_f(const projcap_auto_f *map, float s, float t, projcap_vec3f *out);
 int32_t projcap_auto_sample_batch_f(const projcap_auto_f *map, const float *st, size_t n, projcap_vec3f *out);
 float projcap_auto_pdf_f(const projcap_auto_f *map, projcap_vec3f direction);
@@ -135,6 +141,12 @@ int32_t projcap_auto_new_d(const projcap_cap_d *cap, projcap_auto_d *out);
  * projcap_auto_new_d, without the cap built and copied on its own: the constructor for one
  * sample a cap. For angles the cap constructor refuses, its error code, and nothing written. */
 int32_t projcap_auto_from_angles_d(double alpha, double beta, projcap_auto_d *out);
+/* The same map of a sphere light or a distant light, with the cap's frame: bit for bit those of
+ * projcap_cap_from_sphere_d / projcap_cap_from_distant_d and projcap_auto_new_d, without
+ * the cap built and copied on its own. For a scene the cap constructor refuses, its error code,
+ * and nothing written. */
+int32_t projcap_auto_from_sphere_d(projcap_vec3d point, projcap_vec3d normal, projcap_vec3d centre, double radius, projcap_auto_d *out_map, projcap_frame_d *out_frame);
+int32_t projcap_auto_from_distant_d(projcap_vec3d normal, projcap_vec3d direction, double angular_radius, projcap_auto_d *out_map, projcap_frame_d *out_frame);
 int32_t projcap_auto_sample_d(const projcap_auto_d *map, double s, double t, projcap_vec3d *out);
 int32_t projcap_auto_sample_batch_d(const projcap_auto_d *map, const double *st, size_t n, projcap_vec3d *out);
 double projcap_auto_pdf_d(const projcap_auto_d *map, projcap_vec3d direction);

@@ -112,6 +112,30 @@ fn store_cap_and_frame<C: Copy, F: Copy, S, G: From<F>>(
     }
 }
 
+/// A scene constructor's (map, frame) into the caller's storage; where the
+/// map is a hidden cap's, `refused` first says whether the cap constructor
+/// refuses the input (its error code, nothing written). Nothing is written
+/// unless both pointers are non-null.
+fn store_map_and_frame<T: projcap::Scalar, S, G: From<Frame<T>>>(
+    (map, frame): (AutoMap<T>, Frame<T>),
+    refused: impl Fn() -> Option<CapError>,
+    out_map: *mut S,
+    out_frame: *mut G,
+) -> i32 {
+    if out_map.is_null() || out_frame.is_null() {
+        return PROJCAP_ERROR_NULL;
+    }
+    if map.cap().visibility() == Visibility::Hidden {
+        if let Some(e) = refused() {
+            return code(e);
+        }
+    }
+    match store(out_map, map) {
+        PROJCAP_OK => put(out_frame, frame.into()),
+        r => r,
+    }
+}
+
 /// Compile-time check that the opaque storage S can hold a T.
 const fn fits<T, S>() -> bool {
     size_of::<T>() <= size_of::<S>() && align_of::<T>() <= align_of::<S>()
@@ -128,7 +152,8 @@ macro_rules! precision {
         radial: ($rn:ident, $rs:ident, $rb:ident, $rp:ident, $rw:ident, $ri:ident),
         radial_single: $rns:ident,
         radial_many: $rnm:ident,
-        auto_from_angles: $afa:ident,
+        auto_from_angles: $afa:ident, auto_from_sphere: $afs:ident,
+        auto_from_distant: $afd:ident,
         auto: ($an:ident, $as:ident, $ab:ident, $ap:ident, $aw:ident, $ai:ident),
         cone: ($cn:ident, $cs:ident, $cb:ident, $cp:ident, $cw:ident, $ci:ident)
     ) => {
@@ -324,6 +349,51 @@ macro_rules! precision {
             }
             store(out, map)
         }
+        /// The `AutoMap` of a sphere light seen from a shading point, and the
+        /// cap's frame (`AutoMap::from_sphere_or_hidden`: the map of the cap
+        /// constructor `_from_sphere` and `_auto_new`, and its frame, bit for
+        /// bit). For a scene the cap constructor refuses, its error code,
+        /// and nothing written; nothing either unless both pointers are
+        /// non-null.
+        ///
+        /// # Safety
+        /// The crate's pointer contract (see the crate documentation).
+        #[no_mangle]
+        pub unsafe extern "C" fn $afs(
+            point: $vec3,
+            normal: $vec3,
+            centre: $vec3,
+            radius: $t,
+            out_map: *mut $auto,
+            out_frame: *mut $frame,
+        ) -> i32 {
+            let (p, n, c) = (point.into(), normal.into(), centre.into());
+            let made = AutoMap::from_sphere_or_hidden(p, n, c, radius);
+            let refused = || Cap::from_sphere(p, n, c, radius).err();
+            store_map_and_frame(made, refused, out_map, out_frame)
+        }
+        /// The `AutoMap` of a distant light seen from a surface, and the
+        /// cap's frame (`AutoMap::from_distant_or_hidden`: the map of the
+        /// cap constructor `_from_distant` and `_auto_new`, and its frame,
+        /// bit for bit). For input the cap constructor refuses, its error
+        /// code, and nothing written; nothing either unless both pointers
+        /// are non-null.
+        ///
+        /// # Safety
+        /// The crate's pointer contract (see the crate documentation).
+        #[no_mangle]
+        pub unsafe extern "C" fn $afd(
+            normal: $vec3,
+            direction: $vec3,
+            angular_radius: $t,
+            out_map: *mut $auto,
+            out_frame: *mut $frame,
+        ) -> i32 {
+            let (n, l) = (normal.into(), direction.into());
+            let made = AutoMap::from_distant_or_hidden(n, l, angular_radius);
+            let refused = || Cap::from_distant(n, l, angular_radius).err();
+            store_map_and_frame(made, refused, out_map, out_frame)
+        }
         /// The radial map of a cap set up for one or a few samples
         /// (`RadialMap::for_single_sample`: the same map as the radial
         /// `_new`, without the lune's set-up evaluations); sampled, inverted
@@ -500,7 +570,8 @@ precision!(
         projcap_radial_weight_f, projcap_radial_invert_f),
     radial_single: projcap_radial_new_single_f,
     radial_many: projcap_radial_new_many_f,
-    auto_from_angles: projcap_auto_from_angles_f,
+    auto_from_angles: projcap_auto_from_angles_f, auto_from_sphere: projcap_auto_from_sphere_f,
+    auto_from_distant: projcap_auto_from_distant_f,
     auto: (projcap_auto_new_f, projcap_auto_sample_f, projcap_auto_sample_batch_f, projcap_auto_pdf_f,
         projcap_auto_weight_f, projcap_auto_invert_f),
     cone: (projcap_cone_new_f, projcap_cone_sample_f, projcap_cone_sample_batch_f, projcap_cone_pdf_f,
@@ -520,7 +591,8 @@ precision!(
         projcap_radial_weight_d, projcap_radial_invert_d),
     radial_single: projcap_radial_new_single_d,
     radial_many: projcap_radial_new_many_d,
-    auto_from_angles: projcap_auto_from_angles_d,
+    auto_from_angles: projcap_auto_from_angles_d, auto_from_sphere: projcap_auto_from_sphere_d,
+    auto_from_distant: projcap_auto_from_distant_d,
     auto: (projcap_auto_new_d, projcap_auto_sample_d, projcap_auto_sample_batch_d, projcap_auto_pdf_d,
         projcap_auto_weight_d, projcap_auto_invert_d),
     cone: (projcap_cone_new_d, projcap_cone_sample_d, projcap_cone_sample_batch_d, projcap_cone_pdf_d,
@@ -658,7 +730,7 @@ mod header {
         macro_rules! both {
             ($t:ty, $v:ty, $fr:ty, $cap:ty, $par:ty, $rad:ty, $cone:ty,
              $fa:ident, $fs:ident, $fd:ident, $ar:ident, $tw:ident, $rns:ident, $rnm:ident,
-             $afa:ident, $auto:ty,
+             $afa:ident, $afs:ident, $afd:ident, $auto:ty,
              $($n:ident, $s:ident, $b:ident, $p:ident, $w:ident, $i:ident, $st:ty);*) => {
                 rust.extend(rust_side!(
                     $fa: F3<$t, $t, *mut $cap, i32>,
@@ -669,6 +741,8 @@ mod header {
                     $rns: F2<*const $cap, *mut $rad, i32>,
                     $rnm: F2<*const $cap, *mut $rad, i32>,
                     $afa: F3<$t, $t, *mut $auto, i32>,
+                    $afs: F6<$v, $v, $v, $t, *mut $auto, *mut $fr, i32>,
+                    $afd: F5<$v, $v, $t, *mut $auto, *mut $fr, i32>,
                 ));
                 $(rust.extend(rust_side!(
                     $n: F2<*const $cap, *mut $st, i32>,
@@ -685,7 +759,8 @@ mod header {
             projcap_cap_from_angles_f, projcap_cap_from_sphere_f, projcap_cap_from_distant_f,
             projcap_cap_projected_solid_angle_f, projcap_frame_to_world_f,
             projcap_radial_new_single_f, projcap_radial_new_many_f,
-            projcap_auto_from_angles_f, projcap_auto_f,
+            projcap_auto_from_angles_f, projcap_auto_from_sphere_f,
+            projcap_auto_from_distant_f, projcap_auto_f,
             projcap_parallel_new_f, projcap_parallel_sample_f, projcap_parallel_sample_batch_f,
             projcap_parallel_pdf_f,
             projcap_parallel_weight_f, projcap_parallel_invert_f, projcap_parallel_f;
@@ -703,7 +778,8 @@ mod header {
             projcap_cap_from_angles_d, projcap_cap_from_sphere_d, projcap_cap_from_distant_d,
             projcap_cap_projected_solid_angle_d, projcap_frame_to_world_d,
             projcap_radial_new_single_d, projcap_radial_new_many_d,
-            projcap_auto_from_angles_d, projcap_auto_d,
+            projcap_auto_from_angles_d, projcap_auto_from_sphere_d,
+            projcap_auto_from_distant_d, projcap_auto_d,
             projcap_parallel_new_d, projcap_parallel_sample_d, projcap_parallel_sample_batch_d,
             projcap_parallel_pdf_d,
             projcap_parallel_weight_d, projcap_parallel_invert_d, projcap_parallel_d;
@@ -717,7 +793,7 @@ mod header {
             projcap_cone_pdf_d,
             projcap_cone_weight_d, projcap_cone_invert_d, projcap_cone_d);
         let header = header_prototypes();
-        assert_eq!(rust.len(), 64);
+        assert_eq!(rust.len(), 68);
         let missing: Vec<_> = rust.difference(&header).collect();
         let extra: Vec<_> = header.difference(&rust).collect();
         assert!(

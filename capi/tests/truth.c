@@ -298,6 +298,93 @@ static void from_angles(void) {
     CHECK(projcap_auto_from_angles_d(0.3, 0.1, NULL) == PROJCAP_ERROR_NULL, "from angles null d");
 }
 
+/* The auto map from a scene: its map and frame those of the cap constructor
+ * and auto_new, the samples bit for bit; for refused input the cap
+ * constructor's error code and nothing written (map nor frame). */
+#define SCENE_CASE(T, V, CAP, MAP, FRAME, RC_CAP, RC_FA, SAMPLE, NEWFN, AT)               \
+    do {                                                                                 \
+        CAP cap;                                                                         \
+        FRAME fw, fg;                                                                    \
+        MAP want, got;                                                                   \
+        memset(&got, 0xA5, sizeof got);                                                  \
+        memset(&fg, 0xA5, sizeof fg);                                                    \
+        MAP untouched = got;                                                             \
+        FRAME frame_untouched = fg;                                                      \
+        int rc = RC_CAP;                                                                 \
+        int rc_fa = RC_FA;                                                               \
+        CHECK(rc == rc_fa, "%s: %d against %d", AT, rc_fa, rc);                          \
+        if (rc != PROJCAP_OK) {                                                          \
+            CHECK(memcmp(&got, &untouched, sizeof got) == 0 &&                           \
+                  memcmp(&fg, &frame_untouched, sizeof fg) == 0, "%s wrote on error", AT); \
+            break;                                                                       \
+        }                                                                                \
+        CHECK(memcmp(&fw, &fg, sizeof fw) == 0, "%s frame", AT);                         \
+        CHECK(NEWFN(&cap, &want) == PROJCAP_OK, #NEWFN);                                 \
+        for (int i = 0; i < 37; i++) {                                                   \
+            V vw, vg;                                                                    \
+            int rw = SAMPLE(&want, st_##T[2 * i], st_##T[2 * i + 1], &vw);               \
+            int rg = SAMPLE(&got, st_##T[2 * i], st_##T[2 * i + 1], &vg);                \
+            CHECK(rw == rg && (rw != PROJCAP_OK || memcmp(&vw, &vg, sizeof vw) == 0),    \
+                  "%s point %d", AT, i);                                                 \
+        }                                                                                \
+    } while (0)
+
+static void from_scenes(void) {
+    float st_f[74];
+    double st_d[74];
+    unsigned long long x = 25;
+    for (int i = 0; i < 74; i++) {
+        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
+        st_f[i] = (float)st_d[i];
+    }
+    /* Light centres (or directions) above, across and below the horizon of
+     * a tilted normal, a point inside the light, a zero normal, bad radii. */
+    const double scenes[][8] = {
+        /* nx, ny, nz, cx, cy, cz, radius, angular radius */
+        {0.1, 0.2, 1.0, 1.0, 2.0, 5.0, 1.0, 0.3},   {0.1, 0.2, 1.0, 3.0, 1.0, 0.3, 1.0, 0.3},
+        {0.0, 0.0, 1.0, 2.0, 1.0, -0.3, 1.0, 0.4},  {0.0, 0.0, 1.0, 2.0, 0.0, -3.0, 1.0, 0.4},
+        {0.0, 0.0, 1.0, 0.0, 0.0, 4.0, 1.0, 1.5707963267948966},
+        {0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 1.0, 0.0},   {0.0, 0.0, 0.0, 3.0, 0.0, 1.0, 1.0, 0.3},
+        {0.0, 0.0, 1.0, 3.0, 0.0, 1.0, -1.0, 2.0},  {0.0, 0.0, 1.0, 3.0, 0.0, 1.0, NAN, NAN},
+        {0.0, 0.0, 1.0, INFINITY, 0.0, 1.0, 1.0, INFINITY}, {0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.3}};
+    char at[64];
+    for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
+        const double *q = scenes[k];
+        projcap_vec3f pf = {0.5f, -0.25f, 0.0f}, nf = {(float)q[0], (float)q[1], (float)q[2]};
+        projcap_vec3f cf = {pf.x + (float)q[3], pf.y + (float)q[4], pf.z + (float)q[5]};
+        projcap_vec3d pd = {0.5, -0.25, 0.0}, nd = {q[0], q[1], q[2]};
+        projcap_vec3d cd = {pd.x + q[3], pd.y + q[4], pd.z + q[5]};
+        projcap_vec3d ld = {q[3], q[4], q[5]};
+        projcap_vec3f lf = {(float)q[3], (float)q[4], (float)q[5]};
+        snprintf(at, sizeof at, "sphere scene %d", (int)k);
+        SCENE_CASE(f, projcap_vec3f, projcap_cap_f, projcap_auto_f, projcap_frame_f,
+                   projcap_cap_from_sphere_f(pf, nf, cf, (float)q[6], &cap, &fw),
+                   projcap_auto_from_sphere_f(pf, nf, cf, (float)q[6], &got, &fg),
+                   projcap_auto_sample_f, projcap_auto_new_f, at);
+        SCENE_CASE(d, projcap_vec3d, projcap_cap_d, projcap_auto_d, projcap_frame_d,
+                   projcap_cap_from_sphere_d(pd, nd, cd, q[6], &cap, &fw),
+                   projcap_auto_from_sphere_d(pd, nd, cd, q[6], &got, &fg),
+                   projcap_auto_sample_d, projcap_auto_new_d, at);
+        snprintf(at, sizeof at, "distant scene %d", (int)k);
+        SCENE_CASE(f, projcap_vec3f, projcap_cap_f, projcap_auto_f, projcap_frame_f,
+                   projcap_cap_from_distant_f(nf, lf, (float)q[7], &cap, &fw),
+                   projcap_auto_from_distant_f(nf, lf, (float)q[7], &got, &fg),
+                   projcap_auto_sample_f, projcap_auto_new_f, at);
+        SCENE_CASE(d, projcap_vec3d, projcap_cap_d, projcap_auto_d, projcap_frame_d,
+                   projcap_cap_from_distant_d(nd, ld, q[7], &cap, &fw),
+                   projcap_auto_from_distant_d(nd, ld, q[7], &got, &fg),
+                   projcap_auto_sample_d, projcap_auto_new_d, at);
+    }
+    projcap_vec3f o = {0, 0, 0}, up = {0, 0, 1}, c = {3, 0, 1};
+    projcap_auto_f m;
+    projcap_frame_f fr;
+    CHECK(projcap_auto_from_sphere_f(o, up, c, 1.0f, NULL, &fr) == PROJCAP_ERROR_NULL, "sphere null map");
+    CHECK(projcap_auto_from_sphere_f(o, up, c, 1.0f, &m, NULL) == PROJCAP_ERROR_NULL, "sphere null frame");
+    CHECK(projcap_auto_from_distant_f(up, c, 0.1f, NULL, &fr) == PROJCAP_ERROR_NULL, "distant null map");
+    CHECK(projcap_auto_from_distant_f(up, c, 0.1f, &m, NULL) == PROJCAP_ERROR_NULL, "distant null frame");
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: %s SAMPLE_TRUTH.csv\n", argv[0]);
@@ -332,6 +419,7 @@ int main(int argc, char **argv) {
     error_codes();
     batches();
     from_angles();
+    from_scenes();
     CHECK(worst_st_f <= TOL_ST_F && worst_st_d <= TOL_ST_D, "round trip");
     CHECK(rows > 5000 && f64_skipped <= 180, "%d rows, %d outside f64's domain", rows, f64_skipped);
     printf("capi: %d truth rows (%d in f32 alone); worst direction error %.2e (f32) %.2e (f64), "
