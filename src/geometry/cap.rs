@@ -1165,6 +1165,59 @@ mod tests {
         check::<f64>();
     }
 
+    /// `Cap::full_of_sight` is `Cap::from_sight` on every fully visible cap
+    /// of a sphere light or a distant light whose F is a normal number (the
+    /// light's centre from the cap's rim up to the zenith, apertures from
+    /// 1e-6 to π/2, both precisions), and `None` on every other case:
+    /// ellipse + lunes, lunes, hidden caps and caps whose F underflows.
+    #[test]
+    fn full_of_sight_is_from_sight_on_full_caps_only() {
+        use super::{Sight, Vec3, Visibility};
+        fn check<T: crate::Scalar>() {
+            let t = T::from_f64;
+            let (o, up) = (
+                Vec3::new(t(0.0), t(0.0), t(0.0)),
+                Vec3::new(t(0.0), t(0.0), t(1.0)),
+            );
+            let (mut full, mut other) = (0, 0);
+            for i in 0..=40 {
+                let a = 1e-6f64.powf(1.0 - f64::from(i) / 40.0) * core::f64::consts::FRAC_PI_2;
+                for k in -20..=20 {
+                    // β from −1.5α to π/2 (the rim at β = α).
+                    let b = if k < 0 {
+                        1.5 * a * f64::from(k) / 20.0
+                    } else {
+                        a + (core::f64::consts::FRAC_PI_2 - a) * f64::from(k) / 20.0
+                    };
+                    let dir = Vec3::new(t(b.cos()), t(0.0), t(b.sin()));
+                    let sights = [
+                        Sight::of_sphere(o, up, dir * t(3.0), t(3.0 * a.sin())),
+                        Sight::of_distant(up, dir, t(a)),
+                    ];
+                    for v in sights.into_iter().flatten() {
+                        let cap = Cap::from_sight(&v);
+                        let got = Cap::full_of_sight(&v);
+                        if cap.visibility() == Visibility::Full {
+                            assert_eq!(got, Some(cap), "{} (α {a}, β {b})", T::NAME);
+                            full += 1;
+                        } else {
+                            assert_eq!(got, None, "{} (α {a}, β {b})", T::NAME);
+                            other += 1;
+                        }
+                    }
+                }
+            }
+            // F underflows (hidden, §9).
+            let tiny = T::MIN_POSITIVE;
+            let v = Sight::of_sphere(o, up, up * t(3.0), tiny).unwrap();
+            assert_eq!(Cap::from_sight(&v).visibility(), Visibility::Hidden);
+            assert_eq!(Cap::full_of_sight(&v), None);
+            assert!(full > 500 && other > 500, "{full} {other}");
+        }
+        check::<f32>();
+        check::<f64>();
+    }
+
     /// `Cap::hidden()` is the cap `Cap::from_sin_cos(1, 0, −1, 0)` builds,
     /// field for field, in both precisions.
     #[test]
