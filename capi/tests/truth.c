@@ -176,6 +176,15 @@ static void error_codes(void) {
     CHECK(fabs(cosang - 1.0) < 1e-12, "cone centre %g", cosang);
 }
 
+/* 37 points (s, t) of the unit square in both precisions, from seed. */
+static void points(float st_f[74], double st_d[74], unsigned long long x) {
+    for (int i = 0; i < 74; i++) {
+        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
+        st_f[i] = (float)st_d[i];
+    }
+}
+
 /* The batch functions against the single-sample ones, bit for bit, for
  * every sampler and precision on a fully visible cap (the radial map's
  * batches of 16, and a tail), an ellipse + lune, a lune and a thin lune
@@ -201,12 +210,7 @@ static void error_codes(void) {
 static void batches(void) {
     float st_f[74];
     double st_d[74];
-    unsigned long long x = 18;
-    for (int i = 0; i < 74; i++) {
-        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
-        st_f[i] = (float)st_d[i];
-    }
+    points(st_f, st_d, 18);
     const double angles[4][2] = {{0.3, 1.0}, {0.3, 0.1}, {0.3, -0.1}, {0.3, -0.2999}};
     for (int k = 0; k < 4; k++) {
         projcap_cap_f cf;
@@ -272,12 +276,7 @@ static void batches(void) {
 static void from_angles(void) {
     float st_f[74];
     double st_d[74];
-    unsigned long long x = 24;
-    for (int i = 0; i < 74; i++) {
-        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
-        st_f[i] = (float)st_d[i];
-    }
+    points(st_f, st_d, 24);
     st_f[0] = st_f[1] = 0.0f;
     st_d[2] = st_d[3] = 1.0;
     const double angles[][2] = {
@@ -332,12 +331,7 @@ static void from_angles(void) {
 static void from_scenes(void) {
     float st_f[74];
     double st_d[74];
-    unsigned long long x = 25;
-    for (int i = 0; i < 74; i++) {
-        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-        st_d[i] = (double)(x >> 11) / 9007199254740992.0;
-        st_f[i] = (float)st_d[i];
-    }
+    points(st_f, st_d, 25);
     /* Light centres (or directions) above, across and below the horizon of
      * a tilted normal, a point inside the light, a zero normal, bad radii. */
     const double scenes[][8] = {

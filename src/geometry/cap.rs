@@ -438,6 +438,15 @@ impl<T: Scalar> Cap<T> {
     #[inline(always)]
     pub(crate) fn full_of_angles(alpha: T, beta: T) -> Option<Self> {
         let (trig, visibility) = Self::trig_of_angles(alpha, beta).ok()?;
+        Self::full_of(trig, visibility)
+    }
+
+    /// The cap of `trig` where it is fully visible, its fields formed in one
+    /// expression (F = π sin²α sin β, §3); `None` on every other case, and
+    /// for a cap whose F underflows (hidden, §9). See
+    /// [`Cap::full_of_angles`], [`Cap::full_of_sight`].
+    #[inline(always)]
+    fn full_of(trig: Trig<T>, visibility: Visibility) -> Option<Self> {
         if visibility != Visibility::Full {
             return None;
         }
@@ -653,17 +662,7 @@ impl<T: Scalar> Cap<T> {
     fn full_of_sight(v: &Sight<T>) -> Option<Self> {
         let (trig, visibility) =
             Self::trig_of_sines(v.sin_a, v.cos_a, v.vers_a, v.sin_b, v.cos_b, v.sa_minus_sb);
-        if visibility != Visibility::Full {
-            return None;
-        }
-        let area = full_area(&trig);
-        if !(area >= T::MIN_POSITIVE) {
-            return None;
-        }
-        Some(Self {
-            area,
-            ..Self::unfilled(trig, visibility)
-        })
+        Self::full_of(trig, visibility)
     }
 
     /// `(map(cap), frame)` of [`Cap::from_sphere`]'s cap and frame, the maps'

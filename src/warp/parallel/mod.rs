@@ -583,20 +583,9 @@ impl<T: Scalar> ParallelMap<T> {
         let pu = self.cap.phi_u();
         let floor = self.options.floor(half_f);
         let thin_lune = self.thin_lune();
-        let mut lanes = [LuneLane {
-            s: T::ZERO,
-            tp: T::ZERO,
-            state: Err(self.lune_end()),
-            last: Self::NO_EVALUATION,
-        }; BATCH];
+        let (mut lanes, g) = self.lanes_at(us);
         // The guesses in passes over the lanes (`lune_guess`'s operations):
         // the cube roots alone, then the model's steps, which vectorise.
-        let mut g = [T::ZERO; BATCH];
-        for ((lane, g), u) in lanes.iter_mut().zip(&mut g).zip(us) {
-            let (s, t) = (u[0].clamp01(), u[1].clamp01());
-            (lane.s, lane.tp) = (s, T::TWO * t - T::ONE);
-            *g = lane.tp.abs();
-        }
         let mut guess = [T::ZERO; BATCH];
         for (v, &g) in guess.iter_mut().zip(&g) {
             *v = lune_end_start(g);
@@ -705,6 +694,25 @@ impl<T: Scalar> ParallelMap<T> {
         sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
     }
 
+    /// A batch's lanes at its points, (s, t') = (s, 2t − 1) with s and t
+    /// clamped, no search yet, and each lane's g = |t'| (`sample`'s).
+    #[inline(always)]
+    fn lanes_at(&self, us: &[[T; 2]; BATCH]) -> ([LuneLane<T>; BATCH], [T; BATCH]) {
+        let mut lanes = [LuneLane {
+            s: T::ZERO,
+            tp: T::ZERO,
+            state: Err(self.lune_end()),
+            last: Self::NO_EVALUATION,
+        }; BATCH];
+        let mut g = [T::ZERO; BATCH];
+        for ((lane, g), u) in lanes.iter_mut().zip(&mut g).zip(us) {
+            let (s, t) = (u[0].clamp01(), u[1].clamp01());
+            (lane.s, lane.tp) = (s, T::TWO * t - T::ONE);
+            *g = lane.tp.abs();
+        }
+        (lanes, g)
+    }
+
     /// One evaluation of each unfinished search a round, for as many
     /// rounds as `rounds` holds or until every search has ended (§6, §18).
     #[inline(always)]
@@ -749,18 +757,7 @@ impl<T: Scalar> ParallelMap<T> {
         let half_f = self.cap.projected_solid_angle() * T::HALF;
         let pu = self.cap.phi_u();
         let floor = self.options.floor(half_f);
-        let mut lanes = [LuneLane {
-            s: T::ZERO,
-            tp: T::ZERO,
-            state: Err(self.lune_end()),
-            last: Self::NO_EVALUATION,
-        }; BATCH];
-        let mut g = [T::ZERO; BATCH];
-        for ((lane, g), u) in lanes.iter_mut().zip(&mut g).zip(us) {
-            let (s, t) = (u[0].clamp01(), u[1].clamp01());
-            (lane.s, lane.tp) = (s, T::TWO * t - T::ONE);
-            *g = lane.tp.abs();
-        }
+        let (mut lanes, g) = self.lanes_at(us);
         let targets = g.map(|g| g * half_f);
         let budget = self.options.budget::<T>();
         let mut rounds = 0..budget;
