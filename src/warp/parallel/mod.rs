@@ -661,9 +661,7 @@ impl<T: Scalar> ParallelMap<T> {
         for (lane, o) in lanes.iter().zip(out.iter_mut()) {
             let solved = lane.solved();
             // A lune's chords all start on the circle: `sample_partial`'s
-            // below-tangency case, written out, so that the ellipse chord's
-            // point keeps its one call site and stays inlined into `sample`
-            // (the performance log, session 20).
+            // below-tangency case, written out (no choice of chord to make).
             let (sp, cp) = solved.sin_cos();
             *o = Some(Sample {
                 direction: self.partial_point(sp, cp, lane.s, lane.tp),
