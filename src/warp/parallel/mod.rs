@@ -820,7 +820,7 @@ impl<T: Scalar> ParallelMap<T> {
             let solved = lane.solved();
             let (sp, cp) = solved.sin_cos();
             let direction = if solved.phi < pu {
-                self.partial_point(sp, cp, lane.s, lane.tp)
+                self.partial_point_inline(sp, cp, lane.s, lane.tp)
             } else {
                 self.ellipse_chord_point(sp, cp, lane.s, lane.tp)
             };

@@ -76,6 +76,13 @@ impl<T: Scalar> ParallelMap<T> {
     /// relative precision near the horizon (§4, §9), with one square root
     /// and no chord angles.
     pub(super) fn partial_point(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
+        self.partial_point_inline(sp, cp, s, sign)
+    }
+
+    /// [`Self::partial_point`], inlined where it is called (a batch's
+    /// loop over its points).
+    #[inline(always)]
+    pub(super) fn partial_point_inline(&self, sp: T, cp: T, s: T, sign: T) -> Vec3<T> {
         let (_, ca) = self.cap.sin_cos_alpha();
         let rho = cp.hypot_fast(ca * sp);
         let (x, y, z2) = self.partial_point_parts(sp, cp, s, sign, rho);
