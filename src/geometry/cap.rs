@@ -179,6 +179,11 @@ pub struct Cap<T> {
     /// parallel map and the ellipse-polar angle of the tangency point;
     /// 0 unless partially visible.
     pub(super) phi_u: T,
+    /// acos x_l = atan2(P, cos α) (§3): the half-angle of the circle's
+    /// segment beyond the tangency chord, kept for the radial map, whose
+    /// ellipse + lune is solved up to the tangency point's polar angle on
+    /// the circle, ψ_l = φ_x (§14); 0 unless partially visible.
+    pub(super) phi_x: T,
     /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u
     /// ((0, 1) unless partially visible).
     pub(super) sin_phi_u: T,
@@ -793,6 +798,7 @@ impl<T: Scalar> Cap<T> {
                 semi_y: sin_a,
             },
             phi_u: T::ZERO,
+            phi_x: T::ZERO,
             sin_phi_u: T::ZERO,
             cos_phi_u: T::ONE,
             half_lune: T::ZERO,
@@ -828,6 +834,7 @@ impl<T: Scalar> Cap<T> {
         let phi_x = p.atan2(cos_a);
         let phi_u = p.atan2(cos_a * sb);
         cap.phi_u = phi_u;
+        cap.phi_x = phi_x;
         let q = cos_a * sb;
         let h = p.hypot(q);
         if h > T::ZERO {
@@ -1078,6 +1085,12 @@ impl<T: Scalar> Cap<T> {
     pub(crate) fn phi_u(&self) -> T {
         self.phi_u
     }
+    /// φ_x = atan2(P, cos α), the tangency point's polar angle on the unit
+    /// circle (§3, §14; 0 unless partially visible).
+    #[inline]
+    pub(crate) fn phi_x(&self) -> T {
+        self.phi_x
+    }
     /// sin φ_u and cos φ_u (partially visible caps; (0, 1) otherwise).
     #[inline]
     pub(crate) fn sin_cos_phi_u(&self) -> (T, T) {
@@ -1106,6 +1119,7 @@ impl<T: Scalar> Cap<T> {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::{regrouping_cannot_pass, Cap};
     use crate::special::x_minus_sin;
 
@@ -1162,6 +1176,41 @@ mod tests {
         }
         check::<f32>();
         check::<f64>();
+    }
+
+    /// The kept φ_x is acos x_l, the tangency point's polar angle on the
+    /// unit circle (§3, §14), against atan2(y_l, x_l) in f64 from the
+    /// angles (x_l = cos α/cos β, y_l = sqrt(sin(α − β) sin(α + β))/cos β),
+    /// within 4 ulps of the precision on partially visible caps of both
+    /// kinds (thin lunes and caps near β = α included, where φ_x → 0), and
+    /// 0 on fully visible and hidden caps.
+    #[test]
+    fn phi_x_is_the_tangency_points_polar_angle() {
+        fn check<T: crate::Scalar>(eps: f64) {
+            let mut worst = 0.0f64;
+            for i in 0..=30 {
+                let a = T::from_f64(1e-4f64.powf(1.0 - f64::from(i) / 30.0) * 1.5);
+                for k in 1..40 {
+                    let b = T::from_f64(a.to_f64() * (f64::from(k) / 20.0 - 1.0));
+                    let cap = Cap::from_angles(a, b).unwrap();
+                    let (a64, b64) = (a.to_f64(), b.to_f64());
+                    let y = ((a64 - b64).sin() * (a64 + b64).sin()).sqrt() / b64.cos();
+                    let truth = y.atan2(a64.cos() / b64.cos());
+                    let err = (cap.phi_x().to_f64() - truth).abs() / (truth * eps);
+                    assert!(err <= 4.0, "{} ({a64}, {b64}): {err} ulps", T::NAME);
+                    worst = worst.max(err);
+                }
+                let a64 = a.to_f64();
+                for b in [a64, (1.2 * a64).min(1.57), -a64, -(1.2 * a64).min(1.57)] {
+                    let cap = Cap::from_angles(a, T::from_f64(b)).unwrap();
+                    assert!(!cap.is_partially_visible());
+                    assert_eq!(cap.phi_x(), T::ZERO, "{} ({a:?}, {b})", T::NAME);
+                }
+            }
+            std::println!("{}: φ_x worst {worst:.2} ulps", T::NAME);
+        }
+        check::<f32>(f64::from(f32::EPSILON));
+        check::<f64>(f64::EPSILON);
     }
 
     /// `Cap::full_of_sight` is `Cap::from_sight` on every fully visible cap

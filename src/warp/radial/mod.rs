@@ -368,10 +368,10 @@ impl<T: Scalar> RadialMap<T> {
         if cap.visibility() == Visibility::EllipseAndLune {
             // The lune part is solved in the polar angle ψ of the ray's
             // point on the unit circle (`solve_circle_angle`), up to the
-            // tangency point's, ψ_l = atan2(P, cos α) (x_l = cos α/cos β,
-            // y_l = P/cos β, hypot(P, cos α) = cos β, so that its sine and
-            // cosine need no hypot); K = A(ψ_l).
-            let psi_l = p.atan2(ca);
+            // tangency point's, ψ_l = atan2(P, cos α), the cap's φ_x
+            // (x_l = cos α/cos β, y_l = P/cos β, hypot(P, cos α) = cos β,
+            // so that its sine and cosine need no hypot); K = A(ψ_l).
+            let psi_l = cap.phi_x();
             let (_, h) = cap.sin_cos_beta();
             let (sp, cp) = if h > T::ZERO {
                 (p / h, ca / h)
