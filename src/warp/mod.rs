@@ -75,10 +75,10 @@ pub trait Sampler<T: Scalar> {
     /// points as both slices hold; returns that count. `out[i]` is
     /// `self.sample(us[i])`, bit for bit: a batch changes how the work is
     /// laid out, not its result. For the n × n stratified set of one cap
-    /// (§2, §18); the radial map's fully visible cap computes a batch in
-    /// passes that the compiler can vectorise, and its ellipse + lune runs
-    /// the batch's Kepler searches side by side; the other cases sample one
-    /// by one.
+    /// (§2, §18): both maps compute a fully visible cap's batch in passes
+    /// that the compiler can vectorise; the parallel map runs a lune's and
+    /// an ellipse + lune's searches side by side, the radial map an
+    /// ellipse + lune's (its lunes, and the cone, sample one by one).
     ///
     /// See also [`crate::stratified::jittered`] for the points.
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {

@@ -1023,10 +1023,11 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         }
     }
 
-    /// A fully visible cap's points in batches of 16 (`full_batch`, in
-    /// passes that vectorise), a lune's too (`lune_batch`, its searches in
-    /// lockstep); the last n mod 16, and every other case, by `sample`. Bit
-    /// for bit `sample`'s (§18).
+    /// The points in batches of 16, by the cap's case (§18): a fully
+    /// visible cap's in passes that vectorise (`full_batch`), a lune's and
+    /// an ellipse + lune's with their searches in lockstep (`lune_batch`,
+    /// `ellipse_lune_batch`); the last n mod 16, and a hidden cap's, by
+    /// `sample`. Bit for bit `sample`'s.
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
         let n = us.len().min(out.len());
         let (us, out) = (
