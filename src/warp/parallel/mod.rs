@@ -393,10 +393,13 @@ impl<T: Scalar> ParallelMap<T> {
                 if r.phi >= pu {
                     return Err(r);
                 }
+                // (Every field written out: cargo-mutants cannot exclude
+                // a deleted field of a `..r` literal by name.)
                 return Err(Solved {
                     phi: pu,
                     sin_cos: None,
-                    ..r
+                    iterations: r.iterations,
+                    converged: r.converged,
                 });
             }
             Plan::EllipseAndLune {
@@ -1254,6 +1257,50 @@ mod tests {
                     (closure - c_truth).abs() <= 1e-3 * c_truth,
                     "closure {closure} {c_truth} {at}"
                 );
+            }
+        }
+    }
+
+    /// An ellipse + lune's model below the tangency (`odd_quartic_model`)
+    /// against the independent integral: the chord-length integrand of §4
+    /// (below the tangency an ellipse + lune's chord is a lune's, x from
+    /// ρ cos(β + γ) to ρ) gives the slopes k₀ = A′(0) φ_u / A(φ_u) and
+    /// k₁ = A′(φ_u) φ_u / A(φ_u) the model holds, and A(φ_u) itself
+    /// (composite Simpson) the plan's closed form
+    /// a_x a_y (φ_u + sin φ_u cos φ_u) + L.
+    #[test]
+    fn ellipse_lune_model_matches_its_end_slopes() {
+        for alpha in [0.01, 0.1, 0.4, 1.0, 1.5] {
+            for rel in [0.02, 0.1, 0.3, 0.5, 0.7, 0.9, 0.98] {
+                let beta = alpha * rel;
+                let truth = LuneTruth::new(alpha, beta);
+                let map = ParallelMap::new(Cap::from_angles(alpha, beta).unwrap());
+                let Plan::EllipseAndLune {
+                    area_at_phi_u,
+                    lower_model: [k0, c3, c4],
+                } = map.plan
+                else {
+                    panic!("not an ellipse + lune plan: α={alpha} β={beta}");
+                };
+                let (pu, a1) = (truth.phi_u, truth.half_area());
+                let k0_truth = truth.density(0.0) * pu / a1;
+                let k1_truth = truth.density(pu) * pu / a1;
+                // c₃ = 4 − 3k₀ − k₁, c₄ = k₁ + 2k₀ − 3.
+                let k1 = 4.0 - 3.0 * k0 - c3;
+                let at = format!("α={alpha} β={beta}");
+                assert!(
+                    (area_at_phi_u - a1).abs() <= 1e-12 * a1,
+                    "A(φ_u) {area_at_phi_u} {a1} {at}"
+                );
+                assert!(
+                    (k0 - k0_truth).abs() <= 1e-9 * k0_truth,
+                    "k0 {k0} {k0_truth} {at}"
+                );
+                assert!(
+                    (k1 - k1_truth).abs() <= 1e-9 * k0_truth,
+                    "k1 {k1} {k1_truth} {at}"
+                );
+                assert!((c4 - (k1 + 2.0 * k0 - 3.0)).abs() <= 1e-12, "c4 {c4} {at}");
             }
         }
     }
