@@ -85,9 +85,9 @@ impl<T: Scalar> Cap<T> {
     /// elsewhere (α near π/2), for wider types than f64, whose fits these
     /// are not, and on targets without f64 hardware (microcontrollers, GPUs:
     /// there the series' evaluations, free of divisions, cost less than the
-    /// form's three: on the Cortex-M4F the form took the parallel map's
-    /// instructions at 16 samples a cap from 6.12 to 6.49 cone samples with
-    /// `FastF32`, the performance log, session 17). An f32-class cap
+    /// form's three: on the Cortex-M4F the form cost the parallel map more
+    /// instructions with `FastF32`, the performance log, session 17). An
+    /// f32-class cap
     /// evaluates it in f64, from its own (f32) values: F then carries the
     /// rounding of the cap's sines alone, not the sum's.
     pub(super) fn tangent_lune_area(&self) -> Option<(T, LuneForm<T>)> {

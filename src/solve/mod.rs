@@ -584,7 +584,7 @@ mod tests {
 
     /// A Newton step far below an ulp of x rounds back onto x, the bracket
     /// end the residual's sign has just set: the search must end there, not
-    /// bisect the bracket down (it once took ~50 evaluations).
+    /// bisect the bracket down (about 50 evaluations in f32).
     #[test]
     fn a_step_below_the_tolerance_ends_the_search() {
         // G = 1 + 1000 (x − ½), target one ulp below G(½) = 1: the residual
