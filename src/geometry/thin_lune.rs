@@ -87,9 +87,8 @@ impl<T: Scalar> Cap<T> {
     /// there the series' evaluations, free of divisions, cost less than the
     /// form's three: on the Cortex-M4F the form cost the parallel map more
     /// instructions with `FastF32`, the performance log, session 17). An
-    /// f32-class cap
-    /// evaluates it in f64, from its own (f32) values: F then carries the
-    /// rounding of the cap's sines alone, not the sum's.
+    /// f32-class cap evaluates it in f64, from its own (f32) values: F then
+    /// carries the rounding of the cap's sines alone, not the sum's.
     pub(super) fn tangent_lune_area(&self) -> Option<(T, LuneForm<T>)> {
         if !(F64_IN_HARDWARE && is_at_most_f64::<T>()) {
             return None;
