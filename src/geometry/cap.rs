@@ -171,35 +171,75 @@ impl<T: Scalar> Trig<T> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Cap<T> {
     pub(super) trig: Trig<T>,
-    pub(super) visibility: Visibility,
     /// 1 − x_e = (1 − cos α) + cos α (1 − cos β).
     pub(super) one_minus_xe: T,
     pub(super) ellipse: Ellipse<T>,
+    /// F.
+    pub(super) area: T,
+    /// The tangency with the unit circle of a partially visible cap;
+    /// [`Tangency::NONE`] for the other cases. A field of its own, not
+    /// part of [`Shape`]: the maps read it in every partial sample, where a
+    /// match on the case would be a branch the plan has already taken.
+    pub(super) tangency: Tangency<T>,
+    /// The visible part, with what that case alone has.
+    pub(super) shape: Shape<T>,
+}
+
+/// Which part of a cap is visible (§1), with what only a lune has: how
+/// its areas are evaluated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Shape<T> {
+    /// [`Visibility::Hidden`]: nothing to sample (F = 0).
+    Hidden,
+    /// [`Visibility::Full`]: the whole ellipse.
+    Full,
+    /// [`Visibility::EllipseAndLune`]: its lune is always closed form (§3).
+    EllipseAndLune,
+    /// [`Visibility::Lune`], with how its areas are evaluated (§9, §12).
+    Lune(LuneArea<T>),
+}
+
+/// A partially visible cap's tangency with the unit circle (§3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Tangency<T> {
     /// acos u, u = cot α tan|β| (§3): the φ-extent of the lune in the
-    /// parallel map and the ellipse-polar angle of the tangency point;
-    /// 0 unless partially visible.
+    /// parallel map and the ellipse-polar angle of the tangency point.
     pub(super) phi_u: T,
     /// acos x_l = atan2(P, cos α) (§3): the half-angle of the circle's
     /// segment beyond the tangency chord, kept for the radial map, whose
     /// ellipse + lune is solved up to the tangency point's polar angle on
-    /// the circle, ψ_l = φ_x (§14); 0 unless partially visible.
+    /// the circle, ψ_l = φ_x (§14).
     pub(super) phi_x: T,
-    /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u
-    /// ((0, 1) unless partially visible).
+    /// sin φ_u and cos φ_u, from the same P and cos α |sin β| as φ_u.
     pub(super) sin_phi_u: T,
     pub(super) cos_phi_u: T,
-    /// Half-lune area L (§3); 0 unless partially visible.
+    /// Half-lune area L (§3).
     pub(super) half_lune: T,
-    /// F.
-    pub(super) area: T,
-    /// How F was evaluated (§9; [`LuneMethod::Closed`] unless a thin lune).
-    pub(super) lune_method: LuneMethod,
+}
+
+impl<T: Scalar> Tangency<T> {
+    /// A cap without a tangency (fully visible or hidden): no lune,
+    /// φ_u = φ_x = 0.
+    const NONE: Self = Self {
+        phi_u: T::ZERO,
+        phi_x: T::ZERO,
+        sin_phi_u: T::ZERO,
+        cos_phi_u: T::ONE,
+        half_lune: T::ZERO,
+    };
+}
+
+/// How a lune's F and partial areas are evaluated (§9, §12).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct LuneArea<T> {
+    /// How F was evaluated ([`LuneMethod::Closed`] unless a thin lune).
+    pub(super) method: LuneMethod,
     /// How a thin lune's partial areas are evaluated (§12): the tangent
     /// form's constants, or the Legendre series of the chord-length
     /// integrand on [0, φ_u] where accurate (§9); else [`LuneForm::Rule`]
     /// (the closed difference, or the 12-point rule for a thin lune whose
     /// series was not kept).
-    pub(super) lune_form: LuneForm<T>,
+    pub(super) form: LuneForm<T>,
 }
 
 /// Whether a lune whose closed form failed its test can be shown to fail
@@ -461,7 +501,8 @@ impl<T: Scalar> Cap<T> {
         }
         Some(Self {
             area,
-            ..Self::unfilled(trig, visibility)
+            shape: Shape::Full,
+            ..Self::unfilled(trig)
         })
     }
 
@@ -499,7 +540,7 @@ impl<T: Scalar> Cap<T> {
             sin_diff: T::ZERO,
             angles: Angles::FromSines,
         };
-        Self::unfilled(trig, Visibility::Hidden)
+        Self::unfilled(trig)
     }
 
     /// The cap given by sin α, cos α, sin β, cos β (§8: callers that
@@ -760,25 +801,24 @@ impl<T: Scalar> Cap<T> {
     /// Derives the projected geometry (§3) from the trigonometric inputs.
     #[inline(always)]
     fn from_trig(trig: Trig<T>, visibility: Visibility) -> Self {
-        let mut cap = Self::unfilled(trig, visibility);
-        cap.compute_area();
+        let mut cap = Self::unfilled(trig);
+        cap.compute_area(visibility);
         // A visible cap whose F underflows below the smallest normal number
         // (α of ~1e-19 in f32, ~1e-154 in f64, less at grazing elevations)
         // has nothing to sample, and 1/F would overflow: it is reported as
         // hidden (the documented clamp of §9's tiny caps).
         if !(cap.area >= T::MIN_POSITIVE) {
-            cap.visibility = Visibility::Hidden;
+            cap.shape = Shape::Hidden;
             cap.area = T::ZERO;
-            cap.half_lune = T::ZERO;
-            cap.lune_form = LuneForm::Rule;
+            cap.tangency = Tangency::NONE;
         }
         cap
     }
 
     /// The cap of `trig` before its case is filled in (§3): the ellipse and
-    /// 1 − x_e from the sines, no lune and F = 0.
+    /// 1 − x_e from the sines, hidden, F = 0.
     #[inline(always)]
-    fn unfilled(trig: Trig<T>, visibility: Visibility) -> Self {
+    fn unfilled(trig: Trig<T>) -> Self {
         let Trig {
             sin_a,
             cos_a,
@@ -790,21 +830,15 @@ impl<T: Scalar> Cap<T> {
         let vers_b = sin_b * sin_b / (T::ONE + cos_b);
         Self {
             trig,
-            visibility,
             one_minus_xe: vers_a + cos_a * vers_b,
             ellipse: Ellipse {
                 centre_x: cos_a * cos_b,
                 semi_x: sin_a * sin_b.abs(),
                 semi_y: sin_a,
             },
-            phi_u: T::ZERO,
-            phi_x: T::ZERO,
-            sin_phi_u: T::ZERO,
-            cos_phi_u: T::ONE,
-            half_lune: T::ZERO,
             area: T::ZERO,
-            lune_method: LuneMethod::Closed,
-            lune_form: LuneForm::Rule,
+            tangency: Tangency::NONE,
+            shape: Shape::Hidden,
         }
     }
 
@@ -812,60 +846,71 @@ impl<T: Scalar> Cap<T> {
     /// cosine, L). The fully visible case is one product, inlined; the
     /// partially visible ones are `compute_partial_area`.
     #[inline(always)]
-    fn compute_area(&mut self) {
-        match self.visibility {
+    fn compute_area(&mut self, visibility: Visibility) {
+        match visibility {
             Visibility::Hidden => {}
-            Visibility::Full => self.area = full_area(&self.trig),
-            Visibility::EllipseAndLune | Visibility::Lune => self.compute_partial_area(),
+            Visibility::Full => {
+                self.shape = Shape::Full;
+                self.area = full_area(&self.trig);
+            }
+            Visibility::EllipseAndLune | Visibility::Lune => self.compute_partial_area(visibility),
         }
     }
 
     /// [`Cap::compute_area`] for a partially visible cap: φ_u, L and F (§3),
     /// a thin lune's by quadrature (§9).
     #[inline]
-    fn compute_partial_area(&mut self) {
+    fn compute_partial_area(&mut self, visibility: Visibility) {
         let Trig { cos_a, sin_b, .. } = self.trig;
         let sb = sin_b.abs();
         let axay = self.ellipse.semi_x * self.ellipse.semi_y;
-        let visibility = self.visibility;
         let cap = self;
         // P = sqrt(sin(α+β) sin(α−β)) = cos β · y_l (no cancellation).
         let p = (cap.trig.sin_sum.max(T::ZERO) * cap.trig.sin_diff.max(T::ZERO)).sqrt();
         let phi_x = p.atan2(cos_a);
         let phi_u = p.atan2(cos_a * sb);
-        cap.phi_u = phi_u;
-        cap.phi_x = phi_x;
+        let mut tangency = Tangency {
+            phi_u,
+            phi_x,
+            ..Tangency::NONE
+        };
         let q = cos_a * sb;
         let h = p.hypot(q);
         if h > T::ZERO {
-            cap.sin_phi_u = p / h;
-            cap.cos_phi_u = q / h;
+            tangency.sin_phi_u = p / h;
+            tangency.cos_phi_u = q / h;
         }
         let seg_x = segment_area(phi_x);
         let seg_u = segment_area(phi_u);
         if visibility == Visibility::EllipseAndLune {
-            cap.half_lune = (T::HALF * (seg_x - axay * seg_u)).max(T::ZERO);
+            tangency.half_lune = (T::HALF * (seg_x - axay * seg_u)).max(T::ZERO);
             cap.area = axay * (T::PI - seg_u) + seg_x;
+            cap.tangency = tangency;
+            cap.shape = Shape::EllipseAndLune;
         } else {
+            let mut lune = LuneArea {
+                method: LuneMethod::Closed,
+                form: LuneForm::Rule,
+            };
             let (f, method) = cap.lune_area(p, phi_x, phi_u, seg_x, seg_u);
-            cap.lune_method = method;
+            lune.method = method;
             // A thin lune: the tangent form where it is well conditioned
             // (no series to fit), else as before. (The form is built only
             // where f64 is hardware, §12.)
             let tangent = if method == LuneMethod::Closed || !F64_IN_HARDWARE {
                 None
             } else {
-                cap.tangent_lune_area()
+                cap.tangent_lune_area(&tangency)
             };
             let f = if let Some((f, form)) = tangent {
-                cap.lune_method = LuneMethod::Tangent;
-                cap.lune_form = form;
+                lune.method = LuneMethod::Tangent;
+                lune.form = form;
                 f
             } else if method == LuneMethod::Closed {
                 f
             } else {
-                let (half_area, series) = cap.fit_lune_series();
-                cap.lune_form = series.map_or(LuneForm::Rule, LuneForm::Series);
+                let (half_area, series) = cap.fit_lune_series(&tangency);
+                lune.form = series.map_or(LuneForm::Rule, LuneForm::Series);
                 if method == LuneMethod::Quadrature {
                     T::TWO * half_area
                 } else {
@@ -873,7 +918,9 @@ impl<T: Scalar> Cap<T> {
                 }
             };
             cap.area = f.max(T::ZERO);
-            cap.half_lune = cap.area * T::HALF;
+            tangency.half_lune = cap.area * T::HALF;
+            cap.tangency = tangency;
+            cap.shape = Shape::Lune(lune);
         }
     }
 
@@ -930,7 +977,12 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     #[must_use]
     pub fn visibility(&self) -> Visibility {
-        self.visibility
+        match self.shape {
+            Shape::Hidden => Visibility::Hidden,
+            Shape::Full => Visibility::Full,
+            Shape::EllipseAndLune => Visibility::EllipseAndLune,
+            Shape::Lune(_) => Visibility::Lune,
+        }
     }
 
     /// The ellipse onto which the cap's boundary projects (§3).
@@ -946,8 +998,8 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     #[must_use]
     pub fn tangency(&self) -> Option<(T, T)> {
-        match self.visibility {
-            Visibility::Lune | Visibility::EllipseAndLune => {
+        match self.shape {
+            Shape::Lune(_) | Shape::EllipseAndLune => {
                 let cb = self.trig.cos_b.max(T::MIN_POSITIVE);
                 let (ca, p) = (self.trig.cos_a, self.tangency_p());
                 Some(((ca / cb).min(T::ONE), (p / cb).min(T::ONE)))
@@ -961,10 +1013,7 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     #[must_use]
     pub fn is_partially_visible(&self) -> bool {
-        matches!(
-            self.visibility,
-            Visibility::Lune | Visibility::EllipseAndLune
-        )
+        matches!(self.shape, Shape::Lune(_) | Shape::EllipseAndLune)
     }
 
     /// Projected solid angle F of the visible part of the cap (§2, §3): the
@@ -987,7 +1036,10 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     #[must_use]
     pub fn lune_method(&self) -> LuneMethod {
-        self.lune_method
+        match self.shape {
+            Shape::Lune(lune) => lune.method,
+            _ => LuneMethod::Closed,
+        }
     }
 
     /// sin α and cos α.
@@ -1047,7 +1099,7 @@ impl<T: Scalar> Cap<T> {
     #[inline]
     #[must_use]
     pub fn contains_visible(&self, omega: Vec3<T>) -> bool {
-        self.visibility != Visibility::Hidden
+        self.shape != Shape::Hidden
             && omega.is_finite()
             && omega.z >= T::ZERO
             && self.contains(omega)
@@ -1081,20 +1133,30 @@ impl<T: Scalar> Cap<T> {
     pub(crate) fn one_minus_xe(&self) -> T {
         self.one_minus_xe
     }
+    /// A lune's partial-area form (§12); [`LuneForm::Rule`] for any other
+    /// cap (the closed difference).
+    #[inline(always)]
+    pub(super) fn lune_form(&self) -> &LuneForm<T> {
+        match &self.shape {
+            Shape::Lune(lune) => &lune.form,
+            _ => &LuneForm::Rule,
+        }
+    }
+    /// φ_u = acos(cot α tan|β|) (§3; 0 unless partially visible).
     #[inline]
     pub(crate) fn phi_u(&self) -> T {
-        self.phi_u
+        self.tangency.phi_u
     }
     /// φ_x = atan2(P, cos α), the tangency point's polar angle on the unit
     /// circle (§3, §14; 0 unless partially visible).
     #[inline]
     pub(crate) fn phi_x(&self) -> T {
-        self.phi_x
+        self.tangency.phi_x
     }
     /// sin φ_u and cos φ_u (partially visible caps; (0, 1) otherwise).
     #[inline]
     pub(crate) fn sin_cos_phi_u(&self) -> (T, T) {
-        (self.sin_phi_u, self.cos_phi_u)
+        (self.tangency.sin_phi_u, self.tangency.cos_phi_u)
     }
     /// P = sqrt(sin(α + β) sin(α − β)) = cos β · y_l (§3; 0 unless
     /// partially visible).
@@ -1109,7 +1171,7 @@ impl<T: Scalar> Cap<T> {
     }
     #[inline]
     pub(crate) fn half_lune(&self) -> T {
-        self.half_lune
+        self.tangency.half_lune
     }
     #[inline]
     pub(crate) fn sin_diff(&self) -> T {

@@ -7,8 +7,8 @@ mod chord;
 mod frame;
 mod thin_lune;
 
-use cap::Trig;
 pub(crate) use cap::{check_angles, Sight};
 pub use cap::{Cap, CapError, Ellipse, LuneMethod, Visibility};
+use cap::{Tangency, Trig};
 pub(crate) use chord::{cos_gap, cos_gap_quotient, Chord};
 pub use frame::{Frame, Vec3};

@@ -7,7 +7,7 @@
 //! parallel map as its partial area, the radial map for the part of a
 //! sector below the ray's ellipse point.
 
-use super::{cos_gap, cos_gap_quotient, Cap, Ellipse, Trig};
+use super::{cos_gap, cos_gap_quotient, Cap, Ellipse, Tangency, Trig};
 use crate::scalar::{is_at_most_f64, is_f32_class, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::special::{
     integrate_12, sin_cos_quadrant_f32, tangent_gap_rest, tangent_gap_rest_of_angle,
@@ -45,8 +45,9 @@ impl<T: Scalar> Cap<T> {
     /// is below the precision's rounding level (0.01 · tail ≤ 2ε, see
     /// [`PrimitiveSeries`]); otherwise the maps integrate each partial area
     /// with the 12-point rule (§9).
-    pub(super) fn fit_lune_series(&self) -> (T, Option<LuneSeries<T>>) {
-        let pu = self.phi_u;
+    pub(super) fn fit_lune_series(&self, tangency: &Tangency<T>) -> (T, Option<LuneSeries<T>>) {
+        let pu = tangency.phi_u;
+        let (s0, c0) = (tangency.sin_phi_u, tangency.cos_phi_u);
         if !(pu > T::ZERO) {
             return (T::ZERO, None);
         }
@@ -58,11 +59,11 @@ impl<T: Scalar> Cap<T> {
             PrimitiveSeries::from_angle_nodes_rooted(
                 half,
                 |sp, cp| [rho2(sp, cp)],
-                |sp, cp, [rho]| self.parallel_density_at_node(sp, cp, rho),
+                |sp, cp, [rho]| self.parallel_density_at_node(s0, c0, sp, cp, rho),
             )
         } else {
             PrimitiveSeries::from_angle_nodes(half, |sp, cp| {
-                self.parallel_density_at_node(sp, cp, rho2(sp, cp).sqrt())
+                self.parallel_density_at_node(s0, c0, sp, cp, rho2(sp, cp).sqrt())
             })
         };
         // ∫₋₁¹ = 2a₀ = Σ wᵢ fᵢ, the rule itself.
@@ -89,12 +90,12 @@ impl<T: Scalar> Cap<T> {
     /// instructions with `FastF32`, the performance log, session 17). An
     /// f32-class cap evaluates it in f64, from its own (f32) values: F then
     /// carries the rounding of the cap's sines alone, not the sum's.
-    pub(super) fn tangent_lune_area(&self) -> Option<(T, LuneForm<T>)> {
+    pub(super) fn tangent_lune_area(&self, tangency: &Tangency<T>) -> Option<(T, LuneForm<T>)> {
         if !(F64_IN_HARDWARE && is_at_most_f64::<T>()) {
             return None;
         }
         let limit = if is_f32_class::<T>() { 4.0 } else { 64.0 };
-        let (pu, sp) = (self.phi_u, self.sin_phi_u);
+        let (pu, sp) = (tangency.phi_u, tangency.sin_phi_u);
         let inputs = self.tangent_inputs();
         let constants = tangent_constants(inputs);
         let (area, terms) = if is_f32_class::<T>() {
@@ -160,7 +161,7 @@ impl<T: Scalar> Cap<T> {
         rho: T,
         rest: impl Fn(T) -> T,
     ) -> (T, T, T) {
-        let LuneForm::Tangent { w0, k } = self.lune_form else {
+        let &LuneForm::Tangent { w0, k } = self.lune_form() else {
             return (T::ZERO, T::ZERO, T::ZERO);
         };
         let Trig { sin_a, cos_a, .. } = self.trig;
@@ -184,8 +185,8 @@ impl<T: Scalar> Cap<T> {
     /// reads (§12); the series and the rule need φ alone.
     #[inline]
     pub(crate) fn lune_area_below_sc(&self, phi: T, sp: T) -> T {
-        match self.lune_form {
-            LuneForm::Tangent { w0, k } if F64_IN_HARDWARE => {
+        match self.lune_form() {
+            &LuneForm::Tangent { w0, k } if F64_IN_HARDWARE => {
                 tangent_area(
                     [self.trig.sin_a, w0, k],
                     phi,
@@ -211,7 +212,7 @@ impl<T: Scalar> Cap<T> {
     /// it (for Halley's step, §6).
     #[inline]
     pub(crate) fn lune_area_density_curvature(&self, phi: T) -> (T, T, Option<T>) {
-        if let LuneForm::Series(LuneSeries { series, scale }) = self.lune_form {
+        if let &LuneForm::Series(LuneSeries { series, scale }) = self.lune_form() {
             let (prim, val, slope) = series.eval_curved(phi * scale - T::ONE);
             return (
                 (prim / scale).max(T::ZERO),
@@ -221,7 +222,7 @@ impl<T: Scalar> Cap<T> {
         }
         // (Only where f64 is hardware: elsewhere the form is never chosen,
         // and the guard keeps its code out.)
-        if F64_IN_HARDWARE && matches!(self.lune_form, LuneForm::Tangent { .. }) {
+        if F64_IN_HARDWARE && matches!(self.lune_form(), LuneForm::Tangent { .. }) {
             // φ ∈ [0, φ_u] ⊂ [0, π/2].
             let (sp, cp) = sin_cos_quadrant_f32(phi);
             let (a, d, c) = self.lune_tangent_area(phi, sp, cp);
@@ -249,13 +250,14 @@ impl<T: Scalar> Cap<T> {
         let z = if drop * T::TWO <= sin_sum {
             sin_sum - drop
         } else {
-            -scb * cos_gap(self.sin_phi_u, self.cos_phi_u, sp, cp)
+            let (s0, c0) = self.sin_cos_phi_u();
+            -scb * cos_gap(s0, c0, sp, cp)
         };
         z.max(T::ZERO)
     }
 
-    /// [`Cap::parallel_density_at`] at a node of the set-up's rule with
-    /// one division in place of two: the boundary height is kept as a
+    /// [`Cap::parallel_density_at`] at a node of the set-up's rule, given
+    /// (`s0`, `c0`) = (sin φ_u, cos φ_u), with one division in place of two: the boundary height is kept as a
     /// quotient z_ell = n/m ([`Cap::lune_boundary_height`]'s two forms, with
     /// the base form's drop over 1 + cos φ and the tip form's `cos_gap` over
     /// cos φ_u + cos φ), so w = n²/(m² (ρ + x_ell)). At every node
@@ -263,7 +265,7 @@ impl<T: Scalar> Cap<T> {
     /// lune): no guard is needed. The node loop runs on the divider, so its
     /// divisions set its time (§12).
     #[inline(always)]
-    fn parallel_density_at_node(&self, sp: T, cp: T, rho: T) -> T {
+    fn parallel_density_at_node(&self, s0: T, c0: T, sp: T, cp: T, rho: T) -> T {
         let Trig {
             sin_a,
             sin_b,
@@ -275,7 +277,6 @@ impl<T: Scalar> Cap<T> {
         let x_ell = self.ellipse.centre_x - sin_a * sin_b * cp;
         let one_plus_cp = T::ONE + cp;
         let drop_num = scb * sp * sp;
-        let (s0, c0) = (self.sin_phi_u, self.cos_phi_u);
         let (n, m) = if drop_num * T::TWO <= sin_sum * one_plus_cp {
             (sin_sum * one_plus_cp - drop_num, one_plus_cp)
         } else {
@@ -383,10 +384,10 @@ mod tests {
             for ratio in [0.3, 1e-2, 1e-4, 1e-6] {
                 let b = -a * (1.0 - ratio);
                 let c64 = Cap::<f64>::from_angles(a, b).unwrap();
-                if c64.lune_method != LuneMethod::Tangent {
+                if c64.lune_method() != LuneMethod::Tangent {
                     continue;
                 }
-                let pu = c64.phi_u;
+                let pu = c64.phi_u();
                 let truth = |phi: f64| {
                     (0..64)
                         .map(|i| {
@@ -411,12 +412,12 @@ mod tests {
                         "f64 α={a} β={b} φ={phi}: {got} {want}"
                     );
                     checked[0] += 1;
-                    if c32.lune_method == LuneMethod::Tangent {
+                    if c32.lune_method() == LuneMethod::Tangent {
                         // The f32 cap's own angles: its truth is the f64 cap
                         // of the same (rounded) angles.
                         let t64 =
                             Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap();
-                        let phi32 = (c32.phi_u as f64 * k as f64 / 8.0) as f32;
+                        let phi32 = (c32.phi_u() as f64 * k as f64 / 8.0) as f32;
                         let want32 = t64.lune_area_below(phi32 as f64);
                         let got32 = c32.lune_area_below(phi32) as f64;
                         let f32_total = t64.projected_solid_angle();
@@ -453,14 +454,14 @@ mod tests {
             (1.49, 1e-6),
         ] {
             let cap = Cap::<f64>::from_angles(a, -a * (1.0 - ratio)).unwrap();
-            let kind = if cap.lune_method == LuneMethod::Tangent {
+            let kind = if cap.lune_method() == LuneMethod::Tangent {
                 0
-            } else if matches!(cap.lune_form, super::LuneForm::Series(_)) {
+            } else if matches!(cap.lune_form(), super::LuneForm::Series(_)) {
                 1
             } else {
                 continue;
             };
-            let pu = cap.phi_u;
+            let pu = cap.phi_u();
             for k in 1..10 {
                 let phi = pu * k as f64 / 10.0;
                 let h = pu * 1e-4;
