@@ -433,6 +433,63 @@ mod tests {
         assert!(checked[0] >= 120 && checked[1] >= 60, "checked {checked:?}");
     }
 
+    /// The Legendre series' partial areas (§9) against the integral of the
+    /// chord length, w(y(φ)) sin α cos φ by composite 12-point
+    /// Gauss–Legendre on 64 panels of the two-division density
+    /// (`parallel_density`, not the node values the series was fitted to),
+    /// on the thin lunes whose series is kept (on hosts, where the tangent
+    /// form's condition number is too large: α near π/2). The f32 caps
+    /// against the f64 cap of their own rounded angles. In f64 within
+    /// 4e-14 of F (the series' kept tail, 200ε; it reads 4.9e-16); in f32
+    /// within 2.5e-7 of F (it reads 1.8e-7; with the node values' tip form
+    /// at every node, 3.6e-7).
+    #[test]
+    fn lune_series_is_the_integrated_chord() {
+        use crate::special::integrate_12;
+        let mut checked = [0; 2];
+        let mut worst = [0.0f64; 2];
+        for a in [0.9f64, 1.0, 1.2, 1.4, 1.45, 1.48, 1.5, 1.53, 1.55, 1.56] {
+            for ratio in [0.3, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6] {
+                let b = -a * (1.0 - ratio);
+                let c64 = Cap::<f64>::from_angles(a, b).unwrap();
+                let c32 = Cap::<f32>::from_angles(a as f32, b as f32).unwrap();
+                let t64 = Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap();
+                let truth = |cap: &Cap<f64>, phi: f64| {
+                    (0..64)
+                        .map(|i| {
+                            let (lo, hi) = (phi * i as f64 / 64.0, phi * (i + 1) as f64 / 64.0);
+                            integrate_12(lo, hi, |p| cap.parallel_density(p))
+                        })
+                        .sum::<f64>()
+                };
+                if matches!(c64.lune_form(), super::LuneForm::Series(_)) {
+                    let (pu, f) = (c64.phi_u(), c64.projected_solid_angle());
+                    for k in 1..=8 {
+                        let phi = pu * k as f64 / 8.0;
+                        let e = (c64.lune_area_below(phi) - truth(&c64, phi)).abs() / f;
+                        worst[0] = worst[0].max(e);
+                        checked[0] += 1;
+                    }
+                }
+                if matches!(c32.lune_form(), super::LuneForm::Series(_)) {
+                    let f = t64.projected_solid_angle();
+                    for k in 1..=8 {
+                        let phi = (c32.phi_u() as f64 * k as f64 / 8.0) as f32;
+                        let e =
+                            (c32.lune_area_below(phi) as f64 - truth(&t64, phi as f64)).abs() / f;
+                        worst[1] = worst[1].max(e);
+                        checked[1] += 1;
+                    }
+                }
+            }
+        }
+        assert!(
+            checked[0] >= 100 && checked[1] >= 400,
+            "checked {checked:?}"
+        );
+        assert!(worst[0] <= 4e-14 && worst[1] <= 2.5e-7, "worst {worst:?}");
+    }
+
     /// The series' three outputs agree with one another (§9): the area's
     /// derivative is the density and the curvature the density's
     /// derivative, by central differences of the other output, on thin
