@@ -366,7 +366,21 @@ fn tangent_gap_rest_of_height<W: Scalar>(y: W) -> W {
 
 #[cfg(test)]
 mod tests {
+    use crate::special::integrate_12;
     use crate::{Cap, LuneMethod};
+
+    /// A lune's partial area below φ as the integral of its chord length,
+    /// w(y(φ)) sin α cos φ by composite 12-point Gauss–Legendre on 64
+    /// panels of the two-division density (`parallel_density`): the tests'
+    /// truth for the forms that never integrate it.
+    fn integrated_chord(cap: &Cap<f64>, phi: f64) -> f64 {
+        (0..64)
+            .map(|i| {
+                let (lo, hi) = (phi * i as f64 / 64.0, phi * (i + 1) as f64 / 64.0);
+                integrate_12(lo, hi, |p| cap.parallel_density(p))
+            })
+            .sum::<f64>()
+    }
 
     /// The tangent form's partial areas (§12) against the integral of the
     /// chord length it never forms, w(y(φ)) sin α cos φ by composite
@@ -378,7 +392,6 @@ mod tests {
     /// lunes from α = 1e-3 to 1.4 and thinness 0.3 down to 1e-6.
     #[test]
     fn tangent_form_is_the_integrated_chord() {
-        use crate::special::integrate_12;
         let mut checked = [0; 2];
         for a in [1e-3f64, 0.02, 0.3, 0.8, 1.2, 1.4] {
             for ratio in [0.3, 1e-2, 1e-4, 1e-6] {
@@ -388,14 +401,7 @@ mod tests {
                     continue;
                 }
                 let pu = c64.phi_u();
-                let truth = |phi: f64| {
-                    (0..64)
-                        .map(|i| {
-                            let (lo, hi) = (phi * i as f64 / 64.0, phi * (i + 1) as f64 / 64.0);
-                            integrate_12(lo, hi, |p| c64.parallel_density(p))
-                        })
-                        .sum::<f64>()
-                };
+                let truth = |phi: f64| integrated_chord(&c64, phi);
                 let f = c64.projected_solid_angle();
                 assert!(
                     (truth(pu) * 2.0 - f).abs() <= 4e-14 * f,
@@ -445,7 +451,6 @@ mod tests {
     /// at every node, 3.6e-7).
     #[test]
     fn lune_series_is_the_integrated_chord() {
-        use crate::special::integrate_12;
         let mut checked = [0; 2];
         let mut worst = [0.0f64; 2];
         for a in [0.9f64, 1.0, 1.2, 1.4, 1.45, 1.48, 1.5, 1.53, 1.55, 1.56] {
@@ -454,14 +459,7 @@ mod tests {
                 let c64 = Cap::<f64>::from_angles(a, b).unwrap();
                 let c32 = Cap::<f32>::from_angles(a as f32, b as f32).unwrap();
                 let t64 = Cap::<f64>::from_angles(a as f32 as f64, b as f32 as f64).unwrap();
-                let truth = |cap: &Cap<f64>, phi: f64| {
-                    (0..64)
-                        .map(|i| {
-                            let (lo, hi) = (phi * i as f64 / 64.0, phi * (i + 1) as f64 / 64.0);
-                            integrate_12(lo, hi, |p| cap.parallel_density(p))
-                        })
-                        .sum::<f64>()
-                };
+                let truth = integrated_chord;
                 if matches!(c64.lune_form(), super::LuneForm::Series(_)) {
                     let (pu, f) = (c64.phi_u(), c64.projected_solid_angle());
                     for k in 1..=8 {
