@@ -806,18 +806,28 @@ impl<T: Scalar> RadialMap<T> {
             }
         }
         if SQRT_IN_OWN_PASS {
-            // `circle_angle_search`'s guesses over every slot, in passes
-            // that vectorise (§18): the radicands, their square roots
-            // alone, then the cube roots, Cardano's roots and Newton steps.
+            // `circle_angle_search`'s guesses in passes that vectorise
+            // (§18): the radicands, their square roots alone, then the cube
+            // roots, Cardano's roots and Newton steps. Four slots at a time
+            // (an f32 vector), only as many fours as the lune part's lanes
+            // fill: the slots past them hold no search.
             let cubic = self.circle_angle_cubic();
-            let m = targets.map(|target| T::TWO * target.max(T::ZERO));
-            let mut roots = m.map(|m| cubic.radicand(m));
-            for root in roots.iter_mut() {
-                *root = root.sqrt_pos();
-            }
             let mut guesses = [T::ZERO; BATCH];
-            for ((guess, &m), &root) in guesses.iter_mut().zip(&m).zip(&roots) {
-                *guess = cubic.guess(m, root).clamp_to(T::ZERO, plan.psi_max);
+            let fours = n_circle.div_ceil(4);
+            for (targets, guesses) in targets
+                .chunks_exact(4)
+                .zip(guesses.chunks_exact_mut(4))
+                .take(fours)
+            {
+                let m = [0, 1, 2, 3]
+                    .map(|i| T::TWO * targets.get(i).copied().unwrap_or(T::ZERO).max(T::ZERO));
+                let mut roots = m.map(|m| cubic.radicand(m));
+                for root in roots.iter_mut() {
+                    *root = root.sqrt_pos();
+                }
+                for ((guess, &m), &root) in guesses.iter_mut().zip(&m).zip(&roots) {
+                    *guess = cubic.guess(m, root).clamp_to(T::ZERO, plan.psi_max);
+                }
             }
             for ((lane, &target), &guess) in lanes.iter_mut().zip(&targets).zip(&guesses) {
                 lane.state = self.circle_angle_search_from(plan, target, guess);
