@@ -1313,6 +1313,52 @@ mod tests {
         }
     }
 
+    /// An ellipse + lune's two parts split half its area: the lune part's
+    /// sector K (Kepler's area at the tangency point, from the point's
+    /// sine and cosine) and the ellipse part's sector ½ a_x a_y (π − φ_u)
+    /// (the ellipse-polar angle of the tangency point is φ_u, §3) sum to
+    /// F/2, F from the cap's own closed form (another formula). In f64
+    /// within 1e-14 F (measured 2.2e-16); in f32 against the same sum
+    /// in f64 from the same angles, within 4e-7 F (measured 1.2e-7; 56
+    /// caps).
+    #[test]
+    fn ellipse_lune_parts_split_half_the_area() {
+        fn parts<T: Scalar>(a: f64, b: f64) -> Option<(f64, f64, f64)> {
+            let m = RadialMap::new(Cap::from_angles(T::from_f64(a), T::from_f64(b)).ok()?);
+            let Plan::EllipseAndLune(plan) = m.plan else {
+                return None;
+            };
+            let e = m.cap.ellipse();
+            let ellipse_part = (e.semi_x * e.semi_y).to_f64()
+                * (core::f64::consts::PI - m.cap.phi_u().to_f64())
+                / 2.0;
+            let f = m.cap.projected_solid_angle().to_f64();
+            Some((plan.k.to_f64(), ellipse_part, f))
+        }
+        let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
+        let mut cases = 0;
+        for a in [1e-4, 0.01, 0.1, 0.3, 0.5, 0.9, 1.2, 1.5] {
+            for q in [1e-3, 0.1, 0.3, 0.5, 0.7, 0.9, 0.999] {
+                let b = a * q;
+                // The f32 run's truth: the f64 sum from the f32 angles.
+                let (a32, b32) = (a as f32 as f64, b as f32 as f64);
+                let (Some((k, ell, f)), Some((k32, _, _)), Some((_, ell_t, f_t))) = (
+                    parts::<f64>(a, b),
+                    parts::<f32>(a, b),
+                    parts::<f64>(a32, b32),
+                ) else {
+                    continue;
+                };
+                worst64 = worst64.max((k + ell - f / 2.0).abs() / f);
+                worst32 = worst32.max((k32 - (f_t / 2.0 - ell_t)).abs() / f_t);
+                cases += 1;
+            }
+        }
+        assert!(cases >= 50, "{cases} caps");
+        assert!(worst64 <= 1e-14, "f64: {worst64}");
+        assert!(worst32 <= 4e-7, "f32: {worst32}");
+    }
+
     /// The Kepler first guess against bisection of ψ − e sin ψ = m, over
     /// eccentricities from 0 to 1 − 10⁻⁹ and ψ ∈ (0, π/2].
     #[test]
