@@ -819,8 +819,10 @@ impl<T: Scalar> RadialMap<T> {
                 .zip(guesses.chunks_exact_mut(4))
                 .take(fours)
             {
-                let m = [0, 1, 2, 3]
-                    .map(|i| T::TWO * targets.get(i).copied().unwrap_or(T::ZERO).max(T::ZERO));
+                let Ok(targets) = <&[T; 4]>::try_from(targets) else {
+                    continue;
+                };
+                let m = targets.map(|target| T::TWO * target.max(T::ZERO));
                 let mut roots = m.map(|m| cubic.radicand(m));
                 for root in roots.iter_mut() {
                     *root = root.sqrt_pos();
