@@ -544,7 +544,10 @@ pub(crate) fn rotate_small<T: Scalar>((x0, s0, c0): (T, T, T), x: T) -> Option<(
     let d = x - x0;
     if is_f32_class::<T>() {
         let ad = d.abs();
-        if ad <= T::from_f64(0.015625 /* 1/64 */) && T::from_f64(4.0) * ad <= s0.min(c0) {
+        // Each bound tested on its own, not against `s0.min(c0)`, whose
+        // NaN guard is a chain of selects; a NaN fails either way.
+        let four_ad = T::from_f64(4.0) * ad;
+        if (ad <= T::from_f64(0.015625 /* 1/64 */)) & (four_ad <= s0) & (four_ad <= c0) {
             let d2 = d * d;
             let h = T::HALF * d2;
             let sd = d * (T::ONE - d2 * T::from_f64(1.0 / 6.0));

@@ -819,6 +819,8 @@ impl<T: Scalar> RadialMap<T> {
                 .zip(guesses.chunks_exact_mut(4))
                 .take(fours)
             {
+                // Always four (`as_chunks` would say so, but needs Rust
+                // 1.88, past the crate's rust-version).
                 let Ok(targets) = <&[T; 4]>::try_from(targets) else {
                     continue;
                 };
