@@ -210,14 +210,18 @@ const SIN_HIGH: [f64; 7] = [
 /// x^(1/3) for a positive normal f64 x (here 6d, d ∈ [1e-45, 0.4π]: an
 /// f32 remainder, so an f64 normal number).
 ///
-/// *Method.* y ≈ x^(−1/3) from a third of x's bit pattern subtracted from
-/// a constant (0x553E_F0FF_289D_D796; within 3.5 % of the root over every
-/// binade), then four division-free Newton steps y ← y (4 − x y³)/3 (each
-/// squares the relative error, times two: 3.5 % → 2.4e-3 → 1.1e-5 →
-/// 2.6e-10 → rounding) and x^(1/3) = x y², without a division. libm's
-/// `cbrt` is correctly rounded, far beyond what the fits' 8.7e-9 need.
+/// *Method.* y ≈ x^(−1/3) from a third of a bit pattern subtracted from a
+/// constant: that of x · 2⁹⁶ in f32 (normal for every x of the domain;
+/// 0x54A2_329D, within 3.5 % of the root over every binade, tuned), so that
+/// a batch's lanes take it as 32-bit integers, which the vector unit
+/// divides (a 64-bit pattern's division is one lane at a time). Then
+/// division-free Newton steps y ← y (4 − x y³)/3, each squaring the
+/// relative error, times two: two in f32 (3.5 % → 2.4e-3 → 1.1e-5), y
+/// scaled back by 2³², two in f64 (→ 2.6e-10 → rounding); and
+/// x^(1/3) = x y², without a division. libm's `cbrt` is correctly
+/// rounded, far beyond what the fits' 8.7e-9 need.
 ///
-/// *Error bound.* 4 ulp (8.9e-16 relative, measured on 80 000 points of
+/// *Error bound.* 4 ulp (7.8e-16 relative, measured on 800 000 points of
 /// the domain against libm's `cbrt`; tested to 2e-15).
 ///
 /// *Special cases.* None on the domain. Zero, negative, subnormal or
@@ -225,8 +229,30 @@ const SIN_HIGH: [f64; 7] = [
 /// passes them (d > 0 and finite is checked before).
 #[inline(always)]
 fn cube_root_of_positive(x: f64) -> f64 {
-    let mut y = f64::from_bits(0x553E_F0FF_289D_D796 - x.to_bits() / 3);
-    for _ in 0..4 {
+    cube_root_from_f32_part(x, inverse_cube_root_f32_part(x))
+}
+
+/// [`cube_root_of_positive`]'s f32 half: (x · 2⁹⁶)^(−1/3) to 1.1e-5, from
+/// the seed and two f32 steps. A pass of its own in a batch, so that its
+/// lanes fill f32 vectors (beside f64 work they would fill half).
+#[inline(always)]
+fn inverse_cube_root_f32_part(x: f64) -> f32 {
+    const TWO_TO_96: f64 = 7.922816251426434e28; /* 2⁹⁶ */
+    let xs = (x * TWO_TO_96) as f32;
+    let mut ys = f32::from_bits(0x54A2_329D - xs.to_bits() / 3);
+    for _ in 0..2 {
+        ys = ys * (4.0 - xs * (ys * ys * ys)) * (1.0 / 3.0);
+    }
+    ys
+}
+
+/// [`cube_root_of_positive`]'s f64 half: y = `ys` · 2³², two f64 steps,
+/// then x y².
+#[inline(always)]
+fn cube_root_from_f32_part(x: f64, ys: f32) -> f64 {
+    const TWO_TO_32: f64 = 4294967296.0; /* 2³² */
+    let mut y = f64::from(ys) * TWO_TO_32;
+    for _ in 0..2 {
         y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
     }
     x * y * y
@@ -283,10 +309,12 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 /// bit for bit: a full cap's chord point needs no φ.
 ///
 /// With the f32 fits, each lane evaluates both of `direct_in_f64`'s
-/// branches and keeps the one its c selects (the cube roots in a pass of
-/// their own), so that the fits' pass has no jump and vectorises: a full
-/// cap's samples fall on either side of c = 0.6π at random, where a jump
-/// would be mispredicted. Elsewhere lane by lane. Special cases as
+/// branches and keeps the one its c selects, so that the fits' pass has no
+/// jump and vectorises: a full cap's samples fall on either side of
+/// c = 0.6π at random, where a jump would be mispredicted. Each pass keeps
+/// to one width where it can, so that its lanes fill their vectors: the
+/// cube roots' f32 half, their f64 half, the fits (rounded to T as they
+/// are kept), then T's clamps. Elsewhere lane by lane. Special cases as
 /// [`x_plus_sin_root`]'s.
 #[inline(always)]
 pub(crate) fn x_plus_sin_root_sin_cos_lanes<T: Scalar, const N: usize>(
@@ -303,12 +331,18 @@ pub(crate) fn x_plus_sin_root_sin_cos_lanes<T: Scalar, const N: usize>(
     }
     // The high branch's q = (6d)^(1/3), in every lane: meaningless where
     // d ≤ 0 or the low branch is taken, and then not kept.
-    let mut q = [0.0f64; N];
-    for (q, &d) in q.iter_mut().zip(d) {
-        *q = cube_root_of_positive(6.0 * d.to_f64());
+    let mut ys = [0.0f32; N];
+    for (ys, &d) in ys.iter_mut().zip(d) {
+        *ys = inverse_cube_root_f32_part(6.0 * d.to_f64());
     }
-    // Both branches' fits, one kept by a select rather than a jump.
-    let mut fits = [(0.0f64, 0.0f64); N];
+    let mut q = [0.0f64; N];
+    for ((q, &d), &ys) in q.iter_mut().zip(d).zip(&ys) {
+        *q = cube_root_from_f32_part(6.0 * d.to_f64(), ys);
+    }
+    // Both branches' fits, one kept by a select rather than a jump, and
+    // rounded to T here (so that the next pass is T's alone and fills its
+    // vectors).
+    let mut fits = [(T::ZERO, T::ZERO); N];
     for ((f, &c), &q) in fits.iter_mut().zip(c).zip(&q) {
         let c = c.to_f64();
         let (u, w) = (c * c, q * q);
@@ -318,14 +352,14 @@ pub(crate) fn x_plus_sin_root_sin_cos_lanes<T: Scalar, const N: usize>(
         let cos_low = horner(&COS_LOW, u);
         let cos_high = q * horner(&COS_HIGH, w);
         *f = (
-            if low { sin_low } else { sin_high },
-            if low { cos_low } else { cos_high },
+            T::from_f64(if low { sin_low } else { sin_high }),
+            T::from_f64(if low { cos_low } else { cos_high }),
         );
     }
     // `x_plus_sin_root`'s rounding, clamps and special cases.
     for (((o, &c), &d), &(sp, cp)) in out.iter_mut().zip(c).zip(d).zip(&fits) {
         let (zero, right) = (!(c > T::ZERO), !(d > T::ZERO));
-        let (sp, cp) = (T::from_f64(sp).clamp01(), T::from_f64(cp).clamp01());
+        let (sp, cp) = (sp.clamp01(), cp.clamp01());
         *o = (
             if zero {
                 T::ZERO
