@@ -242,12 +242,11 @@ fn e(v: &Value) -> String {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
 /// The target this build's timings are for: the architecture and the
 /// vector features the compiler was allowed (the default x86-64 target has
 /// SSE2 alone; `RUSTFLAGS="-C target-cpu=…"` adds more, and moves the
 /// figures: the README's speed section).
-pub fn build_target() -> String {
+fn build_target() -> String {
     let features: Vec<&str> = [
         ("sse2", cfg!(target_feature = "sse2")),
         ("sse4.1", cfg!(target_feature = "sse4.1")),
@@ -263,6 +262,7 @@ pub fn build_target() -> String {
     format!("{} ({})", std::env::consts::ARCH, features.join(", "))
 }
 
+#[allow(clippy::too_many_arguments)]
 fn html_page(
     h: &mut String,
     records: &[Record],
