@@ -603,6 +603,26 @@ fn print_json(v: Vec<Value>) -> Result<(), String> {
     Ok(())
 }
 
+/// The target this build's timings are for: the architecture and the
+/// vector features the compiler was allowed (the default x86-64 target has
+/// SSE2 alone; `RUSTFLAGS="-C target-cpu=…"` adds more, and moves the
+/// figures: the README's speed section).
+pub fn build_target() -> String {
+    let features: Vec<&str> = [
+        ("sse2", cfg!(target_feature = "sse2")),
+        ("sse4.1", cfg!(target_feature = "sse4.1")),
+        ("avx", cfg!(target_feature = "avx")),
+        ("avx2", cfg!(target_feature = "avx2")),
+        ("fma", cfg!(target_feature = "fma")),
+        ("avx512f", cfg!(target_feature = "avx512f")),
+        ("neon", cfg!(target_feature = "neon")),
+    ]
+    .into_iter()
+    .filter_map(|(name, on)| on.then_some(name))
+    .collect();
+    format!("{} ({})", std::env::consts::ARCH, features.join(", "))
+}
+
 pub fn run(args: &[String]) -> Result<(), String> {
     let quick = args.iter().any(|a| a == "--quick");
     let json_out = args.iter().any(|a| a == "--json");
@@ -640,6 +660,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 t.ratio_one_sample
             );
         }
+        println!("built for {}", build_target());
         return Ok(());
     }
     let recs = measure(quick, || {});
@@ -663,6 +684,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             r.ratio_one_sample
         );
     }
+    println!("built for {}", build_target());
     Ok(())
 }
 

@@ -120,7 +120,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "run".into(),
         json!({"quick": quick, "seconds": started.elapsed().as_secs_f64(),
                "threads": std::thread::available_parallelism().map_or(1, |n| n.get()),
-               "target": build_target()}),
+               "target": crate::bench::build_target()}),
     );
     let results = Value::Object(results);
     write(
@@ -242,26 +242,6 @@ fn e(v: &Value) -> String {
     }
 }
 
-/// The target this build's timings are for: the architecture and the
-/// vector features the compiler was allowed (the default x86-64 target has
-/// SSE2 alone; `RUSTFLAGS="-C target-cpu=…"` adds more, and moves the
-/// figures: the README's speed section).
-fn build_target() -> String {
-    let features: Vec<&str> = [
-        ("sse2", cfg!(target_feature = "sse2")),
-        ("sse4.1", cfg!(target_feature = "sse4.1")),
-        ("avx", cfg!(target_feature = "avx")),
-        ("avx2", cfg!(target_feature = "avx2")),
-        ("fma", cfg!(target_feature = "fma")),
-        ("avx512f", cfg!(target_feature = "avx512f")),
-        ("neon", cfg!(target_feature = "neon")),
-    ]
-    .into_iter()
-    .filter_map(|(name, on)| on.then_some(name))
-    .collect();
-    format!("{} ({})", std::env::consts::ARCH, features.join(", "))
-}
-
 #[allow(clippy::too_many_arguments)]
 fn html_page(
     h: &mut String,
@@ -297,7 +277,7 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     h.push_str("</ul><p class=note>Each figure is from this run: the renders of section 4 (shadow rays modelled at 300 ns), the speed and accuracy of sections 1 and 2.</p>");
 
     // Speed.
-    let target = build_target();
+    let target = crate::bench::build_target();
     let _ = write!(h, "<h2>1. Speed against accuracy</h2><p class=note>ns per sample with the per-cap set-up amortised over 16 samples per cap; set-up alone; ratio to cone sampling in the same run; and a cap with one sample (set-up and one sample, as a path tracer draws them), timed as such, and the radial map with each of its set-ups (<code>RadialMap::new</code>, <code>RadialMap::for_single_sample</code> for one or a few samples of a cap, and <code>RadialMap::for_many_samples</code>, whose fitted lune inverse pays from about two dozen samples of a cap: at 16 it costs more than <code>new</code>), and <code>new</code>'s samples drawn by <code>Sampler::sample_batch</code>, a cap's 16 at once (bit for bit <code>sample</code>'s; a fully visible cap's batch runs as vector arithmetic, an ellipse + lune's runs its searches side by side); and <code>AutoMap</code>, the exact map chosen per cap for speed (§19 of docs/math.md: the radial map, the parallel map on lunes), by <code>sample</code> and by <code>sample_batch</code>, set up by <code>AutoMap::new</code> from a <code>Cap</code> or by <code>AutoMap::from_angles_or_hidden</code> from the angles (the same map, built where it is returned); and each map from the angles (<code>from_angles_or_hidden</code>) by <code>sample</code> and by <code>sample_batch</code> (the parallel map's batch takes a fully visible cap's roots in vector passes and runs an ellipse + lune's and a lune's searches side by side). Mixed caps: α ∈ [0.01, 0.5], β ∈ [−α, π/2]; partial: β ∈ (−α, α). Built for {target}.</p><table><tr><th>sampler</th><th>precision</th><th>caps</th><th>ns/sample</th><th>ns set-up</th><th>× cone</th><th>ns, one sample per cap</th><th>× cone</th></tr>");
     for r in records {
         let _ = write!(
