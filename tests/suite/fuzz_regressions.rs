@@ -245,3 +245,63 @@ fn inconsistent_sines_give_a_bounded_area() {
         }
     }
 }
+
+/// A map equals its copy: a state with a NaN in it does not.
+fn equals_itself<M: PartialEq + Copy + core::fmt::Debug>(map: M, what: &str) {
+    let copy = map;
+    assert!(map == copy, "{what}: {map:?}");
+}
+
+/// Every map of the cap, as each constructor builds it, equals itself, and
+/// `AutoMap::from_angles_or_hidden` equals `AutoMap::new` of the cap.
+fn maps_equal_themselves<T: Scalar>(alpha: T, beta: T) {
+    let Ok(cap) = Cap::from_angles(alpha, beta) else {
+        return;
+    };
+    let at = format!("α={alpha:?} β={beta:?}");
+    let auto = projcap::AutoMap::new(cap);
+    equals_itself(auto, &format!("AutoMap, {at}"));
+    assert_eq!(
+        projcap::AutoMap::from_angles_or_hidden(alpha, beta),
+        auto,
+        "AutoMap from the angles, {at}"
+    );
+    equals_itself(ParallelMap::new(cap), &format!("ParallelMap, {at}"));
+    equals_itself(RadialMap::new(cap), &format!("RadialMap::new, {at}"));
+    equals_itself(
+        RadialMap::for_single_sample(cap),
+        &format!("RadialMap::for_single_sample, {at}"),
+    );
+    equals_itself(
+        RadialMap::for_many_samples(cap),
+        &format!("RadialMap::for_many_samples, {at}"),
+    );
+}
+
+#[test]
+fn tiny_lunes_keep_no_nan_in_their_plans() {
+    // fuzz cap_from_angles: an f64 lune of α = 2.07e-81 (F = 3.7e-245) had
+    // `RadialMap::new`'s θ-chart model [NaN, NaN, NaN, 0] (its quarter's
+    // area subnormal), so that the map was not equal to itself and
+    // `from_angles_or_hidden` not equal to `new` of its cap.
+    let (a0, b0) = (2.0743324776533e-81f64, -1.8150409179466375e-81);
+    maps_equal_themselves(a0, b0);
+    // Its neighbourhood, where about a sixth of the caps had such a model
+    // (0 < A(quarter) < 1/f64::MAX, about α⁴).
+    for i in -20..=20 {
+        for j in -20..=20 {
+            maps_equal_themselves(a0 * (1.0 + i as f64 * 1e-3), b0 * (1.0 + j as f64 * 1e-3));
+        }
+    }
+    // Every partially visible case down to the smallest caps with a normal
+    // area, in both precisions.
+    for k in 0..=200 {
+        let t = k as f64 / 200.0;
+        for frac in [-0.999, -0.9, -0.5, -0.1, -1e-3, 1e-3, 0.1, 0.5, 0.9, 0.999] {
+            let a64 = 10f64.powf(-300.0 * (1.0 - t) - 1.0 * t);
+            maps_equal_themselves(a64, a64 * frac);
+            let a32 = 10f64.powf(-37.0 * (1.0 - t) - 1.0 * t) as f32;
+            maps_equal_themselves(a32, a32 * frac as f32);
+        }
+    }
+}
