@@ -133,14 +133,29 @@ pub(crate) fn lune_end_refine<T: Scalar>(g: T, mut v: T, [p1, p2, p3, p4, p5]: [
 /// its start (symmetric region, §6) with normalised slopes k₀ at
 /// v = 0 and k₁ at v = 1 (slope · extent / total): [k₀, c₃, c₄] of
 /// m(v) = k₀ v + c₃ v³ + c₄ v⁴, c₃ = 4 − 3k₀ − k₁, c₄ = k₁ + 2k₀ − 3 (zero
-/// curvature at 0, m(1) = 1, m'(1) = k₁). Formed once at set-up.
+/// curvature at 0, m(1) = 1, m'(1) = k₁). Formed once at set-up. A
+/// coefficient that is not finite (slopes of an area so small that its
+/// normalisation overflows) gives no model, zeros: the guess is then its
+/// start, and no NaN is kept in a plan (a NaN would make the map unequal
+/// to itself).
 #[inline]
 pub(crate) fn odd_quartic_model<T: Scalar>(k0: T, k1: T) -> [T; 3] {
-    [
+    finite_or_none([
         k0,
         T::from_f64(4.0) - T::from_f64(3.0) * k0 - k1,
         k1 + T::TWO * k0 - T::from_f64(3.0),
-    ]
+    ])
+}
+
+/// `model` where every coefficient is finite, else zeros (no model: the
+/// odd models' guesses return their start).
+#[inline]
+fn finite_or_none<T: Scalar, const N: usize>(model: [T; N]) -> [T; N] {
+    if model.iter().all(|c| c.is_finite()) {
+        model
+    } else {
+        [T::ZERO; N]
+    }
 }
 
 /// The first guess v ∈ [0, 1] with m(v) = g for the model of
@@ -154,7 +169,8 @@ pub(crate) fn odd_quartic_guess<T: Scalar>(g: T, [k0, c3, c4]: [T; 3], start: T)
 /// [`odd_quartic_model`] with the area's third derivative too, m(v) = k₀ v + c₃ v³ + c₄ v⁴ + c₅ v⁵ with
 /// c₃ = g₃/6 (g₃ = m‴(0), the normalised third derivative), m(1) = 1 and
 /// m'(1) = k₁: c₅ = k₁ + 3k₀ + c₃ − 4, c₄ = 1 − k₀ − c₃ − c₅. Non-finite g₃
-/// gives the quartic (c₅ = 0). Formed once at set-up.
+/// gives the quartic (c₅ = 0); another coefficient not finite, no model
+/// (zeros, as [`odd_quartic_model`]). Formed once at set-up.
 #[inline]
 pub(crate) fn odd_quintic_model<T: Scalar>(k0: T, k1: T, g3: T) -> [T; 4] {
     if !g3.is_finite() {
@@ -163,7 +179,7 @@ pub(crate) fn odd_quintic_model<T: Scalar>(k0: T, k1: T, g3: T) -> [T; 4] {
     }
     let c3 = g3 * T::from_f64(1.0 / 6.0);
     let c5 = k1 + T::from_f64(3.0) * k0 + c3 - T::from_f64(4.0);
-    [k0, c3, T::ONE - k0 - c3 - c5, c5]
+    finite_or_none([k0, c3, T::ONE - k0 - c3 - c5, c5])
 }
 
 /// The first guess v ∈ [0, 1] with m(v) = g for the model of
@@ -197,6 +213,24 @@ mod tests {
     extern crate std;
     use super::*;
     use std::vec::Vec;
+
+    /// A slope or third derivative that overflowed gives no model (zeros),
+    /// whose guess is its start; finite data keep their model.
+    #[test]
+    fn models_not_finite_are_no_model() {
+        for (k0, k1) in [(f64::INFINITY, 1.0), (0.0, f64::INFINITY), (f64::NAN, 1.0)] {
+            assert_eq!(odd_quartic_model(k0, k1), [0.0; 3], "k₀ {k0}, k₁ {k1}");
+            assert_eq!(odd_quintic_model(k0, k1, 1.0), [0.0; 4], "k₀ {k0}, k₁ {k1}");
+            assert_eq!(
+                odd_quintic_guess(0.3, odd_quintic_model(k0, k1, 1.0), 0.25),
+                0.25
+            );
+        }
+        // Finite data: m(1) = 1 and m'(1) = k₁ by their own sums.
+        let [k0, c3, c4, c5] = odd_quintic_model(1.5f64, 0.5, 0.6);
+        assert!((k0 + c3 + c4 + c5 - 1.0).abs() < 1e-15);
+        assert!((k0 + 3.0 * c3 + 4.0 * c4 + 5.0 * c5 - 0.5).abs() < 1e-15);
+    }
 
     /// The guesses' cube root: f64 libm's `cbrt`, f32 and `FastF32`
     /// `special::cbrt_guess_f32`, bit for bit.

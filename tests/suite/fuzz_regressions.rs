@@ -286,8 +286,8 @@ fn tiny_lunes_keep_no_nan_in_their_plans() {
     // `from_angles_or_hidden` not equal to `new` of its cap.
     let (a0, b0) = (2.0743324776533e-81f64, -1.8150409179466375e-81);
     maps_equal_themselves(a0, b0);
-    // Its neighbourhood, where about a sixth of the caps had such a model
-    // (0 < A(quarter) < 1/f64::MAX, about α⁴).
+    // Its ±2 % neighbourhood: within ±20 % a sixth of the caps had such a
+    // model (1/A(quarter) overflowing, A about α⁴).
     for i in -20..=20 {
         for j in -20..=20 {
             maps_equal_themselves(a0 * (1.0 + i as f64 * 1e-3), b0 * (1.0 + j as f64 * 1e-3));

@@ -461,18 +461,11 @@ impl<T: Scalar> RadialMap<T> {
         if a > T::ZERO {
             let d3 = third();
             let inv = quarter / a;
-            let model = odd_quintic_model(
+            theta_model = odd_quintic_model(
                 density_at_0 * inv,
                 d_quarter * inv,
                 d3 * inv * quarter * quarter,
             );
-            // No model (k₀ = 0: the guess is its start, §6) where the
-            // quarter's area is so small that 1/A overflows and the model
-            // is not finite: a NaN kept in the plan would make the map
-            // unequal to itself.
-            if model.iter().all(|c| c.is_finite()) {
-                theta_model = model;
-            }
         }
         let span = half_f - a;
         let tip = (span > T::ZERO).then(|| self.set_up_tip_chart(half_f, span, d_quarter));
