@@ -75,7 +75,8 @@ pub use geometry::{Cap, CapError, Ellipse, Frame, LuneMethod, Vec3, Visibility};
 pub use scalar::Scalar;
 pub use solve::RootOptions;
 pub use warp::{
-    AutoMap, ConeSampler, ParallelMap, ParallelPlan, RadialMap, RadialPlan, Sample, Sampler,
+    AutoMap, ConeSampler, CutDiskMap, CutDiskPlan, ParallelMap, ParallelPlan, RadialMap,
+    RadialPlan, Sample, Sampler,
 };
 
 /// The README's code blocks, compiled and run as doc tests.

@@ -6,7 +6,8 @@
 //! (β = ±α, β = 0), of the ends of [0, 1] for s and t, or raw bits.
 
 use projcap::{
-    AutoMap, Cap, CapError, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility,
+    AutoMap, Cap, CapError, ConeSampler, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar, Vec3,
+    Visibility,
 };
 
 /// A reader of fuzz bytes.
@@ -188,36 +189,40 @@ pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
     }
 }
 
+/// The sampler a name stands for, for the cap (`None` for the cut-disk map
+/// of a lune, which has none, §20).
+pub fn named<T: Scalar>(cap: Cap<T>, name: &str) -> Option<Box<dyn Sampler<T>>> {
+    Some(match name {
+        "parallel" => Box::new(ParallelMap::new(cap)),
+        "radial" => Box::new(RadialMap::new(cap)),
+        "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
+        "radial-many" => Box::new(RadialMap::for_many_samples(cap)),
+        "cut-disk" => Box::new(CutDiskMap::new(cap)?),
+        "auto" => Box::new(AutoMap::new(cap)),
+        _ => Box::new(ConeSampler::new(cap)),
+    })
+}
+
 /// The samplers of `which` (0 parallel, 1 radial, 2 cone): each map with
 /// every set-up it offers (the radial map's `new`, `for_single_sample` and
-/// `for_many_samples`), and `AutoMap` where it chooses that map.
+/// `for_many_samples`), with the radial map the cut-disk map where the cap
+/// has one (§20), and `AutoMap` where it chooses one of them.
 pub fn samplers<T: Scalar>(cap: Cap<T>, which: u8) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
-    // `AutoMap` is judged with the map it chooses for this cap (§19): the
-    // parallel map's on a lune, the radial map's elsewhere.
+    // `AutoMap` is judged with the maps it chooses from for this cap
+    // (§19): the parallel map's on a lune, else the radial or cut-disk map.
     let lune = cap.visibility() == Visibility::Lune;
     let kind = which % 3;
-    let mut out = match kind {
-        0 => vec![(
-            "parallel",
-            Box::new(ParallelMap::new(cap)) as Box<dyn Sampler<T>>,
-        )],
-        1 => vec![
-            (
-                "radial",
-                Box::new(RadialMap::new(cap)) as Box<dyn Sampler<T>>,
-            ),
-            ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
-            ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
-        ],
-        _ => vec![(
-            "cone",
-            Box::new(ConeSampler::new(cap)) as Box<dyn Sampler<T>>,
-        )],
+    let names: &[&'static str] = match kind {
+        0 if lune => &["parallel", "auto"],
+        0 => &["parallel"],
+        1 if lune => &["radial", "radial-single", "radial-many"],
+        1 => &["radial", "radial-single", "radial-many", "cut-disk", "auto"],
+        _ => &["cone"],
     };
-    if (kind == 0 && lune) || (kind == 1 && !lune) {
-        out.push(("auto", Box::new(AutoMap::new(cap))));
-    }
-    out
+    names
+        .iter()
+        .filter_map(|&name| named(cap, name).map(|m| (name, m)))
+        .collect()
 }
 
 /// Sample one map at (s, t), with each of its set-ups, and check the whole
@@ -345,7 +350,8 @@ pub fn fuzz_map(data: &[u8], which: u8) {
 
 /// The differential check: a cap and (s, t) sampled in f32 and judged by the
 /// f64 map (the independent higher-precision evaluation of the same
-/// formulas), for `which` = 0 (parallel) or 1 (radial).
+/// formulas), for `which` = 0 (parallel) or 1 (radial, with the cut-disk map
+/// and `AutoMap` where the cap has them): each f32 sampler by its own map in f64.
 ///
 /// The documented f32 bounds (README, docs/accuracy.md): F within 4e-6
 /// relative (the stability grid's worst is 8.5e-7); the f32 sample's (s, t),
@@ -382,13 +388,12 @@ pub fn check_f32_against_f64(alpha: f32, beta: f32, which: u8, u: [f32; 2]) {
         (f32_area / f64_area - 1.0).abs() <= 4e-6,
         "F {f32_area:e} against {f64_area:e} (α={alpha:e} β={beta:e})"
     );
-    let m64: Box<dyn Sampler<f64>> = if which % 2 == 0 {
-        Box::new(ParallelMap::new(c64))
-    } else {
-        Box::new(RadialMap::new(c64))
-    };
-    // Every f32 set-up of the map against the f64 map.
-    for (_, m32) in samplers(c32, which % 2) {
+    // Every f32 set-up of the map against the f64 map of its kind (the
+    // radial map's set-ups against `RadialMap::new`, the others against
+    // themselves in f64).
+    for (name, m32) in samplers(c32, which % 2) {
+        let kind = if name.starts_with("radial") { "radial" } else { name };
+        let m64 = named(c64, kind).expect("the same case in f64");
         check_f32_sampler(alpha, beta, &c64, m32.as_ref(), m64.as_ref(), u);
     }
 }

@@ -192,9 +192,10 @@ pub unsafe extern "ptx-kernel" fn projcap_radial_single_f32(
     unsafe { sample_cap(caps, n_caps, n, dirs, pdfs, RadialMap::for_single_sample) }
 }
 
-/// `AutoMap` in f32 (`FastF32`): the radial map, the parallel map on
-/// lunes, chosen per cap (§19 of docs/math.md); see the module
-/// documentation. A kernel of its own, like the one-sample set-up's.
+/// `AutoMap` in f32 (`FastF32`): the radial map, the cut-disk map on
+/// ellipse + lunes, the parallel map on lunes, chosen per cap (§19 of
+/// docs/math.md); see the module documentation. A kernel of its own, like
+/// the one-sample set-up's.
 #[cfg(feature = "f32")]
 ///
 /// # Safety
@@ -220,6 +221,7 @@ pub unsafe extern "ptx-kernel" fn projcap_auto_f32(
         match cap.map(AutoMap::new) {
             Some(AutoMap::Parallel(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
             Some(AutoMap::Radial(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
+            Some(AutoMap::CutDisk(m)) => write_samples_apart(i, n, dirs, pdfs, Some(&m)),
             Some(other) => write_samples_apart(i, n, dirs, pdfs, Some(&other)),
             None => write_samples::<FastF32, RadialMap<FastF32>>(i, n, dirs, pdfs, None),
         }

@@ -494,6 +494,7 @@ fn plan_of<T: Scalar>(kind: MapKind, set_up: SetUp, cap: Cap<T>) -> (String, usi
             match AutoMap::new(cap) {
                 AutoMap::Radial(m) => format!("Radial {:?}", m.plan()),
                 AutoMap::Parallel(m) => format!("Parallel {:?}", m.plan()),
+                AutoMap::CutDisk(m) => format!("CutDisk {:?}", m.plan()),
                 other => format!("{other:?}"),
             },
             size_of::<AutoMap<T>>(),

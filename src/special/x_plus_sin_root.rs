@@ -50,7 +50,8 @@
 //!
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
-use super::x_plus_sin_inverse::x_plus_sin_inverse_from_remainder;
+use super::x_minus_sin;
+use super::x_plus_sin_inverse::{remainder_root_guess, x_plus_sin_inverse_from_remainder};
 use super::{horner, Table};
 use crate::scalar::is_f32_class;
 use crate::scalar::F64_IN_HARDWARE;
@@ -396,7 +397,10 @@ const F32_FITS_IN_F64: bool = F64_IN_HARDWARE;
 /// (the f64 method of the module documentation), for c ∈ (0, π), d = π − c.
 #[inline]
 fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
-    let phi0 = first_guess(c, d);
+    if !first_guess_is_polynomial(c) {
+        return step_near_right_angle(d);
+    }
+    let phi0 = first_guess_polynomial(c);
     let (sp, cp) = phi0.sin_cos();
     let spcp = sp * cp;
     let f = T::TWO * (phi0 + spcp) - c;
@@ -418,6 +422,42 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
         phi,
         sin: (sp * k - cp * delta).clamp01(),
         cos: (cp * k + sp * delta).clamp01(),
+    }
+}
+
+/// Longest Halley step taken near the right angle, relative to e₀: the
+/// guess's relative error bound (2.4e-7) with a margin.
+const MAX_RELATIVE_E_STEP: f64 = 1.0e-6;
+
+/// [`guess_and_step`] for c > 3π/4, in e = π − 2φ, which solves
+/// e − sin e = d: the residual `x_minus_sin(e₀) − d` keeps d's relative
+/// precision, so e, and cos φ = sin(e/2), keep theirs as φ closes on π/2
+/// (a residual in c would be rounding noise of ε π there). The guess e₀ of
+/// [`remainder_root_guess`], the pair sin(e₀/2), cos(e₀/2), and one Halley
+/// step in the form δ = n / (1 − n cos(e₀/2) / (2 sin(e₀/2))),
+/// n = g / g′, g′ = 1 − cos e₀ = 2 sin²(e₀/2), g″ = sin e₀ (no product of
+/// two small terms to underflow); the pair is rotated by −δ/2.
+#[inline]
+fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
+    let e0 = remainder_root_guess(d);
+    let (sh, ch) = (e0 * T::HALF).sin_cos();
+    let dg = T::TWO * sh * sh;
+    let n = (x_minus_sin(e0) - d) / dg;
+    let mut delta = n / (T::ONE - n * ch / (T::TWO * sh));
+    // Skip a step the guess's error cannot need (NaN included).
+    if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {
+        delta = T::ZERO;
+    }
+    let e = e0 - delta;
+    if !(e > T::ZERO) {
+        return HalfAngleRoot::at_right_angle();
+    }
+    let h = delta * T::HALF;
+    let k = T::ONE - T::HALF * h * h;
+    HalfAngleRoot {
+        phi: (T::FRAC_PI_2 - e * T::HALF).clamp_to(T::ZERO, T::FRAC_PI_2),
+        sin: (ch * k + sh * h).clamp01(),
+        cos: (sh * k - ch * h).clamp01(),
     }
 }
 
@@ -653,6 +693,44 @@ mod tests {
             assert!(r[0] >= prev[0] && r[1] >= prev[1] && r[2] <= prev[2], "{c}");
             prev = r;
         }
+    }
+
+    /// Near φ = π/2 the f64 root keeps cos φ's relative precision: for e
+    /// from 1e-12 to 1.7, d = e − sin e by its Taylor series summed here
+    /// to convergence (every term positive in pairs, no cancellation), and
+    /// cos φ against sin(e/2) from libm, within 8 ulp; and the f32 guess
+    /// and step (the microcontrollers' method) within 8 f32 ulp. A step in
+    /// c (2φ + sin 2φ − c) misses by up to 1e-7 relative at e = 1e-3.
+    #[test]
+    fn near_the_right_angle_cos_keeps_its_relative_precision() {
+        let x_minus_sin = |e: f64| {
+            let (mut term, mut sum, mut k) = (e * e * e / 6.0, 0.0f64, 1.0f64);
+            while term.abs() > 1e-20 * sum.abs().max(f64::MIN_POSITIVE) {
+                sum += term;
+                term *= -e * e / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
+                k += 1.0;
+            }
+            sum
+        };
+        let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
+        for i in 0..=400 {
+            let e = 10f64.powf(-12.0 + 12.23 * i as f64 / 400.0);
+            let d = x_minus_sin(e);
+            if d >= PI / 4.0 {
+                break;
+            }
+            let want = (0.5 * e).sin();
+            let r = x_plus_sin_root(PI - d, d);
+            worst64 = worst64.max(((r.cos - want) / want).abs() / f64::EPSILON);
+            let r32 = super::guess_and_step((PI - d) as f32, d as f32);
+            let want32 = want;
+            if d as f32 > f32::MIN_POSITIVE * 1e6 {
+                let rel = ((r32.cos as f64 - want32) / want32).abs() / f32::EPSILON as f64;
+                worst32 = worst32.max(rel);
+            }
+        }
+        assert!(worst64 <= 8.0, "f64: {worst64} ulp");
+        assert!(worst32 <= 8.0, "f32 guess and step: {worst32} ulp");
     }
 
     #[test]

@@ -1,45 +1,49 @@
 //! The exact map that costs least for a cap's case (§19).
 
-use super::{ParallelMap, RadialMap, Sample, Sampler};
+use super::{CutDiskMap, ParallelMap, RadialMap, Sample, Sampler};
 use crate::geometry::{Cap, Frame, Vec3, Visibility};
 use crate::solve::RootOptions;
 use crate::Scalar;
 
 /// Area-preserving map of the unit square onto the projected cap, chosen
-/// once per cap by its case for speed (§19): the radial map where the cap's
-/// centre is above the horizon (a fully visible cap, an ellipse + lune, and
-/// a hidden cap), the parallel map on a lune.
+/// once per cap by its case for speed (§19): the radial map on a fully
+/// visible cap (and a hidden one), the cut-disk map on an ellipse + lune,
+/// the parallel map on a lune.
 ///
-/// Both maps are exact and sample the same density (cos θ / F), so the
+/// The maps are exact and sample the same density (cos θ / F), so the
 /// choice moves only the cost and the shape of the strata; a cap's n × n
-/// set is stratified by one map. The choice is a jump across β = 0: a
-/// renderer that needs the map to move continuously with the shading point
-/// (a shift mapping between neighbouring paths) should keep one map.
+/// set is stratified by one map. The choice is a jump across β = 0 and
+/// β = α: a renderer that needs the map to move continuously with the
+/// shading point (a shift mapping between neighbouring paths) should keep
+/// one map ([`ParallelMap`] or [`RadialMap`], which sample every case).
 ///
 /// The variants are the maps themselves: match on them for a map's own
 /// plan or methods (non-exhaustive: a later map may join them). See also
-/// [`RadialMap`], [`ParallelMap`].
+/// [`RadialMap`], [`ParallelMap`], [`CutDiskMap`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum AutoMap<T> {
-    /// The radial map (§5): fully visible caps, ellipse + lunes and hidden
-    /// caps.
+    /// The radial map (§5): fully visible caps and hidden caps.
     Radial(RadialMap<T>),
     /// The parallel map (§4): lunes (−α < β < 0).
     Parallel(ParallelMap<T>),
+    /// The cut-disk map (§20): ellipse + lunes (0 ≤ β < α).
+    CutDisk(CutDiskMap<T>),
 }
 
 impl<T: Scalar> AutoMap<T> {
-    /// Set-up for one cap, for any number of samples: [`RadialMap::new`]
-    /// or [`ParallelMap::new`] by the cap's [`Visibility`] (§19). (For the
-    /// cases it gives the radial map, `RadialMap::for_single_sample` plans
-    /// as `new` does, so one set-up serves one sample a cap and many.)
+    /// Set-up for one cap, for any number of samples: [`RadialMap::new`],
+    /// [`CutDiskMap::new`] or [`ParallelMap::new`] by the cap's
+    /// [`Visibility`] (§19). (For the cases it gives the radial map,
+    /// `RadialMap::for_single_sample` plans as `new` does, and the cut-disk
+    /// map has one set-up, so one set-up serves one sample a cap and many.)
     #[inline(always)]
     #[must_use]
     pub fn new(cap: Cap<T>) -> Self {
         match cap.visibility() {
             Visibility::Lune => Self::Parallel(ParallelMap::new(cap)),
-            _ => Self::Radial(RadialMap::new(cap)),
+            Visibility::EllipseAndLune => Self::CutDisk(CutDiskMap::above_horizon(cap)),
+            Visibility::Full | Visibility::Hidden => Self::Radial(RadialMap::new(cap)),
         }
     }
 
@@ -116,6 +120,8 @@ impl<T: Scalar> AutoMap<T> {
         match self {
             Self::Radial(m) => Self::Radial(m.with_root_options(options)),
             Self::Parallel(m) => Self::Parallel(m.with_root_options(options)),
+            // A closed form: no root finder to set.
+            Self::CutDisk(m) => Self::CutDisk(m),
         }
     }
 
@@ -126,6 +132,7 @@ impl<T: Scalar> AutoMap<T> {
         match self {
             Self::Radial(m) => m.cap(),
             Self::Parallel(m) => m.cap(),
+            Self::CutDisk(m) => m.cap(),
         }
     }
 
@@ -136,6 +143,7 @@ impl<T: Scalar> AutoMap<T> {
         match self {
             Self::Radial(m) => m.projected_pdf(direction),
             Self::Parallel(m) => m.projected_pdf(direction),
+            Self::CutDisk(m) => m.projected_pdf(direction),
         }
     }
 }
@@ -147,6 +155,7 @@ impl<T: Scalar> Sampler<T> for AutoMap<T> {
         match self {
             Self::Radial(m) => m.sample(u),
             Self::Parallel(m) => m.sample(u),
+            Self::CutDisk(m) => m.sample(u),
         }
     }
 
@@ -156,6 +165,7 @@ impl<T: Scalar> Sampler<T> for AutoMap<T> {
         match self {
             Self::Radial(m) => m.pdf(direction),
             Self::Parallel(m) => m.pdf(direction),
+            Self::CutDisk(m) => m.pdf(direction),
         }
     }
 
@@ -165,6 +175,7 @@ impl<T: Scalar> Sampler<T> for AutoMap<T> {
         match self {
             Self::Radial(m) => m.weight(direction),
             Self::Parallel(m) => m.weight(direction),
+            Self::CutDisk(m) => m.weight(direction),
         }
     }
 
@@ -174,6 +185,7 @@ impl<T: Scalar> Sampler<T> for AutoMap<T> {
         match self {
             Self::Radial(m) => m.invert(direction),
             Self::Parallel(m) => m.invert(direction),
+            Self::CutDisk(m) => m.invert(direction),
         }
     }
 
@@ -183,6 +195,7 @@ impl<T: Scalar> Sampler<T> for AutoMap<T> {
         match self {
             Self::Radial(m) => m.sample_batch(us, out),
             Self::Parallel(m) => m.sample_batch(us, out),
+            Self::CutDisk(m) => m.sample_batch(us, out),
         }
     }
 }

@@ -3,11 +3,13 @@
 
 mod auto;
 mod cone;
+mod cut_disk;
 mod parallel;
 mod radial;
 
 pub use auto::AutoMap;
 pub use cone::ConeSampler;
+pub use cut_disk::{CutDiskMap, CutDiskPlan};
 pub use parallel::{ParallelMap, ParallelPlan};
 pub use radial::{RadialMap, RadialPlan};
 

@@ -2,12 +2,14 @@
 """Independent high-precision truth for the projcap tests.
 
 This script does not use the crate. It evaluates the closed forms of docs/math.md
-(§3, §4, §5) in mpmath at high precision, where their cancellations are
+(§3, §4, §5, §20) in mpmath at high precision, where their cancellations are
 harmless, and checks them against direct numerical integration of the §3
 membership test. It writes:
 
   area_truth.csv    alpha,beta,area            (F for each grid cap)
   sample_truth.csv  map,alpha,beta,s,t,x,y,z,big,ds_da,ds_db,dt_da,dt_db
+                    (map: parallel, radial, or cutdisk for caps whose
+                    centre is above the horizon, §20)
                     (the exact image of (s, t) under each map, the index of
                     its largest component, and the derivatives of the exact
                     inverse map with respect to the two other components, so a
@@ -179,6 +181,56 @@ class Cap:
         return self.rE(th), self.rC(th)
 
 
+    # ---- cut-disk map (§20): chords x = const, t the area left of them ----
+    def xt(self):
+        """Where the ellipse part ends: the tangency chord, or the ellipse's
+        right end for a full cap."""
+        return self.xl if self.case == "ellipse_lune" else self.xe + self.ax
+
+    def A_cd(self, x):
+        axay = self.ax * self.ay
+        if x <= self.xt():
+            xi = min(max((self.xe - x) / self.ax, mp.mpf(-1)), mp.mpf(1))
+            return axay * seg(xi)
+        xi_t = (self.xe - self.xl) / self.ax
+        return axay * seg(xi_t) + seg(self.xl) - seg(min(x, mp.mpf(1)))
+
+    def h_cd(self, x):
+        """Half the chord at x: the ellipse's, or the unit circle's beyond
+        the tangency chord."""
+        if x <= self.xt():
+            xi = (self.xe - x) / self.ax
+            return self.ay * mp.sqrt(max(1 - xi * xi, 0))
+        return mp.sqrt(max(1 - x * x, 0))
+
+    def x_range_cd(self):
+        return self.xe - self.ax, (mp.mpf(1) if self.case == "ellipse_lune" else self.xe + self.ax)
+
+
+def area_left_by_membership(cap, c):
+    """Area of {region ∩ x ≤ c} as ∫ 2 Y(x) dx, Y(x) the half chord at x
+    found by bisection on the §3 membership test (not from the cut-disk
+    map's closed forms)."""
+    lo, _ = cap.x_range_cd()
+
+    def half(x):
+        top = mp.sqrt(max(1 - x * x, 0))
+        if not cap.inside(x, mp.mpf(0)):
+            return mp.mpf(0)
+        a_in, b_out = mp.mpf(0), top
+        for _ in range(110):
+            m = (a_in + b_out) / 2
+            if cap.inside(x, m):
+                a_in = m
+            else:
+                b_out = m
+        return a_in
+
+    pts = [lo, c] if not (cap.case == "ellipse_lune" and lo < cap.xl < c) else [lo, cap.xl, c]
+    with mp.workdps(30):
+        return 2 * mp.quad(half, pts)
+
+
 def seg(c):
     return mp.acos(c) - c * mp.sqrt(1 - c * c)
 
@@ -299,6 +351,17 @@ def sample_rows(a, b):
                 return (rr2 - q0 ** 2) / (q1 ** 2 - q0 ** 2), (mp.mpf(1) / 2 + a_ if yy >= 0 else mp.mpf(1) / 2 - a_)
 
             out.append(("radial", a, b, s, t) + with_derivatives(st_rad, [x, sign * yr, z]))
+            # cut-disk (caps whose centre is above the horizon)
+            if cap.case in ("full", "ellipse_lune") and cap.ax > 0:
+                lo, hi = cap.x_range_cd()
+                x = bisect(cap.A_cd, t * cap.F, lo, hi)
+                y = (2 * s - 1) * cap.h_cd(x)
+                z = mp.sqrt(max(1 - x * x - y * y, 0))
+
+                def st_cd(xx, yy):
+                    return yy / (2 * cap.h_cd(xx)) + mp.mpf(1) / 2, cap.A_cd(xx) / cap.F
+
+                out.append(("cutdisk", a, b, s, t) + with_derivatives(st_cd, [x, y, z]))
     return out
 
 
@@ -314,6 +377,14 @@ def main():
         cap = Cap(f32(a), f32(b))
         q = area_by_integration(cap)
         assert abs(q / cap.F - 1) < 1e-6, (a, b, q, cap.F)
+    # The cut-disk map's partial area against membership integration.
+    for a, b in [(0.3, 0.5), (0.3, 0.1), (1.0, 0.0001), (1.2, 0.4)]:
+        cap = Cap(f32(a), f32(b))
+        lo, hi = cap.x_range_cd()
+        for frac in (0.3, 0.7, 0.95):
+            c = lo + frac * (hi - lo)
+            q = area_left_by_membership(cap, c)
+            assert abs(q - cap.A_cd(c)) < 1e-9 * cap.F, (a, b, frac, q, cap.A_cd(c))
     with open(os.path.join(HERE, "area_truth.csv"), "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["alpha", "beta", "area"])

@@ -7,8 +7,8 @@ use projcap_testkit as testkit;
 
 use approx::assert_relative_eq;
 use projcap::{
-    AutoMap, Cap, ConeSampler, ParallelMap, RadialMap, RootOptions, Sampler, Scalar, Vec3,
-    Visibility,
+    AutoMap, Cap, ConeSampler, CutDiskMap, ParallelMap, RadialMap, RootOptions, Sampler, Scalar,
+    Vec3, Visibility,
 };
 use proptest::prelude::*;
 use testkit::{in_cap, to_f64, Rng};
@@ -42,15 +42,34 @@ fn unit_strategy() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn maps<T: Scalar>(cap: Cap<T>) -> [(&'static str, Box<dyn Sampler<T>>); 6] {
-    [
+/// Every sampler of the cap: the cut-disk map where it has one (not on a
+/// lune, §20).
+fn maps<T: Scalar>(cap: Cap<T>) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
+    let mut maps: Vec<(&'static str, Box<dyn Sampler<T>>)> = vec![
         ("parallel", Box::new(ParallelMap::new(cap))),
         ("auto", Box::new(AutoMap::new(cap))),
         ("radial", Box::new(RadialMap::new(cap))),
         ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
         ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
         ("cone", Box::new(ConeSampler::new(cap))),
-    ]
+    ];
+    if let Some(m) = CutDiskMap::new(cap) {
+        maps.push(("cut-disk", Box::new(m)));
+    }
+    maps
+}
+
+/// The area-preserving maps of a cap: the parallel and radial maps, and
+/// the cut-disk map where it has one (§20).
+fn projected_maps(cap: Cap<f64>) -> Vec<(&'static str, BoxedSampler)> {
+    let mut maps: Vec<(&'static str, BoxedSampler)> = vec![
+        ("parallel", Box::new(ParallelMap::new(cap))),
+        ("radial", Box::new(RadialMap::new(cap))),
+    ];
+    if let Some(m) = CutDiskMap::new(cap) {
+        maps.push(("cut-disk", Box::new(m)));
+    }
+    maps
 }
 
 fn check_sample<T: Scalar>(alpha: f64, beta: f64, s: f64, t: f64) -> Result<(), TestCaseError> {
@@ -242,10 +261,8 @@ fn sample_after_invert_is_the_identity_on_the_region() {
         if d.z <= 0.0 {
             continue;
         }
-        for m in [
-            &ParallelMap::new(cap) as &dyn Sampler<f64>,
-            &RadialMap::new(cap),
-        ] {
+        for (_, m) in projected_maps(cap) {
+            let m = m.as_ref();
             let u = m.invert(d).unwrap();
             let back = m.sample(u).unwrap().direction;
             let err = (back - d).length() / a;
@@ -274,10 +291,8 @@ fn jacobian_of_both_maps_equals_the_projected_area() {
         let f = cap.projected_solid_angle();
         let s = 0.05 + 0.9 * rng.uniform();
         let t = 0.05 + 0.9 * rng.uniform();
-        for m in [
-            &ParallelMap::new(cap) as &dyn Sampler<f64>,
-            &RadialMap::new(cap),
-        ] {
+        for (_, m) in projected_maps(cap) {
+            let m = m.as_ref();
             let (sp, sm) = (xy(m, s + h, t), xy(m, s - h, t));
             let (tp, tm) = (xy(m, s, t + h), xy(m, s, t - h));
             let ds = [(sp[0] - sm[0]) / (2.0 * h), (sp[1] - sm[1]) / (2.0 * h)];
@@ -334,10 +349,8 @@ fn cells_of_a_grid_map_to_equal_areas() {
     ] {
         let cap = Cap::<f64>::from_angles(a, b).unwrap();
         let target = cap.projected_solid_angle() / (n * n) as f64;
-        for m in [
-            &ParallelMap::new(cap) as &dyn Sampler<f64>,
-            &RadialMap::new(cap),
-        ] {
+        for (_, m) in projected_maps(cap) {
+            let m = m.as_ref();
             for i in 0..n {
                 for j in 0..n {
                     let (s0, s1) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
@@ -378,10 +391,8 @@ fn chi_square_of_samples_in_strips_of_known_area() {
             .map(|&c| testkit::area_left_of(a, b, c))
             .collect();
         let probs: Vec<f64> = (0..bins).map(|k| (cum[k + 1] - cum[k]) / f).collect();
-        for (name, m) in [
-            ("parallel", &ParallelMap::new(cap) as &dyn Sampler<f64>),
-            ("radial", &RadialMap::new(cap)),
-        ] {
+        for (name, m) in projected_maps(cap) {
+            let m = m.as_ref();
             let mut rng = Rng(42);
             let mut counts = vec![0usize; bins];
             for _ in 0..n {
@@ -428,10 +439,8 @@ fn pdf_integrates_to_one_over_the_visible_cap() {
         let cap = Cap::<f64>::from_angles(a, b).unwrap();
         let cone = ConeSampler::new(cap);
         let k = 400;
-        for m in [
-            &ParallelMap::new(cap) as &dyn Sampler<f64>,
-            &RadialMap::new(cap),
-        ] {
+        for (_, m) in projected_maps(cap) {
+            let m = m.as_ref();
             let mut sum = 0.0;
             for i in 0..k {
                 for j in 0..k {
@@ -482,7 +491,7 @@ fn maps_are_continuous_across_the_case_boundaries() {
                 max_relative = 1e-6
             );
             for (s, t) in [(0.1, 0.2), (0.5, 0.5), (0.9, 0.7), (0.3, 0.99), (0.7, 0.03)] {
-                let pairs: [(BoxedSampler, BoxedSampler); 2] = [
+                let mut pairs: Vec<(BoxedSampler, BoxedSampler)> = vec![
                     (
                         Box::new(ParallelMap::new(below)),
                         Box::new(ParallelMap::new(above)),
@@ -492,6 +501,10 @@ fn maps_are_continuous_across_the_case_boundaries() {
                         Box::new(RadialMap::new(above)),
                     ),
                 ];
+                // Across β = α (a lune has no cut-disk map).
+                if let (Some(m0), Some(m1)) = (CutDiskMap::new(below), CutDiskMap::new(above)) {
+                    pairs.push((Box::new(m0), Box::new(m1)));
+                }
                 for (m0, m1) in pairs {
                     let d0 = m0.sample([s, t]).unwrap().direction;
                     let d1 = m1.sample([s, t]).unwrap().direction;
@@ -933,10 +946,8 @@ fn one_projected_sample_gives_the_exact_answer_for_a_diffuse_unoccluded_light() 
         let cone = ConeSampler::new(cap);
         for _ in 0..64 {
             let u = [rng.uniform(), rng.uniform()];
-            for m in [
-                &ParallelMap::new(cap) as &dyn Sampler<f64>,
-                &RadialMap::new(cap),
-            ] {
+            for (_, m) in projected_maps(cap) {
+                let m = m.as_ref();
                 let d = m.sample(u).unwrap().direction;
                 // Le is seen only inside the cap; the estimator has no cosine.
                 let li = if in_cap(a, b, to_f64(d), 1e-12) {
@@ -1229,7 +1240,7 @@ fn sample_batch_is_sample_bit_for_bit() {
                 max_iterations,
                 tolerance_ulps: 4,
             };
-            let samplers: [Box<dyn Sampler<T>>; 12] = [
+            let mut samplers: Vec<Box<dyn Sampler<T>>> = vec![
                 Box::new(ConeSampler::new(cap)),
                 Box::new(AutoMap::new(cap)),
                 Box::new(ParallelMap::new(cap)),
@@ -1243,6 +1254,9 @@ fn sample_batch_is_sample_bit_for_bit() {
                 Box::new(ParallelMap::new(cap).with_root_options(budget(1))),
                 Box::new(ParallelMap::new(cap).with_root_options(budget(2))),
             ];
+            if let Some(m) = CutDiskMap::new(cap) {
+                samplers.push(Box::new(m));
+            }
             for m in &samplers {
                 for (n_us, n_out) in [
                     (0, 0),
@@ -1668,7 +1682,8 @@ fn lune_batch_lanes_are_sample_bit_for_bit() {
 }
 
 /// `AutoMap` is the map §19 gives the cap's case, read from the angles (a
-/// lune, −α < β < 0: the parallel map; else the radial map): the same
+/// lune, −α < β < 0: the parallel map; an ellipse + lune, 0 ≤ β < α: the
+/// cut-disk map; else the radial map): the same
 /// samples, inverses and root-finder settings bit for bit, and its weight
 /// and densities those of §2 for the cap's F (F, 1/F, cos θ / F).
 #[test]
@@ -1679,7 +1694,7 @@ fn auto_map_is_the_map_its_case_asks_for() {
             max_iterations: 0,
             tolerance_ulps: 4,
         };
-        let mut seen = [0usize; 2];
+        let mut seen = [0usize; 3];
         for i in 0..200 {
             let a = (0.001 + 1.5 * rng.uniform()).min(HALF_PI);
             let b = match i % 5 {
@@ -1692,17 +1707,29 @@ fn auto_map_is_the_map_its_case_asks_for() {
             let cap = Cap::<T>::from_angles(T::from_f64(a), T::from_f64(b.max(-HALF_PI))).unwrap();
             let f = cap.projected_solid_angle();
             let lune = b < 0.0 && f > T::ZERO;
+            // From the angles as the precision holds them (β < α in T).
+            let ellipse_lune = !lune && b >= 0.0 && T::from_f64(b) < T::from_f64(a) && f > T::ZERO;
             let auto = AutoMap::new(cap);
             assert_eq!(matches!(auto, AutoMap::Parallel(_)), lune, "α={a} β={b}");
-            seen[usize::from(lune)] += 1;
+            assert_eq!(
+                matches!(auto, AutoMap::CutDisk(_)),
+                ellipse_lune,
+                "α={a} β={b}"
+            );
+            seen[usize::from(lune) + 2 * usize::from(ellipse_lune)] += 1;
             assert_eq!(auto.cap(), &cap);
             let chosen: Box<dyn Sampler<T>> = if lune {
                 Box::new(ParallelMap::new(cap))
+            } else if ellipse_lune {
+                Box::new(CutDiskMap::new(cap).unwrap())
             } else {
                 Box::new(RadialMap::new(cap))
             };
             let chosen0: Box<dyn Sampler<T>> = if lune {
                 Box::new(ParallelMap::new(cap).with_root_options(budget0))
+            } else if ellipse_lune {
+                // A closed form: the budget changes nothing.
+                Box::new(CutDiskMap::new(cap).unwrap())
             } else {
                 Box::new(RadialMap::new(cap).with_root_options(budget0))
             };
@@ -1732,7 +1759,7 @@ fn auto_map_is_the_map_its_case_asks_for() {
                 );
             }
         }
-        assert!(seen[0] > 50 && seen[1] > 50, "{seen:?}");
+        assert!(seen.iter().all(|&n| n > 30), "{seen:?}");
     }
     check::<f32>();
     check::<f64>();

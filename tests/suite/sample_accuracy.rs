@@ -6,9 +6,10 @@
 use projcap_testkit as testkit;
 
 use projcap::stratified::jittered;
-use projcap::{AutoMap, Cap, ParallelMap, RadialMap, Sampler, Scalar};
+use projcap::{AutoMap, Cap, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar};
 
-/// The sampler a test's map name stands for: "parallel", "radial", or
+/// The sampler a test's map name stands for: "parallel", "radial",
+/// "cutdisk" (`CutDiskMap`, whose rows are caps with β ≥ 0, §20), or
 /// "auto" (`AutoMap`, judged on each row by the truth of the map it
 /// chooses for that row's cap), "radial-single" (the radial map set up for one sample,
 /// `RadialMap::for_single_sample`, judged by the radial map's truth), or
@@ -19,6 +20,7 @@ fn sampler<T: Scalar>(map: &str, cap: Cap<T>) -> Box<dyn Sampler<T>> {
         "parallel" => Box::new(ParallelMap::new(cap)),
         "radial" => Box::new(RadialMap::new(cap)),
         "auto" => Box::new(AutoMap::new(cap)),
+        "cutdisk" => Box::new(CutDiskMap::new(cap).expect("a cap with β ≥ 0")),
         "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
         "radial-many" => Box::new(RadialMap::for_many_samples(cap)),
         _ => panic!("no map {map}"),
@@ -34,10 +36,18 @@ fn table_name(map: &str) -> &str {
 
 /// Whether a truth row judges a test's map: its table's, or for "auto"
 /// the table of the map §19 gives the row's cap (the parallel map's on a
-/// lune, β < 0; the radial map's elsewhere).
+/// lune, β < 0; the cut-disk map's on an ellipse + lune, 0 ≤ β < α; the
+/// radial map's elsewhere).
 fn judges(map: &str, r: &testkit::SampleRow) -> bool {
     if map == "auto" {
-        r.map == if r.beta < 0.0 { "parallel" } else { "radial" }
+        r.map
+            == if r.beta < 0.0 {
+                "parallel"
+            } else if r.beta < r.alpha {
+                "cutdisk"
+            } else {
+                "radial"
+            }
     } else {
         r.map == table_name(map)
     }
@@ -108,7 +118,9 @@ fn measure_rows<T: Scalar>(map_name: &str, keep: impl Fn(&testkit::SampleRow) ->
 
 fn check<T: Scalar>(map_name: &str, bound: f64) {
     let w = measure::<T>(map_name);
-    assert!(w.n > 2000);
+    // The cut-disk map's rows are the caps with β ≥ 0 alone (§20).
+    let rows = if map_name == "cutdisk" { 1000 } else { 2000 };
+    assert!(w.n > rows, "{map_name}: {} rows", w.n);
     assert!(
         w.ds.0 <= bound,
         "{map_name} {}: |Δs| {:e} at α={} β={}",
@@ -155,6 +167,16 @@ fn auto_map_f32_within_1e_5_in_s_and_t() {
 #[test]
 fn auto_map_f64_within_1e_12_in_s_and_t() {
     check::<f64>("auto", 1e-12);
+}
+
+#[test]
+fn cut_disk_map_f32_within_1e_5_in_s_and_t() {
+    check::<f32>("cutdisk", 1e-5);
+}
+
+#[test]
+fn cut_disk_map_f64_within_1e_12_in_s_and_t() {
+    check::<f64>("cutdisk", 1e-12);
 }
 
 #[test]

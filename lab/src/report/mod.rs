@@ -401,7 +401,7 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
     }
 
     // Warping.
-    h.push_str("<h2>3. Warping</h2><p class=note>Blue: s-isocurves (s = k/10, t varying); red: t-isocurves. Parallel map: horizontal t-isocurves; radial map: rays from the ellipse centre.</p>");
+    h.push_str("<h2>3. Warping</h2><p class=note>Blue: s-isocurves (s = k/10, t varying); red: t-isocurves. Parallel map: horizontal t-isocurves; radial map: rays from the ellipse centre; cut-disk map (§20, caps whose centre is above the horizon): vertical t-isocurves, parallel to the chord through the tangency points, which splits an ellipse + lune into two cut disks.</p>");
     for (name, _) in warp_files.iter().filter(|f| f.0.starts_with("warp_")) {
         let _ = write!(h, r#"<img src="{name}">"#);
     }

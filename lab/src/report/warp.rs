@@ -1,9 +1,10 @@
 //! Warping plots: how each map deforms the unit square (its s- and
-//! t-isocurves) for the three visible cases, and a strip of the radial map
+//! t-isocurves) for the three visible cases (the cut-disk map for the two
+//! it samples), and a strip of the radial map
 //! as β moves from above α to below 0, showing that it changes continuously.
 
 use super::svg;
-use projcap::{Cap, ParallelMap, RadialMap, Sampler};
+use projcap::{Cap, CutDiskMap, ParallelMap, RadialMap, Sampler};
 
 const S_COLOUR: &str = "#1f77b4";
 const T_COLOUR: &str = "#d62728";
@@ -63,13 +64,17 @@ pub fn run() -> Vec<(String, String)> {
     ];
     for (case, a, b) in cases {
         let cap = Cap::<f64>::from_angles(a, b).expect("valid cap");
-        let maps: [(&str, Box<dyn Sampler<f64>>); 2] = [
+        let mut maps: Vec<(&str, Box<dyn Sampler<f64>>)> = vec![
             ("parallel", Box::new(ParallelMap::new(cap))),
             ("radial", Box::new(RadialMap::new(cap))),
         ];
+        // The cut-disk map where the cap has one (§20: not on a lune).
+        if let Some(m) = CutDiskMap::new(cap) {
+            maps.push(("cut_disk", Box::new(m)));
+        }
         for (name, m) in maps {
             let lines = isocurves(m.as_ref(), 10, 200);
-            let title = format!("{name} map, {case} (α = {a}, β = {b})");
+            let title = format!("{} map, {case} (α = {a}, β = {b})", name.replace('_', "-"));
             files.push((
                 format!("warp_{name}_{case}.svg"),
                 svg::polylines(&title, bounds(&lines), &lines, 300.0),
