@@ -179,13 +179,15 @@ pub fn check_cap<T: Scalar>(cap: &Cap<T>) {
 /// direction is within a few ulps (≤ 4 ε) of the exact point in the cap,
 /// which moves the dot product with the unit cap centre by at most
 /// 3 · 4 ε; 16 ε adds a margin for the rounding of sin β and cos β.
-pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool) {
+/// `what` names the sampler and its input in the panic's message, with the
+/// cap.
+pub fn check_in_cap<T: Scalar>(cap: &Cap<T>, d: Vec3<T>, projected: bool, what: &str) {
     let (_, ca) = cap.sin_cos_alpha();
     let (sb, cb) = cap.sin_cos_beta();
     let sines = (ca.to_f64(), sb.to_f64(), cb.to_f64());
     let d64 = projcap_testkit::to_f64(d);
     if let Err(e) = projcap_testkit::check_direction(sines, d64, T::EPSILON.to_f64(), projected) {
-        panic!("{e}");
+        panic!("{e} ({what}, {cap:?})");
     }
 }
 
@@ -290,7 +292,7 @@ fn check_sampler<T: Scalar>(cap: &Cap<T>, name: &str, sampler: &dyn Sampler<T>, 
         "{name}: {} iterations",
         s.iterations
     );
-    check_in_cap(cap, s.direction, projected);
+    check_in_cap(cap, s.direction, projected, &format!("{name} at {u:?}"));
     let pdf = sampler.pdf(s.direction);
     assert!(pdf.is_finite() && pdf >= T::ZERO, "{name}: pdf {pdf:?}");
     let inv = sampler

@@ -25,8 +25,8 @@ use crate::scalar::SQRT_IN_OWN_PASS;
 /// vectorises; elsewhere (microcontrollers, GPUs)
 /// [`cbrt_f32_returning_first`], whose early return costs less there than
 /// computing through the selects. The same values.
-/// (Built where `FastF32` is, and for the tests.)
-#[cfg(any(test, feature = "micromath"))]
+/// (`FastF32`'s cube root, and the f32 root of §15 where f64 is not
+/// hardware.)
 #[inline]
 pub(crate) fn cbrt_f32(x: f32) -> f32 {
     cbrt_f32_with::<2>(x)

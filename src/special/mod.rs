@@ -28,7 +28,6 @@ mod x_plus_sin_root;
 
 pub use asin_minus_x::asin_minus_x;
 pub(crate) use asin_minus_x::asin_minus_x_to_half;
-#[cfg(any(test, feature = "micromath"))]
 pub(crate) use cube_root::cbrt_f32;
 pub(crate) use cube_root::cbrt_guess_f32;
 pub(crate) use gauss_legendre::node_sin_cos_12;

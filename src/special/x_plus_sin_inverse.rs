@@ -52,18 +52,17 @@ pub(crate) fn x_plus_sin_inverse_from_remainder<T: Scalar>(d: T) -> T {
     if !(d > T::ZERO) {
         return T::PI;
     }
-    (T::PI - remainder_root_guess(d)).clamp_to(T::ZERO, T::PI)
+    let q = (T::from_f64(6.0) * d).cbrt();
+    (T::PI - remainder_root_guess(q)).clamp_to(T::ZERO, T::PI)
 }
 
-/// e ≈ q Σ Cₖ q²ᵏ with e − sin e = d, q = (6d)^(1/3): the root's distance
-/// to π, for d ∈ (0, π) (relative error ≤ 2.4e-7 for d ≤ π/4, measured
-/// at 40 digits on e ∈ [1e-12, 1.76]). No special cases: the caller
-/// passes such d only.
+/// e ≈ q Σ Cₖ q²ᵏ with e − sin e = d, given q = (6d)^(1/3): the root's
+/// distance to π, for d ∈ (0, π) (relative error ≤ 2.4e-7 for d ≤ π/4,
+/// measured at 40 digits on e ∈ [1e-12, 1.76]). No special cases: the
+/// caller passes such d only.
 #[inline]
-pub(crate) fn remainder_root_guess<T: Scalar>(d: T) -> T {
-    let q = (T::from_f64(6.0) * d).cbrt();
-    let q2 = q * q;
-    q * COEFFS.horner(q2)
+pub(crate) fn remainder_root_guess<T: Scalar>(q: T) -> T {
+    q * COEFFS.horner(q * q)
 }
 
 #[cfg(test)]

@@ -50,6 +50,8 @@
 //!
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
+use super::cbrt_f32;
+use super::sin_cos_quadrant::sin_cos_quadrant_f32;
 use super::x_minus_sin;
 use super::x_plus_sin_inverse::{remainder_root_guess, x_plus_sin_inverse_from_remainder};
 use super::{horner, Table};
@@ -401,7 +403,7 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
         return step_near_right_angle(d);
     }
     let phi0 = first_guess_polynomial(c);
-    let (sp, cp) = phi0.sin_cos();
+    let (sp, cp) = sin_cos_quadrant_f32(phi0);
     let spcp = sp * cp;
     let f = T::TWO * (phi0 + spcp) - c;
     let df = T::from_f64(4.0) * cp * cp;
@@ -439,10 +441,25 @@ const MAX_RELATIVE_E_STEP: f64 = 1.0e-6;
 /// two small terms to underflow); the pair is rotated by −δ/2.
 #[inline]
 fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
-    let e0 = remainder_root_guess(d);
-    let (sh, ch) = (e0 * T::HALF).sin_cos();
+    // f32's cube root in f32 (libm's `cbrtf` works in f64, which the
+    // targets that take this method emulate).
+    let six_d = T::from_f64(6.0) * d;
+    let q = if is_f32_class::<T>() {
+        T::from_f64(f64::from(cbrt_f32(six_d.to_f64() as f32)))
+    } else {
+        six_d.cbrt()
+    };
+    let e0 = remainder_root_guess(q);
+    let (sh, ch) = sin_cos_quadrant_f32(e0 * T::HALF);
     let dg = T::TWO * sh * sh;
-    let n = (x_minus_sin(e0) - d) / dg;
+    // e − sin e: its series below 1, where the difference would cancel;
+    // above, with sin e = 2 sin(e/2) cos(e/2) from the pair (no libm call).
+    let g = if e0 < T::ONE {
+        x_minus_sin(e0)
+    } else {
+        e0 - T::TWO * sh * ch
+    };
+    let n = (g - d) / dg;
     let mut delta = n / (T::ONE - n * ch / (T::TWO * sh));
     // Skip a step the guess's error cannot need (NaN included).
     if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {

@@ -62,8 +62,8 @@ enum Plan<T> {
     EllipseAndLune {
         /// τ = E / F, the ellipse part's share of the area.
         ellipse_share: T,
-        /// 2F / (a_x a_y): 2ψ − sin 2ψ = κ t on the ellipse part (0 where
-        /// a_x a_y is 0, and the part is empty).
+        /// 2F / (a_x a_y): 2ψ − sin 2ψ = κ t on the ellipse part (0, with
+        /// τ = 0, where the part is empty or too thin for κ to be finite).
         ellipse_scale: T,
     },
 }
@@ -105,8 +105,11 @@ impl<T: Scalar> CutDiskMap<T> {
                 let axay = e.semi_x * e.semi_y;
                 let f = cap.projected_solid_angle();
                 let ellipse = axay * (T::PI - segment_area(cap.phi_u()));
-                let (ellipse_share, ellipse_scale) = if ellipse > T::ZERO {
-                    ((ellipse / f).min(T::ONE), T::TWO * f / axay)
+                let scale = T::TWO * f / axay;
+                // An ellipse part too thin for κ to be finite (β of 1e-308
+                // and less) holds no sample: the circle segment takes all.
+                let (ellipse_share, ellipse_scale) = if ellipse > T::ZERO && scale <= T::MAX {
+                    ((ellipse / f).min(T::ONE), scale)
                 } else {
                     (T::ZERO, T::ZERO)
                 };

@@ -1,7 +1,9 @@
 //! Inputs found by the fuzz targets (`fuzz/`), kept as regression tests.
 //! Each was a failure before its fix; the comment says what failed.
 
-use projcap::{Cap, ConeSampler, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility};
+use projcap::{
+    Cap, ConeSampler, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar, Vec3, Visibility,
+};
 
 fn all_samplers<T: Scalar>(cap: Cap<T>) -> [Box<dyn Sampler<T>>; 5] {
     [
@@ -303,5 +305,49 @@ fn tiny_lunes_keep_no_nan_in_their_plans() {
             let a32 = 10f64.powf(-37.0 * (1.0 - t) - 1.0 * t) as f32;
             maps_equal_themselves(a32, a32 * frac as f32);
         }
+    }
+}
+
+#[test]
+fn cut_disk_maps_of_a_subnormal_elevation_sample_unit_directions() {
+    // fuzz radial_map and inverse_maps: an f64 ellipse + lune of
+    // α = 1.4907, β = 1.5e-323 had the ellipse part's κ = 2F/(a_x a_y)
+    // overflow, so that t = 1.5e-323 gave k = ∞ and the direction
+    // (0.0800, −0, 0), of length 0.08. Such a part now holds no sample.
+    fn check_all<T: Scalar>(alpha: T, betas: &[T]) {
+        for &beta in betas {
+            let Some(m) = CutDiskMap::from_angles(alpha, beta) else {
+                continue;
+            };
+            let tiny = T::MIN_POSITIVE * T::EPSILON;
+            for u in [
+                [tiny, tiny],
+                [T::ZERO, T::ZERO],
+                [T::HALF, tiny],
+                [T::ONE, T::ONE],
+                [T::HALF, T::HALF],
+            ] {
+                let d = m.sample(u).unwrap().direction;
+                let len = (d.x * d.x + d.y * d.y + d.z * d.z).sqrt().to_f64();
+                assert!(
+                    (len - 1.0).abs() <= 8.0 * T::EPSILON.to_f64(),
+                    "α={alpha:?} β={beta:?} u={u:?}: {d:?}"
+                );
+                assert!(
+                    m.cap().contains_visible(d),
+                    "α={alpha:?} β={beta:?} u={u:?}: {d:?}"
+                );
+            }
+        }
+    }
+    let betas64: Vec<f64> = [1.5e-323, 5e-324, 1e-310, 2.2e-308, 1e-300]
+        .into_iter()
+        .collect();
+    for alpha in [1.4907165140563332, 0.3, 1e-3] {
+        check_all(alpha, &betas64);
+    }
+    let betas32 = [f32::from_bits(1), f32::from_bits(1000), 1e-38, 1e-30];
+    for alpha in [1.4907165f32, 0.3, 1e-3] {
+        check_all(alpha, &betas32);
     }
 }
