@@ -93,8 +93,10 @@ impl<T: Scalar> CutDiskMap<T> {
     }
 
     /// [`CutDiskMap::new`] of a cap known not to be a lune (a lune's plan
-    /// would be `Hidden`).
-    #[inline(always)]
+    /// would be `Hidden`). Not inlined: inside `AutoMap::new` it moved the
+    /// fully visible cap's set-up and one sample by +39 to +48 % (the
+    /// performance log, session 30).
+    #[inline(never)]
     pub(crate) fn above_horizon(cap: Cap<T>) -> Self {
         let plan = match cap.visibility() {
             Visibility::Full => Plan::Full,
