@@ -713,7 +713,8 @@ mod tests {
     }
 
     /// Near φ = π/2 the f64 root keeps cos φ's relative precision: for e
-    /// from 1e-12 to 1.7, d = e − sin e by its Taylor series summed here
+    /// from 1e-100 to 1.7 (d down to 1e-301, far below f32's range),
+    /// d = e − sin e by its Taylor series summed here
     /// to convergence (every term positive in pairs, no cancellation), and
     /// cos φ against sin(e/2) from libm, within 8 ulp; and the f32 guess
     /// and step (the microcontrollers' method) within 8 f32 ulp. A step in
@@ -730,8 +731,8 @@ mod tests {
             sum
         };
         let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
-        for i in 0..=400 {
-            let e = 10f64.powf(-12.0 + 12.23 * i as f64 / 400.0);
+        for i in 0..=2000 {
+            let e = 10f64.powf(-100.0 + 100.23 * i as f64 / 2000.0);
             let d = x_minus_sin(e);
             if d >= PI / 4.0 {
                 break;
