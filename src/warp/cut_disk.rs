@@ -344,7 +344,8 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
         self.cap.projected_solid_angle()
     }
 
-    /// Inverse of `sample` (§20). On the circle segment (x ≥ x_l):
+    /// Inverse of `sample` (§20). On the circle segment (x ≥ x_l, tested
+    /// as 1 − x ≤ y_l² / (1 + x_l)):
     /// ω = atan2(sqrt(y² + z²), x), t = 1 − seg(ω)/F and
     /// s = ½ (1 + y / sin ω), formed as z² / (2 sin ω (sin ω − y)) for
     /// y < 0. On the ellipse part: ξ = (x_e − x)/a_x with
@@ -357,11 +358,23 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
         }
         let f = self.cap.projected_solid_angle();
         let (x, y, z) = (direction.x, direction.y, direction.z.max(T::ZERO));
-        let (sa, ca) = self.cap.sin_cos_alpha();
-        let (_, cb) = self.cap.sin_cos_beta();
+        let (sa, _) = self.cap.sin_cos_alpha();
         let e = self.cap.ellipse();
-        let on_circle = matches!(self.plan, Plan::EllipseAndLune { .. })
-            && (x * cb >= ca || !(e.semi_x > T::ZERO));
+        // 1 − x, with (y² + z²)/(1 + x) where x is near 1 (a cap near the
+        // horizon): from the direction's small components, which carry its
+        // digits, for the part's test and the ellipse's ξ alike.
+        let one_minus_x = if x > T::HALF {
+            (y * y + z * z) / (T::ONE + x)
+        } else {
+            T::ONE - x
+        };
+        // Beyond the tangency chord: 1 − x ≤ 1 − x_l = y_l² / (1 + x_l).
+        let on_circle = match (self.plan, self.cap.tangency()) {
+            (Plan::EllipseAndLune { .. }, Some((xl, yl))) => {
+                !(e.semi_x > T::ZERO) || one_minus_x <= yl * yl / (T::ONE + xl)
+            }
+            _ => false,
+        };
         let (s, t) = if on_circle {
             let h = y.hypot(z);
             let omega = h.atan2(x.max(T::ZERO));
@@ -375,15 +388,7 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
             };
             (s, t)
         } else {
-            // x_e − x = (1 − x) − (1 − x_e), with 1 − x = (y² + z²)/(1 + x)
-            // where x is near 1 (a cap near the horizon): from the
-            // direction's small components, which carry its digits.
             let ax = e.semi_x;
-            let one_minus_x = if x > T::HALF {
-                (y * y + z * z) / (T::ONE + x)
-            } else {
-                T::ONE - x
-            };
             let xe_minus_x = one_minus_x - self.cap.one_minus_xe();
             let one_minus_xi = ((ax - xe_minus_x) / ax).max(T::ZERO);
             let one_plus_xi = ((ax + xe_minus_x) / ax).max(T::ZERO);

@@ -1764,3 +1764,41 @@ fn auto_map_is_the_map_its_case_asks_for() {
     check::<f32>();
     check::<f64>();
 }
+
+/// The cut-disk map's inverse reads which part a direction is on, and the
+/// ellipse's ξ, from 1 − x = (y² + z²)/(1 + x): on a small cap near the
+/// horizon the whole ellipse part lies within an ulp or two of x = 1 in
+/// f32, so the f32 sample's x cannot place it, while y and z do. f32
+/// samples of such ellipse + lunes, inverted by the f64 map, land within
+/// 1e-5 of their (s, t) (the lab's stability grid found 0.49 when the part
+/// was told from x).
+#[test]
+fn cut_disk_inverse_places_small_caps_near_the_horizon() {
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    for i in 0..24 {
+        let a = 10f64.powf(-4.0 + 2.5 * i as f64 / 23.0);
+        for frac in [1e-3, 0.01, 0.03, 0.1, 0.5, 0.9] {
+            let (a32, b32) = (a as f32, (a * frac) as f32);
+            let c32 = Cap::<f32>::from_angles(a32, b32).unwrap();
+            let c64 = Cap::<f64>::from_angles(a32 as f64, b32 as f64).unwrap();
+            let (m32, m64) = (CutDiskMap::new(c32).unwrap(), CutDiskMap::new(c64).unwrap());
+            for j in 0..25 {
+                let u = [
+                    0.02 + 0.96 * (j % 5) as f64 / 4.0,
+                    0.02 + 0.96 * (j / 5) as f64 / 4.0,
+                ];
+                let d = m32.sample([u[0] as f32, u[1] as f32]).unwrap().direction;
+                let d64 = Vec3::new(d.x as f64, d.y as f64, d.z as f64);
+                let [s, t] = m64.invert(d64).unwrap();
+                let e = (s - u[0] as f32 as f64)
+                    .abs()
+                    .max((t - u[1] as f32 as f64).abs());
+                if e > worst.0 {
+                    worst = (e, a, frac);
+                }
+            }
+        }
+    }
+    println!("cut-disk f32 → f64 inverse on small caps: worst {worst:?}");
+    assert!(worst.0 <= 1e-5, "{worst:?}");
+}

@@ -386,10 +386,12 @@ in f32 and f64. All figures are in <code>results.json</code>.</p>"#,
         "f32_area_error_naive",
         "f32_cdf_error_parallel",
         "f32_cdf_error_radial",
+        "f32_cdf_error_auto",
         "f64_area_error_ours",
         "f64_area_error_naive",
         "f64_cdf_error_parallel",
         "f64_cdf_error_radial",
+        "f64_cdf_error_auto",
     ] {
         let s = &stab[k];
         let pct = |key: &str| 100.0 * s[key].as_f64().unwrap_or(0.0);

@@ -14,7 +14,7 @@ use super::accuracy::naive_area;
 use super::svg;
 use crate::dd::DD;
 use projcap::Scalar;
-use projcap::{Cap, ParallelMap, RadialMap, Sampler, Vec3, Visibility};
+use projcap::{AutoMap, Cap, ParallelMap, RadialMap, Sampler, Vec3, Visibility};
 use serde_json::{json, Value};
 
 /// Cell centres: α log-spaced in [1e-4, π/2], thickness log-spaced in
@@ -57,18 +57,23 @@ const PROBES: [[f64; 2]; 8] = [
     [0.5, 0.999],
 ];
 
+/// The maps of a cell: parallel, radial, `AutoMap`.
+const MAPS: usize = 3;
+
 /// A quantity read off a cell, for one map.
 type CellValue = Box<dyn Fn(&Cell) -> f64>;
 
 struct Cell {
     f_err_ours: f64,
     f_err_naive: f64,
-    cdf_err: [f64; 2],
+    /// [parallel, radial, auto] (`AutoMap`: the cut-disk map on an
+    /// ellipse + lune, §19, §20).
+    cdf_err: [f64; MAPS],
     /// The same in f64, against the crate run in double-double.
     f64_f_err_ours: f64,
     f64_f_err_naive: f64,
-    f64_cdf_err: [f64; 2],
-    iterations: [[f64; 2]; 2], // [map][precision]
+    f64_cdf_err: [f64; MAPS],
+    iterations: [[f64; 2]; MAPS], // [map][precision]
 }
 
 fn measure(a32: f32, b32: f32) -> Option<Cell> {
@@ -85,17 +90,19 @@ fn measure(a32: f32, b32: f32) -> Option<Cell> {
     } else {
         1.0
     };
-    let mut cdf_err = [0.0f64; 2];
-    let mut iterations = [[0.0f64; 2]; 2];
-    let maps32: [Box<dyn Sampler<f32>>; 2] = [
+    let mut cdf_err = [0.0f64; MAPS];
+    let mut iterations = [[0.0f64; 2]; MAPS];
+    let maps32: [Box<dyn Sampler<f32>>; MAPS] = [
         Box::new(ParallelMap::new(c32)),
         Box::new(RadialMap::new(c32)),
+        Box::new(AutoMap::new(c32)),
     ];
-    let maps64: [Box<dyn Sampler<f64>>; 2] = [
+    let maps64: [Box<dyn Sampler<f64>>; MAPS] = [
         Box::new(ParallelMap::new(c64)),
         Box::new(RadialMap::new(c64)),
+        Box::new(AutoMap::new(c64)),
     ];
-    for m in 0..2 {
+    for m in 0..MAPS {
         for p in PROBES {
             let s32 = maps32[m].sample([p[0] as f32, p[1] as f32])?;
             let d = Vec3::new(
@@ -124,12 +131,13 @@ fn measure(a32: f32, b32: f32) -> Option<Cell> {
     } else {
         1.0
     };
-    let mapsdd: [Box<dyn Sampler<DD>>; 2] = [
+    let mapsdd: [Box<dyn Sampler<DD>>; MAPS] = [
         Box::new(ParallelMap::new(cdd)),
         Box::new(RadialMap::new(cdd)),
+        Box::new(AutoMap::new(cdd)),
     ];
-    let mut f64_cdf_err = [0.0f64; 2];
-    for m in 0..2 {
+    let mut f64_cdf_err = [0.0f64; MAPS];
+    for m in 0..MAPS {
         for p in PROBES {
             let s64 = maps64[m].sample(p)?;
             let d = s64.direction;
@@ -220,7 +228,7 @@ pub fn run(n: usize, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value) {
     let yl = "thickness (α+β)/α (log)";
     let mut files = Vec::new();
     let mut summary = serde_json::Map::new();
-    let err_maps: [(&str, &str, CellValue); 8] = [
+    let err_maps: [(&str, &str, CellValue); 10] = [
         (
             "f64_area_error_ours",
             "F relative error, f64, projcap (truth: double-double)",
@@ -242,6 +250,11 @@ pub fn run(n: usize, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value) {
             Box::new(|c: &Cell| c.f64_cdf_err[1].max(1e-20)),
         ),
         (
+            "f64_cdf_error_auto",
+            "max |Δs|, |Δt| of f64 samples, AutoMap (cut-disk on ellipse + lunes)",
+            Box::new(|c: &Cell| c.f64_cdf_err[2].max(1e-20)),
+        ),
+        (
             "f32_area_error_ours",
             "F relative error, f32, projcap",
             Box::new(|c: &Cell| c.f_err_ours.max(1e-17)),
@@ -261,6 +274,11 @@ pub fn run(n: usize, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value) {
             "max |Δs|, |Δt| of f32 samples, radial map",
             Box::new(|c: &Cell| c.cdf_err[1].max(1e-17)),
         ),
+        (
+            "f32_cdf_error_auto",
+            "max |Δs|, |Δt| of f32 samples, AutoMap (cut-disk on ellipse + lunes)",
+            Box::new(|c: &Cell| c.cdf_err[2].max(1e-17)),
+        ),
     ];
     for (name, title, f) in err_maps.iter() {
         let v = grab(f.as_ref());
@@ -275,7 +293,7 @@ pub fn run(n: usize, mut tick: impl FnMut()) -> (Vec<(String, String)>, Value) {
                    "fraction_above_1e-2": frac_above(&v, 1e-2), "fraction_above_1e-12": frac_above(&v, 1e-12)}),
         );
     }
-    for (m, map) in ["parallel", "radial"].iter().enumerate() {
+    for (m, map) in ["parallel", "radial", "auto"].iter().enumerate() {
         for (p, prec) in ["f32", "f64"].iter().enumerate() {
             let v = grab(&|c: &Cell| c.iterations[m][p]);
             let name = format!("{prec}_iterations_{map}");
