@@ -349,7 +349,7 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
     /// ω = atan2(sqrt(y² + z²), x), t = 1 − seg(ω)/F and
     /// s = ½ (1 + y / sin ω), formed as z² / (2 sin ω (sin ω − y)) for
     /// y < 0. On the ellipse part: ξ = (x_e − x)/a_x with
-    /// x_e − x = (1 − x) − (1 − x_e), sin ψ = sqrt((1 − ξ)(1 + ξ)),
+    /// x_e − x = (1 − x) − (1 − x_e) where x > ½, sin ψ = sqrt((1 − ξ)(1 + ξ)),
     /// ψ = atan2(sin ψ, ξ), t = a_x a_y seg(ψ)/F and
     /// s = ½ (1 + η / sin ψ), η = y / sin α.
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
@@ -388,8 +388,14 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
             };
             (s, t)
         } else {
+            // x_e − x as (1 − x) − (1 − x_e) where x is near 1, else
+            // directly (near the zenith both are small and exact).
             let ax = e.semi_x;
-            let xe_minus_x = one_minus_x - self.cap.one_minus_xe();
+            let xe_minus_x = if x > T::HALF {
+                one_minus_x - self.cap.one_minus_xe()
+            } else {
+                e.centre_x - x
+            };
             let one_minus_xi = ((ax - xe_minus_x) / ax).max(T::ZERO);
             let one_plus_xi = ((ax + xe_minus_x) / ax).max(T::ZERO);
             let xi = (xe_minus_x / ax).clamp_to(-T::ONE, T::ONE);

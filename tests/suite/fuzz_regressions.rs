@@ -351,3 +351,59 @@ fn cut_disk_maps_of_a_subnormal_elevation_sample_unit_directions() {
         check_all(alpha, &betas32);
     }
 }
+
+#[test]
+fn cut_disk_inverse_near_the_zenith_keeps_x_e_minus_x() {
+    // fuzz f32_against_f64: a fully visible f32 cap of α = 6.16e-3 at the
+    // zenith (β = π/2) inverted a direction to an s 4.2e-4 from the f64
+    // inverse's, beyond the target's bound of 3.4e-4: x_e − x was formed as
+    // (1 − x) − (1 − x_e), whose rounding at 1 is large against
+    // a_x = sin α where x_e and x are small. It is formed directly there
+    // now. The f32 inverse of f32 samples against the f64 inverse of the
+    // same directions, held to that target's bound: 4e-6 + 9 × what one
+    // f32 ulp of a component moves the f64 inverse by + 16 ε / sin α.
+    let mut worst = 0.0f64;
+    for alpha in [1e-3f32, 6.159_142_6e-3, 0.05, 0.3] {
+        for beta in [core::f32::consts::FRAC_PI_2, 1.570_796, 1.5, 1.2] {
+            let (Some(m32), Some(m64)) = (
+                CutDiskMap::<f32>::from_angles(alpha, beta),
+                CutDiskMap::<f64>::from_angles(alpha as f64, beta as f64),
+            ) else {
+                continue;
+            };
+            let floor = 16.0 * f32::EPSILON as f64 / (alpha as f64).sin();
+            for i in 0..1600 {
+                let u = [
+                    (i % 40) as f32 / 39.0,
+                    1e-4 + 0.9998 * (i / 40) as f32 / 39.0,
+                ];
+                let d = m32.sample(u).unwrap().direction;
+                let d64 = Vec3::new(d.x as f64, d.y as f64, d.z as f64);
+                let st64 = m64.invert(d64).unwrap();
+                if !st64.iter().all(|&v| (1e-4..=1.0 - 1e-4).contains(&v)) {
+                    continue;
+                }
+                let ulp = |v: f32| (f32::from_bits(v.abs().to_bits() + 1) - v.abs()) as f64;
+                let mut res = [0.0f64; 2];
+                for step in [
+                    Vec3::new(ulp(d.x), 0.0, 0.0),
+                    Vec3::new(0.0, ulp(d.y), 0.0),
+                    Vec3::new(0.0, 0.0, ulp(d.z)),
+                ] {
+                    for moved in [d64 + step, d64 - step] {
+                        let st = m64.invert(moved).unwrap();
+                        res[0] = res[0].max((st[0] - st64[0]).abs());
+                        res[1] = res[1].max((st[1] - st64[1]).abs());
+                    }
+                }
+                let st32 = m32.invert(d).unwrap();
+                for k in 0..2 {
+                    let bound = 4e-6 + 9.0 * res[k] + floor;
+                    worst = worst.max((st32[k] as f64 - st64[k]).abs() / bound);
+                }
+            }
+        }
+    }
+    println!("worst error / bound {worst}");
+    assert!(worst <= 1.0, "{worst}");
+}
