@@ -364,7 +364,13 @@ fn cut_disk_inverse_near_the_zenith_keeps_x_e_minus_x() {
     // f32 ulp of a component moves the f64 inverse by + 16 ε / sin α.
     let mut worst = 0.0f64;
     for alpha in [1e-3f32, 6.159_142_6e-3, 0.05, 0.3] {
-        for beta in [core::f32::consts::FRAC_PI_2, 1.570_796, 1.5, 1.2] {
+        // β = π/2 and the fuzz input's 1.570796 (3 ulps below it).
+        for beta in [
+            core::f32::consts::FRAC_PI_2,
+            f32::from_bits(0x3fc9_0fd8),
+            1.5,
+            1.2,
+        ] {
             let (Some(m32), Some(m64)) = (
                 CutDiskMap::<f32>::from_angles(alpha, beta),
                 CutDiskMap::<f64>::from_angles(alpha as f64, beta as f64),
