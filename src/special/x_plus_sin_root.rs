@@ -714,11 +714,12 @@ mod tests {
 
     /// Near φ = π/2 the f64 root keeps cos φ's relative precision: for e
     /// from 1e-100 to 1.7 (d down to 1e-301, far below f32's range),
-    /// d = e − sin e by its Taylor series summed here
-    /// to convergence (every term positive in pairs, no cancellation), and
-    /// cos φ against sin(e/2) from libm, within 8 ulp; and the f32 guess
-    /// and step (the microcontrollers' method) within 8 f32 ulp. A step in
-    /// c (2φ + sin 2φ − c) misses by up to 1e-7 relative at e = 1e-3.
+    /// d = e − sin e by its Taylor series summed here to convergence
+    /// (every term positive in pairs, no cancellation), and cos φ against
+    /// sin(e/2) from libm, within 8 ulp; and the f32 guess and step (the
+    /// microcontrollers' method) within 8 f32 ulp. (A step on
+    /// 2φ + sin 2φ − c could not: its residual is rounding noise of ε π
+    /// there.)
     #[test]
     fn near_the_right_angle_cos_keeps_its_relative_precision() {
         let x_minus_sin = |e: f64| {

@@ -17,11 +17,8 @@
 
 use crate::geometry::{cos_gap, Cap, Vec3, Visibility};
 use crate::special::{segment_area, x_plus_sin_root, x_plus_sin_root_sin_cos_lanes};
-use crate::warp::{sample_one_by_one, Sample, Sampler};
+use crate::warp::{in_batches, sample_one_by_one, Sample, Sampler, BATCH};
 use crate::Scalar;
-
-/// Points a batch takes at a time (§18).
-const BATCH: usize = 16;
 
 /// Area-preserving map of the unit square onto the projected cap with
 /// vertical t-isocurves (§20), for a cap whose centre is above the horizon
@@ -93,9 +90,9 @@ impl<T: Scalar> CutDiskMap<T> {
     }
 
     /// [`CutDiskMap::new`] of a cap known not to be a lune (a lune's plan
-    /// would be `Hidden`). Not inlined: inside `AutoMap::new` it moved the
-    /// fully visible cap's set-up and one sample by +39 to +48 % (the
-    /// performance log, session 30).
+    /// would be `Hidden`). Not inlined: inlined into `AutoMap::new` it
+    /// slowed the fully visible cap's set-up and one sample (the
+    /// performance log has the measurement).
     #[inline(never)]
     pub(crate) fn above_horizon(cap: Cap<T>) -> Self {
         let plan = match cap.visibility() {
@@ -322,14 +319,7 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
         if matches!(self.plan, Plan::Hidden) {
             return sample_one_by_one(self, us, out);
         }
-        let mut u_chunks = us.chunks_exact(BATCH);
-        let mut o_chunks = out.chunks_exact_mut(BATCH);
-        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                self.batch(u, o);
-            }
-        }
-        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
+        in_batches(self, us, out, |u, o| self.batch(u, o));
         n
     }
 

@@ -88,6 +88,30 @@ pub trait Sampler<T: Scalar> {
     }
 }
 
+/// Points a batch takes at a time (§18): sixteen, a 4 × 4 stratified
+/// set; four vectors of four f32.
+pub(crate) const BATCH: usize = 16;
+
+/// `batch` of each run of [`BATCH`] points of `us` (of the length of
+/// `out`), the last n mod 16 by the sampler's `sample` (§18): the loop of
+/// every map's `sample_batch`.
+#[inline(always)]
+pub(crate) fn in_batches<T: Scalar, S: Sampler<T> + ?Sized>(
+    sampler: &S,
+    us: &[[T; 2]],
+    out: &mut [Option<Sample<T>>],
+    batch: impl Fn(&[[T; 2]; BATCH], &mut [Option<Sample<T>>]),
+) {
+    let mut u_chunks = us.chunks_exact(BATCH);
+    let mut o_chunks = out.chunks_exact_mut(BATCH);
+    for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
+        if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
+            batch(u, o);
+        }
+    }
+    sample_one_by_one(sampler, u_chunks.remainder(), o_chunks.into_remainder());
+}
+
 /// [`Sampler::sample`] of each point of `us` into `out`, for as many points
 /// as both slices hold; returns that count. The default `sample_batch`,
 /// and the radial map's for the cases it does not batch.

@@ -29,7 +29,7 @@ use crate::special::{
     first_guess_polynomial, sin_cos_quadrant_f32, tangent_gap_rest_to_half, x_plus_sin_root,
     x_plus_sin_root_guess, x_plus_sin_root_sin_cos_lanes,
 };
-use crate::warp::{sample_one_by_one, Sample, Sampler};
+use crate::warp::{in_batches, sample_one_by_one, Sample, Sampler, BATCH};
 use crate::Scalar;
 
 mod area;
@@ -555,9 +555,6 @@ impl<T: Scalar> ParallelMap<T> {
     }
 }
 
-/// Points a batch takes at a time (§18).
-const BATCH: usize = 16;
-
 /// One point of a lune's or an ellipse + lune's batch: (s, t'), its search
 /// or, once it has ended, its solution, and the search's last evaluation
 /// point with its sine and cosine.
@@ -676,25 +673,6 @@ impl<T: Scalar> ParallelMap<T> {
 }
 
 impl<T: Scalar> ParallelMap<T> {
-    /// `batch` of each run of [`BATCH`] points of `us` (of the length of
-    /// `out`), the last n mod 16 by `sample` (§18).
-    #[inline(always)]
-    fn in_batches(
-        &self,
-        us: &[[T; 2]],
-        out: &mut [Option<Sample<T>>],
-        batch: impl Fn(&[[T; 2]; BATCH], &mut [Option<Sample<T>>]),
-    ) {
-        let mut u_chunks = us.chunks_exact(BATCH);
-        let mut o_chunks = out.chunks_exact_mut(BATCH);
-        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                batch(u, o);
-            }
-        }
-        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
-    }
-
     /// A batch's lanes at its points, (s, t') = (s, 2t − 1) with s and t
     /// clamped, no search yet, and each lane's g = |t'| (`sample`'s).
     #[inline(always)]
@@ -1039,15 +1017,15 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
         );
         match self.plan {
             Plan::Lune { model, .. } => {
-                self.in_batches(us, out, |u, o| self.lune_batch(model, u, o));
+                in_batches(self, us, out, |u, o| self.lune_batch(model, u, o));
             }
             Plan::EllipseAndLune {
                 area_at_phi_u,
                 lower_model,
-            } => self.in_batches(us, out, |u, o| {
+            } => in_batches(self, us, out, |u, o| {
                 self.ellipse_lune_batch(area_at_phi_u, lower_model, u, o);
             }),
-            Plan::Full => self.in_batches(us, out, |u, o| self.full_batch(u, o)),
+            Plan::Full => in_batches(self, us, out, |u, o| self.full_batch(u, o)),
             Plan::Hidden => {
                 sample_one_by_one(self, us, out);
             }

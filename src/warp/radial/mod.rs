@@ -29,7 +29,7 @@ use crate::special::{
     asin_minus_x, integrate_4, sin_cos_half_turn_f32, sin_cos_quadrant_f32, sin_cos_quarter_turns,
     x_minus_sin, PrimitiveSeries,
 };
-use crate::warp::{sample_one_by_one, Sample, Sampler};
+use crate::warp::{in_batches, sample_one_by_one, Sample, Sampler, BATCH};
 use crate::Scalar;
 
 mod chi_series;
@@ -44,11 +44,6 @@ use chi_series::ChiSeries;
 use fitted_tip::FittedTip;
 use rays::{EllipseRay, Ray};
 use tip_chart::{TipChart, TipFrame, WholeTipChart};
-
-/// Points a batch computes together (`full_batch`, `ellipse_lune_batch`):
-/// sixteen, a 4 × 4 stratified set; four vectors of four f32 for a fully
-/// visible cap.
-const BATCH: usize = 16;
 
 /// A batch's point in the lune part of an ellipse + lune
 /// (`ellipse_lune_batch`): its place in the batch, its s and t', its
@@ -924,18 +919,10 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         if !matches!(self.plan, Plan::Full | Plan::EllipseAndLune(_)) {
             return sample_one_by_one(self, us, out);
         }
-        let mut u_chunks = us.chunks_exact(BATCH);
-        let mut o_chunks = out.chunks_exact_mut(BATCH);
-        for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
-            if let Ok(u) = <&[[T; 2]; BATCH]>::try_from(u) {
-                match &self.plan {
-                    Plan::EllipseAndLune(plan) => self.ellipse_lune_batch(plan, u, o),
-                    _ => self.full_batch(u, o),
-                }
-            }
-        }
-        // The last n mod 16 points, one by one.
-        sample_one_by_one(self, u_chunks.remainder(), o_chunks.into_remainder());
+        in_batches(self, us, out, |u, o| match &self.plan {
+            Plan::EllipseAndLune(plan) => self.ellipse_lune_batch(plan, u, o),
+            _ => self.full_batch(u, o),
+        });
         n
     }
 
