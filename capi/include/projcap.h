@@ -4,8 +4,9 @@
  * Sampling spherical and distant lights in proportion to projected solid
  * angle (Urena & Georgiev, EGSR 2018): caps from angles, from a sphere and
  * from a distant light, the parallel and radial maps, the map chosen per cap
- * between them for speed (auto: the radial map, the parallel map on lunes;
- * the one to reach for) and the cone sampler,
+ * for speed (auto: the radial map on fully visible caps, the cut-disk map
+ * on ellipse + lunes, the parallel map on lunes; the one to reach for) and
+ * the cone sampler,
  * in float (suffix _f) and double (suffix _d). Directions are in the local
  * frame of the cap (z = the surface normal); projcap_frame_to_world_* maps
  * them to world space.

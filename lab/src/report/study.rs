@@ -607,7 +607,7 @@ pub fn run(out: &Path, config: &Config, mut tick: impl FnMut()) -> Result<Output
         } else if k == MapKind::Parallel {
             "parallel map"
         } else if k == MapKind::Auto {
-            "auto map (AutoMap: the radial map, the parallel map on lunes)"
+            "auto map (AutoMap: the radial map, the cut-disk map on ellipse + lunes, the parallel map on lunes)"
         } else {
             "radial map"
         }
