@@ -1802,3 +1802,27 @@ fn cut_disk_inverse_places_small_caps_near_the_horizon() {
     println!("cut-disk f32 → f64 inverse on small caps: worst {worst:?}");
     assert!(worst.0 <= 1e-5, "{worst:?}");
 }
+
+/// On the circle segment, where a chord's ends are on the horizon, the
+/// cut-disk map's inverse forms a small s as z² / (2 sin ω (sin ω − y))
+/// from the direction's z, not as ½ + y / (2 sin ω), whose sum cancels
+/// (§20): the round trip keeps s's relative precision down to s = 1e-9.
+#[test]
+fn cut_disk_inverse_keeps_a_small_s_on_the_circle_segment() {
+    let mut worst = 0.0f64;
+    for (a, b) in [(0.3, 0.1), (0.05, 0.002), (1.2, 0.2), (0.01, 0.001)] {
+        let m = CutDiskMap::<f64>::from_angles(a, b).unwrap();
+        for t in [0.97, 0.99, 0.999] {
+            for s in [1e-9, 1e-6, 1e-3] {
+                let d = m.sample([s, t]).unwrap().direction;
+                // On the circle segment: beyond the tangency chord.
+                let (xl, _) = m.cap().tangency().unwrap();
+                assert!(d.x >= xl, "α={a} β={b} t={t}: not on the circle segment");
+                let [si, _] = m.invert(d).unwrap();
+                worst = worst.max((si / s - 1.0).abs());
+            }
+        }
+    }
+    println!("cut-disk small s on the circle segment: worst relative {worst:e}");
+    assert!(worst <= 1e-12, "{worst:e}");
+}
