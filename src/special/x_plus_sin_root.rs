@@ -19,34 +19,39 @@
 //! f32 ulp. A sample's chain then has no sine, cosine, step or division
 //! before its point, and a cube root only beyond 0.6π.
 //!
-//! *Method (f64 and wider; f32 on targets without f64 in hardware).* The
-//! first guess φ₀: up to c = 3π/4 (three quarters of the
-//! samples of a full cap) the odd polynomial φ₀ = c/4 + c³ Q(c²), Q of
-//! degree 5, fitted for least relative error with the leading term c/4
-//! fixed (relative error ≤ 6.1e-7, absolute ≤ 4.2e-7: no cube root, and
-//! full relative precision for tiny c); beyond, where the root closes on
-//! π/2 like the cube root of d = π − c, half of [`x_plus_sin_inverse`],
-//! which takes the remainder d from the caller (so that it is exact where
-//! c is close to π: the caller forms it from the remaining area, not as a
-//! difference). One sin/cos pair at φ₀ gives the residual
-//! f = 2φ₀ + 2 sin φ₀ cos φ₀ − c, f' = 4 cos²φ₀ and f'' = −8 sin φ₀ cos φ₀,
-//! and one Halley step δ = 2 f f' / (2 f'² − f f'') (cubic convergence: from
-//! the guess's 1.8e-6 the error falls to ~1e-17, below f64 rounding).
-//! sin φ and cos φ at φ = φ₀ − δ are the rotation of the pair at φ₀ by −δ,
-//! sin δ = δ and cos δ = 1 − δ²/2 to within δ³/6 ≤ 2e-18: no second sin/cos.
+//! *Method (f64 and wider; f32 on targets without f64 in hardware).* Up to
+//! c = 3π/4 (three quarters of the samples of a full cap): the odd
+//! polynomial guess φ₀ = c/4 + c³ Q(c²), Q of degree 5, fitted for least
+//! relative error with the leading term c/4 fixed (relative error
+//! ≤ 6.1e-7, absolute ≤ 4.2e-7: no cube root, and full relative precision
+//! for tiny c). One sin/cos pair at φ₀ (§17's first-quadrant pair in f32)
+//! gives the residual f = 2φ₀ + 2 sin φ₀ cos φ₀ − c, f' = 4 cos²φ₀ and
+//! f'' = −8 sin φ₀ cos φ₀, and one Halley step δ = 2 f f' / (2 f'² − f f'')
+//! (cubic convergence: from the guess's error to ~1e-17, below f64
+//! rounding). sin φ and cos φ at φ = φ₀ − δ are the rotation of the pair
+//! at φ₀ by −δ, sin δ = δ and cos δ = 1 − δ²/2 to within δ³/6 ≤ 2e-18: no
+//! second sin/cos.
 //!
-//! Near φ = π/2, f' → 0 and the residual is all rounding noise
-//! (|f| ~ ε π): a step longer than the guess's error bound (2e-6, with a
-//! margin) can only be noise, and is not taken. The result stays within that
-//! bound of the root, where the slice's density 4 cos²φ is small enough that
-//! the area fraction is off by less than 1.3e-6 · cos²φ.
+//! Beyond 3π/4, where the root closes on π/2 like the cube root of the
+//! remainder d = π − c (taken from the caller, exact where c is close to
+//! π), the equation is taken in e = π − 2φ: e − sin e = d. A residual in c
+//! would be rounding noise there (|f| ~ ε π against f' → 0); this one,
+//! `x_minus_sin(e₀) − d`, keeps d's relative precision, and so e and
+//! cos φ = sin(e/2) keep theirs down to the smallest d. The guess
+//! e₀ = q P(q²), q = (6d)^(1/3), is [`x_plus_sin_inverse`]'s series
+//! (relative error ≤ 2.4e-7); one Halley step on it with the pair
+//! sin(e₀/2), cos(e₀/2), rotated by −δ/2 as above; a step beyond 1e-6 e₀
+//! (NaN included) is not taken. In f32 the pair is §17's polynomial and
+//! the cube root the crate's f32 one: no libm call, whose f32 functions
+//! work in f64, which those targets emulate.
 //!
 //! *Error bound.* f32 by the fits: φ, sin φ and cos φ within 0.6 ulp
 //! (measured 0.57, 0.54 and 0.52 on 200 000 points against f64 roots
 //! computed without the fits); by the guess and step, the area fraction
-//! within 3e-7. f64: |φ − φ*| ≤ 1e-15 where the residual is resolved, else
-//! ≤ 2e-6; the area fraction within a few ulps of c (tested against an f64
-//! bisection of the same equation and against mpmath through the maps).
+//! within 3e-7. f64: |φ − φ*| ≤ 1e-15, and cos φ within 8 ulp relative
+//! near π/2; the area fraction within a few ulps of c (tested against an
+//! f64 bisection of the same equation, against a series for e − sin e
+//! near π/2 and against mpmath through the maps).
 //!
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
