@@ -41,6 +41,20 @@ pub fn x_minus_sin<T: Scalar>(x: T) -> T {
     }
 }
 
+/// `x − sin x` for |x| < 1 to f32's precision: the series of
+/// [`x_minus_sin`] up to the x¹¹ term (the first omitted term below 6e-10
+/// of the sum at |x| = 1, under f32's 2⁻²⁴), for callers in f32-class
+/// precision that need no more (§15's step where f64 is emulated).
+#[inline]
+pub(crate) fn x_minus_sin_f32_series<T: Scalar>(x: T) -> T {
+    let x2 = x * x;
+    let mut acc = T::ONE;
+    for d in TERM_RATIOS.map::<T>().into_iter().take(4).rev() {
+        acc = T::ONE - x2 * (T::ONE / d) * acc;
+    }
+    x * x2 * (T::ONE / T::from_f64(6.0)) * acc
+}
+
 #[cfg(test)]
 mod tests {
     use super::x_minus_sin;
@@ -77,6 +91,22 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The f32 series against the whole one (itself against mpmath above):
+    /// within 2 f32 ulp on |x| < 1.
+    #[test]
+    fn the_f32_series_is_within_two_f32_ulp() {
+        let mut worst = 0.0f64;
+        for k in 1..2000 {
+            let x = k as f64 / 2000.0;
+            let want = x_minus_sin(x);
+            let got = super::x_minus_sin_f32_series(x as f32) as f64;
+            let exact_x = x_minus_sin((x as f32) as f64);
+            worst = worst.max(((got - exact_x) / exact_x).abs() / f32::EPSILON as f64);
+            assert!(want > 0.0);
+        }
+        assert!(worst <= 2.0, "{worst} ulp");
     }
 
     #[test]

@@ -57,9 +57,9 @@
 
 use super::cbrt_f32;
 use super::sin_cos_quadrant::sin_cos_quadrant_f32;
-use super::x_minus_sin;
 use super::x_plus_sin_inverse::{remainder_root_guess, x_plus_sin_inverse_from_remainder};
 use super::{horner, Table};
+use super::{x_minus_sin, x_minus_sin_f32_series};
 use crate::scalar::is_f32_class;
 use crate::scalar::F64_IN_HARDWARE;
 use crate::Scalar;
@@ -460,12 +460,23 @@ fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
     // e − sin e: its series below 1, where the difference would cancel;
     // above, with sin e = 2 sin(e/2) cos(e/2) from the pair (no libm call).
     let g = if e0 < T::ONE {
-        x_minus_sin(e0)
+        if is_f32_class::<T>() {
+            x_minus_sin_f32_series(e0)
+        } else {
+            x_minus_sin(e0)
+        }
     } else {
         e0 - T::TWO * sh * ch
     };
     let n = (g - d) / dg;
-    let mut delta = n / (T::ONE - n * ch / (T::TWO * sh));
+    // Halley's factor 1/(1 − n g″/(2g′)) differs from 1 by about the
+    // guess's relative error (2.4e-7): f32 takes Newton's step, whose
+    // error (5.8e-14 e) is below its rounding, without the division.
+    let mut delta = if is_f32_class::<T>() {
+        n
+    } else {
+        n / (T::ONE - n * ch / (T::TWO * sh))
+    };
     // Skip a step the guess's error cannot need (NaN included).
     if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {
         delta = T::ZERO;
