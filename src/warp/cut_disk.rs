@@ -105,9 +105,11 @@ impl<T: Scalar> CutDiskMap<T> {
                 let f = cap.projected_solid_angle();
                 let ellipse = axay * (T::PI - segment_area(cap.phi_u()));
                 let scale = T::TWO * f / axay;
-                // An ellipse part too thin for κ to be finite (β of 1e-308
-                // and less) holds no sample: the circle segment takes all.
-                let (ellipse_share, ellipse_scale) = if ellipse > T::ZERO && scale <= T::MAX {
+                // An ellipse part too thin for κ to be finite (a_x a_y = 0,
+                // or β of 1e-308 and less) holds no sample: the circle
+                // segment takes all. (Where κ is finite, E > 0: π − seg(φ_u)
+                // is at least π/2.)
+                let (ellipse_share, ellipse_scale) = if scale <= T::MAX {
                     ((ellipse / f).min(T::ONE), scale)
                 } else {
                     (T::ZERO, T::ZERO)
