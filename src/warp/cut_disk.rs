@@ -90,10 +90,13 @@ impl<T: Scalar> CutDiskMap<T> {
     }
 
     /// [`CutDiskMap::new`] of a cap known not to be a lune (a lune's plan
-    /// would be `Hidden`). Not inlined: inlined into `AutoMap::new` it
-    /// slowed the fully visible cap's set-up and one sample (the
-    /// performance log has the measurement).
-    #[inline(never)]
+    /// would be `Hidden`). Not inlined on a CPU: inlined into
+    /// `AutoMap::new` it slowed the fully visible cap's set-up and one
+    /// sample (the performance log has the measurement). Inlined on a GPU,
+    /// where the call's frame would add to the kernel's local memory
+    /// (`gpu/check-ptx.sh` bounds it).
+    #[cfg_attr(target_arch = "nvptx64", inline(always))]
+    #[cfg_attr(not(target_arch = "nvptx64"), inline(never))]
     pub(crate) fn above_horizon(cap: Cap<T>) -> Self {
         let plan = match cap.visibility() {
             Visibility::Full => Plan::Full,
