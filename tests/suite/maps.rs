@@ -1826,3 +1826,26 @@ fn cut_disk_inverse_keeps_a_small_s_on_the_circle_segment() {
     println!("cut-disk small s on the circle segment: worst relative {worst:e}");
     assert!(worst <= 1e-12, "{worst:e}");
 }
+
+/// At β = 0 the ellipse is a segment (a_x = 0) and the cut-disk map's
+/// region is the circle segment alone: a direction a hair short of the
+/// tangency chord (outside the region) inverts to the nearby chord's (s, t)
+/// by the circle segment's formulas, not to the empty ellipse part's (§20).
+#[test]
+fn cut_disk_inverse_at_a_horizon_centre_reads_the_circle_segment() {
+    for a in [0.3f64, 1.0] {
+        let m = CutDiskMap::<f64>::from_angles(a, 0.0).unwrap();
+        let (xl, yl) = m.cap().tangency().unwrap();
+        for frac in [-0.5, 0.25, 0.5] {
+            let x = xl * (1.0 - 1e-9);
+            let y = frac * yl;
+            let z = (1.0 - x * x - y * y).sqrt();
+            let [s, t] = m.invert(Vec3::new(x, y, z)).unwrap();
+            let want = 0.5 * (1.0 + y / y.hypot(z));
+            assert!(
+                (s - want).abs() < 1e-6 && t < 1e-6,
+                "α={a}: ({s}, {t}), want s = {want}"
+            );
+        }
+    }
+}
