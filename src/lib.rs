@@ -8,7 +8,9 @@
 //! elevation β of its centre, §1). Projected onto the tangent plane
 //! the visible part is an ellipse, an ellipse plus a lune, or a lune, of area
 //! F, the projected solid angle. The [`ParallelMap`] and the [`RadialMap`] map
-//! the unit square onto that region preserving area, so that
+//! the unit square onto that region preserving area (and, for a cap whose
+//! centre is above the horizon, the [`CutDiskMap`] in closed form, §20;
+//! [`AutoMap`] chooses per cap, §19), so that
 //!
 //! L ≈ (F / N) Σᵢ Lᵢ(ωᵢ) f(ωᵢ)
 //!

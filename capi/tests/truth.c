@@ -398,6 +398,14 @@ int main(int argc, char **argv) {
             CHECK(0, "unreadable row: %s", line);
             continue;
         }
+        /* The auto map on the rows of the map it chooses (section 19 of
+         * docs/math.md: a lune, the parallel map; an ellipse + lune, the
+         * cut-disk map, which the C ABI has only through it; else the
+         * radial map). */
+        if (strcmp(map, "cutdisk") == 0) {
+            if (b < a) sample_row(4, a, b, s, t, x, y, z);
+            continue;
+        }
         int radial = strcmp(map, "radial") == 0;
         sample_row(radial, a, b, s, t, x, y, z);
         /* The radial rows again, with the one-sample and many-sample set-ups. */
@@ -405,9 +413,7 @@ int main(int argc, char **argv) {
             sample_row(2, a, b, s, t, x, y, z);
             sample_row(3, a, b, s, t, x, y, z);
         }
-        /* The auto map on the rows of the map it chooses (a lune: the
-         * parallel map; else the radial map). */
-        if (radial == (b >= 0.0)) sample_row(4, a, b, s, t, x, y, z);
+        if (radial ? b >= a : b < 0.0) sample_row(4, a, b, s, t, x, y, z);
     }
     fclose(f);
     error_codes();

@@ -189,6 +189,9 @@ class Cap:
 
     def A_cd(self, x):
         axay = self.ax * self.ay
+        if self.ax == 0:
+            # beta = 0: the ellipse is a segment, the region the circle's.
+            return seg(self.xl) - seg(min(max(x, self.xl), mp.mpf(1)))
         if x <= self.xt():
             xi = min(max((self.xe - x) / self.ax, mp.mpf(-1)), mp.mpf(1))
             return axay * seg(xi)
@@ -198,7 +201,7 @@ class Cap:
     def h_cd(self, x):
         """Half the chord at x: the ellipse's, or the unit circle's beyond
         the tangency chord."""
-        if x <= self.xt():
+        if x <= self.xt() and self.ax > 0:
             xi = (self.xe - x) / self.ax
             return self.ay * mp.sqrt(max(1 - xi * xi, 0))
         return mp.sqrt(max(1 - x * x, 0))
@@ -352,7 +355,7 @@ def sample_rows(a, b):
 
             out.append(("radial", a, b, s, t) + with_derivatives(st_rad, [x, sign * yr, z]))
             # cut-disk (caps whose centre is above the horizon)
-            if cap.case in ("full", "ellipse_lune") and cap.ax > 0:
+            if cap.case in ("full", "ellipse_lune"):
                 lo, hi = cap.x_range_cd()
                 x = bisect(cap.A_cd, t * cap.F, lo, hi)
                 y = (2 * s - 1) * cap.h_cd(x)
