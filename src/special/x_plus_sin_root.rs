@@ -436,7 +436,7 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 /// guess's relative error bound (2.4e-7) with a margin.
 const MAX_RELATIVE_E_STEP: f64 = 1.0e-6;
 
-/// [`guess_and_step`] for c > 3π/4, in e = π − 2φ, which solves
+/// [`guess_and_step`] for c > 3π/4 (§15), in e = π − 2φ, which solves
 /// e − sin e = d: the residual `x_minus_sin(e₀) − d` keeps d's relative
 /// precision, so e, and cos φ = sin(e/2), keep theirs as φ closes on π/2
 /// (a residual in c would be rounding noise of ε π there). The guess e₀ of

@@ -316,16 +316,10 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
     /// The points in batches of 16 in passes (`batch`), the last n mod 16
     /// and a hidden cap's by `sample` (§18). Bit for bit `sample`'s.
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
-        let n = us.len().min(out.len());
-        let (us, out) = (
-            us.get(..n).unwrap_or(&[]),
-            out.get_mut(..n).unwrap_or(&mut []),
-        );
         if matches!(self.plan, Plan::Hidden) {
             return sample_one_by_one(self, us, out);
         }
-        in_batches(self, us, out, |u, o| self.batch(u, o));
-        n
+        in_batches(self, us, out, |u, o| self.batch(u, o))
     }
 
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).

@@ -92,16 +92,21 @@ pub trait Sampler<T: Scalar> {
 /// set; four vectors of four f32.
 pub(crate) const BATCH: usize = 16;
 
-/// `batch` of each run of [`BATCH`] points of `us` (of the length of
-/// `out`), the last n mod 16 by the sampler's `sample` (§18): the loop of
-/// every map's `sample_batch`.
+/// `batch` of each run of [`BATCH`] points of `us`, for as many points as
+/// both slices hold, the last n mod 16 by the sampler's `sample`; returns
+/// that count (§18): the loop of every map's `sample_batch`.
 #[inline(always)]
 pub(crate) fn in_batches<T: Scalar, S: Sampler<T> + ?Sized>(
     sampler: &S,
     us: &[[T; 2]],
     out: &mut [Option<Sample<T>>],
     batch: impl Fn(&[[T; 2]; BATCH], &mut [Option<Sample<T>>]),
-) {
+) -> usize {
+    let n = us.len().min(out.len());
+    let (us, out) = (
+        us.get(..n).unwrap_or(&[]),
+        out.get_mut(..n).unwrap_or(&mut []),
+    );
     let mut u_chunks = us.chunks_exact(BATCH);
     let mut o_chunks = out.chunks_exact_mut(BATCH);
     for (u, o) in (&mut u_chunks).zip(&mut o_chunks) {
@@ -110,6 +115,7 @@ pub(crate) fn in_batches<T: Scalar, S: Sampler<T> + ?Sized>(
         }
     }
     sample_one_by_one(sampler, u_chunks.remainder(), o_chunks.into_remainder());
+    n
 }
 
 /// [`Sampler::sample`] of each point of `us` into `out`, for as many points

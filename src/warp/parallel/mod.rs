@@ -1010,14 +1010,9 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
     /// `ellipse_lune_batch`); the last n mod 16, and a hidden cap's, by
     /// `sample`. Bit for bit `sample`'s.
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
-        let n = us.len().min(out.len());
-        let (us, out) = (
-            us.get(..n).unwrap_or(&[]),
-            out.get_mut(..n).unwrap_or(&mut []),
-        );
         match self.plan {
             Plan::Lune { model, .. } => {
-                in_batches(self, us, out, |u, o| self.lune_batch(model, u, o));
+                in_batches(self, us, out, |u, o| self.lune_batch(model, u, o))
             }
             Plan::EllipseAndLune {
                 area_at_phi_u,
@@ -1026,11 +1021,8 @@ impl<T: Scalar> Sampler<T> for ParallelMap<T> {
                 self.ellipse_lune_batch(area_at_phi_u, lower_model, u, o);
             }),
             Plan::Full => in_batches(self, us, out, |u, o| self.full_batch(u, o)),
-            Plan::Hidden => {
-                sample_one_by_one(self, us, out);
-            }
+            Plan::Hidden => sample_one_by_one(self, us, out),
         }
-        n
     }
 
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).

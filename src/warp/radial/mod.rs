@@ -910,11 +910,6 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
     /// 16 (`full_batch`, `ellipse_lune_batch`); the last n mod 16, and every
     /// other case, by `sample`. Bit for bit `sample`'s (§18).
     fn sample_batch(&self, us: &[[T; 2]], out: &mut [Option<Sample<T>>]) -> usize {
-        let n = us.len().min(out.len());
-        let (us, out) = (
-            us.get(..n).unwrap_or(&[]),
-            out.get_mut(..n).unwrap_or(&mut []),
-        );
         // Every other case, one by one.
         if !matches!(self.plan, Plan::Full | Plan::EllipseAndLune(_)) {
             return sample_one_by_one(self, us, out);
@@ -922,8 +917,7 @@ impl<T: Scalar> Sampler<T> for RadialMap<T> {
         in_batches(self, us, out, |u, o| match &self.plan {
             Plan::EllipseAndLune(plan) => self.ellipse_lune_batch(plan, u, o),
             _ => self.full_batch(u, o),
-        });
-        n
+        })
     }
 
     /// cos θ / F inside the visible cap, 0 elsewhere (§2).
