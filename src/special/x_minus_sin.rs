@@ -27,15 +27,7 @@ const TERM_RATIOS: Table<8> = table![20.0, 42.0, 72.0, 110.0, 156.0, 210.0, 272.
 #[inline]
 pub fn x_minus_sin<T: Scalar>(x: T) -> T {
     if x.abs() < T::ONE {
-        let x2 = x * x;
-        // x³/3! (1 − x²/20 (1 − x²/42 (1 − …))): each coefficient is the
-        // reciprocal of a small integer, formed in T (folded to a constant in
-        // f32 and f64, exact in wider types).
-        let mut acc = T::ONE;
-        for d in TERM_RATIOS.map::<T>().into_iter().rev() {
-            acc = T::ONE - x2 * (T::ONE / d) * acc;
-        }
-        x * x2 * (T::ONE / T::from_f64(6.0)) * acc
+        series(x, TERM_RATIOS.f64.len())
     } else {
         x - x.sin()
     }
@@ -47,9 +39,18 @@ pub fn x_minus_sin<T: Scalar>(x: T) -> T {
 /// precision that need no more (§15's step where f64 is emulated).
 #[inline]
 pub(crate) fn x_minus_sin_f32_series<T: Scalar>(x: T) -> T {
+    series(x, 4)
+}
+
+/// The series x³/3! (1 − x²/20 (1 − x²/42 (1 − …))) with the first
+/// `terms` of its ratios, by Horner's rule: each coefficient is the
+/// reciprocal of a small integer, formed in T (folded to a constant in
+/// f32 and f64, exact in wider types).
+#[inline(always)]
+fn series<T: Scalar>(x: T, terms: usize) -> T {
     let x2 = x * x;
     let mut acc = T::ONE;
-    for d in TERM_RATIOS.map::<T>().into_iter().take(4).rev() {
+    for d in TERM_RATIOS.map::<T>().into_iter().take(terms).rev() {
         acc = T::ONE - x2 * (T::ONE / d) * acc;
     }
     x * x2 * (T::ONE / T::from_f64(6.0)) * acc
