@@ -62,6 +62,10 @@ enum Plan<T> {
         /// 2F / (a_x a_y): 2ψ − sin 2ψ = κ t on the ellipse part (0, with
         /// τ = 0, where the part is empty or too thin for κ to be finite).
         ellipse_scale: T,
+        /// 2 seg(φ_x), twice the circle segment's area: the bound of its
+        /// chords' 2b, which τ's rounding at 1 would let pass beyond the
+        /// tangency chord, off the cap.
+        segment2: T,
     },
 }
 
@@ -102,7 +106,8 @@ impl<T: Scalar> CutDiskMap<T> {
             Visibility::Full => Plan::Full,
             Visibility::EllipseAndLune => {
                 // E = a_x a_y (π − seg(φ_u)), the ellipse left of the
-                // tangency chord (§3); the circle segment is F − E.
+                // tangency chord (§3); the circle segment is seg(φ_x) = F − E
+                // (taken as seg(φ_x), which F − E would cancel).
                 let e = cap.ellipse();
                 let axay = e.semi_x * e.semi_y;
                 let f = cap.projected_solid_angle();
@@ -120,6 +125,7 @@ impl<T: Scalar> CutDiskMap<T> {
                 Plan::EllipseAndLune {
                     ellipse_share,
                     ellipse_scale,
+                    segment2: T::TWO * segment_area(cap.phi_x()),
                 }
             }
             Visibility::Lune | Visibility::Hidden => Plan::Hidden,
@@ -170,13 +176,16 @@ impl<T: Scalar> CutDiskMap<T> {
             Plan::EllipseAndLune {
                 ellipse_share,
                 ellipse_scale,
+                segment2,
             } => {
                 // Both parts' equations, one kept by a select rather than
                 // a jump (a batch's lanes fall on either part at random).
                 let k = ellipse_scale * t;
                 let c_ellipse = (k - T::PI).abs();
                 let d_ellipse = if k <= T::PI { k } else { T::PI - c_ellipse };
-                let b2 = T::TWO * self.cap.projected_solid_angle() * (T::ONE - t);
+                // 2b = 2F(1 − t), at most the segment's own 2 seg(φ_x): near
+                // t = 1 the rounding of τ is large against a thin segment.
+                let b2 = (T::TWO * self.cap.projected_solid_angle() * (T::ONE - t)).min(segment2);
                 let on_circle = !(t < ellipse_share);
                 ChordRoot {
                     c: if on_circle { T::PI - b2 } else { c_ellipse },

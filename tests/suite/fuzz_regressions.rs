@@ -413,3 +413,62 @@ fn cut_disk_inverse_near_the_zenith_keeps_x_e_minus_x() {
     println!("worst error / bound {worst}");
     assert!(worst <= 1.0, "{worst}");
 }
+
+/// The float below a positive `t` in T's own precision.
+fn float_below<T: Scalar>(t: T) -> T {
+    if T::EPSILON.to_f64() > 1e-10 {
+        T::from_f64(f32::from_bits((t.to_f64() as f32).to_bits() - 1) as f64)
+    } else {
+        T::from_f64(f64::from_bits(t.to_f64().to_bits() - 1))
+    }
+}
+
+#[test]
+fn cut_disk_chords_near_t_1_stay_inside_the_tangency_chord() {
+    // fuzz inverse_maps: the f64 ellipse + lune of α = 0.741176, β 3.2e-11
+    // below it, sampled at t = 1 − 3 ulps, gave x = 1 − 3.08e-11, 1.5e-12
+    // left of the tangency chord's x_l = cos α / cos β, so 1.1e-12 off the
+    // cap (the bound is 16 ε): its circle segment holds only 3.1e-16 F, and
+    // τ = E / F rounded at 1 let the chord's 2b = 2F(1 − t) pass the
+    // segment's own 2 seg(φ_x). Now 2b is bounded by it. Swept here: caps
+    // whose segment is from a few ulps of F up, at the 80 top floats of t.
+    fn sweep<T: Scalar>(alphas: &[f64]) -> usize {
+        let mut outside = 0;
+        for &alpha in alphas {
+            for k in 0..40 {
+                let beta = alpha * (1.0 - 10f64.powf(-0.3 * k as f64));
+                let Some(m) = CutDiskMap::<T>::from_angles(T::from_f64(alpha), T::from_f64(beta))
+                else {
+                    continue;
+                };
+                let auto = projcap::AutoMap::new(*m.cap());
+                let mut t = T::ONE;
+                for _ in 0..80 {
+                    for s in [T::ZERO, T::HALF, T::ONE] {
+                        for d in [m.sample([s, t]), auto.sample([s, t])] {
+                            let d = d.unwrap().direction;
+                            let (_, ca) = m.cap().sin_cos_alpha();
+                            let (sb, cb) = m.cap().sin_cos_beta();
+                            let sines = (ca.to_f64(), sb.to_f64(), cb.to_f64());
+                            let d64 = projcap_testkit::to_f64(d);
+                            let eps = T::EPSILON.to_f64();
+                            if projcap_testkit::check_direction(sines, d64, eps, true).is_err() {
+                                outside += 1;
+                            }
+                        }
+                    }
+                    t = float_below(t);
+                }
+            }
+        }
+        outside
+    }
+    let alphas = [0.05, 0.741_176_470_588_235_3, 1.2, 1.5];
+    assert_eq!(sweep::<f64>(&alphas), 0, "f64");
+    assert_eq!(sweep::<f32>(&alphas), 0, "f32");
+    // The fuzz input itself.
+    let m =
+        CutDiskMap::<f64>::from_angles(0.741_176_470_588_235_3, 0.741_176_470_556_278_2).unwrap();
+    let d = m.sample([1.0, 0.999_999_999_999_999_7]).unwrap().direction;
+    assert_in_cap(m.cap(), d);
+}
