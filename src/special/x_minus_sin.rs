@@ -1,11 +1,11 @@
 //! `x − sin x` without cancellation: the circular segment of §3 for
 //! small half-angles, and the series §9 asks for.
 //!
-//! *Method.* For |x| < 1 the Taylor series
+//! *Method.* For |x| ≤ 1 the Taylor series
 //! x − sin x = x³/3! − x⁵/5! + x⁷/7! − …, summed by Horner's rule in x² up to
 //! the x¹⁹ term: the first omitted term is below 2⁻⁵⁷ of the sum at |x| = 1
 //! (enough for f64; wider types are not served beyond that).
-//! For |x| ≥ 1 the direct difference loses at most a factor
+//! For |x| > 1 the direct difference loses at most a factor
 //! 1/(1 − sin 1) ≈ 6.3 of relative precision, so it is used as it is.
 //!
 //! *Error bound.* A few ulps of the result for every finite x (the series is
@@ -26,7 +26,7 @@ const TERM_RATIOS: Table<8> = table![20.0, 42.0, 72.0, 110.0, 156.0, 210.0, 272.
 /// documentation for the method and bounds).
 #[inline]
 pub fn x_minus_sin<T: Scalar>(x: T) -> T {
-    if x.abs() < T::ONE {
+    if x.abs() <= T::ONE {
         series(x, TERM_RATIOS.f64.len())
     } else {
         x - x.sin()
@@ -92,6 +92,19 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// x = 1 takes the series: in f32 within one ulp of mpmath's
+    /// 0.158 529 015 192 103 5, where the direct difference 1 − sin 1 would
+    /// be 2.1 ulps off (2.0e-7 relative).
+    #[test]
+    fn the_switch_point_takes_the_series() {
+        let truth = 0.158_529_015_192_103_5f64;
+        let got = x_minus_sin(1.0f32) as f64;
+        assert!(
+            ((got - truth) / truth).abs() <= f32::EPSILON as f64,
+            "{got}"
+        );
     }
 
     /// The f32 series against the whole one (itself against mpmath above):
