@@ -4,6 +4,7 @@
 //! `tools/mutants.sh`, about twice as fast).
 
 mod area;
+mod boundaries;
 mod fuzz_regressions;
 mod maps;
 mod root_options;

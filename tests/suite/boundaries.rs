@@ -1,0 +1,140 @@
+//! Every sampler at the edges of its cases (§9): caps whose β is a relative
+//! 10⁻ᵏ from α, from −α and from 0, or 10⁻ᵏ below π/2, over α from 10⁻⁴
+//! to π/2, sampled by `sample_batch` (which `sample` matches bit for bit,
+//! `maps.rs`) at the unit square's edges, the floats next to them and
+//! next to ½, and a grid. Each direction is held to the fuzz targets'
+//! contract, judged in f64 by the testkit's membership test (unit length,
+//! inside the cap within 16 ε, above the horizon); its density finite and
+//! non-negative; its inverse in the unit square. In f32 and f64.
+//!
+//! Such a grid found the cut-disk map's chords past the tangency (the fuzz
+//! crash `cut_disk_chords_near_t_1_stay_inside_the_tangency_chord`).
+
+use projcap::{AutoMap, Cap, ConeSampler, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar};
+
+/// The float next to a non-negative `t`, up or down, in T's precision.
+fn next<T: Scalar>(t: T, up: bool) -> T {
+    let step = |bits: u64| if up { bits + 1 } else { bits - 1 };
+    if T::EPSILON.to_f64() > 1e-10 {
+        let bits = (t.to_f64() as f32).to_bits();
+        T::from_f64(f32::from_bits(step(u64::from(bits)) as u32) as f64)
+    } else {
+        T::from_f64(f64::from_bits(step(t.to_f64().to_bits())))
+    }
+}
+
+/// (α, β) at the case boundaries.
+fn boundary_caps() -> Vec<(f64, f64)> {
+    let half_pi = core::f64::consts::FRAC_PI_2;
+    let mut caps = Vec::new();
+    for ka in 0..=16 {
+        let alpha = (1e-4 * 15_708f64.powf(f64::from(ka) / 16.0)).min(half_pi);
+        for k in 0..=16 {
+            let e = 10f64.powi(-k);
+            for beta in [
+                alpha * (1.0 - e),
+                alpha * (1.0 + e),
+                -alpha * (1.0 - e),
+                e * alpha,
+                -e * alpha,
+                half_pi - e,
+                0.0,
+            ] {
+                if beta.abs() <= half_pi {
+                    caps.push((alpha, beta));
+                }
+            }
+        }
+    }
+    caps
+}
+
+/// The coordinates of s and t: the ends, the floats next to them and to
+/// ½, and a grid.
+fn coordinates<T: Scalar>() -> Vec<T> {
+    let mut v = vec![
+        T::ZERO,
+        T::HALF,
+        T::ONE,
+        next(T::HALF, false),
+        next(T::HALF, true),
+    ];
+    v.extend([1e-30, 1e-7, 0.3, 0.7].map(T::from_f64));
+    let (mut low, mut high) = (T::ZERO, T::ONE);
+    for _ in 0..6 {
+        low = next(low, true);
+        high = next(high, false);
+        v.extend([low, high]);
+    }
+    v.extend((1..8).map(|i| T::from_f64(f64::from(i) / 8.0)));
+    v
+}
+
+/// The number of samples that break the contract, the first few printed.
+fn broken<T: Scalar>(what: &str) -> usize {
+    let mut bad = 0;
+    let coords = coordinates::<T>();
+    let us: Vec<[T; 2]> = coords
+        .iter()
+        .flat_map(|&s| coords.iter().map(move |&t| [s, t]))
+        .collect();
+    let mut report = |msg: String| {
+        if bad < 10 {
+            eprintln!("{what}: {msg}");
+        }
+        bad += 1;
+    };
+    for (alpha, beta) in boundary_caps() {
+        let Ok(cap) = Cap::<T>::from_angles(T::from_f64(alpha), T::from_f64(beta)) else {
+            continue;
+        };
+        let (_, ca) = cap.sin_cos_alpha();
+        let (sb, cb) = cap.sin_cos_beta();
+        let sines = (ca.to_f64(), sb.to_f64(), cb.to_f64());
+        let eps = T::EPSILON.to_f64();
+        let mut maps: Vec<(&str, Box<dyn Sampler<T>>)> = vec![
+            ("parallel", Box::new(ParallelMap::new(cap))),
+            ("radial", Box::new(RadialMap::new(cap))),
+            ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
+            ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
+            ("auto", Box::new(AutoMap::new(cap))),
+            ("cone", Box::new(ConeSampler::new(cap))),
+        ];
+        if let Some(m) = CutDiskMap::new(cap) {
+            maps.push(("cut-disk", Box::new(m)));
+        }
+        for (name, m) in &maps {
+            let projected = *name != "cone";
+            let mut out = vec![None; us.len()];
+            m.sample_batch(&us, &mut out);
+            for (u, o) in us.iter().zip(&out) {
+                let at = || format!("{name} α={alpha:e} β={beta:e} u={u:?}");
+                let Some(sample) = o else {
+                    continue;
+                };
+                let d = sample.direction;
+                let d64 = projcap_testkit::to_f64(d);
+                if let Err(e) = projcap_testkit::check_direction(sines, d64, eps, projected) {
+                    report(format!("{}: {e}", at()));
+                }
+                let pdf = m.pdf(d);
+                if !(pdf.is_finite() && pdf >= T::ZERO) {
+                    report(format!("{}: pdf {pdf:?}", at()));
+                }
+                if projected {
+                    match m.invert(d) {
+                        Some(st) if st.iter().all(|&v| v >= T::ZERO && v <= T::ONE) => {}
+                        other => report(format!("{}: inverse {other:?}", at())),
+                    }
+                }
+            }
+        }
+    }
+    bad
+}
+
+#[test]
+fn every_sampler_keeps_its_contract_at_the_case_boundaries() {
+    assert_eq!(broken::<f32>("f32"), 0, "f32");
+    assert_eq!(broken::<f64>("f64"), 0, "f64");
+}
