@@ -358,15 +358,10 @@ pub fn fuzz_map(data: &[u8], which: u8) {
 /// The documented f32 bounds (README, docs/accuracy.md): F within 4e-6
 /// relative (the stability grid's worst is 8.5e-7); the f32 sample's (s, t),
 /// recovered by the f64 inverse, within 4e-6 of the input plus what the f32
-/// direction can resolve there; the f32 inverse of that direction within
-/// the same bound of the f64 one. The resolution is the change of the f64
-/// inverse when a component of the direction moves by one f32 ulp (an f32
-/// unit vector locates a point no better: for tiny caps and thin lunes it
-/// is the whole story), and the bound takes nine times its largest, three
-/// times the sum over the components, and at least 16 ε₃₂/sin α (a point of a
-/// cap of radius α is resolved to ε/α at best). (s, t) is judged in the interior of
-/// the square, [1e-4, 1 − 1e-4]²: at its edges a map degenerates (at
-/// t = 0 or 1 every s is one point, at the radial map's centre every t).
+/// direction and the f32 cap's rounding can resolve there; the f32 inverse
+/// of that direction within the same bound of the f64 one
+/// ([`projcap_testkit::f32_against_f64`] has the bound and where it is
+/// judged).
 pub fn check_f32_against_f64(alpha: f32, beta: f32, which: u8, u: [f32; 2]) {
     let (Ok(c32), Ok(c64)) = (
         Cap::<f32>::from_angles(alpha, beta),
@@ -393,73 +388,42 @@ pub fn check_f32_against_f64(alpha: f32, beta: f32, which: u8, u: [f32; 2]) {
     // Every f32 set-up of the map against the f64 map of its kind (the
     // radial map's set-ups against `RadialMap::new`, the others against
     // themselves in f64).
+    // The f64 map of the f32 cap's own sines and cosines: what their
+    // rounding alone moves (s, t) by.
+    let (sa, ca) = c32.sin_cos_alpha();
+    let (sb, cb) = c32.sin_cos_beta();
+    let rounded = Cap::<f64>::from_sin_cos(sa as f64, ca as f64, sb as f64, cb as f64)
+        .ok()
+        .filter(|c| c.visibility() == c32.visibility());
     for (name, m32) in samplers(c32, which % 2) {
         let kind = if name.starts_with("radial") { "radial" } else { name };
         let m64 = named(c64, kind).expect("the same case in f64");
-        check_f32_sampler(alpha, beta, &c64, m32.as_ref(), m64.as_ref(), u);
+        let m64_rounded = rounded.and_then(|c| named(c, kind));
+        check_f32_sampler(
+            alpha,
+            beta,
+            &c64,
+            m32.as_ref(),
+            m64.as_ref(),
+            m64_rounded.as_deref(),
+            u,
+        );
     }
 }
 
-/// [`check_f32_against_f64`] for one f32 sampler.
+/// [`check_f32_against_f64`] for one f32 sampler: the testkit's
+/// [`projcap_testkit::f32_against_f64`], which panics here with its finding.
 fn check_f32_sampler(
     alpha: f32,
     beta: f32,
     c64: &Cap<f64>,
     m32: &dyn Sampler<f32>,
     m64: &dyn Sampler<f64>,
+    m64_rounded: Option<&dyn Sampler<f64>>,
     u: [f32; 2],
 ) {
-    // The interior of the square: at its edges the maps degenerate (a chord
-    // of zero length at t = 0 or 1 has every s at one point, the radial
-    // map's centre at s = 0 every t), and there (s, t) is not a function
-    // of the direction to check against.
-    let inside = |u: [f64; 2]| u.iter().all(|&v| (1e-4..=1.0 - 1e-4).contains(&v));
-    let u = [u[0].clamp01(), u[1].clamp01()];
-    let d = m32.sample(u).expect("visible cap").direction;
-    let d64 = Vec3::new(d.x as f64, d.y as f64, d.z as f64);
-    let Some(st64) = m64.invert(d64) else {
-        panic!("f64 inverse of {d:?}")
-    };
-    // The resolution: the f64 inverse's largest change under one f32 ulp
-    // of a component.
-    let ulp = |v: f32| {
-        let a = v.abs();
-        (f32::from_bits(a.to_bits() + 1) - a) as f64
-    };
-    let mut res = [0.0f64; 2];
-    for step in [
-        Vec3::new(ulp(d.x), 0.0, 0.0),
-        Vec3::new(0.0, ulp(d.y), 0.0),
-        Vec3::new(0.0, 0.0, ulp(d.z)),
-    ] {
-        for moved in [d64 + step, d64 - step] {
-            if let Some(st) = m64.invert(moved) {
-                res[0] = res[0].max((st[0] - st64[0]).abs());
-                res[1] = res[1].max((st[1] - st64[1]).abs());
-            }
-        }
-    }
-    let u64 = [u[0] as f64, u[1] as f64];
-    let st32 = m32.invert(d);
-    // An f32 unit vector resolves a point of a cap of radius α to about
-    // ε/α at best (README, "Accuracy"): the floor of the resolution.
-    let floor = 16.0 * f32::EPSILON as f64 / c64.sin_cos_alpha().0;
-    for k in 0..2 {
-        let bound = 4e-6 + 9.0 * res[k] + floor;
-        let name = ["s", "t"][k];
-        if inside(u64) {
-            let e = (st64[k] - u64[k]).abs();
-            assert!(
-                e <= bound,
-                "{name} of the f32 sample: {e:e} > {bound:e} (α={alpha:e} β={beta:e} u={u:?} d={d:?})"
-            );
-        }
-        if let (Some(st32), true) = (st32, inside(st64)) {
-            let e = (st32[k] as f64 - st64[k]).abs();
-            assert!(
-                e <= bound,
-                "f32 inverse's {name}: {e:e} > {bound:e} (α={alpha:e} β={beta:e} d={d:?})"
-            );
-        }
+    let sin_alpha = c64.sin_cos_alpha().0;
+    if let Err(e) = projcap_testkit::f32_against_f64(m32, m64, m64_rounded, sin_alpha, u) {
+        panic!("{e} (α={alpha:e} β={beta:e})");
     }
 }

@@ -348,6 +348,7 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
     /// s = ½ (1 + y / sin ω), formed as z² / (2 sin ω (sin ω − y)) for
     /// y < 0. On the ellipse part: ξ = (x_e − x)/a_x with
     /// x_e − x = (1 − x) − (1 − x_e) where x > ½, sin ψ = sqrt((1 − ξ)(1 + ξ)),
+    /// 1 + ξ = (x_R − x)/a_x from (1 − x) − (1 − x_R) there,
     /// ψ = atan2(sin ψ, ξ), t = a_x a_y seg(ψ)/F and
     /// s = ½ (1 + η / sin ψ), η = y / sin α.
     fn invert(&self, direction: Vec3<T>) -> Option<[T; 2]> {
@@ -395,7 +396,18 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
                 e.centre_x - x
             };
             let one_minus_xi = ((ax - xe_minus_x) / ax).max(T::ZERO);
-            let one_plus_xi = ((ax + xe_minus_x) / ax).max(T::ZERO);
+            // 1 + ξ = (x_R − x)/a_x, x_R = x_e + a_x = cos(α − β): near the
+            // ellipse's right end, where x is near 1, as (1 − x) − (1 − x_R)
+            // with 1 − x_R = sin²(α − β)/(1 + cos(α − β)), since a_x − (1 − x_e)
+            // cancels where x_R is near 1 (β near α).
+            let x_r_minus_x = if x > T::HALF {
+                let sd = self.cap.sin_diff().abs().min(T::ONE);
+                let cd = ((T::ONE - sd) * (T::ONE + sd)).sqrt_pos();
+                one_minus_x - sd * sd / (T::ONE + cd)
+            } else {
+                ax + xe_minus_x
+            };
+            let one_plus_xi = (x_r_minus_x / ax).max(T::ZERO);
             let xi = (xe_minus_x / ax).clamp_to(-T::ONE, T::ONE);
             let sin_psi = (one_minus_xi * one_plus_xi).sqrt_pos();
             let psi = sin_psi.atan2(xi);

@@ -6,11 +6,14 @@
 //!
 //! Used by `tests/`, `lab/`, `fuzz/` and `embedded/`'s build script. Nothing
 //! here calls the crate's geometry: a check built on it stays independent
-//! of the code under test.
+//! of the code under test. (The differential check, [`f32_against_f64`],
+//! judges an f32 map by the same map in f64, both the caller's.)
 
+pub mod differential;
 pub mod oracle;
 pub mod truth;
 
+pub use differential::f32_against_f64;
 pub use oracle::{
     angle_to_centre, area_by_membership, area_left_of, check_direction, in_cap,
     sector_area_by_membership, tangency_ray_angle,

@@ -9,8 +9,16 @@
 //!
 //! Such a grid found the cut-disk map's chords past the tangency (the fuzz
 //! crash `cut_disk_chords_near_t_1_stay_inside_the_tangency_chord`).
+//!
+//! The same caps in f32 are then judged by the fuzz target
+//! `f32_against_f64`'s differential check (the testkit's
+//! `f32_against_f64`): every f32 map by its own map in f64. That found the
+//! cut-disk inverse's 1 + ξ cancelling near the ellipse's right end where
+//! β is near α (1.2 times its bound at α = 0.70, β 7e-6 below it).
 
-use projcap::{AutoMap, Cap, ConeSampler, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar};
+use projcap::{
+    AutoMap, Cap, ConeSampler, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar, Visibility,
+};
 
 /// The float next to a non-negative `t`, up or down, in T's precision.
 fn next<T: Scalar>(t: T, up: bool) -> T {
@@ -27,8 +35,8 @@ fn next<T: Scalar>(t: T, up: bool) -> T {
 fn boundary_caps() -> Vec<(f64, f64)> {
     let half_pi = core::f64::consts::FRAC_PI_2;
     let mut caps = Vec::new();
-    for ka in 0..=16 {
-        let alpha = (1e-4 * 15_708f64.powf(f64::from(ka) / 16.0)).min(half_pi);
+    for ka in 0..=24 {
+        let alpha = (1e-4 * 15_708f64.powf(f64::from(ka) / 24.0)).min(half_pi);
         for k in 0..=16 {
             let e = 10f64.powi(-k);
             for beta in [
@@ -60,6 +68,8 @@ fn coordinates<T: Scalar>() -> Vec<T> {
         next(T::HALF, true),
     ];
     v.extend([1e-30, 1e-7, 0.3, 0.7].map(T::from_f64));
+    // The differential check's edge of the interior, [1e-4, 1 − 1e-4].
+    v.extend([1e-4, 2e-4, 1e-3, 0.999, 0.9998, 0.9999].map(T::from_f64));
     let (mut low, mut high) = (T::ZERO, T::ONE);
     for _ in 0..6 {
         low = next(low, true);
@@ -137,4 +147,81 @@ fn broken<T: Scalar>(what: &str) -> usize {
 fn every_sampler_keeps_its_contract_at_the_case_boundaries() {
     assert_eq!(broken::<f32>("f32"), 0, "f32");
     assert_eq!(broken::<f64>("f64"), 0, "f64");
+}
+
+/// The map of a name for the cap (`None` for the cut-disk map of a lune).
+fn named<T: Scalar>(cap: Cap<T>, name: &str) -> Option<Box<dyn Sampler<T>>> {
+    Some(match name {
+        "parallel" => Box::new(ParallelMap::new(cap)),
+        "radial" => Box::new(RadialMap::new(cap)),
+        "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
+        "radial-many" => Box::new(RadialMap::for_many_samples(cap)),
+        "cut-disk" => Box::new(CutDiskMap::new(cap)?),
+        _ => Box::new(AutoMap::new(cap)),
+    })
+}
+
+#[test]
+fn f32_maps_agree_with_f64_at_the_case_boundaries() {
+    let coords = coordinates::<f32>();
+    let (mut judged, mut worst, mut broken) = (0usize, 0.0f64, Vec::new());
+    for (alpha, beta) in boundary_caps() {
+        let (a, b) = (alpha as f32, beta as f32);
+        let (Ok(c32), Ok(c64)) = (
+            Cap::<f32>::from_angles(a, b),
+            Cap::<f64>::from_angles(f64::from(a), f64::from(b)),
+        ) else {
+            continue;
+        };
+        if c32.visibility() == Visibility::Hidden {
+            continue;
+        }
+        let (sa, ca) = c32.sin_cos_alpha();
+        let (sb, cb) = c32.sin_cos_beta();
+        let rounded = Cap::<f64>::from_sin_cos(sa.into(), ca.into(), sb.into(), cb.into())
+            .ok()
+            .filter(|c| c.visibility() == c32.visibility());
+        let sin_alpha = c64.sin_cos_alpha().0;
+        for name in [
+            "parallel",
+            "radial",
+            "radial-single",
+            "radial-many",
+            "cut-disk",
+            "auto",
+        ] {
+            let kind = if name.starts_with("radial") {
+                "radial"
+            } else {
+                name
+            };
+            let (Some(m32), Some(m64)) = (named(c32, name), named(c64, kind)) else {
+                continue;
+            };
+            let m64_rounded = rounded.and_then(|c| named(c, kind));
+            for &s in &coords {
+                for &t in &coords {
+                    match projcap_testkit::f32_against_f64(
+                        m32.as_ref(),
+                        m64.as_ref(),
+                        m64_rounded.as_deref(),
+                        sin_alpha,
+                        [s, t],
+                    ) {
+                        Ok(r) => worst = worst.max(r),
+                        Err(e) => broken.push(format!("{name} α={a:e} β={b:e}: {e}")),
+                    }
+                    judged += 1;
+                }
+            }
+        }
+    }
+    assert!(judged > 1_000_000, "{judged} points");
+    assert!(
+        broken.is_empty(),
+        "{} of {judged}: {:?}",
+        broken.len(),
+        &broken[..broken.len().min(5)]
+    );
+    eprintln!("{judged} points, the worst at {worst:.2} of its bound");
 }
