@@ -5,7 +5,10 @@
 //! next to ½, and a grid. Each direction is held to the fuzz targets'
 //! contract, judged in f64 by the testkit's membership test (unit length,
 //! inside the cap within 16 ε, above the horizon); its density finite and
-//! non-negative; its inverse in the unit square. In f32 and f64.
+//! non-negative; its inverse in the unit square. So is the inverse of
+//! directions no sampler returns (the cap's boundary circle, the horizon,
+//! the zenith, each also off unit length), `None` only for a hidden cap.
+//! In f32 and f64.
 //!
 //! Such a grid found the cut-disk map's chords past the tangency (the fuzz
 //! crash `cut_disk_chords_near_t_1_stay_inside_the_tangency_chord`).
@@ -80,6 +83,33 @@ fn coordinates<T: Scalar>() -> Vec<T> {
     v
 }
 
+/// Directions that no sampler returns, for the inverses: 32 points of the
+/// cap's boundary circle (z taken as |z|), 32 of the horizon, the zenith,
+/// and each of them scaled by 2 and by ½.
+fn other_directions(alpha: f64, beta: f64) -> Vec<[f64; 3]> {
+    let (sa, ca) = alpha.sin_cos();
+    let (sb, cb) = beta.sin_cos();
+    let mut v = vec![[0.0, 0.0, 1.0]];
+    for i in 0..32 {
+        let th = core::f64::consts::TAU * f64::from(i) / 32.0;
+        let (st, ct) = th.sin_cos();
+        // c cos α + sin α (cos θ u + sin θ v), u = (−sin β, 0, cos β).
+        let p = [
+            ca * cb - sa * ct * sb,
+            sa * st,
+            (ca * sb + sa * ct * cb).abs(),
+        ];
+        v.push(p);
+        v.push([ct, st, 0.0]);
+    }
+    let scaled: Vec<[f64; 3]> = v
+        .iter()
+        .flat_map(|d| [d.map(|c| 2.0 * c), d.map(|c| 0.5 * c)])
+        .collect();
+    v.extend(scaled);
+    v
+}
+
 /// The number of samples that break the contract, the first few printed.
 fn broken<T: Scalar>(what: &str) -> usize {
     let mut bad = 0;
@@ -136,6 +166,26 @@ fn broken<T: Scalar>(what: &str) -> usize {
                         Some(st) if st.iter().all(|&v| v >= T::ZERO && v <= T::ONE) => {}
                         other => report(format!("{}: inverse {other:?}", at())),
                     }
+                }
+            }
+            // Directions that are no sample: the cap's boundary circle (its
+            // upper half mirrored above the horizon), the horizon, the
+            // zenith, and each scaled off unit length. The inverse is in
+            // the square (or `None` for a hidden cap), the density finite.
+            for d in other_directions(alpha, beta) {
+                let d = projcap::Vec3::new(T::from_f64(d[0]), T::from_f64(d[1]), T::from_f64(d[2]));
+                let pdf = m.pdf(d);
+                if !(pdf.is_finite() && pdf >= T::ZERO) {
+                    report(format!(
+                        "{name} α={alpha:e} β={beta:e} d={d:?}: pdf {pdf:?}"
+                    ));
+                }
+                match m.invert(d) {
+                    Some(st) if st.iter().all(|&v| v >= T::ZERO && v <= T::ONE) => {}
+                    None if projected && cap.visibility() == Visibility::Hidden => {}
+                    other => report(format!(
+                        "{name} α={alpha:e} β={beta:e} d={d:?}: inverse {other:?}"
+                    )),
                 }
             }
         }
