@@ -8,7 +8,7 @@
 //! non-negative; its inverse in the unit square. So is the inverse of
 //! directions no sampler returns (the cap's boundary circle, the horizon,
 //! the zenith, each also off unit length), `None` only for a hidden cap.
-//! In f32 and f64.
+//! In f32, f64 and (with `micromath`) `FastF32`.
 //!
 //! Such a grid found the cut-disk map's chords past the tangency (the fuzz
 //! crash `cut_disk_chords_near_t_1_stay_inside_the_tangency_chord`).
@@ -197,6 +197,10 @@ fn broken<T: Scalar>(what: &str) -> usize {
 fn every_sampler_keeps_its_contract_at_the_case_boundaries() {
     assert_eq!(broken::<f32>("f32"), 0, "f32");
     assert_eq!(broken::<f64>("f64"), 0, "f64");
+    // The firmware's type (README), whose sine, cosine and arctangent are
+    // micromath's polynomials: the same contract.
+    #[cfg(feature = "micromath")]
+    assert_eq!(broken::<projcap::FastF32>("FastF32"), 0, "FastF32");
 }
 
 /// The map of a name for the cap (`None` for the cut-disk map of a lune).
