@@ -19,9 +19,8 @@
 //! cut-disk inverse's 1 + ξ cancelling near the ellipse's right end where
 //! β is near α (1.2 times its bound at α = 0.70, β 7e-6 below it).
 
-use projcap::{
-    AutoMap, Cap, ConeSampler, CutDiskMap, ParallelMap, RadialMap, Sampler, Scalar, Visibility,
-};
+use super::maps::maps;
+use projcap::{Cap, Sampler, Scalar, Visibility};
 
 /// The float next to a non-negative `t`, up or down, in T's precision.
 fn next<T: Scalar>(t: T, up: bool) -> T {
@@ -132,18 +131,7 @@ fn broken<T: Scalar>(what: &str) -> usize {
         let (sb, cb) = cap.sin_cos_beta();
         let sines = (ca.to_f64(), sb.to_f64(), cb.to_f64());
         let eps = T::EPSILON.to_f64();
-        let mut maps: Vec<(&str, Box<dyn Sampler<T>>)> = vec![
-            ("parallel", Box::new(ParallelMap::new(cap))),
-            ("radial", Box::new(RadialMap::new(cap))),
-            ("radial-single", Box::new(RadialMap::for_single_sample(cap))),
-            ("radial-many", Box::new(RadialMap::for_many_samples(cap))),
-            ("auto", Box::new(AutoMap::new(cap))),
-            ("cone", Box::new(ConeSampler::new(cap))),
-        ];
-        if let Some(m) = CutDiskMap::new(cap) {
-            maps.push(("cut-disk", Box::new(m)));
-        }
-        for (name, m) in &maps {
+        for (name, m) in &maps(cap) {
             let projected = *name != "cone";
             let mut out = vec![None; us.len()];
             m.sample_batch(&us, &mut out);
@@ -203,16 +191,13 @@ fn every_sampler_keeps_its_contract_at_the_case_boundaries() {
     assert_eq!(broken::<projcap::FastF32>("FastF32"), 0, "FastF32");
 }
 
-/// The map of a name for the cap (`None` for the cut-disk map of a lune).
+/// The map of a name for the cap, from `maps.rs`'s list (`None` for the
+/// cut-disk map of a lune).
 fn named<T: Scalar>(cap: Cap<T>, name: &str) -> Option<Box<dyn Sampler<T>>> {
-    Some(match name {
-        "parallel" => Box::new(ParallelMap::new(cap)),
-        "radial" => Box::new(RadialMap::new(cap)),
-        "radial-single" => Box::new(RadialMap::for_single_sample(cap)),
-        "radial-many" => Box::new(RadialMap::for_many_samples(cap)),
-        "cut-disk" => Box::new(CutDiskMap::new(cap)?),
-        _ => Box::new(AutoMap::new(cap)),
-    })
+    maps(cap)
+        .into_iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, m)| m)
 }
 
 #[test]

@@ -44,7 +44,7 @@ fn unit_strategy() -> impl Strategy<Value = f64> {
 
 /// Every sampler of the cap: the cut-disk map where it has one (not on a
 /// lune, §20).
-fn maps<T: Scalar>(cap: Cap<T>) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
+pub(crate) fn maps<T: Scalar>(cap: Cap<T>) -> Vec<(&'static str, Box<dyn Sampler<T>>)> {
     let mut maps: Vec<(&'static str, Box<dyn Sampler<T>>)> = vec![
         ("parallel", Box::new(ParallelMap::new(cap))),
         ("auto", Box::new(AutoMap::new(cap))),
