@@ -396,14 +396,13 @@ impl<T: Scalar> Sampler<T> for CutDiskMap<T> {
                 e.centre_x - x
             };
             let one_minus_xi = ((ax - xe_minus_x) / ax).max(T::ZERO);
-            // 1 + ξ = (x_R − x)/a_x, x_R = x_e + a_x = cos(α − β): near the
-            // ellipse's right end, where x is near 1, as (1 − x) − (1 − x_R)
-            // with 1 − x_R = sin²(α − β)/(1 + cos(α − β)), since a_x − (1 − x_e)
-            // cancels where x_R is near 1 (β near α).
+            // 1 + ξ = (x_R − x)/a_x, x_R = x_e + a_x = cos(α − β) (§20):
+            // near the ellipse's right end, where x is near 1, as
+            // (1 − x) − (1 − x_R) with 1 − x_R = sin²(α − β)/(1 + x_R), since
+            // a_x − (1 − x_e) cancels where x_R is near 1 (β near α).
             let x_r_minus_x = if x > T::HALF {
-                let sd = self.cap.sin_diff().abs().min(T::ONE);
-                let cd = ((T::ONE - sd) * (T::ONE + sd)).sqrt_pos();
-                one_minus_x - sd * sd / (T::ONE + cd)
+                let sd = self.cap.sin_diff();
+                one_minus_x - sd * sd / (T::ONE + e.centre_x + ax)
             } else {
                 ax + xe_minus_x
             };
