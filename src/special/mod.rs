@@ -40,7 +40,7 @@ pub(crate) use sin_cos_quadrant::{
 pub(crate) use tangent_gap::tangent_gap_rest_to_half;
 pub use tangent_gap::{tangent_gap_rest, tangent_gap_rest_of_angle};
 pub use x_minus_sin::x_minus_sin;
-pub(crate) use x_minus_sin::x_minus_sin_f32_series;
+pub(crate) use x_minus_sin::{x_minus_sin_f32_series, x_minus_sin_series};
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
 pub(crate) use x_plus_sin_root::x_plus_sin_root_sin_cos_lanes;

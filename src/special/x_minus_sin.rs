@@ -27,10 +27,18 @@ const TERM_RATIOS: Table<8> = table![20.0, 42.0, 72.0, 110.0, 156.0, 210.0, 272.
 #[inline]
 pub fn x_minus_sin<T: Scalar>(x: T) -> T {
     if x.abs() <= T::ONE {
-        series(x, TERM_RATIOS.f64.len())
+        x_minus_sin_series(x)
     } else {
         x - x.sin()
     }
+}
+
+/// `x − sin x` for |x| ≤ 1: [`x_minus_sin`]'s series without its branch
+/// (its value there, bit for bit), for a batch's lanes that take it beside
+/// another form and keep one by a select (§15's f64 step near π/2).
+#[inline(always)]
+pub(crate) fn x_minus_sin_series<T: Scalar>(x: T) -> T {
+    series(x, TERM_RATIOS.f64.len())
 }
 
 /// `x − sin x` for |x| < 1 to f32's precision: the series of

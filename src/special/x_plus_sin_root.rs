@@ -43,7 +43,11 @@
 //! sin(e₀/2), cos(e₀/2), rotated by −δ/2 as above; a step beyond 1e-6 e₀
 //! (NaN included) is not taken. In f32 the pair is §17's polynomial and
 //! the cube root the crate's f32 one: no libm call, whose f32 functions
-//! work in f64, which those targets emulate.
+//! work in f64, which those targets emulate. In f64 ([`guess_and_step_f64`])
+//! the pair is §17's first-quadrant Taylor pair, q the fits' cube root where
+//! 6d ≥ 2⁻¹⁴⁰ (libm's below), and Halley's step near π/2 one division: no
+//! libm call on either branch but that rare cube root, so that a batch's
+//! lanes take both branches as straight-line code (§18).
 //!
 //! *Error bound.* f32 by the fits: φ, sin φ and cos φ within 0.6 ulp
 //! (measured 0.57, 0.54 and 0.52 on 200 000 points against f64 roots
@@ -56,12 +60,12 @@
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
 use super::cbrt_f32;
-use super::sin_cos_quadrant::sin_cos_quadrant_f32;
+use super::sin_cos_quadrant::{sin_cos_quadrant, sin_cos_quadrant_f32};
 use super::x_plus_sin_inverse::{remainder_root_guess, x_plus_sin_inverse_from_remainder};
 use super::{horner, Table};
-use super::{x_minus_sin, x_minus_sin_f32_series};
-use crate::scalar::is_f32_class;
+use super::{x_minus_sin, x_minus_sin_f32_series, x_minus_sin_series};
 use crate::scalar::F64_IN_HARDWARE;
+use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::Scalar;
 
 /// φ with its sine and cosine (see the module documentation).
@@ -310,6 +314,9 @@ pub fn x_plus_sin_root<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
             cos: T::from_f64(cp).clamp01(),
         };
     }
+    if is_f64_class::<T>() {
+        return guess_and_step_f64(c, d);
+    }
     guess_and_step(c, d)
 }
 
@@ -330,6 +337,10 @@ pub(crate) fn x_plus_sin_root_sin_cos_lanes<T: Scalar, const N: usize>(
     d: &[T; N],
     out: &mut [(T, T); N],
 ) {
+    if is_f64_class::<T>() {
+        guess_and_step_f64_lanes(c, d, out);
+        return;
+    }
     if !uses_fits::<T>() {
         for ((o, &c), &d) in out.iter_mut().zip(c).zip(d) {
             let r = x_plus_sin_root(c, d);
@@ -491,6 +502,206 @@ fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
         phi: (T::FRAC_PI_2 - e * T::HALF).clamp_to(T::ZERO, T::FRAC_PI_2),
         sin: (ch * k + sh * h).clamp01(),
         cos: (sh * k - ch * h).clamp01(),
+    }
+}
+
+/// Whether T is f64 itself (neither f32-class nor the lab's wider types):
+/// the f64 method of [`guess_and_step_f64`], whose lanes vectorise.
+#[inline(always)]
+fn is_f64_class<T: Scalar>() -> bool {
+    is_at_most_f64::<T>() && !is_f32_class::<T>()
+}
+
+/// Where [`remainder_cube_root`] leaves the crate's cube root for libm's:
+/// 6d = 2⁻¹⁴⁰, above which the seed's f32 image 6d · 2⁹⁶ is normal with a
+/// margin (it is from 2⁻²²²; the root is tested from 6d = 6e-45).
+const SMALLEST_FAST_CUBE: f64 = 7.174_648_137_343_064e-43; /* 2⁻¹⁴⁰ */
+
+/// q = (6d)^(1/3) of the f64 method near the right angle (§15), given 6d:
+/// [`cube_root_of_positive`] (an f32 seed and division-free steps, which a
+/// batch's lanes take as vectors) where 6d ≥ 2⁻¹⁴⁰, libm's `cbrt` below
+/// (d < 1.2e-43: a chord within that of an end, rare).
+#[inline(always)]
+fn remainder_cube_root<T: Scalar>(six_d: T) -> T {
+    if six_d.to_f64() >= SMALLEST_FAST_CUBE {
+        T::from_f64(cube_root_of_positive(six_d.to_f64()))
+    } else {
+        six_d.cbrt()
+    }
+}
+
+/// The f64 method's Halley step for c ≤ 3π/4 as a fraction (numerator,
+/// denominator): δ = 2 f f′ / (2 f′² − f f″) for f = 2φ₀ + sin 2φ₀ − c,
+/// f′ = 4 cos²φ₀, f″ = −8 sin φ₀ cos φ₀, from the pair at φ₀.
+#[inline(always)]
+fn low_step_fraction<T: Scalar>(c: T, phi0: T, sp: T, cp: T) -> (T, T) {
+    let spcp = sp * cp;
+    let f = T::TWO * (phi0 + spcp) - c;
+    let df = T::from_f64(4.0) * cp * cp;
+    let ddf = T::from_f64(-8.0) * spcp;
+    (T::TWO * f * df, T::TWO * df * df - f * ddf)
+}
+
+/// The f64 method's Newton quotient beyond 3π/4 as a fraction: n = g / g′
+/// for g = e₀ − sin e₀ − d, g′ = 1 − cos e₀ = 2 sin²(e₀/2), from the pair
+/// sin(e₀/2), cos(e₀/2). e − sin e is its series below 1 (where the
+/// difference would cancel), and from the pair above; a batch's lanes take
+/// both and keep one by a select (`series` is `x_minus_sin`'s there).
+#[inline(always)]
+fn high_newton_fraction<T: Scalar>(d: T, e0: T, sh: T, ch: T, series: T) -> (T, T) {
+    let g = if e0 < T::ONE {
+        series
+    } else {
+        e0 - T::TWO * sh * ch
+    };
+    (g - d, T::TWO * sh * sh)
+}
+
+/// Halley's step δ = n / (1 − n g″/(2 g′)) from Newton's quotient n, with
+/// g″/(2 g′) = cos(e₀/2) / (2 sin(e₀/2)), in the form 2 sin(e₀/2) n /
+/// (2 sin(e₀/2) − n cos(e₀/2)): one division, and no product of two small
+/// terms to underflow (sin(e₀/2) ≥ 1.5e-108 for every f64 d > 0).
+#[inline(always)]
+fn halley_from_newton<T: Scalar>(n: T, sh: T, ch: T) -> T {
+    let sh2 = T::TWO * sh;
+    sh2 * n / (sh2 - n * ch)
+}
+
+/// (sin, cos) of a − r from the pair (`s`, `c`) at a, for a step r small
+/// enough that sin r = r and cos r = 1 − r²/2 to within r³/6 (the steps'
+/// bounds make that below f64's rounding): no second sine and cosine.
+#[inline(always)]
+fn rotate_back<T: Scalar>(s: T, c: T, r: T) -> (T, T) {
+    let k = T::ONE - T::HALF * r * r;
+    (s * k - c * r, c * k + s * r)
+}
+
+/// The f64 method (module documentation) for c ∈ (0, π), d = π − c: up to
+/// 3π/4 the polynomial guess, §17's first-quadrant pair (the Taylor series
+/// in f64, no range reduction, no branch) and one Halley step; beyond, in
+/// e = π − 2φ on e − sin e = d, the remainder's guess from q = (6d)^(1/3)
+/// ([`remainder_cube_root`]), the pair at e₀/2 and Halley's step. The same
+/// operations as [`guess_and_step_f64_lanes`], so its bits.
+#[inline]
+fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
+    if first_guess_is_polynomial(c) {
+        /* c ≤ 3π/4 */
+        let phi0 = first_guess_polynomial(c);
+        let (sp, cp) = sin_cos_quadrant(phi0);
+        let (num, den) = low_step_fraction(c, phi0, sp, cp);
+        let mut delta = num / den;
+        // Skip a step the guess's error cannot need (NaN included).
+        if !(delta.abs() <= T::from_f64(MAX_STEP)) {
+            delta = T::ZERO;
+        }
+        let phi = phi0 - delta;
+        if !(phi < T::FRAC_PI_2) {
+            return HalfAngleRoot::at_right_angle();
+        }
+        if !(phi > T::ZERO) {
+            return HalfAngleRoot::at_zero();
+        }
+        let (sin, cos) = rotate_back(sp, cp, delta);
+        return HalfAngleRoot {
+            phi,
+            sin: sin.clamp01(),
+            cos: cos.clamp01(),
+        };
+    }
+    /* 3π/4 < c < π */
+    let q = remainder_cube_root(T::from_f64(6.0) * d);
+    let e0 = remainder_root_guess(q);
+    let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
+    let (num, den) = high_newton_fraction(d, e0, sh, ch, x_minus_sin_series(e0));
+    let mut delta = halley_from_newton(num / den, sh, ch);
+    if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {
+        delta = T::ZERO;
+    }
+    let e = e0 - delta;
+    if !(e > T::ZERO) {
+        return HalfAngleRoot::at_right_angle();
+    }
+    // cos φ = sin(e/2), sin φ = cos(e/2), e/2 = e₀/2 − δ/2.
+    let (cos, sin) = rotate_back(sh, ch, delta * T::HALF);
+    HalfAngleRoot {
+        phi: (T::FRAC_PI_2 - e * T::HALF).clamp_to(T::ZERO, T::FRAC_PI_2),
+        sin: sin.clamp01(),
+        cos: cos.clamp01(),
+    }
+}
+
+/// [`guess_and_step_f64`]'s sin φ and cos φ in every lane of a batch
+/// (§18), bit for bit: both branches in every lane, one kept by selects,
+/// so that the lanes run as straight-line code and vectorise (a batch's c
+/// fall on either side of 3π/4 at random, where a jump would be
+/// mispredicted). Passes: the cube roots' f32 half, their f64 half, libm's
+/// cube root where 6d < 2⁻¹⁴⁰ (rare), then the guesses, the one pair each
+/// lane needs (at φ₀ or at e₀/2), the steps and the rotations.
+#[inline(always)]
+fn guess_and_step_f64_lanes<T: Scalar, const N: usize>(
+    c: &[T; N],
+    d: &[T; N],
+    out: &mut [(T, T); N],
+) {
+    let mut six_d = [T::ZERO; N];
+    for (x, &d) in six_d.iter_mut().zip(d) {
+        *x = T::from_f64(6.0) * d;
+    }
+    let mut ys = [0.0f32; N];
+    for (ys, &x) in ys.iter_mut().zip(&six_d) {
+        *ys = inverse_cube_root_f32_part(x.to_f64());
+    }
+    // q in every lane: meaningless where the low branch is taken or d ≤ 0,
+    // and then not kept.
+    let mut q = [T::ZERO; N];
+    for ((q, &x), &ys) in q.iter_mut().zip(&six_d).zip(&ys) {
+        *q = T::from_f64(cube_root_from_f32_part(x.to_f64(), ys));
+    }
+    for (q, &x) in q.iter_mut().zip(&six_d) {
+        if !(x.to_f64() >= SMALLEST_FAST_CUBE) {
+            *q = x.cbrt();
+        }
+    }
+    for (((o, &c), &d), &q) in out.iter_mut().zip(c).zip(d).zip(&q) {
+        let low = first_guess_is_polynomial(c);
+        let phi0 = first_guess_polynomial(c);
+        let e0 = remainder_root_guess(q);
+        let (sa, ca) = sin_cos_quadrant(if low { phi0 } else { e0 * T::HALF });
+        let (num_low, den_low) = low_step_fraction(c, phi0, sa, ca);
+        let (num_high, den_high) = high_newton_fraction(d, e0, sa, ca, x_minus_sin_series(e0));
+        let quotient = if low { num_low } else { num_high } / if low { den_low } else { den_high };
+        let halley_high = halley_from_newton(quotient, sa, ca);
+        let (mut delta, bound) = if low {
+            (quotient, T::from_f64(MAX_STEP))
+        } else {
+            (halley_high, T::from_f64(MAX_RELATIVE_E_STEP) * e0)
+        };
+        if !(delta.abs() <= bound) {
+            delta = T::ZERO;
+        }
+        let (s1, c1) = rotate_back(sa, ca, if low { delta } else { delta * T::HALF });
+        let (sin, cos) = if low { (s1, c1) } else { (c1, s1) };
+        // `x_plus_sin_root`'s special cases and the steps' ends, in its
+        // order.
+        let (phi, e) = (phi0 - delta, e0 - delta);
+        let (at_zero, at_right) = ((T::ZERO, T::ONE), (T::ONE, T::ZERO));
+        *o = if !(c > T::ZERO) {
+            at_zero
+        } else if !(d > T::ZERO) {
+            at_right
+        } else if low {
+            if !(phi < T::FRAC_PI_2) {
+                at_right
+            } else if !(phi > T::ZERO) {
+                at_zero
+            } else {
+                (sin.clamp01(), cos.clamp01())
+            }
+        } else if !(e > T::ZERO) {
+            at_right
+        } else {
+            (sin.clamp01(), cos.clamp01())
+        };
     }
 }
 
