@@ -10,8 +10,7 @@
 use super::{cos_gap, cos_gap_quotient, Cap, Ellipse, Tangency, Trig};
 use crate::scalar::{is_at_most_f64, is_f32_class, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::special::{
-    integrate_12, sin_cos_quadrant_f32, tangent_gap_rest, tangent_gap_rest_of_angle,
-    PrimitiveSeries,
+    integrate_12, sin_cos_quadrant, tangent_gap_rest, tangent_gap_rest_of_angle, PrimitiveSeries,
 };
 use crate::Scalar;
 
@@ -224,7 +223,7 @@ impl<T: Scalar> Cap<T> {
         // and the guard keeps its code out.)
         if F64_IN_HARDWARE && matches!(self.lune_form(), LuneForm::Tangent { .. }) {
             // φ ∈ [0, φ_u] ⊂ [0, π/2].
-            let (sp, cp) = sin_cos_quadrant_f32(phi);
+            let (sp, cp) = sin_cos_quadrant(phi);
             let (a, d, c) = self.lune_tangent_area(phi, sp, cp);
             return (a, d, Some(c));
         }

@@ -4,8 +4,8 @@
 //! built once per cap (the `*_model` functions) and evaluated per sample
 //! (the `*_guess` functions).
 
-use crate::scalar::is_f32_class;
-use crate::special::cbrt_guess_f32;
+use crate::scalar::{is_at_most_f64, is_f32_class};
+use crate::special::{cbrt_guess_f32, cube_root_f64};
 use crate::Scalar;
 
 /// The first guess for an area that closes cubically at its end and is odd
@@ -96,12 +96,16 @@ pub(crate) fn lune_end_start<T: Scalar>(g: T) -> T {
 /// [`cbrt_guess_f32`] (within 2.3·10⁻⁵ relative, one Halley step: each
 /// caller's Newton steps square its error below f32's rounding, §16;
 /// arithmetic that a batch's pass vectorises, and that a microcontroller
-/// does not emulate in f64, as libm's `cbrtf` is); elsewhere
-/// `Scalar::cbrt`.
+/// does not emulate in f64, as libm's `cbrtf` is); in f64
+/// [`cube_root_f64`] (within 4 ulp, straight-line code but for libm's
+/// `cbrt` at 0 and at tiny or huge x); wider types `Scalar::cbrt`.
 #[inline(always)]
 pub(crate) fn guess_cbrt<T: Scalar>(x: T) -> T {
     if is_f32_class::<T>() {
         return T::from_f64(cbrt_guess_f32(x.to_f64() as f32) as f64);
+    }
+    if is_at_most_f64::<T>() {
+        return cube_root_f64(x);
     }
     x.cbrt()
 }
@@ -232,13 +236,19 @@ mod tests {
         assert!((k0 + 3.0 * c3 + 4.0 * c4 + 5.0 * c5 - 0.5).abs() < 1e-15);
     }
 
-    /// The guesses' cube root: f64 libm's `cbrt`, f32 and `FastF32`
-    /// `special::cbrt_guess_f32`, bit for bit.
+    /// The guesses' cube root: f64 `special::cube_root_f64`, f32 and
+    /// `FastF32` `special::cbrt_guess_f32`, bit for bit; f64 within 2e-15
+    /// of libm's correctly rounded `cbrt`, and 0 at 0.
     #[test]
     fn guess_cbrt_is_each_types_own() {
+        assert_eq!(guess_cbrt(0.0f64), 0.0);
         for i in 0..=1000 {
             let x = i as f64 / 1000.0;
-            assert_eq!(guess_cbrt(x).to_bits(), libm::cbrt(x).to_bits(), "{x}");
+            assert_eq!(guess_cbrt(x).to_bits(), cube_root_f64(x).to_bits(), "{x}");
+            assert!(
+                (guess_cbrt(x) - libm::cbrt(x)).abs() <= 2e-15 * libm::cbrt(x),
+                "{x}"
+            );
             let x32 = x as f32;
             assert_eq!(
                 guess_cbrt(x32).to_bits(),

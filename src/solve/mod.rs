@@ -1022,7 +1022,7 @@ mod tests {
     /// refusal past a step of 1/64 or a quarter of min(sin x₀, cos x₀).
     #[test]
     fn rotate_small_f32_within_three_ulps() {
-        use crate::special::sin_cos_quadrant_f32;
+        use crate::special::sin_cos_quadrant;
         let ulp = |want: f64| {
             let w = want as f32;
             (f32::from_bits(w.to_bits() + 1) - w) as f64
@@ -1030,7 +1030,7 @@ mod tests {
         let (mut worst, mut worst_larger, mut rotated) = (0.0f64, 0.0f64, 0usize);
         for i in 0..=4096 {
             let x0 = i as f32 * (core::f32::consts::FRAC_PI_2 / 4096.0);
-            let (s0, c0) = sin_cos_quadrant_f32(x0);
+            let (s0, c0) = sin_cos_quadrant(x0);
             let x0f = x0 as f64;
             for j in -20..=20 {
                 for d in [j as f32 / 1024.0, j as f32 * 3.1e-7, j as f32 * 1.7e-9] {

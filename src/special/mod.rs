@@ -34,16 +34,14 @@ pub(crate) use gauss_legendre::node_sin_cos_12;
 pub use gauss_legendre::{integrate_12, integrate_4};
 pub use legendre_series::PrimitiveSeries;
 pub use segment_area::segment_area;
-pub(crate) use sin_cos_quadrant::{
-    sin_cos_half_turn_f32, sin_cos_quadrant, sin_cos_quadrant_f32, sin_cos_quarter_turns,
-};
+pub(crate) use sin_cos_quadrant::{sin_cos_half_turn_f32, sin_cos_quadrant, sin_cos_quarter_turns};
 pub(crate) use tangent_gap::tangent_gap_rest_to_half;
 pub use tangent_gap::{tangent_gap_rest, tangent_gap_rest_of_angle};
 pub use x_minus_sin::x_minus_sin;
 pub(crate) use x_minus_sin::{x_minus_sin_f32_series, x_minus_sin_series};
 pub use x_plus_sin_inverse::x_plus_sin_inverse;
 pub(crate) use x_plus_sin_root::first_guess as x_plus_sin_root_guess;
-pub(crate) use x_plus_sin_root::x_plus_sin_root_sin_cos_lanes;
+pub(crate) use x_plus_sin_root::{cube_root_f64, x_plus_sin_root_sin_cos_lanes};
 pub(crate) use x_plus_sin_root::{
     first_guess_is_polynomial, first_guess_near_right_angle, first_guess_polynomial,
 };

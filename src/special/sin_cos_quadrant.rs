@@ -1,7 +1,10 @@
 //! sin x and cos x on the first quadrant, without branches on the data: the
 //! nodes of the set-up's 12-point fits (§9), whose angles all lie in
 //! [0, φ_u] ⊂ [0, π/2], evaluated side by side, and the root finders'
-//! evaluations in f32 (§6).
+//! evaluations (§6, §17) in f32 and f64: native arithmetic where libm's
+//! `sinf`/`cosf` work in f64 (emulated on FPUs without it), and in f64
+//! fewer instructions than libm's `sin_cos` (no range reduction or branch),
+//! which a batch's lanes take as vectors.
 //!
 //! *Method.* For x ≤ π/4 polynomials in d = x; above, d = π/2 − x (π/2
 //! split into its value in T and the rest, so that the difference, exact by
@@ -106,22 +109,7 @@ pub(crate) fn sin_cos_quadrant<T: Scalar>(x: T) -> (T, T) {
     }
 }
 
-/// (sin x, cos x) for x ∈ [0, π/2]: [`sin_cos_quadrant`] in f32-class
-/// precision, `Scalar::sin_cos` otherwise. The root finders' evaluations
-/// (§6) take it: in f32 the polynomial pair is native f32 arithmetic where
-/// libm's `sinf`/`cosf` work in f64 (emulated on FPUs without it), while in
-/// f64 libm's minimax kernels are shorter than the Taylor series (the
-/// performance log has both measurements).
-#[inline(always)]
-pub(crate) fn sin_cos_quadrant_f32<T: Scalar>(x: T) -> (T, T) {
-    if is_f32_class::<T>() {
-        sin_cos_quadrant(x)
-    } else {
-        x.sin_cos()
-    }
-}
-
-/// (sin x, cos x) for x ∈ [0, π]: [`sin_cos_quadrant_f32`] of x, or past
+/// (sin x, cos x) for x ∈ [0, π]: [`sin_cos_quadrant`] of x, or past
 /// π/2 of d = x − π/2 with the pair turned (sin x = cos d,
 /// cos x = −sin d), d formed exactly (x − π/2 in T is exact for
 /// x ∈ [π/4, π], then π/2's rest); a select, not a branch, so that a

@@ -24,7 +24,7 @@
 //! polynomial guess φ₀ = c/4 + c³ Q(c²), Q of degree 5, fitted for least
 //! relative error with the leading term c/4 fixed (relative error
 //! ≤ 6.1e-7, absolute ≤ 4.2e-7: no cube root, and full relative precision
-//! for tiny c). One sin/cos pair at φ₀ (§17's first-quadrant pair in f32)
+//! for tiny c). One sin/cos pair at φ₀ (§17's first-quadrant pair)
 //! gives the residual f = 2φ₀ + 2 sin φ₀ cos φ₀ − c, f' = 4 cos²φ₀ and
 //! f'' = −8 sin φ₀ cos φ₀, and one Halley step δ = 2 f f' / (2 f'² − f f'')
 //! (cubic convergence: from the guess's error to ~1e-17, below f64
@@ -60,7 +60,7 @@
 //! *Special cases.* c ≤ 0 or NaN gives φ = 0; d ≤ 0 (c ≥ π) gives φ = π/2.
 
 use super::cbrt_f32;
-use super::sin_cos_quadrant::{sin_cos_quadrant, sin_cos_quadrant_f32};
+use super::sin_cos_quadrant::sin_cos_quadrant;
 use super::x_plus_sin_inverse::{remainder_root_guess, x_plus_sin_inverse_from_remainder};
 use super::{horner, Table};
 use super::{x_minus_sin, x_minus_sin_f32_series, x_minus_sin_series};
@@ -419,7 +419,7 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
         return step_near_right_angle(d);
     }
     let phi0 = first_guess_polynomial(c);
-    let (sp, cp) = sin_cos_quadrant_f32(phi0);
+    let (sp, cp) = sin_cos_quadrant(phi0);
     let spcp = sp * cp;
     let f = T::TWO * (phi0 + spcp) - c;
     let df = T::from_f64(4.0) * cp * cp;
@@ -466,7 +466,7 @@ fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
         six_d.cbrt()
     };
     let e0 = remainder_root_guess(q);
-    let (sh, ch) = sin_cos_quadrant_f32(e0 * T::HALF);
+    let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
     let dg = T::TWO * sh * sh;
     // e − sin e: its series below 1, where the difference would cancel;
     // above, with sin e = 2 sin(e/2) cos(e/2) from the pair (no libm call).
@@ -512,21 +512,33 @@ fn is_f64_class<T: Scalar>() -> bool {
     is_at_most_f64::<T>() && !is_f32_class::<T>()
 }
 
-/// Where [`remainder_cube_root`] leaves the crate's cube root for libm's:
-/// 6d = 2⁻¹⁴⁰, above which the seed's f32 image 6d · 2⁹⁶ is normal with a
-/// margin (it is from 2⁻²²²; the root is tested from 6d = 6e-45).
-const SMALLEST_FAST_CUBE: f64 = 7.174_648_137_343_064e-43; /* 2⁻¹⁴⁰ */
+/// Where [`cube_root_f64`] leaves the crate's cube root for libm's: below
+/// 2⁻¹⁴⁰ and above 2³⁰, so that the seed's f32 image x · 2⁹⁶ is normal and
+/// finite with a margin (it is from 2⁻²²² to 2³²).
+const FAST_CUBE_RANGE: (f64, f64) = (
+    7.174_648_137_343_064e-43, /* 2⁻¹⁴⁰ */
+    1_073_741_824.0,           /* 2³⁰ */
+);
 
-/// q = (6d)^(1/3) of the f64 method near the right angle (§15), given 6d:
-/// [`cube_root_of_positive`] (an f32 seed and division-free steps, which a
-/// batch's lanes take as vectors) where 6d ≥ 2⁻¹⁴⁰, libm's `cbrt` below
-/// (d < 1.2e-43: a chord within that of an end, rare).
+/// Whether [`cube_root_f64`] takes [`cube_root_of_positive`] at x (NaN:
+/// not).
 #[inline(always)]
-fn remainder_cube_root<T: Scalar>(six_d: T) -> T {
-    if six_d.to_f64() >= SMALLEST_FAST_CUBE {
-        T::from_f64(cube_root_of_positive(six_d.to_f64()))
+fn in_fast_cube_range(x: f64) -> bool {
+    x >= FAST_CUBE_RANGE.0 && x <= FAST_CUBE_RANGE.1
+}
+
+/// x^(1/3) for x ≥ 0 in f64 (T f64, the value in T): [`cube_root_of_positive`]
+/// (an f32 seed and division-free steps, straight-line code that a
+/// batch's lanes take as vectors; within 4 ulp) on [2⁻¹⁴⁰, 2³⁰], libm's
+/// correctly rounded `cbrt` elsewhere (0, and tiny or huge x: rare). The
+/// cube root of §15's f64 method and of the f64 first guesses (§16), whose
+/// steps need no more.
+#[inline(always)]
+pub(crate) fn cube_root_f64<T: Scalar>(x: T) -> T {
+    if in_fast_cube_range(x.to_f64()) {
+        T::from_f64(cube_root_of_positive(x.to_f64()))
     } else {
-        six_d.cbrt()
+        x.cbrt()
     }
 }
 
@@ -580,7 +592,7 @@ fn rotate_back<T: Scalar>(s: T, c: T, r: T) -> (T, T) {
 /// 3π/4 the polynomial guess, §17's first-quadrant pair (the Taylor series
 /// in f64, no range reduction, no branch) and one Halley step; beyond, in
 /// e = π − 2φ on e − sin e = d, the remainder's guess from q = (6d)^(1/3)
-/// ([`remainder_cube_root`]), the pair at e₀/2 and Halley's step. The same
+/// ([`cube_root_f64`]), the pair at e₀/2 and Halley's step. The same
 /// operations as [`guess_and_step_f64_lanes`], so its bits.
 #[inline]
 fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
@@ -609,7 +621,7 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
         };
     }
     /* 3π/4 < c < π */
-    let q = remainder_cube_root(T::from_f64(6.0) * d);
+    let q = cube_root_f64(T::from_f64(6.0) * d);
     let e0 = remainder_root_guess(q);
     let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
     let (num, den) = high_newton_fraction(d, e0, sh, ch, x_minus_sin_series(e0));
@@ -635,7 +647,7 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 /// so that the lanes run as straight-line code and vectorise (a batch's c
 /// fall on either side of 3π/4 at random, where a jump would be
 /// mispredicted). Passes: the cube roots' f32 half, their f64 half, libm's
-/// cube root where 6d < 2⁻¹⁴⁰ (rare), then the guesses, the one pair each
+/// cube root where 6d < 2⁻¹⁴⁰ ([`cube_root_f64`]; rare), then the guesses, the one pair each
 /// lane needs (at φ₀ or at e₀/2), the steps and the rotations.
 #[inline(always)]
 fn guess_and_step_f64_lanes<T: Scalar, const N: usize>(
@@ -658,7 +670,7 @@ fn guess_and_step_f64_lanes<T: Scalar, const N: usize>(
         *q = T::from_f64(cube_root_from_f32_part(x.to_f64(), ys));
     }
     for (q, &x) in q.iter_mut().zip(&six_d) {
-        if !(x.to_f64() >= SMALLEST_FAST_CUBE) {
+        if !in_fast_cube_range(x.to_f64()) {
             *q = x.cbrt();
         }
     }
@@ -781,6 +793,46 @@ mod tests {
             }
         }
         assert!(worst <= 2e-15, "worst relative error {worst:e}");
+    }
+
+    /// `cube_root_f64` within 2e-15 of libm's `cbrt` over its fast range
+    /// [2⁻¹⁴⁰, 2³⁰] (log-uniform, and every power of two there with its
+    /// neighbours), and libm's own bits outside it (0, subnormals, tiny
+    /// and huge x, ∞) and at NaN.
+    #[test]
+    fn cube_root_f64_is_within_a_few_ulps_of_libm_everywhere() {
+        use super::cube_root_f64;
+        let (lo, hi) = (2f64.powi(-140), 2f64.powi(30));
+        let mut worst = 0.0f64;
+        let mut xs = std::vec::Vec::new();
+        for i in 0..=40_000 {
+            xs.push(lo * (hi / lo).powf(i as f64 / 40_000.0));
+        }
+        for k in -140..=30 {
+            let x = 2f64.powi(k);
+            xs.extend([
+                x,
+                f64::from_bits(x.to_bits() - 1),
+                f64::from_bits(x.to_bits() + 1),
+            ]);
+        }
+        for x in xs {
+            let want = libm::cbrt(x);
+            worst = worst.max((cube_root_f64(x) / want - 1.0).abs());
+        }
+        assert!(worst <= 2e-15, "worst relative error {worst:e}");
+        for x in [
+            0.0,
+            5e-324,
+            1e-300,
+            lo / 2.0,
+            hi * 2.0,
+            1e300,
+            f64::INFINITY,
+        ] {
+            assert_eq!(cube_root_f64(x).to_bits(), libm::cbrt(x).to_bits(), "{x:e}");
+        }
+        assert!(cube_root_f64(f64::NAN).is_nan());
     }
 
     /// Bisection of 2φ + sin 2φ = c in f64 (independent of the guess).

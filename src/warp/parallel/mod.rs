@@ -26,7 +26,7 @@ use crate::solve::{
 };
 use crate::special::{
     asin_minus_x, asin_minus_x_to_half, first_guess_is_polynomial, first_guess_near_right_angle,
-    first_guess_polynomial, sin_cos_quadrant_f32, tangent_gap_rest_to_half, x_plus_sin_root,
+    first_guess_polynomial, sin_cos_quadrant, tangent_gap_rest_to_half, x_plus_sin_root,
     x_plus_sin_root_guess, x_plus_sin_root_sin_cos_lanes,
 };
 use crate::warp::{in_batches, sample_one_by_one, Sample, Sampler, BATCH};
@@ -496,7 +496,7 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// One evaluation of the search at φ (§6): the cap's thin lune (§12),
-    /// or the area of §4; both from one polynomial pair in f32
+    /// or the area of §4; both from one polynomial pair (§17)
     /// (φ ∈ [0, φ_u] ⊂ [0, π/2]), whose φ, sin φ and cos φ are kept in
     /// `last` for [`Self::solved`]. A thin lune's series takes no sine or
     /// cosine, and leaves `last` as it is.
@@ -505,7 +505,7 @@ impl<T: Scalar> ParallelMap<T> {
         if thin_lune && !self.tangent_lune() {
             return self.cap.lune_area_density_curvature(phi);
         }
-        let (sp, cp) = sin_cos_quadrant_f32(phi);
+        let (sp, cp) = sin_cos_quadrant(phi);
         *last = (phi, sp, cp);
         if thin_lune {
             let (a, d, c) = self.cap.lune_tangent_area(phi, sp, cp);
@@ -890,7 +890,7 @@ impl<T: Scalar> ParallelMap<T> {
     ) {
         let (_, ca) = self.cap.sin_cos_alpha();
         for (last, &x) in last.iter_mut().zip(xs) {
-            let (sp, cp) = sin_cos_quadrant_f32(x);
+            let (sp, cp) = sin_cos_quadrant(x);
             *last = (x, sp, cp);
         }
         let mut rho = [T::ZERO; BATCH];
@@ -916,7 +916,7 @@ impl<T: Scalar> ParallelMap<T> {
     ) {
         let (_, ca) = self.cap.sin_cos_alpha();
         for (last, &x) in last.iter_mut().zip(xs) {
-            let (sp, cp) = sin_cos_quadrant_f32(x);
+            let (sp, cp) = sin_cos_quadrant(x);
             *last = (x, sp, cp);
         }
         let mut rho = [T::ZERO; BATCH];
@@ -954,13 +954,13 @@ struct Solved<T> {
 }
 
 impl<T: Scalar> Solved<T> {
-    /// sin φ and cos φ: the solver's, else one polynomial pair in f32
+    /// sin φ and cos φ: the solver's, else one polynomial pair (§17)
     /// (φ ∈ [0, π/2]).
     #[inline(always)]
     fn sin_cos(&self) -> (T, T) {
         match self.sin_cos {
             Some(sc) => sc,
-            None => sin_cos_quadrant_f32(self.phi),
+            None => sin_cos_quadrant(self.phi),
         }
     }
 }

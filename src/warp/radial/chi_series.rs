@@ -182,8 +182,8 @@ impl<T: Scalar> RadialMap<T> {
             guess,
             self.options.floor(total),
         );
-        // χ ∈ [0, φ_u] ⊂ [0, π/2]: one polynomial pair in f32.
-        let (sc, cc) = sin_cos_quadrant_f32(root.x);
+        // χ ∈ [0, φ_u] ⊂ [0, π/2]: one polynomial pair (§17).
+        let (sc, cc) = sin_cos_quadrant(root.x);
         let ray = self
             .ray_at_chi(sc, cc)
             .map_or_else(|| self.ray_sc(T::ZERO, T::ONE), |(ray, _)| ray);

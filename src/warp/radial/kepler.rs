@@ -198,8 +198,8 @@ impl<T: Scalar> RadialMap<T> {
     /// with (ψ, sin ψ, cos ψ) for the ray.
     #[inline]
     pub(super) fn circle_angle_at(&self, psi: T) -> (Evaluation<T>, (T, T, T)) {
-        // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair in f32.
-        let (sp, cp) = sin_cos_quadrant_f32(psi);
+        // ψ ∈ [0, ψ_l] ⊂ [0, π/2]: one polynomial pair (§17).
+        let (sp, cp) = sin_cos_quadrant(psi);
         (self.circle_angle_eval(psi, sp, cp), (psi, sp, cp))
     }
 
@@ -208,7 +208,7 @@ impl<T: Scalar> RadialMap<T> {
     /// evaluations and convergence.
     #[inline]
     pub(super) fn circle_angle_root(&self, last: (T, T, T), root: Root<T>) -> ((T, T), u32, bool) {
-        let sc = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant_f32(root.x));
+        let sc = rotate_small(last, root.x).unwrap_or_else(|| sin_cos_quadrant(root.x));
         (sc, root.iterations, root.converged)
     }
 }

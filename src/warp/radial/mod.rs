@@ -26,7 +26,7 @@ use crate::solve::{
     RootOptions, Search,
 };
 use crate::special::{
-    asin_minus_x, integrate_4, sin_cos_half_turn_f32, sin_cos_quadrant_f32, sin_cos_quarter_turns,
+    asin_minus_x, integrate_4, sin_cos_half_turn_f32, sin_cos_quadrant, sin_cos_quarter_turns,
     x_minus_sin, PrimitiveSeries,
 };
 use crate::warp::{in_batches, sample_one_by_one, Sample, Sampler, BATCH};
@@ -590,7 +590,7 @@ impl<T: Scalar> RadialMap<T> {
     /// z_d = sin α cos β [(cos φ_u − cos χ) + cos χ (1 − r')], with
     /// cos φ_u − cos χ = 2 sin((χ + φ_u)/2) sin((χ − φ_u)/2): both half
     /// angles in [0, π/2] there, one polynomial pair each in f32
-    /// ([`sin_cos_quadrant_f32`]), and χ − φ_u = (π − φ_u) − ζ.
+    /// ([`sin_cos_quadrant`]), and χ − φ_u = (π − φ_u) − ζ.
     fn ellipse_point(&self, zeta: T, sin_zeta: T, cos_zeta: T, s: T, sign: T) -> Vec3<T> {
         let (x, y, z2) = self.ellipse_point_parts(zeta, sin_zeta, cos_zeta, s, sign, s.sqrt());
         Vec3::new(x, y, z2.sqrt_pos())
@@ -619,8 +619,8 @@ impl<T: Scalar> RadialMap<T> {
         } else {
             let pu = self.cap.phi_u();
             let chi_minus_pu = ((T::PI - pu) - zeta).max(T::ZERO);
-            let (sin_mid, _) = sin_cos_quadrant_f32(pu + chi_minus_pu * T::HALF);
-            let (sin_half_gap, _) = sin_cos_quadrant_f32(chi_minus_pu * T::HALF);
+            let (sin_mid, _) = sin_cos_quadrant(pu + chi_minus_pu * T::HALF);
+            let (sin_half_gap, _) = sin_cos_quadrant(chi_minus_pu * T::HALF);
             let gap = T::TWO * sin_mid * sin_half_gap;
             sa * cb * (gap.max(T::ZERO) + cos_chi * one_minus_rp)
         };

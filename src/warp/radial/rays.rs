@@ -41,10 +41,10 @@ impl<T: Scalar> RadialMap<T> {
 
     /// [`RadialMap::ray`] for θ ∈ [0, π/2] (the θ chart's angles, up to
     /// π/4): in f32 its sine and cosine by one polynomial pair, without a branch
-    /// ([`sin_cos_quadrant_f32`]).
+    /// ([`sin_cos_quadrant`]).
     #[inline]
     pub(super) fn ray_in_quadrant(&self, theta: T) -> Ray<T> {
-        let (s, c) = sin_cos_quadrant_f32(theta);
+        let (s, c) = sin_cos_quadrant(theta);
         self.ray_sc(s, c)
     }
 

@@ -126,8 +126,8 @@ impl<T: Scalar> RadialMap<T> {
     /// cos Θ; `None` where n = 0.
     #[inline]
     pub(super) fn tip_ray(&self, frame: &TipFrame<T>, x: T) -> Option<(Ray<T>, T, T, T)> {
-        // x ∈ [0, Θ_l − Θ(π/4)] ⊂ [0, π/2]: one polynomial pair in f32.
-        let (sx, cx) = sin_cos_quadrant_f32(x);
+        // x ∈ [0, Θ_l − Θ(π/4)] ⊂ [0, π/2]: one polynomial pair (§17).
+        let (sx, cx) = sin_cos_quadrant(x);
         let (sl, cl) = frame.sin_cos;
         let cc = cl * cx + sl * sx;
         let sc = (sl * cx - cl * sx).max(T::ZERO);
