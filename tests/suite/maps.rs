@@ -1624,7 +1624,8 @@ fn from_sphere_and_distant_or_hidden_are_new_of_their_caps() {
 
 /// The parallel lune batch's lanes (§18: where sin α ≤ ½ its guesses, its
 /// first round's evaluations and its first steps are vectors, with the
-/// branches of `Search::advance` as selects) against `sample`, bit for bit
+/// branches of `Search::advance` as selects, and its second round's
+/// evaluations too, where a search goes on) against `sample`, bit for bit
 /// with the evaluations made: 600 lunes of the bench's apertures
 /// (α ∈ [0.01, 0.52], β ∈ (−α, 0), a third of them thin: the closed form,
 /// the tangent form and, where that is not kept, the series), 64 points

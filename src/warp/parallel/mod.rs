@@ -573,8 +573,10 @@ impl<T: Scalar> ParallelMap<T> {
     const NO_EVALUATION: (T, T, T) = (T::ZERO, T::ZERO, T::ONE);
 
     /// [`Sampler::sample_batch`] of a lune, [`BATCH`] points: every point's
-    /// search started from its guess (`lune_guess`), then rounds in which
-    /// each unfinished search makes one evaluation, then the points. A
+    /// search started from its guess (`lune_guess`), its first two rounds'
+    /// evaluations in lanes where they can be (`first_round_in_lanes`,
+    /// `round_in_lanes`), then rounds in which each unfinished search makes
+    /// one evaluation, then the points. A
     /// search is a chain of dependent operations; side by side, the chains
     /// of several samples overlap (§18). The same operations as `sample`'s
     /// (`solve_phi`, `sample_partial`), so the same bits.
@@ -648,6 +650,10 @@ impl<T: Scalar> ParallelMap<T> {
                     })
                 };
             }
+            if rounds.start < rounds.end {
+                self.round_in_lanes(form, &mut lanes);
+                rounds.start += 1;
+            }
         } else {
             for ((lane, &target), &guess) in lanes.iter_mut().zip(&targets).zip(&guess) {
                 lane.state = if at_end(target) {
@@ -690,6 +696,43 @@ impl<T: Scalar> ParallelMap<T> {
             *g = lane.tp.abs();
         }
         (lanes, g)
+    }
+
+    /// One round of the unfinished searches with their evaluations in
+    /// lanes (`area_lanes` or `tangent_lanes` of the first round, so
+    /// `search_evaluation`'s bits), then each one's step: f64's guesses
+    /// leave about half the lanes searching after the first round (f32's
+    /// next to none, and then the round is skipped). A lane whose search
+    /// has ended is evaluated at 0 and its value not used.
+    #[inline(always)]
+    fn round_in_lanes(&self, form: LuneArea, lanes: &mut [LuneLane<T>; BATCH]) {
+        let mut xs = [T::ZERO; BATCH];
+        let mut searching = false;
+        for (x, lane) in xs.iter_mut().zip(lanes.iter()) {
+            if let Ok(search) = &lane.state {
+                *x = search.x();
+                searching = true;
+            }
+        }
+        if !searching {
+            return;
+        }
+        let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
+        let mut last = [Self::NO_EVALUATION; BATCH];
+        match form {
+            LuneArea::Difference => {
+                self.area_lanes(&xs, &mut values, &mut last, Self::difference_parts);
+            }
+            LuneArea::Thin => self.tangent_lanes(&xs, &mut values, &mut last),
+        }
+        for ((lane, &value), &last) in lanes.iter_mut().zip(&values).zip(&last) {
+            if let Ok(search) = &mut lane.state {
+                lane.last = last;
+                if let Some(root) = search.advance((value.0, value.1, Some(value.2))) {
+                    lane.state = Err(Self::solved(root, lane.last));
+                }
+            }
+        }
     }
 
     /// One evaluation of each unfinished search a round, for as many
