@@ -12,8 +12,10 @@
 //! swapped. On |d| ≤ π/4, in d² by Horner's rule: in f32-class precision
 //! the minimax polynomials of degrees 7 and 8 (`tools/fit_sin_cos_f32.py`:
 //! least maximum relative error, the leading 1 kept, coefficients exact in
-//! f32; fit errors 3.8·10⁻⁹ and 6.4·10⁻¹¹, under 2⁻²⁵), in f64 the Taylor
-//! series up to d¹⁷ and d¹⁸ (first omitted terms below 3·10⁻¹⁹, 2⁻⁶¹). The
+//! f32; fit errors 3.8·10⁻⁹ and 6.4·10⁻¹¹, under 2⁻²⁵), in f64 those of
+//! degrees 13 and 14 (`tools/fit_sin_cos_f64.py`: Chebyshev fits of the
+//! rests beyond d and 1 − d²/2, errors 1.3·10⁻¹⁷ and 5·10⁻¹⁹, under 2⁻⁵⁶;
+//! two terms shorter a chain than the Taylor series to d¹⁷ and d¹⁸). The
 //! choice is a select, not a branch, so that a batch of nodes is one
 //! straight-line computation. Wider types (the lab's double-double) and
 //! those whose own `sin_cos` is the cheaper polynomial
@@ -36,30 +38,30 @@ use crate::Scalar;
 /// π/2 − `FRAC_PI_2` (f64), to the precision of f64.
 const PIO2_F64_REST: f64 = 6.123_233_995_736_766e-17;
 
-/// (−1)ᵏ/(2k+1)!, k = 0..=8: sin d / d in d² (f64).
-const SIN: Table<9> = table![
+/// f64: sin d / d in d², 1 + d² P(d²) with P the degree-5 Chebyshev fit of
+/// (sin d / d − 1)/d² on [0, π/4] (`tools/fit_sin_cos_f64.py`: fit error
+/// 2.0·10⁻¹⁷, so 1.3·10⁻¹⁷ relative in sin d).
+const SIN: Table<7> = table![
     1.0,
-    -1.0 / 6.0,
-    1.0 / 120.0,
-    -1.0 / 5_040.0,
-    1.0 / 362_880.0,
-    -1.0 / 39_916_800.0,
-    1.0 / 6_227_020_800.0,
-    -1.0 / 1_307_674_368_000.0,
-    1.0 / 355_687_428_096_000.0,
+    -0.166_666_666_666_666_66,
+    0.008_333_333_333_330_948,
+    -0.000_198_412_698_367_585_74,
+    2.755_731_610_255_244e-6,
+    -2.505_113_184_500_362_4e-8,
+    1.591_812_929_486_660_8e-10,
 ];
-/// (−1)ᵏ/(2k)!, k = 0..=9: cos d in d² (f64).
-const COS: Table<10> = table![
+/// f64: cos d in d², 1 − d²/2 + d⁴ Q(d²) with Q the degree-5 Chebyshev fit
+/// of (cos d − 1 + d²/2)/d⁴ on [0, π/4] (`tools/fit_sin_cos_f64.py`: fit
+/// error 1.3·10⁻¹⁸, so 5·10⁻¹⁹ in cos d).
+const COS: Table<8> = table![
     1.0,
     -0.5,
-    1.0 / 24.0,
-    -1.0 / 720.0,
-    1.0 / 40_320.0,
-    -1.0 / 3_628_800.0,
-    1.0 / 479_001_600.0,
-    -1.0 / 87_178_291_200.0,
-    1.0 / 20_922_789_888_000.0,
-    -1.0 / 6_402_373_705_728_000.0,
+    0.041_666_666_666_666_664,
+    -0.001_388_888_888_888_739_8,
+    2.480_158_729_876_569e-5,
+    -2.755_731_727_172_979_3e-7,
+    2.087_614_626_840_32e-9,
+    -1.138_263_242_552_171_7e-11,
 ];
 
 /// f32-class precision: sin d / d in d², the minimax fit of degree 6 on

@@ -651,7 +651,7 @@ impl<T: Scalar> ParallelMap<T> {
                 };
             }
             if rounds.start < rounds.end {
-                self.round_in_lanes(form, &mut lanes);
+                self.round_in_lanes(form, Self::difference_parts, &mut lanes);
                 rounds.start += 1;
             }
         } else {
@@ -699,13 +699,19 @@ impl<T: Scalar> ParallelMap<T> {
     }
 
     /// One round of the unfinished searches with their evaluations in
-    /// lanes (`area_lanes` or `tangent_lanes` of the first round, so
-    /// `search_evaluation`'s bits), then each one's step: f64's guesses
+    /// lanes (`area_lanes` with `parts`, the lune's difference or the
+    /// ellipse + lune's sum below the tangency, or `tangent_lanes`: the
+    /// first round's, so `search_evaluation`'s bits), then each one's step: f64's guesses
     /// leave about half the lanes searching after the first round (f32's
     /// next to none, and then the round is skipped). A lane whose search
     /// has ended is evaluated at 0 and its value not used.
     #[inline(always)]
-    fn round_in_lanes(&self, form: LuneArea, lanes: &mut [LuneLane<T>; BATCH]) {
+    fn round_in_lanes(
+        &self,
+        form: LuneArea,
+        parts: impl Fn(&Self, T, T, T, (T, T, T)) -> (T, T, T),
+        lanes: &mut [LuneLane<T>; BATCH],
+    ) {
         let mut xs = [T::ZERO; BATCH];
         let mut searching = false;
         for (x, lane) in xs.iter_mut().zip(lanes.iter()) {
@@ -720,9 +726,7 @@ impl<T: Scalar> ParallelMap<T> {
         let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
         let mut last = [Self::NO_EVALUATION; BATCH];
         match form {
-            LuneArea::Difference => {
-                self.area_lanes(&xs, &mut values, &mut last, Self::difference_parts);
-            }
+            LuneArea::Difference => self.area_lanes(&xs, &mut values, &mut last, parts),
             LuneArea::Thin => self.tangent_lanes(&xs, &mut values, &mut last),
         }
         for ((lane, &value), &last) in lanes.iter_mut().zip(&values).zip(&last) {
@@ -831,6 +835,10 @@ impl<T: Scalar> ParallelMap<T> {
                             })
                             .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
                     };
+                }
+                if rounds.start < rounds.end {
+                    self.round_in_lanes(LuneArea::Difference, Self::sum_parts, &mut lanes);
+                    rounds.start += 1;
                 }
             }
             _ => {
