@@ -606,16 +606,12 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
         if !(delta.abs() <= T::from_f64(MAX_STEP)) {
             delta = T::ZERO;
         }
-        let phi = phi0 - delta;
-        if !(phi < T::FRAC_PI_2) {
-            return HalfAngleRoot::at_right_angle();
-        }
-        if !(phi > T::ZERO) {
-            return HalfAngleRoot::at_zero();
-        }
+        // φ₀ ≤ 0.69 here, and the step is the guess's error (within
+        // 6.1e-7 φ₀): φ is in (0, π/2) but where c/4 underflows (φ₀ = 0,
+        // δ = −0: the pair is (0, 1) exactly).
         let (sin, cos) = rotate_back(sp, cp, delta);
         return HalfAngleRoot {
-            phi,
+            phi: (phi0 - delta).clamp_to(T::ZERO, T::FRAC_PI_2),
             sin: sin.clamp01(),
             cos: cos.clamp01(),
         };
@@ -629,10 +625,8 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {
         delta = T::ZERO;
     }
+    // e₀ > 0 (q > 0 for every d > 0) and |δ| ≤ 10⁻⁶ e₀: e > 0.
     let e = e0 - delta;
-    if !(e > T::ZERO) {
-        return HalfAngleRoot::at_right_angle();
-    }
     // cos φ = sin(e/2), sin φ = cos(e/2), e/2 = e₀/2 − δ/2.
     let (cos, sin) = rotate_back(sh, ch, delta * T::HALF);
     HalfAngleRoot {
@@ -693,24 +687,11 @@ fn guess_and_step_f64_lanes<T: Scalar, const N: usize>(
         }
         let (s1, c1) = rotate_back(sa, ca, if low { delta } else { delta * T::HALF });
         let (sin, cos) = if low { (s1, c1) } else { (c1, s1) };
-        // `x_plus_sin_root`'s special cases and the steps' ends, in its
-        // order.
-        let (phi, e) = (phi0 - delta, e0 - delta);
-        let (at_zero, at_right) = ((T::ZERO, T::ONE), (T::ONE, T::ZERO));
+        // `x_plus_sin_root`'s special cases, in its order.
         *o = if !(c > T::ZERO) {
-            at_zero
+            (T::ZERO, T::ONE)
         } else if !(d > T::ZERO) {
-            at_right
-        } else if low {
-            if !(phi < T::FRAC_PI_2) {
-                at_right
-            } else if !(phi > T::ZERO) {
-                at_zero
-            } else {
-                (sin.clamp01(), cos.clamp01())
-            }
-        } else if !(e > T::ZERO) {
-            at_right
+            (T::ONE, T::ZERO)
         } else {
             (sin.clamp01(), cos.clamp01())
         };

@@ -19,7 +19,7 @@
 
 use crate::geometry::{cos_gap, Cap, Chord, LuneMethod, Visibility};
 use crate::geometry::{Frame, Vec3};
-use crate::scalar::{is_at_most_f64, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
+use crate::scalar::{is_at_most_f64, is_f32_class, F64_IN_HARDWARE, SQRT_IN_OWN_PASS};
 use crate::solve::{
     advance_first_in_lanes, lune_end_guess, lune_end_model, lune_end_refine, lune_end_start,
     odd_quartic_guess, odd_quartic_model, rotate_small, Evaluation, Root, RootOptions, Search,
@@ -650,8 +650,9 @@ impl<T: Scalar> ParallelMap<T> {
                     })
                 };
             }
-            if rounds.start < rounds.end {
-                self.round_in_lanes(form, Self::difference_parts, &mut lanes);
+            if rounds.start < rounds.end
+                && self.round_in_lanes(form, Self::difference_parts, &mut lanes)
+            {
                 rounds.start += 1;
             }
         } else {
@@ -701,27 +702,39 @@ impl<T: Scalar> ParallelMap<T> {
     /// One round of the unfinished searches with their evaluations in
     /// lanes (`area_lanes` with `parts`, the lune's difference or the
     /// ellipse + lune's sum below the tangency, or `tangent_lanes`: the
-    /// first round's, so `search_evaluation`'s bits), then each one's step: f64's guesses
-    /// leave about half the lanes searching after the first round (f32's
-    /// next to none, and then the round is skipped). A lane whose search
-    /// has ended is evaluated at 0 and its value not used.
+    /// first round's, so `search_evaluation`'s bits), then each one's
+    /// step, in f64 where at least a quarter of the lanes still search;
+    /// returns whether it took the round. f64's guesses leave about half a
+    /// lune's lanes searching after the first round, f32's none on a lune
+    /// and about one in seven on an ellipse + lune. A lane whose search has
+    /// ended is evaluated at 0 and its value not used.
     #[inline(always)]
     fn round_in_lanes(
         &self,
         form: LuneArea,
         parts: impl Fn(&Self, T, T, T, (T, T, T)) -> (T, T, T),
         lanes: &mut [LuneLane<T>; BATCH],
-    ) {
+    ) -> bool {
+        // f32's guesses leave next to no search going (none on a lune,
+        // about one lane in seven on an ellipse + lune): its rounds stay
+        // one by one, and its batches the code they were.
+        if is_f32_class::<T>() {
+            return false;
+        }
         let mut xs = [T::ZERO; BATCH];
-        let mut searching = false;
+        let mut searching = 0;
         for (x, lane) in xs.iter_mut().zip(lanes.iter()) {
             if let Ok(search) = &lane.state {
                 *x = search.x();
-                searching = true;
+                searching += 1;
             }
         }
-        if !searching {
-            return;
+        // Every lane's evaluation costs about what a quarter of them one by
+        // one does (4-wide f32 vectors; f64's 2-wide ones gain by their
+        // straight-line code): below that, the round is left to
+        // `search_rounds`.
+        if searching < BATCH / 4 {
+            return false;
         }
         let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
         let mut last = [Self::NO_EVALUATION; BATCH];
@@ -737,6 +750,7 @@ impl<T: Scalar> ParallelMap<T> {
                 }
             }
         }
+        true
     }
 
     /// One evaluation of each unfinished search a round, for as many
@@ -836,8 +850,9 @@ impl<T: Scalar> ParallelMap<T> {
                             .map_err(|root| Self::solved(root, Self::NO_EVALUATION))
                     };
                 }
-                if rounds.start < rounds.end {
-                    self.round_in_lanes(LuneArea::Difference, Self::sum_parts, &mut lanes);
+                if rounds.start < rounds.end
+                    && self.round_in_lanes(LuneArea::Difference, Self::sum_parts, &mut lanes)
+                {
                     rounds.start += 1;
                 }
             }
