@@ -703,11 +703,11 @@ impl<T: Scalar> ParallelMap<T> {
     /// lanes (`area_lanes` with `parts`, the lune's difference or the
     /// ellipse + lune's sum below the tangency, or `tangent_lanes`: the
     /// first round's, so `search_evaluation`'s bits), then each one's
-    /// step, in f64 where at least a quarter of the lanes still search;
-    /// returns whether it took the round. f64's guesses leave about half a
-    /// lune's lanes searching after the first round, f32's none on a lune
-    /// and about one in seven on an ellipse + lune. A lane whose search has
-    /// ended is evaluated at 0 and its value not used.
+    /// step, in f64 where a search goes on; returns whether it took the
+    /// round. f64's guesses leave about half a lune's lanes searching after
+    /// the first round (and seven in eight of an ellipse + lune's), f32's
+    /// none on a lune and about one in seven on an ellipse + lune. A lane
+    /// whose search has ended is evaluated at 0 and its value not used.
     #[inline(always)]
     fn round_in_lanes(
         &self,
@@ -722,18 +722,14 @@ impl<T: Scalar> ParallelMap<T> {
             return false;
         }
         let mut xs = [T::ZERO; BATCH];
-        let mut searching = 0;
+        let mut searching = false;
         for (x, lane) in xs.iter_mut().zip(lanes.iter()) {
             if let Ok(search) = &lane.state {
                 *x = search.x();
-                searching += 1;
+                searching = true;
             }
         }
-        // Every lane's evaluation costs about what a quarter of them one by
-        // one does (4-wide f32 vectors; f64's 2-wide ones gain by their
-        // straight-line code): below that, the round is left to
-        // `search_rounds`.
-        if searching < BATCH / 4 {
+        if !searching {
             return false;
         }
         let mut values = [(T::ZERO, T::ZERO, T::ZERO); BATCH];
