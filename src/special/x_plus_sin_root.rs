@@ -640,9 +640,10 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
 /// (§18), bit for bit: both branches in every lane, one kept by selects,
 /// so that the lanes run as straight-line code and vectorise (a batch's c
 /// fall on either side of 3π/4 at random, where a jump would be
-/// mispredicted). Passes: the cube roots' f32 half, their f64 half, libm's
-/// cube root where 6d < 2⁻¹⁴⁰ ([`cube_root_f64`]; rare), then the guesses, the one pair each
-/// lane needs (at φ₀ or at e₀/2), the steps and the rotations.
+/// mispredicted). Passes: the cube roots' f32 half, their f64 half,
+/// libm's cube root where 6d is outside [2⁻¹⁴⁰, 2³⁰] ([`cube_root_f64`];
+/// rare), then the guesses, the one pair each lane needs (at φ₀ or at
+/// e₀/2), the steps and the rotations.
 #[inline(always)]
 fn guess_and_step_f64_lanes<T: Scalar, const N: usize>(
     c: &[T; N],
