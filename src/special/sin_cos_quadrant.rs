@@ -165,8 +165,8 @@ pub(crate) fn sin_cos_quarter_turns<T: Scalar>(g: T, one_minus_g: T) -> (T, T) {
 }
 
 /// (sin d, cos d) for |d| ≤ π/4 to the precision of T: the minimax pair
-/// in f32-class precision, the Taylor series in f64 (see the module
-/// documentation).
+/// in f32-class precision, the Chebyshev pair of degrees 13 and 14 in f64
+/// (see the module documentation).
 #[inline(always)]
 fn series<T: Scalar>(d: T) -> (T, T) {
     let d2 = d * d;

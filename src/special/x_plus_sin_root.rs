@@ -44,7 +44,7 @@
 //! (NaN included) is not taken. In f32 the pair is §17's polynomial and
 //! the cube root the crate's f32 one: no libm call, whose f32 functions
 //! work in f64, which those targets emulate. In f64 ([`guess_and_step_f64`])
-//! the pair is §17's first-quadrant Taylor pair, q the fits' cube root where
+//! the pair is §17's first-quadrant polynomial pair, q the fits' cube root where
 //! 6d ≥ 2⁻¹⁴⁰ (libm's below), and Halley's step near π/2 one division: no
 //! libm call on either branch but that rare cube root, so that a batch's
 //! lanes take both branches as straight-line code (§18).
@@ -63,7 +63,7 @@ use super::cbrt_f32;
 use super::sin_cos_quadrant::sin_cos_quadrant;
 use super::x_plus_sin_inverse::{remainder_root_guess, x_plus_sin_inverse_from_remainder};
 use super::{horner, Table};
-use super::{x_minus_sin, x_minus_sin_f32_series, x_minus_sin_series};
+use super::{x_minus_sin_f32_series, x_minus_sin_series};
 use crate::scalar::F64_IN_HARDWARE;
 use crate::scalar::{is_at_most_f64, is_f32_class};
 use crate::Scalar;
@@ -420,11 +420,8 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     }
     let phi0 = first_guess_polynomial(c);
     let (sp, cp) = sin_cos_quadrant(phi0);
-    let spcp = sp * cp;
-    let f = T::TWO * (phi0 + spcp) - c;
-    let df = T::from_f64(4.0) * cp * cp;
-    let ddf = T::from_f64(-8.0) * spcp;
-    let mut delta = T::TWO * f * df / (T::TWO * df * df - f * ddf);
+    let (num, den) = low_step_fraction(c, phi0, sp, cp);
+    let mut delta = num / den;
     if !(delta.abs() <= T::from_f64(MAX_STEP)) {
         delta = T::ZERO;
     }
@@ -435,11 +432,11 @@ fn guess_and_step<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     if !(phi > T::ZERO) {
         return HalfAngleRoot::at_zero();
     }
-    let k = T::ONE - T::HALF * delta * delta;
+    let (sin, cos) = rotate_back(sp, cp, delta);
     HalfAngleRoot {
         phi,
-        sin: (sp * k - cp * delta).clamp01(),
-        cos: (cp * k + sp * delta).clamp01(),
+        sin: sin.clamp01(),
+        cos: cos.clamp01(),
     }
 }
 
@@ -467,19 +464,17 @@ fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
     };
     let e0 = remainder_root_guess(q);
     let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
-    let dg = T::TWO * sh * sh;
-    // e − sin e: its series below 1, where the difference would cancel;
-    // above, with sin e = 2 sin(e/2) cos(e/2) from the pair (no libm call).
-    let g = if e0 < T::ONE {
-        if is_f32_class::<T>() {
-            x_minus_sin_f32_series(e0)
-        } else {
-            x_minus_sin(e0)
-        }
+    // e − sin e below 1 (f32's shorter series where it is enough), formed
+    // only where it is used.
+    let series = if !(e0 < T::ONE) {
+        T::ZERO
+    } else if is_f32_class::<T>() {
+        x_minus_sin_f32_series(e0)
     } else {
-        e0 - T::TWO * sh * ch
+        x_minus_sin_series(e0)
     };
-    let n = (g - d) / dg;
+    let (num, den) = high_newton_fraction(d, e0, sh, ch, series);
+    let n = num / den;
     // Halley's factor 1/(1 − n g″/(2g′)) differs from 1 by about the
     // guess's relative error (2.4e-7): f32 takes Newton's step, whose
     // error (5.8e-14 e) is below its rounding, without the division.
@@ -496,12 +491,12 @@ fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
     if !(e > T::ZERO) {
         return HalfAngleRoot::at_right_angle();
     }
-    let h = delta * T::HALF;
-    let k = T::ONE - T::HALF * h * h;
+    // cos φ = sin(e/2), sin φ = cos(e/2), e/2 = e₀/2 − δ/2.
+    let (cos, sin) = rotate_back(sh, ch, delta * T::HALF);
     HalfAngleRoot {
         phi: (T::FRAC_PI_2 - e * T::HALF).clamp_to(T::ZERO, T::FRAC_PI_2),
-        sin: (ch * k + sh * h).clamp01(),
-        cos: (sh * k - ch * h).clamp01(),
+        sin: sin.clamp01(),
+        cos: cos.clamp01(),
     }
 }
 
@@ -589,7 +584,7 @@ fn rotate_back<T: Scalar>(s: T, c: T, r: T) -> (T, T) {
 }
 
 /// The f64 method (module documentation) for c ∈ (0, π), d = π − c: up to
-/// 3π/4 the polynomial guess, §17's first-quadrant pair (the Taylor series
+/// 3π/4 the polynomial guess, §17's first-quadrant pair (degrees 13 and 14
 /// in f64, no range reduction, no branch) and one Halley step; beyond, in
 /// e = π − 2φ on e − sin e = d, the remainder's guess from q = (6d)^(1/3)
 /// ([`cube_root_f64`]), the pair at e₀/2 and Halley's step. The same
@@ -620,7 +615,13 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     let q = cube_root_f64(T::from_f64(6.0) * d);
     let e0 = remainder_root_guess(q);
     let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
-    let (num, den) = high_newton_fraction(d, e0, sh, ch, x_minus_sin_series(e0));
+    // e − sin e below 1, formed only where it is used.
+    let series = if e0 < T::ONE {
+        x_minus_sin_series(e0)
+    } else {
+        T::ZERO
+    };
+    let (num, den) = high_newton_fraction(d, e0, sh, ch, series);
     let mut delta = halley_from_newton(num / den, sh, ch);
     if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {
         delta = T::ZERO;
