@@ -464,14 +464,13 @@ fn step_near_right_angle<T: Scalar>(d: T) -> HalfAngleRoot<T> {
     };
     let e0 = remainder_root_guess(q);
     let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
-    // e − sin e below 1 (f32's shorter series where it is enough), formed
-    // only where it is used.
-    let series = if !(e0 < T::ONE) {
-        T::ZERO
-    } else if is_f32_class::<T>() {
-        x_minus_sin_f32_series(e0)
-    } else {
-        x_minus_sin_series(e0)
+    // f32's shorter series of e − sin e where it is enough.
+    let series = || {
+        if is_f32_class::<T>() {
+            x_minus_sin_f32_series(e0)
+        } else {
+            x_minus_sin_series(e0)
+        }
     };
     let (num, den) = high_newton_fraction(d, e0, sh, ch, series);
     let n = num / den;
@@ -549,15 +548,22 @@ fn low_step_fraction<T: Scalar>(c: T, phi0: T, sp: T, cp: T) -> (T, T) {
     (T::TWO * f * df, T::TWO * df * df - f * ddf)
 }
 
-/// The f64 method's Newton quotient beyond 3π/4 as a fraction: n = g / g′
-/// for g = e₀ − sin e₀ − d, g′ = 1 − cos e₀ = 2 sin²(e₀/2), from the pair
-/// sin(e₀/2), cos(e₀/2). e − sin e is its series below 1 (where the
-/// difference would cancel), and from the pair above; a batch's lanes take
-/// both and keep one by a select (`series` is `x_minus_sin`'s there).
+/// The Newton quotient beyond 3π/4 as a fraction: n = g / g′ for
+/// g = e₀ − sin e₀ − d, g′ = 1 − cos e₀ = 2 sin²(e₀/2), from the pair
+/// sin(e₀/2), cos(e₀/2) (§15). e − sin e is `series` below 1 (where the
+/// difference would cancel), called only there, and from the pair above;
+/// a batch's lanes pass a value formed in every lane and keep one by a
+/// select.
 #[inline(always)]
-fn high_newton_fraction<T: Scalar>(d: T, e0: T, sh: T, ch: T, series: T) -> (T, T) {
+fn high_newton_fraction<T: Scalar>(
+    d: T,
+    e0: T,
+    sh: T,
+    ch: T,
+    series: impl FnOnce() -> T,
+) -> (T, T) {
     let g = if e0 < T::ONE {
-        series
+        series()
     } else {
         e0 - T::TWO * sh * ch
     };
@@ -615,13 +621,7 @@ fn guess_and_step_f64<T: Scalar>(c: T, d: T) -> HalfAngleRoot<T> {
     let q = cube_root_f64(T::from_f64(6.0) * d);
     let e0 = remainder_root_guess(q);
     let (sh, ch) = sin_cos_quadrant(e0 * T::HALF);
-    // e − sin e below 1, formed only where it is used.
-    let series = if e0 < T::ONE {
-        x_minus_sin_series(e0)
-    } else {
-        T::ZERO
-    };
-    let (num, den) = high_newton_fraction(d, e0, sh, ch, series);
+    let (num, den) = high_newton_fraction(d, e0, sh, ch, || x_minus_sin_series(e0));
     let mut delta = halley_from_newton(num / den, sh, ch);
     if !(delta.abs() <= T::from_f64(MAX_RELATIVE_E_STEP) * e0) {
         delta = T::ZERO;
@@ -676,7 +676,8 @@ fn guess_and_step_f64_lanes<T: Scalar, const N: usize>(
         let e0 = remainder_root_guess(q);
         let (sa, ca) = sin_cos_quadrant(if low { phi0 } else { e0 * T::HALF });
         let (num_low, den_low) = low_step_fraction(c, phi0, sa, ca);
-        let (num_high, den_high) = high_newton_fraction(d, e0, sa, ca, x_minus_sin_series(e0));
+        let series = x_minus_sin_series(e0);
+        let (num_high, den_high) = high_newton_fraction(d, e0, sa, ca, || series);
         let quotient = if low { num_low } else { num_high } / if low { den_low } else { den_high };
         let halley_high = halley_from_newton(quotient, sa, ca);
         let (mut delta, bound) = if low {
@@ -979,7 +980,8 @@ mod tests {
     /// d = e − sin e by its Taylor series summed here to convergence
     /// (every term positive in pairs, no cancellation), and cos φ against
     /// sin(e/2) from libm, within 8 ulp; and the f32 guess and step (the
-    /// microcontrollers' method) within 8 f32 ulp. (A step on
+    /// microcontrollers' method) within 1.5 f32 ulp (measured 0.96; the
+    /// guess alone, 2.4e-7 relative, is 2 ulp). (A step on
     /// 2φ + sin 2φ − c could not: its residual is rounding noise of ε π
     /// there.)
     #[test]
@@ -1011,7 +1013,7 @@ mod tests {
             }
         }
         assert!(worst64 <= 8.0, "f64: {worst64} ulp");
-        assert!(worst32 <= 8.0, "f32 guess and step: {worst32} ulp");
+        assert!(worst32 <= 1.5, "f32 guess and step: {worst32} ulp");
     }
 
     #[test]
